@@ -1,0 +1,7 @@
+# intentscope-cli: one file per subcommand (command_<name>.cpp), registered in main.cpp.
+file(GLOB _cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(intentscope-cli ${_cli_sources})
+target_link_libraries(intentscope-cli PRIVATE intentscope::engine CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json Threads::Threads)
+intentscope_set_warnings(intentscope-cli)
+install(TARGETS intentscope-cli RUNTIME DESTINATION bin)

@@ -1,0 +1,3 @@
+intentscope_engine_module(scene
+  SOURCES scene.cpp scene_json.cpp
+  DEPENDS intentscope::common nlohmann_json::nlohmann_json)

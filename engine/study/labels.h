@@ -1,0 +1,43 @@
+#pragma once
+
+// Labels: segments of a trial that say which intention was being carried out.
+// They are kept apart from the recordings (SPEC §2) so that relabeling never
+// rewrites a recording.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/common/hand.h"
+#include "engine/study/study.h"
+
+namespace intentscope::study {
+
+enum class Phase { kPick, kPlace };
+
+std::string_view ToString(Phase phase);  ///< "pick" / "place"
+std::optional<Phase> ParsePhase(std::string_view text);
+
+/// One labeled segment: `hand` carries out `phase` towards `target` (a scene
+/// object id) from `start` to `end` (s, trial time, start < end).
+struct Segment {
+  std::string trial;
+  Hand hand = Hand::kRight;
+  Phase phase = Phase::kPick;
+  double start = 0.0;
+  double end = 0.0;
+  std::string target;
+};
+
+using Labels = std::vector<Segment>;
+
+/// The default labels of SPEC §2, derived from the trigger: pick = trial start
+/// → first press of the picking hand; place = that press → release of the
+/// placing hand (in handover trials: the receiving hand's press → its
+/// release). A trial whose trigger never shows the expected edges gets no
+/// segment for the missing phase.
+Labels DefaultLabels(const Study& study);
+Labels DefaultLabels(const Trial& trial);
+
+}  // namespace intentscope::study

@@ -1,0 +1,6 @@
+# End-to-end tests of the executables, run as a user would run them.
+intentscope_add_test(cli_test
+  SOURCES cli_test.cpp
+  LIBS intentscope_test_support)
+target_compile_definitions(cli_test PRIVATE INTENTSCOPE_CLI="$<TARGET_FILE:intentscope-cli>")
+add_dependencies(cli_test intentscope-cli)

@@ -1,0 +1,1 @@
+intentscope_add_subdirectories()

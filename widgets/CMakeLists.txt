@@ -1,0 +1,13 @@
+# Qt widgets over the engine: views and models only, no algorithm.
+# Every .cpp under widgets/ belongs to the library (one folder per widget).
+file(GLOB_RECURSE _widget_sources CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+add_library(intentscope_widgets STATIC ${_widget_sources})
+add_library(intentscope::widgets ALIAS intentscope_widgets)
+target_include_directories(intentscope_widgets PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(intentscope_widgets
+  PUBLIC intentscope::engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts
+  PRIVATE Qt6::OpenGL Qt6::Svg assimp::assimp fmt::fmt)
+target_compile_definitions(intentscope_widgets PRIVATE
+  INTENTSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
+intentscope_set_warnings(intentscope_widgets)
