@@ -1,0 +1,83 @@
+#pragma once
+
+// The study's on-disk format (docs/FORMAT.md, "Study" and "Labels"): a JSON
+// manifest `study.json` (schema version, name, embedded scene, frame rate,
+// participants → blocks → trials with their metadata, frame timeline and the
+// relative paths of their stream files), one CSV per stream per trial
+// (gaze, head, hands, objects — each with its own `t` column, so trackers may
+// run at different rates), and the labels in `labels.csv`.
+//
+// Alignment (SPEC §2). A trial's frame timeline is defined by the manifest:
+// t_i = t0 + i / frame_rate for i in [0, frames). Each stream is resampled
+// onto it: positions and directions linearly (directions renormalized),
+// quaternions by slerp (shortest arc), booleans (trigger, validity) by
+// holding the previous sample. A frame before a stream's first sample or
+// after its last takes that first/last sample (clamping). An invalid gaze
+// sample never contributes to an interpolated direction: a frame whose
+// bracketing gaze samples are not both valid takes the previous sample
+// (hold), and is valid only if that sample is.
+//
+// Number formatting on save: times with 6 decimals (µs), metres with 6
+// decimals, unit vectors and quaternions with 7 decimals, booleans as 0/1.
+// A save → load round trip reproduces a study to that printed precision
+// (exactly when the streams already sit on the frame timeline).
+
+#include <filesystem>
+
+#include "engine/study/labels.h"
+#include "engine/study/study.h"
+
+namespace intentscope::study {
+
+/// Version of the manifest/stream/label layout written by SaveStudy; LoadStudy
+/// accepts exactly the versions it knows (currently only this one).
+inline constexpr int kStudySchemaVersion = 1;
+
+/// File names inside a study directory.
+inline constexpr const char* kManifestFileName = "study.json";
+inline constexpr const char* kLabelsFileName = "labels.csv";
+
+/// What LoadStudy returns: the recordings and their labels.
+struct LoadedStudy {
+  Study study;
+  /// The study's labels file (validated against `study`), or
+  /// DefaultLabels(study) if the directory has none.
+  Labels labels;
+};
+
+struct LoadOptions {
+  unsigned threads = 0;  ///< workers for the per-trial parse; 0 = all cores
+};
+
+/// Reads the study in `dir` (its `study.json`, every stream CSV it names and,
+/// if present, `labels.csv`). Streams are parsed in parallel over trials and
+/// aligned onto each trial's frame timeline as described above.
+///
+/// Throws intentscope::InputError naming the file (path as given, relative
+/// to nothing), 1-based line and column and the field for: a missing or
+/// unparsable manifest, an unknown schema version, a missing stream file,
+/// missing / unknown / duplicate columns, rows with fewer or more cells than
+/// the header, non-numeric cells, NaN/Inf anywhere except in the direction
+/// cells of an invalid gaze sample (where empty cells are allowed too),
+/// non-monotonic or duplicate time, zero-length directions or quaternions,
+/// and invalid labels (see LoadLabels). Never returns a partial study.
+LoadedStudy LoadStudy(const std::filesystem::path& dir, const LoadOptions& options = {});
+
+/// Writes `study` and `labels` into `dir` (created if needed): the manifest,
+/// `trials/<trial id>/{gaze,head,hands,objects}.csv` and `labels.csv`, every
+/// file with WriteFileAtomically. Trial ids must be usable as file names
+/// (no '/', '\\', not "." or ".."); throws std::invalid_argument otherwise,
+/// std::runtime_error on I/O failure.
+void SaveStudy(const Study& study, const Labels& labels, const std::filesystem::path& dir);
+
+/// Reads a labels CSV (columns trial,hand,phase,start,end,target) and checks
+/// every segment against `study`: the trial exists, the hand and phase are
+/// known, the target is a scene object (pickable for pick, placeable for
+/// place), start < end, and [start, end] lies within the trial's time range
+/// (to 1 µs). Throws InputError naming file, line, column and field.
+Labels LoadLabels(const std::filesystem::path& file, const Study& study);
+
+/// Writes labels as CSV with WriteFileAtomically; touches no recording.
+void SaveLabels(const Labels& labels, const std::filesystem::path& file);
+
+}  // namespace intentscope::study
