@@ -17,10 +17,12 @@
 // bracketing gaze samples are not both valid takes the previous sample
 // (hold), and is valid only if that sample is.
 //
-// Number formatting on save: times with 6 decimals (µs), metres with 6
-// decimals, unit vectors and quaternions with 7 decimals, booleans as 0/1.
+// Number formatting on save: every number with at most 6 decimals (1 µs,
+// 1 µm, 1e-6 for unit vector and quaternion components), trailing zeros
+// dropped; booleans 0/1; an invalid gaze sample's direction cells left empty.
 // A save → load round trip reproduces a study to that printed precision
-// (exactly when the streams already sit on the frame timeline).
+// (exactly, up to rounding, when the streams already sit on the frame
+// timeline: a sample within 1 µs of a frame time is that frame's sample).
 
 #include <filesystem>
 
