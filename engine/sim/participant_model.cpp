@@ -1,0 +1,104 @@
+#include "engine/sim/participant_model.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "engine/sim/random.h"
+
+namespace intentscope::sim {
+namespace {
+
+
+double MeanHiddenFraction(const SceneLayout& layout, const Eigen::Vector3d& eye) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t i = 0; i < layout.pickables.size(); ++i) {
+    if (!layout.pickables[i].top_grasp) continue;
+    sum += MeasureOcclusion(layout, i, eye).hidden_fraction;
+    ++n;
+  }
+  return n > 0 ? sum / n : 0.0;
+}
+
+}  // namespace
+
+ParticipantModel DrawParticipant(const SceneLayout& layout, std::uint64_t seed, int index) {
+  Rng rng(StreamSeed(seed, 1, static_cast<std::uint64_t>(index)));
+  ParticipantModel m;
+  m.id = fmt::format("P{:02d}", index + 1);
+
+  // Eye: seated/standing position in front of the table's near edge; height
+  // solved for the hidden fraction (SPEC §1: the near row hides about the
+  // lower half of the far row). The hidden fraction falls monotonically with
+  // eye height above the near row's top, so bisection converges.
+  m.hidden_target = rng.Uniform(0.46, 0.54);
+  const double eye_x = rng.Normal(0.0, 0.01);
+  const double eye_y = rng.Uniform(-0.30, -0.20);
+  double top = layout.table_top;
+  for (const PickableInfo& p : layout.pickables) top = std::max(top, p.Top());
+  double lo = top + 0.03, hi = top + 1.2;
+  const bool any_far = MeanHiddenFraction(layout, Eigen::Vector3d(eye_x, eye_y, lo)) > 0.0;
+  double eye_z = top + 0.40;
+  if (any_far) {
+    for (int it = 0; it < 30; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (MeanHiddenFraction(layout, Eigen::Vector3d(eye_x, eye_y, mid)) > m.hidden_target ? lo : hi) =
+          mid;
+    }
+    eye_z = 0.5 * (lo + hi);
+  }
+  m.eye = Eigen::Vector3d(eye_x, eye_y, eye_z);
+  m.head_gain = rng.Uniform(0.15, 0.35);
+  m.head_lag = rng.Uniform(0.12, 0.25);
+  for (Hand h : kBothHands)
+    m.hand_rest[Index(h)] =
+        layout.hand_rest[Index(h)] +
+        Eigen::Vector3d(rng.Normal(0, 0.015), rng.Normal(0, 0.015), rng.Normal(0, 0.01));
+
+  m.latency_mean = rng.Uniform(0.17, 0.24);
+  m.main_sequence_intercept = rng.ClampedNormal(0.021, 0.002, 0.016, 0.026);
+  m.main_sequence_slope = rng.ClampedNormal(0.0022, 0.0002, 0.0017, 0.0027);
+  m.fixation_mean = rng.Uniform(0.22, 0.30);
+  m.landing_sd_deg = rng.Uniform(0.25, 0.45);
+  m.undershoot = rng.Uniform(0.04, 0.10);
+  m.drift_sd_deg = rng.Uniform(0.08, 0.15);
+  m.pursuit_lag = rng.Uniform(0.05, 0.09);
+  m.occluded_aim_bias = rng.Uniform(0.10, 0.40);
+
+  m.offset_deg = rng.Uniform(0.5, 1.1);
+  m.offset_angle = rng.Uniform(0.0, 2.0 * M_PI);
+  m.noise_deg = rng.Uniform(0.25, 0.35);
+  m.blink_rate = rng.Uniform(0.15, 0.40);
+  m.blink_mean = rng.Uniform(0.13, 0.17);
+
+  m.p_global_first = rng.Uniform(0.2, 0.5);
+  m.p_wrong_first = rng.Uniform(0.25, 0.6);
+  m.p_obstacle_glance = rng.Uniform(0.35, 0.8);
+  m.lead_mean = rng.Uniform(0.44, 0.58);
+  m.monitor_mean = rng.Uniform(0.30, 0.55);
+  m.p_mid_check = rng.Uniform(0.1, 0.4);
+  m.return_mean = rng.Uniform(0.32, 0.50);
+
+  m.pick_median = rng.Uniform(1.2, 1.4);
+  m.place_median = rng.Uniform(2.3, 2.5);
+  m.left_slowdown = rng.Uniform(1.06, 1.14);
+  m.onset_mean = rng.Uniform(0.28, 0.40);
+  m.path_wobble = {rng.Uniform(0.018, 0.03), rng.Uniform(0.008, 0.015)};
+
+  // Where this participant fixates each cylinder: the centre, pulled towards
+  // the centroid of its visible part by occluded_aim_bias (amodal centre vs.
+  // visible centre of gravity; docs/SIMULATION.md).
+  for (std::size_t i = 0; i < layout.pickables.size(); ++i) {
+    const PickableInfo& p = layout.pickables[i];
+    const OcclusionStats occ = MeasureOcclusion(layout, i, m.eye);
+    const Eigen::Vector3d aim =
+        (occ.centre_direction + m.occluded_aim_bias * (occ.visible_direction - occ.centre_direction))
+            .normalized();
+    const double distance = (p.centre - m.eye).norm();
+    m.pickable_aim_offset.push_back(m.eye + aim * distance - p.centre);
+  }
+  return m;
+}
+
+}  // namespace intentscope::sim
