@@ -10,5 +10,6 @@
 namespace intentscope::cli {
 
 void AddSceneCommand(CLI::App& app);
+void AddInfoCommand(CLI::App& app);
 
 }  // namespace intentscope::cli

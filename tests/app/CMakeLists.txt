@@ -4,3 +4,8 @@ intentscope_add_test(cli_test
   LIBS intentscope_test_support)
 target_compile_definitions(cli_test PRIVATE INTENTSCOPE_CLI="$<TARGET_FILE:intentscope-cli>")
 add_dependencies(cli_test intentscope-cli)
+intentscope_add_test(cli_info_test
+  SOURCES cli_info_test.cpp
+  LIBS intentscope::study intentscope_test_support)
+target_compile_definitions(cli_info_test PRIVATE INTENTSCOPE_CLI="$<TARGET_FILE:intentscope-cli>")
+add_dependencies(cli_info_test intentscope-cli)
