@@ -1,0 +1,142 @@
+#pragma once
+
+// Gaze Areas-Of-Interest with occlusion (SPEC §4, paper §III-B,
+// docs/AOI.md).
+//
+// For a gaze ray from the eye e along unit direction g, the gaze is an
+// isotropic Gaussian over directions (σ = 1° by default, gaze_ray_pattern.h).
+// The renderer casts the pattern's rays (one per polar cell within 3σ of g)
+// from e; each ray's cell mass goes to the FIRST surface it hits among all
+// scene objects (AOIs and occluders such as the table) — a depth buffer.
+// Where two neighbouring rays of a spoke hit different surfaces, the
+// boundary between them is located by bisection along the spoke (a few more
+// rays) and the two cells' mass is split there exactly in θ (M(θ) is known),
+// so silhouette edges cost no more than the azimuthal (spoke) resolution.
+// Then
+//
+//   mass(o)           = Σ mass of the spoke segments whose first hit is AOI o
+//                     ≈ ∫ over the visible part of o of the gaze density,
+//   P(AOI = o | g, e) = mass(o) / Σ_k mass(k),   or 0 for all o when no ray
+//                                                  hits an AOI.
+//
+// The AOI set, in this order (the order of every AOI vector): the scene's
+// pickables, then its placeables (each in scene order), then the left
+// gripper, then the right gripper (those the scene has). Occluders block but
+// are never AOIs. Geometry: each object's oriented bounding box (half extents
+// scene::Shape::HalfExtents() about its pose) by default; with
+// AoiShapes::kExact, cylinders (and discs) are intersected exactly.
+// An object containing the eye is invisible (as with back-face culling).
+//
+// Poses are per frame: SetPose before Render for every object that moved
+// (the held cylinder, the grippers); trial_poses.h does that from a recording.
+//
+// Cost: no allocation in SetPose/Render (all scratch is sized in the
+// constructor). An object is tested only against the rays that can reach its
+// bounding sphere (rays are sorted by angle from the gaze). One renderer is
+// not thread-safe; use one per worker thread.
+
+#include <cstddef>
+#include <cstdint>
+#include <numbers>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "engine/gaze/gaze_ray_pattern.h"
+#include "engine/scene/scene.h"
+
+namespace intentscope::gaze {
+
+enum class AoiShapes {
+  kBoundingBoxes,  ///< every object is its oriented bounding box (the paper's choice)
+  kExact,          ///< cylinders/discs as true cylinders, boxes as boxes
+};
+
+struct AoiOptions {
+  double sigma = std::numbers::pi / 180.0;  ///< gaze Gaussian σ, rad (1°)
+  int spokes = 48;           ///< azimuth wedges of the pattern (docs/AOI.md, accuracy table)
+  int rings = 16;            ///< radial cells per spoke within 3σ
+  int refinement_steps = 5;  ///< bisection steps per boundary (0: plain cell sums)
+  AoiShapes shapes = AoiShapes::kBoundingBoxes;
+};
+
+/// One frame's result: views into the renderer's storage, valid until the
+/// next Render call. Masses are fractions of the whole gaze Gaussian.
+struct AoiFrame {
+  std::span<const double> probability;  ///< P(AOI = o), size aoi_count(); sums to 1 or all 0
+  std::span<const double> mass;         ///< un-normalized visible mass per AOI
+  double occluder_mass = 0.0;           ///< mass whose first hit is an occluder
+  double miss_mass = 0.0;               ///< mass (within 3σ) that hits nothing
+};
+
+class AoiRenderer {
+ public:
+  /// Throws intentscope::InputError for invalid options (see GaussianRayPattern;
+  /// refinement_steps in [0, 20]).
+  explicit AoiRenderer(const scene::Scene& scene, AoiOptions options = {});
+
+  const AoiOptions& options() const { return options_; }
+  const GaussianRayPattern& pattern() const { return pattern_; }
+  std::size_t aoi_count() const { return aoi_ids_.size(); }
+  /// Scene ids of the AOIs, in AOI order (see above).
+  const std::vector<std::string>& aoi_ids() const { return aoi_ids_; }
+  /// Scene index of AOI k.
+  std::size_t aoi_scene_index(std::size_t k) const { return aoi_scene_index_.at(k); }
+  /// AOI index of a scene object id, if that object is an AOI.
+  std::optional<std::size_t> AoiIndexOf(std::string_view id) const;
+  std::size_t object_count() const { return objects_.size(); }
+
+  /// Sets object `scene_index`'s current pose (world_from_object); it holds
+  /// until changed. Precondition (asserted): scene_index < object_count().
+  void SetPose(std::size_t scene_index, const scene::Pose& pose);
+  /// Restores every object to its initial pose from the scene.
+  void ResetPoses();
+
+  /// Renders one frame for an eye at `eye` (world, m) looking along `gaze`
+  /// (world, any positive length; normalized here). Throws
+  /// intentscope::InputError when either is non-finite or `gaze` is zero.
+  AoiFrame Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& gaze);
+
+ private:
+  struct Object {
+    bool exact_cylinder = false;
+    Eigen::Vector3f half_extents = Eigen::Vector3f::Zero();  ///< local bounding box
+    float radius = 0.0f;                                     ///< exact cylinder radius
+    double bounding_radius = 0.0;                            ///< of the bounding box, m
+    int aoi = -1;                                            ///< AOI index or −1
+    Eigen::Matrix3d world_from_object_rotation = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  };
+  /// An object that may be hit this frame, in its local frame.
+  struct Candidate {
+    std::int32_t object = 0;
+    Eigen::Vector3f origin;  ///< eye, object-local
+    Eigen::Matrix3f basis;   ///< object_from_tangent-frame rotation
+    double theta_low = 0.0, theta_high = 0.0;  ///< θ range of rays that can reach it
+  };
+
+  void Cast(const Candidate& candidate, std::size_t first, std::size_t last);
+  /// Scene index of the first object hit along tangent direction (θ, spoke j), or −1.
+  std::int32_t CastOne(double theta, std::size_t spoke) const;
+  double SplitPoint(std::size_t spoke, std::size_t ring, std::int32_t inner_owner) const;
+
+  AoiOptions options_;
+  GaussianRayPattern pattern_;
+  std::vector<scene::Pose> initial_poses_;
+  std::vector<Object> objects_;
+  std::vector<std::string> aoi_ids_;
+  std::vector<std::size_t> aoi_scene_index_;
+  // Per-frame scratch, sized once.
+  std::vector<float> depth_;          ///< per ray: distance to the nearest hit so far, m
+  std::vector<std::int32_t> owner_;   ///< per ray: scene index of that hit, or −1
+  std::vector<Candidate> candidates_;
+  std::vector<double> object_mass_;  ///< per object
+  std::vector<double> mass_;
+  std::vector<double> probability_;
+};
+
+}  // namespace intentscope::gaze
