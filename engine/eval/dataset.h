@@ -1,0 +1,44 @@
+#pragma once
+
+// What the evaluation works on: a study, its labels, and every trial's raw
+// feature table for both hands (frames × columns, docs/FORMAT.md "Feature
+// CSV"), plus the bookkeeping that maps a labeled segment to frames.
+
+#include <array>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/study/labels.h"
+#include "engine/study/study.h"
+
+namespace intentscope::eval {
+
+struct TrialFeatures {
+  const study::Trial* trial = nullptr;
+  std::array<Eigen::MatrixXd, 2> features;  ///< indexed by Index(Hand): frames × columns
+};
+
+/// A labeled segment resolved to its trial and frames [first, end).
+struct SegmentFrames {
+  const study::Segment* segment = nullptr;
+  int trial = -1;  ///< index into EvaluationData::trials
+  int first = 0;
+  int end = 0;
+};
+
+struct EvaluationData {
+  const study::Study* study = nullptr;
+  std::vector<std::string> columns;
+  std::vector<TrialFeatures> trials;  ///< one per trial, study order
+  study::Labels labels;
+  std::vector<SegmentFrames> segments;  ///< one per label that has ≥ 1 frame
+
+  /// Fills `segments` from `labels` (frames with start ≤ time < end; the
+  /// segment's last frame is included when the label ends exactly on it).
+  void ResolveSegments();
+};
+
+}  // namespace intentscope::eval

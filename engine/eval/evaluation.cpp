@@ -1,0 +1,377 @@
+#include "engine/eval/evaluation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "engine/common/parallel_for.h"
+#include "engine/eval/folds.h"
+#include "engine/eval/metrics.h"
+#include "engine/intent/bimanual.h"
+#include "engine/intent/fixation_baseline.h"
+#include "engine/intent/held_object.h"
+#include "engine/intent/window_classifier.h"
+
+namespace intentscope::eval {
+namespace {
+
+using intent::CandidateLayout;
+using intent::FeatureSet;
+using intent::IntentionModel;
+using intent::WindowClassifier;
+using study::Phase;
+
+constexpr int kEarlinessSteps = 10;  // −900 ms … 0 ms in 100 ms steps
+
+struct EarlinessCounts {
+  std::array<double, kEarlinessSteps> samples{}, predicted{}, correct{};
+  void Merge(const EarlinessCounts& o) {
+    for (int i = 0; i < kEarlinessSteps; ++i) {
+      samples[i] += o.samples[i];
+      predicted[i] += o.predicted[i];
+      correct[i] += o.correct[i];
+    }
+  }
+};
+
+struct TestResult {
+  ConfusionMatrix confusion;
+  int pick_place_confusions = 0;
+  EarlinessCounts earliness[2];  // by phase
+  explicit TestResult(int classes) : confusion(classes) {}
+  void Merge(const TestResult& o) {
+    confusion.Merge(o.confusion);
+    pick_place_confusions += o.pick_place_confusions;
+    for (int p = 0; p < 2; ++p) earliness[p].Merge(o.earliness[p]);
+  }
+};
+
+class Evaluation {
+ public:
+  Evaluation(const EvaluationData& data, const EvaluationOptions& options) : data_(data), options_(options) {
+    const scene::Scene& scene = data.study->scene;
+    for (Hand h : kBothHands)
+      layouts_[Index(h)] = CandidateLayout::Create(scene, h, data.columns, options.training.other_hand_as_place_target);
+    classes_ = static_cast<int>(layouts_[0].candidates().size());
+    for (const auto& t : data.trials) participants_.insert(t.trial->info.participant);
+    frame_rate_ = data.study->frame_rate;
+  }
+
+  Report Run();
+
+ private:
+  void CheckCancel() const {
+    if (options_.cancel && options_.cancel->load()) throw Cancelled();
+  }
+  void Progress(const std::string& stage) {
+    ++done_;
+    if (options_.progress) options_.progress(std::min(1.0, done_ / total_), stage);
+  }
+  const std::string& ParticipantOf(const SegmentFrames& s) const {
+    return data_.trials[static_cast<std::size_t>(s.trial)].trial->info.participant;
+  }
+  const Eigen::MatrixXd& FeaturesOf(const SegmentFrames& s) const {
+    return data_.trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)];
+  }
+  std::optional<int> TruthOf(const SegmentFrames& s) const {
+    return layouts_[Index(s.segment->hand)].Find(s.segment->target, s.segment->phase);
+  }
+
+  IntentionModel Train(FeatureSet set, const Fold& fold);
+  TestResult Test(const IntentionModel& model, const Fold& fold, int window_frames, int stride, bool earliness);
+  TestResult TestBaseline(int window_frames);
+  HandoverDetection DetectHandovers(const std::vector<IntentionModel>& models, const std::vector<Fold>& folds);
+
+  const EvaluationData& data_;
+  const EvaluationOptions& options_;
+  std::array<CandidateLayout, 2> layouts_;
+  int classes_ = 0;
+  std::set<std::string> participants_;
+  double frame_rate_ = 120;
+  double done_ = 0;
+  double total_ = 1;
+};
+
+IntentionModel Evaluation::Train(FeatureSet set, const Fold& fold) {
+  std::vector<const SegmentFrames*> chosen[2];
+  for (const SegmentFrames& s : data_.segments)
+    if (fold.Trains(ParticipantOf(s), s.segment->hand) && TruthOf(s))
+      chosen[s.segment->phase == Phase::kPick ? 0 : 1].push_back(&s);
+  std::vector<Eigen::MatrixXd> sequences[2];
+  for (int p = 0; p < 2; ++p) {
+    sequences[p].resize(chosen[p].size());
+    ParallelFor(chosen[p].size(), options_.threads, [&](std::size_t i, unsigned) {
+      const SegmentFrames& s = *chosen[p][i];
+      sequences[p][i] = intent::RearrangedSequence(layouts_[Index(s.segment->hand)], FeaturesOf(s), s.first, s.end,
+                                                   *TruthOf(s), set);
+    });
+  }
+  if (sequences[0].empty() || sequences[1].empty())
+    throw std::invalid_argument(fmt::format("fold {} has no pick or no place segment to train on", fold.name));
+  intent::TrainingOptions training = options_.training;
+  training.feature_set = set;
+  training.fit.threads = options_.threads;
+  intent::Provenance provenance;
+  provenance.study = data_.study->name;
+  provenance.participants = fold.train_participants;
+  if (fold.train_hand) provenance.hands = std::string(ToString(*fold.train_hand));
+  return intent::TrainIntentionModel(sequences[0], sequences[1], training, std::move(provenance));
+}
+
+TestResult Evaluation::Test(const IntentionModel& model, const Fold& fold, int window_frames, int stride,
+                            bool earliness) {
+  std::array<std::optional<WindowClassifier>, 2> classifiers;
+  for (Hand h : kBothHands) {
+    classifiers[Index(h)].emplace(model, layouts_[Index(h)], frame_rate_);
+    classifiers[Index(h)]->SetWindowFrames(window_frames);
+  }
+  std::vector<const SegmentFrames*> tested;
+  for (const SegmentFrames& s : data_.segments)
+    if (fold.Tests(ParticipantOf(s), s.segment->hand) && TruthOf(s)) tested.push_back(&s);
+
+  const unsigned workers = options_.threads == 0 ? DefaultThreadCount() : options_.threads;
+  std::vector<TestResult> partial(workers, TestResult(classes_));
+  ParallelFor(tested.size(), workers, [&](std::size_t i, unsigned worker) {
+    CheckCancel();
+    const SegmentFrames& s = *tested[i];
+    const CandidateLayout& layout = layouts_[Index(s.segment->hand)];
+    const WindowClassifier& classifier = *classifiers[Index(s.segment->hand)];
+    const int truth = *TruthOf(s);
+    const int phase = s.segment->phase == Phase::kPick ? 0 : 1;
+    std::vector<int> frames;
+    for (int t = s.first; t < s.end; t += stride) frames.push_back(t);
+    // Earliness frames: the last frame, then one every 100 ms before it.
+    std::vector<int> early_frames;
+    if (earliness) {
+      for (int k = 0; k < kEarlinessSteps; ++k) {
+        const int f = s.end - 1 - static_cast<int>(std::lround(0.1 * (kEarlinessSteps - 1 - k) * frame_rate_));
+        early_frames.push_back(f >= s.first ? f : -1);
+      }
+    }
+    const Eigen::MatrixXd scores = classifier.Score(FeaturesOf(s), frames);
+    TestResult& out = partial[worker];
+    for (std::size_t r = 0; r < frames.size(); ++r) {
+      const int predicted = intent::Predict(scores.row(static_cast<Eigen::Index>(r)).transpose(), classifier.threshold());
+      out.confusion.Add(truth, predicted);
+      if (predicted != intent::kNoCandidate && (predicted < layout.pick_count()) != (phase == 0))
+        ++out.pick_place_confusions;
+      if (earliness) {
+        for (int k = 0; k < kEarlinessSteps; ++k) {
+          if (early_frames[k] != frames[r]) continue;
+          out.earliness[phase].samples[k] += 1;
+          if (predicted != intent::kNoCandidate) out.earliness[phase].predicted[k] += 1;
+          if (predicted == truth) out.earliness[phase].correct[k] += 1;
+        }
+      }
+    }
+  });
+  TestResult total(classes_);
+  for (const TestResult& p : partial) total.Merge(p);
+  return total;
+}
+
+TestResult Evaluation::TestBaseline(int window_frames) {
+  const unsigned workers = options_.threads == 0 ? DefaultThreadCount() : options_.threads;
+  std::vector<TestResult> partial(workers, TestResult(classes_));
+  ParallelFor(data_.segments.size(), workers, [&](std::size_t i, unsigned worker) {
+    CheckCancel();
+    const SegmentFrames& s = data_.segments[i];
+    const auto truth = TruthOf(s);
+    if (!truth) return;
+    const Eigen::MatrixXd& features = FeaturesOf(s);
+    const int first = std::max(0, s.first - window_frames + 1);
+    const std::vector<int> predicted = intent::FixationBaseline(
+        layouts_[Index(s.segment->hand)], features.middleRows(first, s.end - first), window_frames);
+    // Frames before the segment only fill the window; FixationBaseline's
+    // window starts at `first`, which equals the trial-start clipping when first == 0.
+    for (int t = s.first; t < s.end; ++t) partial[worker].confusion.Add(*truth, predicted[t - first]);
+  });
+  TestResult total(classes_);
+  for (const TestResult& p : partial) total.Merge(p);
+  return total;
+}
+
+HandoverDetection Evaluation::DetectHandovers(const std::vector<IntentionModel>& models, const std::vector<Fold>& folds) {
+  struct Job {
+    std::size_t trial;
+    const IntentionModel* model;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < data_.trials.size(); ++i) {
+    const study::Trial& t = *data_.trials[i].trial;
+    if (t.info.block != study::BlockType::kHandoverRightToLeft && t.info.block != study::BlockType::kHandoverLeftToRight)
+      continue;
+    for (std::size_t f = 0; f < folds.size(); ++f)
+      if (folds[f].Tests(t.info.participant, Hand::kLeft)) jobs.push_back({i, &models[f]});
+  }
+  const scene::Scene& scene = data_.study->scene;
+  std::array<std::string, 2> gripper_id;
+  for (Hand h : kBothHands)
+    if (auto g = scene.HandIndex(h)) gripper_id[Index(h)] = scene.object(*g).id;
+
+  std::vector<double> lead(jobs.size(), -1.0);
+  ParallelFor(jobs.size(), options_.threads, [&](std::size_t j, unsigned) {
+    CheckCancel();
+    const TrialFeatures& tf = data_.trials[jobs[j].trial];
+    const study::Trial& trial = *tf.trial;
+    const Hand giver = study::PickingHand(trial.info.block);
+    const Hand receiver = Other(giver);
+    std::array<Eigen::MatrixXd, 2> scores;
+    std::array<std::optional<WindowClassifier>, 2> classifiers;
+    for (Hand h : kBothHands) {
+      classifiers[Index(h)].emplace(*jobs[j].model, layouts_[Index(h)], frame_rate_);
+      scores[Index(h)] = classifiers[Index(h)]->ScoreAll(tf.features[Index(h)]);
+    }
+    const auto held = intent::HeldObjects(trial);
+    // The transfer: the giver's release after the receiver has grasped.
+    std::optional<std::size_t> transfer;
+    for (std::size_t t = 1; t < trial.FrameCount(); ++t)
+      if (trial.hand(giver, t - 1).trigger && !trial.hand(giver, t).trigger && trial.hand(receiver, t).trigger) {
+        transfer = t;
+        break;
+      }
+    if (!transfer) return;
+    for (std::size_t t = 0; t <= *transfer; ++t) {
+      std::array<intent::HandIntention, 2> intentions;
+      std::array<std::string, 2> held_ids;
+      for (Hand h : kBothHands) {
+        const CandidateLayout& layout = layouts_[Index(h)];
+        const int c = intent::Predict(scores[Index(h)].row(static_cast<Eigen::Index>(t)).transpose(),
+                                      classifiers[Index(h)]->threshold());
+        if (c != intent::kNoCandidate) {
+          intentions[Index(h)].phase = layout.candidates()[c].phase;
+          intentions[Index(h)].target = layout.candidates()[c].id;
+        }
+        const int k = held[t][Index(h)];
+        if (k >= 0) held_ids[Index(h)] = trial.object_ids[static_cast<std::size_t>(k)];
+      }
+      const intent::BimanualIntention b = intent::CombineHands(intentions, held_ids, gripper_id);
+      if (b.kind == intent::BimanualKind::kHandOver && b.from == giver && b.to == receiver) {
+        lead[j] = trial.time[*transfer] - trial.time[t];
+        return;
+      }
+    }
+  });
+  HandoverDetection out;
+  out.trials = static_cast<int>(jobs.size());
+  for (double l : lead)
+    if (l >= 0) out.lead_s.push_back(l);
+  out.detected = static_cast<int>(out.lead_s.size());
+  out.rate = out.trials == 0 ? 0.0 : static_cast<double>(out.detected) / out.trials;
+  if (!out.lead_s.empty()) {
+    std::vector<double> sorted = out.lead_s;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t n = sorted.size();
+    out.median_lead_s = n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  }
+  return out;
+}
+
+std::vector<EarlinessPoint> ToEarliness(const EarlinessCounts& c) {
+  std::vector<EarlinessPoint> out;
+  for (int k = 0; k < kEarlinessSteps; ++k) {
+    EarlinessPoint p;
+    p.offset_s = -0.1 * (kEarlinessSteps - 1 - k);
+    p.samples = static_cast<int>(c.samples[k]);
+    p.predictability = c.samples[k] > 0 ? c.predicted[k] / c.samples[k] : 0.0;
+    p.accuracy = c.predicted[k] > 0 ? c.correct[k] / c.predicted[k] : 0.0;
+    out.push_back(p);
+  }
+  return out;
+}
+
+Report Evaluation::Run() {
+  const auto started = std::chrono::steady_clock::now();
+  const std::vector<std::string> participants(participants_.begin(), participants_.end());
+  const std::vector<Fold> user_folds = UserFolds(participants, options_.user_folds, options_.seed);
+  const std::vector<Fold> hand_folds = HandFolds();
+  const int base_window = intent::WindowFrames(options_.training.window_s, frame_rate_);
+  total_ = static_cast<double>(intent::kAllFeatureSets.size() * (user_folds.size() + hand_folds.size()) +
+                               options_.window_sweep_s.size() + 2);
+
+  Report report;
+  report.study = data_.study->name;
+  report.participants = static_cast<int>(participants.size());
+  report.trials = static_cast<int>(data_.trials.size());
+  report.segments = static_cast<int>(data_.segments.size());
+  report.seed = options_.seed;
+  report.window_s = options_.training.window_s;
+  report.threshold = options_.training.threshold;
+  for (const auto& c : layouts_[Index(Hand::kRight)].candidates())
+    report.class_labels.push_back(c.phase == Phase::kPlace && c.id.rfind("hand_", 0) == 0 ? "other hand" : c.id);
+
+  std::vector<IntentionModel> all_user_models;
+  for (FeatureSet set : intent::kAllFeatureSets) {
+    for (const auto* folds : {&user_folds, &hand_folds}) {
+      const bool users = folds == &user_folds;
+      const bool main_run = users && set == FeatureSet::kAll;
+      TestResult pooled(classes_);
+      std::vector<ConfusionMatrix> per_fold;
+      for (const Fold& fold : *folds) {
+        CheckCancel();
+        IntentionModel model = Train(set, fold);
+        TestResult r = Test(model, fold, base_window, 1, main_run);
+        per_fold.push_back(r.confusion);
+        pooled.Merge(r);
+        if (main_run) all_user_models.push_back(std::move(model));
+        Progress(fmt::format("{} / {}: {}", ToString(set), users ? "users" : "hands", fold.name));
+      }
+      AblationRow row;
+      row.features = set;
+      row.validation = users ? "users" : "hands";
+      row.f1 = pooled.confusion.MacroF1().value_or(0.0);
+      row.predictability = pooled.confusion.MacroPredictability().value_or(0.0);
+      row.pick_place_confusions = pooled.pick_place_confusions;
+      report.ablation.push_back(row);
+      if (main_run) {
+        report.confusion_counts = pooled.confusion.counts();
+        report.confusion = pooled.confusion.RowNormalized();
+        report.earliness_pick = ToEarliness(pooled.earliness[0]);
+        report.earliness_place = ToEarliness(pooled.earliness[1]);
+        for (int c = 0; c < classes_; ++c) {
+          ClassScores cs;
+          cs.label = report.class_labels[static_cast<std::size_t>(c)];
+          for (const ConfusionMatrix& m : per_fold) {
+            if (auto f = m.F1(c)) cs.f1_per_fold.push_back(*f);
+            if (auto p = m.Predictability(c)) cs.predictability_per_fold.push_back(*p);
+          }
+          report.per_class.push_back(std::move(cs));
+        }
+      }
+    }
+  }
+
+  for (double w : options_.window_sweep_s) {
+    TestResult pooled(classes_);
+    const int frames = intent::WindowFrames(w, frame_rate_);
+    for (std::size_t f = 0; f < user_folds.size(); ++f)
+      pooled.Merge(Test(all_user_models[f], user_folds[f], frames, std::max(1, options_.sweep_stride), false));
+    report.window_sweep.push_back(
+        {w, pooled.confusion.MacroF1().value_or(0.0), pooled.confusion.MacroPredictability().value_or(0.0)});
+    Progress(fmt::format("window {:.2f} s", w));
+  }
+
+  const TestResult baseline = TestBaseline(base_window);
+  report.baseline_f1 = baseline.confusion.MacroF1().value_or(0.0);
+  report.baseline_predictability = baseline.confusion.MacroPredictability().value_or(0.0);
+  Progress("fixation baseline");
+
+  report.handover = DetectHandovers(all_user_models, user_folds);
+  Progress("hand-over detection");
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return report;
+}
+
+}  // namespace
+
+Report Evaluate(const EvaluationData& data, const EvaluationOptions& options) {
+  return Evaluation(data, options).Run();
+}
+
+}  // namespace intentscope::eval

@@ -1,0 +1,107 @@
+#pragma once
+
+// The paper's evaluation (SPEC §9, paper §VII), end to end: cross-validation
+// across users (5 folds of disjoint participants) and across hands (train on
+// one hand's segments, test on the other's), the ablation over the four
+// feature sets, the window-size sweep, earliness, the fixation baseline and
+// hand-over detection. docs/REPORT.md documents every number.
+//
+// Classes are the candidates of intent::CandidateLayout, in its order: the
+// pickables, the placeables, then "the other hand" (a place target, SPEC §10;
+// it is never a true class of a labeled segment here, but can be predicted).
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/eval/dataset.h"
+#include "engine/intent/training.h"
+
+namespace intentscope::eval {
+
+struct EvaluationOptions {
+  std::uint64_t seed = 2022;  ///< fold assignment
+  int user_folds = 5;
+  /// Window sizes of the sweep (s); the model's window is options.training.window_s.
+  std::vector<double> window_sweep_s = {0.15, 0.3, 0.45, 0.6, 0.75, 0.9, 1.05, 1.2};
+  /// The sweep scores every n-th frame of each segment (an unbiased subsample;
+  /// 1 = every frame).
+  int sweep_stride = 3;
+  intent::TrainingOptions training;
+  unsigned threads = 0;  ///< 0 = all cores
+  /// Called with the overall fraction done in [0, 1] and the current stage.
+  std::function<void(double, const std::string&)> progress;
+  const std::atomic<bool>* cancel = nullptr;  ///< set to stop early (Evaluate throws Cancelled)
+};
+
+struct Cancelled : std::runtime_error {
+  Cancelled() : std::runtime_error("evaluation cancelled") {}
+};
+
+struct AblationRow {
+  intent::FeatureSet features = intent::FeatureSet::kAll;
+  std::string validation;  ///< "users" or "hands"
+  double f1 = 0;             ///< macro F1 over predicted samples, folds pooled
+  double predictability = 0; ///< mean over classes of the share of samples with a prediction
+  int pick_place_confusions = 0;  ///< samples whose true phase differs from the predicted one
+};
+
+struct ClassScores {
+  std::string label;
+  std::vector<double> f1_per_fold;              ///< folds where the class has an F1
+  std::vector<double> predictability_per_fold;  ///< folds where the class has samples
+};
+
+struct WindowPoint {
+  double window_s = 0;
+  double f1 = 0;
+  double predictability = 0;
+};
+
+struct EarlinessPoint {
+  double offset_s = 0;  ///< relative to the segment end (≤ 0)
+  int samples = 0;      ///< segments long enough to have a frame at this offset
+  double accuracy = 0;  ///< among those with a prediction
+  double predictability = 0;
+};
+
+struct HandoverDetection {
+  int trials = 0;
+  int detected = 0;           ///< a correct Hand Over (giver → receiver) before the transfer
+  double rate = 0;
+  std::vector<double> lead_s; ///< transfer time − first correct output, per detected trial
+  double median_lead_s = 0;
+};
+
+struct Report {
+  std::string study;
+  int participants = 0;
+  int trials = 0;
+  int segments = 0;
+  std::uint64_t seed = 0;
+  double window_s = 0.45;
+  double threshold = 0;
+  std::vector<std::string> class_labels;
+  std::vector<AblationRow> ablation;
+  std::vector<ClassScores> per_class;  ///< users CV, all features
+  Eigen::MatrixXd confusion_counts;    ///< users CV, all features (truth × predicted)
+  Eigen::MatrixXd confusion;           ///< row-normalized
+  std::vector<WindowPoint> window_sweep;
+  std::vector<EarlinessPoint> earliness_pick;
+  std::vector<EarlinessPoint> earliness_place;
+  double baseline_f1 = 0;
+  double baseline_predictability = 0;
+  HandoverDetection handover;
+  double seconds = 0;  ///< wall time of Evaluate
+};
+
+/// Runs everything. Throws Cancelled when options.cancel is set, and
+/// std::invalid_argument when the data cannot be cross-validated (fewer
+/// participants than folds, a fold without training segments).
+Report Evaluate(const EvaluationData& data, const EvaluationOptions& options);
+
+}  // namespace intentscope::eval

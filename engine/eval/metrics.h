@@ -1,0 +1,60 @@
+#pragma once
+
+// Classification metrics of the paper's evaluation (SPEC §9).
+//
+// A sample is one frame of a labeled segment, with its true class and the
+// classifier's output: a class, or "no prediction" (every score ≤ threshold).
+//   precision_c = TP_c / (predicted as c),  recall_c = TP_c / (true c AND predicted),
+//   F1_c = 2·P·R / (P + R), computed over PREDICTED samples only;
+//   macro F1 = mean of F1_c over the classes of the ground truth (a class
+//   that is only ever predicted, never true — e.g. "the other hand" — has no
+//   F1 of its own; predicting it still costs the true class its recall);
+//   predictability_c = (samples of class c with any prediction) / (samples of c).
+// A class with no predicted samples of its own and none predicted as it has
+// no F1 and is left out of the macro mean (reported as absent, never NaN).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace intentscope::eval {
+
+inline constexpr int kNoPrediction = -1;
+
+/// Accumulates (true, predicted) pairs over classes 0..n−1.
+class ConfusionMatrix {
+ public:
+  explicit ConfusionMatrix(int classes);
+
+  /// `predicted` is a class index or kNoPrediction.
+  void Add(int truth, int predicted);
+  void Merge(const ConfusionMatrix& other);
+
+  int classes() const { return static_cast<int>(counts_.rows()); }
+  /// counts(t, p): samples of true class t predicted as p (predicted only).
+  const Eigen::MatrixXd& counts() const { return counts_; }
+  /// Samples of each true class, predicted or not.
+  const Eigen::VectorXd& totals() const { return totals_; }
+
+  std::optional<double> F1(int c) const;
+  /// Mean F1 over true classes that have one; nullopt if none has.
+  std::optional<double> MacroF1() const;
+  /// nullopt for a class without samples.
+  std::optional<double> Predictability(int c) const;
+  /// Mean predictability over classes with samples.
+  std::optional<double> MacroPredictability() const;
+  /// Fraction of all samples with a prediction.
+  double OverallPredictability() const;
+  /// Fraction of predicted samples predicted right.
+  std::optional<double> Accuracy() const;
+  /// counts() with each row divided by its sum (rows without predictions stay 0).
+  Eigen::MatrixXd RowNormalized() const;
+
+ private:
+  Eigen::MatrixXd counts_;
+  Eigen::VectorXd totals_;
+};
+
+}  // namespace intentscope::eval

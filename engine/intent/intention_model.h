@@ -1,0 +1,55 @@
+#pragma once
+
+// A trained intention model (SPEC §8): the pick and the place Gaussian HMM of
+// one feature set, the window and threshold they are used with, and where
+// they came from. Saved as one versioned JSON file (docs/INTENT.md, "Model
+// file"); loading checks every field and names the wrong one.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/hmm/gaussian_hmm.h"
+#include "engine/intent/feature_set.h"
+
+namespace intentscope::intent {
+
+inline constexpr int kModelSchemaVersion = 1;
+
+struct FitSummary {
+  int sequences = 0;
+  int iterations = 0;
+  bool converged = false;
+  double log_likelihood = 0.0;
+};
+
+/// Training provenance: enough to trace a model to its data and code.
+struct Provenance {
+  std::string study;                      ///< study name
+  std::vector<std::string> participants;  ///< trained on
+  std::string hands = "both";             ///< "both", "left" or "right"
+  std::string created;                    ///< ISO 8601 UTC
+  std::string engine_version;
+  FitSummary pick;
+  FitSummary place;
+};
+
+struct IntentionModel {
+  FeatureSet feature_set = FeatureSet::kAll;
+  double window_s = 0.45;  ///< Δt of the scoring window
+  double threshold = 0.0;  ///< a candidate is predicted only if its score exceeds this
+  /// Whether the other hand's gripper is a place candidate (SPEC §10).
+  bool other_hand_as_place_target = true;
+  hmm::GaussianHmm pick{4, 8};
+  hmm::GaussianHmm place{4, 8};
+  Provenance provenance;
+};
+
+/// Writes the model with WriteFileAtomically. Throws std::runtime_error on I/O failure.
+void SaveIntentionModel(const IntentionModel& model, const std::filesystem::path& file);
+
+/// Reads and validates a model file. Throws intentscope::InputError naming the
+/// file and the offending field (e.g. "pick.transmat[2]", "window_s").
+IntentionModel LoadIntentionModel(const std::filesystem::path& file);
+
+}  // namespace intentscope::intent

@@ -1,0 +1,45 @@
+#pragma once
+
+// Per-state Gaussian log-densities of one HMM for single samples, fixed-size
+// and allocation-free: the inner loop of the window classifier and the
+// streaming predictor (both use this class, so their outputs agree bit for bit).
+//
+//   log b_k(x) = −½ (|L_k⁻¹ (x − μ_k)|² + D log 2π) − Σ_i log L_k(i, i),
+// with Σ_k = L_k L_kᵀ (Cholesky, computed once from the model).
+
+#include <Eigen/Core>
+
+#include "engine/hmm/gaussian_hmm.h"
+#include "engine/intent/feature_set.h"
+#include "engine/intent/window_forward.h"
+
+namespace intentscope::intent {
+
+class StateEmissions {
+ public:
+  using Sample = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kFullDims, 1>;
+
+  /// Throws std::invalid_argument if the model has more than kMaxStates
+  /// states or kFullDims features.
+  explicit StateEmissions(const hmm::GaussianHmm& model);
+
+  int n_states() const { return n_states_; }
+  int n_features() const { return n_features_; }
+  const Eigen::VectorXd& startprob() const { return startprob_; }
+  const Eigen::MatrixXd& transmat() const { return transmat_; }
+
+  /// Scaled emissions of one sample x (n_features values) into `out`.
+  void Emit(const Sample& x, ScaledEmission& out) const;
+
+ private:
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kFullDims, kFullDims>;
+  int n_states_ = 0;
+  int n_features_ = 0;
+  Eigen::VectorXd startprob_;
+  Eigen::MatrixXd transmat_;
+  Sample means_[kMaxStates];
+  Matrix chol_[kMaxStates];  // lower-triangular L_k
+  double log_norm_[kMaxStates] = {};
+};
+
+}  // namespace intentscope::intent

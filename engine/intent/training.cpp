@@ -1,0 +1,53 @@
+#include "engine/intent/training.h"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "engine/common/version.h"
+#include "engine/intent/window_classifier.h"
+
+namespace intentscope::intent {
+namespace {
+
+hmm::GaussianHmm Fit(std::span<const Eigen::MatrixXd> sequences, const TrainingOptions& options, int dims,
+                     const char* phase, FitSummary& summary) {
+  if (sequences.empty()) throw std::invalid_argument(fmt::format("no {} segments to train on", phase));
+  hmm::GaussianHmm model(options.n_states, dims, hmm::CovarianceType::kFull);
+  const hmm::FitResult result = model.Fit(sequences, options.fit);
+  summary.sequences = static_cast<int>(sequences.size());
+  summary.iterations = result.iterations;
+  summary.converged = result.converged;
+  summary.log_likelihood = result.log_likelihood;
+  return model;
+}
+
+}  // namespace
+
+Eigen::MatrixXd RearrangedSequence(const CandidateLayout& layout, const Eigen::Ref<const Eigen::MatrixXd>& features,
+                                   int first, int end, int candidate, FeatureSet set) {
+  Eigen::MatrixXd x(end - first, static_cast<Eigen::Index>(Dims(set).size()));
+  for (int t = first; t < end; ++t) {
+    const FrameSums sums = ComputeFrameSums(layout, features.row(t));
+    x.row(t - first) = ReducedSample(layout, candidate, set, features.row(t), sums).transpose();
+  }
+  return x;
+}
+
+IntentionModel TrainIntentionModel(std::span<const Eigen::MatrixXd> pick_sequences,
+                                   std::span<const Eigen::MatrixXd> place_sequences, const TrainingOptions& options,
+                                   Provenance provenance) {
+  const int dims = static_cast<int>(Dims(options.feature_set).size());
+  IntentionModel model;
+  model.feature_set = options.feature_set;
+  model.window_s = options.window_s;
+  model.threshold = options.threshold;
+  model.other_hand_as_place_target = options.other_hand_as_place_target;
+  model.provenance = std::move(provenance);
+  if (model.provenance.engine_version.empty()) model.provenance.engine_version = std::string(EngineVersion());
+  model.pick = Fit(pick_sequences, options, dims, "pick", model.provenance.pick);
+  model.place = Fit(place_sequences, options, dims, "place", model.provenance.place);
+  return model;
+}
+
+}  // namespace intentscope::intent

@@ -1,0 +1,46 @@
+#pragma once
+
+// Training of the pick and place models (SPEC §8): the pick HMM on every pick
+// segment rearranged for its true target, the place HMM likewise on place
+// segments (paper §IV). Sequences are whole segments, frames [start, end).
+
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/hmm/gaussian_hmm.h"
+#include "engine/intent/candidates.h"
+#include "engine/intent/intention_model.h"
+
+namespace intentscope::intent {
+
+struct TrainingOptions {
+  FeatureSet feature_set = FeatureSet::kAll;
+  double window_s = 0.45;
+  double threshold = 0.0;
+  bool other_hand_as_place_target = true;
+  int n_states = 4;  ///< paper §IV
+  /// hmmlearn's defaults (full covariances, k-means init, min_covar 1e-3,
+  /// tol 1e-2) with more iterations than its 10, seeded.
+  hmm::FitOptions fit = [] {
+    hmm::FitOptions o;
+    o.n_iter = 30;
+    o.seed = 2022;
+    return o;
+  }();
+};
+
+/// The rearranged, reduced sequence of candidate `candidate` over frames
+/// [first, end) of a raw feature table (frames × columns): (end − first) × |dims|.
+Eigen::MatrixXd RearrangedSequence(const CandidateLayout& layout, const Eigen::Ref<const Eigen::MatrixXd>& features,
+                                   int first, int end, int candidate, FeatureSet set);
+
+/// Fits both models. Throws std::invalid_argument if either phase has no
+/// sequence or fewer samples than states. `provenance` is stored as given,
+/// with the fit summaries filled in.
+IntentionModel TrainIntentionModel(std::span<const Eigen::MatrixXd> pick_sequences,
+                                   std::span<const Eigen::MatrixXd> place_sequences, const TrainingOptions& options,
+                                   Provenance provenance);
+
+}  // namespace intentscope::intent

@@ -1,0 +1,65 @@
+#pragma once
+
+// The window classifier of SPEC §8, batch form: for every frame t of a trial
+// and hand, the window of the last Δt (frames before the trial start are
+// absent, so early windows are shorter) is rearranged for every candidate
+// (candidates.h) and scored with the matching HMM — the pick model for pick
+// candidates, the place model for place candidates. The prediction is the
+// best-scoring candidate if its score exceeds the threshold, else none.
+// StreamingPredictor gives the same numbers frame by frame.
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/intent/candidates.h"
+#include "engine/intent/intention_model.h"
+#include "engine/intent/state_emissions.h"
+
+namespace intentscope::intent {
+
+inline constexpr int kNoCandidate = -1;
+
+/// Window length in frames for a window of `window_s` seconds at `frame_rate` Hz (≥ 1).
+int WindowFrames(double window_s, double frame_rate);
+
+/// Index of the best candidate in `scores` if it exceeds `threshold`, else
+/// kNoCandidate. Ties go to the lower index; −inf never wins.
+int Predict(const Eigen::Ref<const Eigen::VectorXd>& scores, double threshold);
+
+class WindowClassifier {
+ public:
+  /// Throws std::invalid_argument if the models do not have the feature
+  /// set's dimension.
+  WindowClassifier(const IntentionModel& model, CandidateLayout layout, double frame_rate);
+
+  const CandidateLayout& layout() const { return layout_; }
+  int window_frames() const { return window_frames_; }
+  double threshold() const { return threshold_; }
+  /// Replaces the window (e.g. for a window-size sweep) without retraining.
+  void SetWindowFrames(int frames);
+
+  /// Scores every candidate at each frame in `frames` (ascending frame
+  /// indices into `features`, a frames × columns raw feature table of one
+  /// trial and hand). Returns a frames.size() × candidates matrix.
+  Eigen::MatrixXd Score(const Eigen::Ref<const Eigen::MatrixXd>& features, const std::vector<int>& frames) const;
+
+  /// Score() at every frame of the trial.
+  Eigen::MatrixXd ScoreAll(const Eigen::Ref<const Eigen::MatrixXd>& features) const;
+
+ private:
+  const StateEmissions& ModelFor(int candidate) const;
+
+  CandidateLayout layout_;
+  FeatureSet feature_set_;
+  StateEmissions pick_;
+  StateEmissions place_;
+  int window_frames_;
+  double threshold_;
+};
+
+/// The rearranged, feature-set-reduced sample of candidate `c` at one frame.
+StateEmissions::Sample ReducedSample(const CandidateLayout& layout, int c, FeatureSet set,
+                                     const Eigen::Ref<const Eigen::RowVectorXd>& row, const FrameSums& sums);
+
+}  // namespace intentscope::intent

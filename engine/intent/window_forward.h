@@ -1,0 +1,82 @@
+#pragma once
+
+// Log-likelihood of a short window of frames under an HMM, for every frame of
+// a trial (batch) or for the newest frame (streaming) — SPEC §8.
+//
+// Each frame's emissions are stored once, scaled: b̃_t(k) = exp(log b_t(k) − m_t)
+// with m_t = max_k log b_t(k). A window [s, t] then costs only the scaled
+// forward recursion (no exp per window):
+//   α_s = π ∘ b̃_s,  α_u = (α_{u−1}ᵀ A) ∘ b̃_u,  each step normalized by c_u = Σ α_u,
+//   log P(x_s..x_t) = Σ_u (m_u + log c_u).
+// This equals hmmlearn's log-space forward `score` to rounding (≈1e-12
+// relative), and the window restarts from π as hmmlearn's score of the
+// window alone would. Frames whose emissions are all −inf, or windows the
+// transition structure cannot produce, score −inf (never NaN).
+//
+// Batch and streaming callers share ForwardWindow so that a streaming
+// predictor's output equals the batch classifier's bit for bit.
+
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Core>
+
+namespace intentscope::intent {
+
+inline constexpr int kMaxStates = 8;
+
+/// A frame's scaled emissions: K values in [0, 1] (max 1) and the shift m_t.
+struct ScaledEmission {
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1> b;
+  double shift = -std::numeric_limits<double>::infinity();
+};
+
+/// Fills `out` from one frame's log emissions (K ≤ kMaxStates values).
+inline void ScaleEmission(const Eigen::Ref<const Eigen::VectorXd>& log_b, ScaledEmission& out) {
+  out.shift = log_b.maxCoeff();
+  out.b.resize(log_b.size());
+  if (!std::isfinite(out.shift)) {
+    out.b.setZero();
+    return;
+  }
+  // std::exp, not Eigen's vectorized exp: that one clamps −inf to ≈ 5e−309
+  // instead of 0, and a structural zero must stay exactly zero.
+  for (Eigen::Index k = 0; k < log_b.size(); ++k) out.b[k] = std::exp(log_b[k] - out.shift);
+}
+
+/// log P(window) for the frames emission(0..n−1) (oldest first), given the
+/// start distribution `pi` (K) and `transmat` (K×K, row = from-state:
+/// transmat(i, j) = P(j at t+1 | i at t)). `emission(u)` returns a
+/// `const ScaledEmission&`. No allocation.
+template <typename EmissionAt>
+double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::Ref<const Eigen::MatrixXd>& transmat,
+                     int n, EmissionAt&& emission) {
+  constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+  const int k_states = static_cast<int>(pi.size());
+  double alpha[kMaxStates];
+  double next[kMaxStates];
+  const ScaledEmission& first = emission(0);
+  if (!std::isfinite(first.shift)) return kNegInf;
+  double c = 0;
+  for (int k = 0; k < k_states; ++k) c += (alpha[k] = pi[k] * first.b[k]);
+  if (!(c > 0)) return kNegInf;
+  double log_likelihood = first.shift + std::log(c);
+  for (int u = 1; u < n; ++u) {
+    const ScaledEmission& e = emission(u);
+    if (!std::isfinite(e.shift)) return kNegInf;
+    const double inv = 1.0 / c;
+    double sum = 0;
+    for (int j = 0; j < k_states; ++j) {
+      double acc = 0;
+      for (int i = 0; i < k_states; ++i) acc += alpha[i] * transmat(i, j);
+      sum += (next[j] = acc * inv * e.b[j]);
+    }
+    c = sum;
+    if (!(c > 0)) return kNegInf;
+    for (int k = 0; k < k_states; ++k) alpha[k] = next[k];
+    log_likelihood += e.shift + std::log(c);
+  }
+  return log_likelihood;
+}
+
+}  // namespace intentscope::intent
