@@ -1,0 +1,46 @@
+#pragma once
+
+// Implementation of SampleByArcLength (declared in hobby_spline.h).
+
+#include <array>
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace intentscope::motion {
+
+template <int kSamples>
+double SampleByArcLength(const CubicBezier3d& segment, std::array<Eigen::Vector3d, kSamples>& points,
+                         std::array<Eigen::Vector3d, kSamples>& tangents) {
+  constexpr int kChords = 32;
+  std::array<double, kChords + 1> cumulative;
+  cumulative[0] = 0.0;
+  Eigen::Vector3d previous = segment.p0;
+  for (int i = 1; i <= kChords; ++i) {
+    const Eigen::Vector3d current = segment.Evaluate(static_cast<double>(i) / kChords);
+    cumulative[i] = cumulative[i - 1] + (current - previous).norm();
+    previous = current;
+  }
+  const double length = cumulative[kChords];
+  int chord = 0;
+  for (int j = 0; j < kSamples; ++j) {
+    double u = 1.0;
+    if (j + 1 < kSamples && length > 0.0) {
+      const double target = length * static_cast<double>(j + 1) / kSamples;
+      while (chord < kChords - 1 && cumulative[chord + 1] < target) ++chord;
+      const double span = cumulative[chord + 1] - cumulative[chord];
+      const double fraction = span > 0.0 ? (target - cumulative[chord]) / span : 0.0;
+      u = (chord + fraction) / kChords;
+    }
+    points[j] = u == 1.0 ? segment.p1 : segment.Evaluate(u);
+    Eigen::Vector3d tangent = segment.Derivative(u);
+    // At an end whose control point coincides with it the derivative vanishes;
+    // the second-order direction is then towards the other control point.
+    if (tangent.squaredNorm() < 1e-24) tangent = u > 0.5 ? segment.p1 - segment.c0 : segment.c1 - segment.p0;
+    const double norm = tangent.norm();
+    tangents[j] = norm > 1e-12 ? Eigen::Vector3d(tangent / norm) : Eigen::Vector3d::Zero();
+  }
+  return length;
+}
+
+}  // namespace intentscope::motion

@@ -1,0 +1,201 @@
+#include "engine/motion/tpa_extractor.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <numeric>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "engine/common/input_error.h"
+#include "engine/scene/scene_json.h"
+#include "tests/support/shared_data.h"
+
+// Counts heap allocations while `g_counting` is set, to check that the online
+// path does not allocate.
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// GCC cannot see that these new/delete replacements pair malloc with free.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+void* operator new(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace intentscope::motion {
+namespace {
+
+scene::Scene DemoScene() { return scene::LoadScene(testing::ResourceDir() / "scenes/pick-place-12.json"); }
+
+// A minimum-jerk reach from `from` to `to` over `duration` s at 120 Hz.
+std::vector<Eigen::Vector3d> Reach(const Eigen::Vector3d& from, const Eigen::Vector3d& to, double duration) {
+  std::vector<Eigen::Vector3d> out;
+  const int n = static_cast<int>(duration * 120.0);
+  for (int k = 0; k <= n; ++k) {
+    const double s = static_cast<double>(k) / n;
+    const double m = s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+    out.push_back(from + m * (to - from));
+  }
+  return out;
+}
+
+TpaFrame Frame(double time, const Eigen::Vector3d& hand) {
+  TpaFrame f;
+  f.time = time;
+  f.hand_position = hand;
+  f.hand_valid = true;
+  f.other_hand_position = Eigen::Vector3d(-0.25, 0.05, 0.2);
+  f.other_hand_valid = true;
+  return f;
+}
+
+std::size_t ArgMax(std::span<const double> v) {
+  return static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin());
+}
+
+TEST(TpaExtractorTest, TargetsArePickablesPlaceablesAndTheOtherHandInSceneOrder) {
+  const scene::Scene s = DemoScene();
+  const TpaExtractor right(s, Hand::kRight);
+  EXPECT_THAT(right.target_ids(), ::testing::ElementsAre("a0", "a1", "a2", "a3", "a4", "a5", "b0", "b1", "b2", "b3",
+                                                         "b4", "b5", "hand_left"));
+  const TpaExtractor left(s, Hand::kLeft);
+  EXPECT_EQ(left.target_ids().back(), "hand_right");
+  EXPECT_EQ(left.target_count(), 13u);
+  EXPECT_EQ(right.TargetOf(*s.IndexOf("a3")), 3u);
+  EXPECT_FALSE(right.TargetOf(*s.IndexOf("hand_right")).has_value());
+  EXPECT_FALSE(right.TargetOf(*s.IndexOf("table")).has_value());
+}
+
+TEST(TpaExtractorTest, NoPredictionBeforeTheFirstValidSample) {
+  TpaExtractor tpa(DemoScene(), Hand::kRight);
+  tpa.Reset();
+  TpaFrame f = Frame(0.0, Eigen::Vector3d(0.25, 0.05, 0.2));
+  f.hand_valid = false;
+  const auto out = tpa.Update(f);
+  EXPECT_FALSE(tpa.has_prediction());
+  EXPECT_TRUE(std::all_of(out.begin(), out.end(), [](double v) { return v == 0.0; }));
+}
+
+TEST(TpaExtractorTest, ReachTowardsEachPickableMakesItTheMostLikelyTargetNearTheEnd) {
+  const scene::Scene s = DemoScene();
+  TpaExtractor tpa(s, Hand::kRight);
+  const Eigen::Vector3d start(0.25, 0.05, 0.2);
+  for (std::size_t i : s.pickables()) {
+    const scene::SceneObject& o = s.object(i);
+    const Eigen::Vector3d grasp = o.pose.position + Eigen::Vector3d(0, 0, 0.5 * o.shape.height());
+    const auto path = Reach(start, grasp, 1.2);
+    tpa.Reset();
+    std::vector<double> own;
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const auto out = tpa.Update(Frame(static_cast<double>(k) / 120.0, path[k]));
+      const double sum = std::accumulate(out.begin(), out.end(), 0.0);
+      ASSERT_NEAR(sum, 1.0, 1e-12);
+      for (double v : out) ASSERT_TRUE(std::isfinite(v) && v >= 0.0 && v <= 1.0);
+      own.push_back(out[*tpa.TargetOf(i)]);
+    }
+    // 0.1 s before contact, the hand is about to land on top of the object.
+    const std::size_t late = path.size() - 13;
+    tpa.Reset();
+    for (std::size_t k = 0; k <= late; ++k) tpa.Update(Frame(static_cast<double>(k) / 120.0, path[k]));
+    EXPECT_EQ(tpa.target_ids()[ArgMax(tpa.tpa())], o.id);
+    EXPECT_GT(own[late], own[path.size() / 4]) << o.id;
+  }
+}
+
+TEST(TpaExtractorTest, HeldObjectNeverDominatesInThePlacePhase) {
+  const scene::Scene s = DemoScene();
+  TpaExtractor tpa(s, Hand::kRight);
+  const std::size_t a3 = *s.IndexOf("a3");
+  const std::vector<std::string> columns = {"a3"};
+  tpa.Reset(columns);
+  const auto path = Reach(Eigen::Vector3d(0.0, 0.3, 0.25), Eigen::Vector3d(0.33, 0.4, 0.15), 2.0);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    // The held cylinder travels with the hand, 0.1 m below it.
+    const scene::Pose held{path[k] - Eigen::Vector3d(0, 0, 0.1), Eigen::Quaterniond::Identity()};
+    TpaFrame f = Frame(static_cast<double>(k) / 120.0, path[k]);
+    f.object_poses = std::span<const scene::Pose>(&held, 1);
+    f.held_object = a3;
+    const auto out = tpa.Update(f);
+    const std::size_t t = *tpa.TargetOf(a3);
+    const auto z = tpa.distances();
+    double max_other = 0.0;
+    for (std::size_t o = 0; o < z.size(); ++o)
+      if (o != t) max_other = std::max(max_other, z[o]);
+    ASSERT_NEAR(z[t], tpa.params().held_object_margin * max_other, 1e-12);
+    ASSERT_LE(out[t], *std::min_element(out.begin(), out.end()) + 1e-15);
+  }
+  EXPECT_EQ(tpa.target_ids()[ArgMax(tpa.tpa())], "b4");
+}
+
+TEST(TpaExtractorTest, TrackingLossIsBridgedThenDropped) {
+  TpaExtractor tpa(DemoScene(), Hand::kRight);
+  tpa.Reset();
+  const auto path = Reach(Eigen::Vector3d(0.25, 0.05, 0.2), Eigen::Vector3d(0.0, 0.3, 0.2), 1.0);
+  double t = 0.0;
+  for (int k = 0; k < 40; ++k, t += 1.0 / 120) tpa.Update(Frame(t, path[k]));
+  TpaFrame lost = Frame(t, Eigen::Vector3d::Zero());
+  lost.hand_valid = false;
+  tpa.Update(lost);
+  EXPECT_TRUE(tpa.has_prediction());
+  lost.time = t + 0.3;  // beyond max_coast (0.25 s)
+  const auto out = tpa.Update(lost);
+  EXPECT_FALSE(tpa.has_prediction());
+  EXPECT_TRUE(std::all_of(out.begin(), out.end(), [](double v) { return v == 0.0; }));
+}
+
+TEST(TpaExtractorTest, RejectsTimeThatDoesNotIncrease) {
+  TpaExtractor tpa(DemoScene(), Hand::kRight);
+  tpa.Reset();
+  tpa.Update(Frame(0.5, Eigen::Vector3d(0.25, 0.05, 0.2)));
+  try {
+    tpa.Update(Frame(0.5, Eigen::Vector3d(0.25, 0.05, 0.2)));
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "time");
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("after 0.5 s"));
+  }
+}
+
+TEST(TpaExtractorTest, RejectsBadParameters) {
+  TpaParams p;
+  p.temperature = 0.0;
+  EXPECT_THROW(TpaExtractor(DemoScene(), Hand::kRight, p), InputError);
+  p = TpaParams{};
+  p.horizon_max = 0.05;
+  try {
+    TpaExtractor(DemoScene(), Hand::kRight, p);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "horizon_max");
+  }
+}
+
+TEST(TpaExtractorTest, UpdateDoesNotAllocate) {
+  TpaExtractor tpa(DemoScene(), Hand::kRight);
+  const std::vector<std::string> columns = {"a0", "a1", "a2", "a3", "a4", "a5"};
+  const auto path = Reach(Eigen::Vector3d(0.25, 0.05, 0.2), Eigen::Vector3d(0.0, 0.3, 0.2), 1.0);
+  std::vector<scene::Pose> poses(6);
+  g_allocations = 0;
+  g_counting = true;
+  tpa.Reset(columns);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    TpaFrame f = Frame(static_cast<double>(k) / 120.0, path[k]);
+    f.object_poses = poses;
+    tpa.Update(f);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+}  // namespace
+}  // namespace intentscope::motion
