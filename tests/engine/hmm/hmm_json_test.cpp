@@ -1,0 +1,143 @@
+#include "engine/hmm/hmm_json.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/common/input_error.h"
+
+namespace intentscope::hmm {
+namespace {
+
+using ::testing::HasSubstr;
+using nlohmann::json;
+
+json Valid() {
+  return json::parse(R"({
+    "n_components": 2, "n_features": 2, "covariance_type": "full",
+    "startprob": [0.25, 0.75],
+    "transmat": [[0.9, 0.1], [0.0, 1.0]],
+    "means": [[0.0, 1.0], [2.0, -1.5]],
+    "covars": [[[1.0, 0.2], [0.2, 0.5]], [[2.0, 0.0], [0.0, 3.0]]]})");
+}
+
+// The InputError's field and message for a broken copy of Valid().
+std::pair<std::string, std::string> Error(const json& j) {
+  try {
+    HmmFromJson(j, "m.json");
+  } catch (const InputError& e) {
+    return {e.field(), e.what()};
+  }
+  return {"", "no error"};
+}
+
+TEST(HmmJsonTest, RoundTripsExactly) {
+  const GaussianHmm m = HmmFromJson(Valid(), "m.json");
+  EXPECT_EQ(m.transmat()(1, 0), 0.0);
+  const json out = HmmToJson(m);
+  EXPECT_EQ(out["schema_version"], kHmmSchemaVersion);
+  const GaussianHmm back = HmmFromJson(json::parse(out.dump()), "again");
+  EXPECT_EQ(back.startprob(), m.startprob());
+  EXPECT_EQ(back.transmat(), m.transmat());
+  EXPECT_EQ(back.means(), m.means());
+  EXPECT_EQ(back.covars(), m.covars());
+}
+
+TEST(HmmJsonTest, DiagUsesVariances) {
+  json j = Valid();
+  j["covariance_type"] = "diag";
+  j["covars"] = {{1.0, 0.5}, {2.0, 3.0}};
+  const GaussianHmm m = HmmFromJson(j, "m.json");
+  EXPECT_EQ(m.covariance_type(), CovarianceType::kDiag);
+  EXPECT_EQ(m.covars()[1](1, 1), 3.0);
+  EXPECT_EQ(HmmToJson(m)["covars"], j["covars"]);
+}
+
+TEST(HmmJsonTest, NamesTheOffendingField) {
+  json j = Valid();
+  j["transmat"][1] = {0.5, 0.6};
+  EXPECT_EQ(Error(j).first, "transmat[1]");
+  EXPECT_THAT(Error(j).second, HasSubstr("sums to 1.1"));
+  j = Valid();
+  j["covars"][1] = {{1.0, 2.0}, {2.0, 1.0}};
+  EXPECT_EQ(Error(j).first, "covars[1]");
+  EXPECT_THAT(Error(j).second, HasSubstr("positive definite"));
+  j = Valid();
+  j["covars"][0][0][1] = 0.3;
+  EXPECT_THAT(Error(j).second, HasSubstr("not symmetric"));
+  j = Valid();
+  j["means"] = {{0.0, 1.0}};
+  EXPECT_EQ(Error(j).first, "means");
+  j = Valid();
+  j["startprob"] = {0.5, 0.6};
+  EXPECT_EQ(Error(j).first, "startprob");
+  j = Valid();
+  j.erase("covars");
+  EXPECT_EQ(Error(j).first, "covars");
+  EXPECT_THAT(Error(j).second, HasSubstr("missing field"));
+  j = Valid();
+  j["covariance_type"] = "tied";
+  EXPECT_EQ(Error(j).first, "covariance_type");
+  j = Valid();
+  j["schema_version"] = 2;
+  EXPECT_EQ(Error(j).first, "schema_version");
+  j = Valid();
+  j["means"][1][0] = "x";
+  EXPECT_EQ(Error(j).first, "means[1][0]");
+}
+
+TEST(HmmJsonTest, EmbeddedModelsReportTheirPath) {
+  json j = Valid();
+  j["transmat"][0] = {0.9, 0.2};
+  try {
+    HmmFromJson(j, "classifier.json", "models.pick");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "models.pick.transmat[0]");
+    EXPECT_THAT(e.what(), HasSubstr("classifier.json"));
+  }
+}
+
+TEST(HmmJsonTest, FilesAndSyntaxErrors) {
+  const auto dir = std::filesystem::temp_directory_path() / "intentscope_hmm_json_test";
+  std::filesystem::create_directories(dir);
+  const GaussianHmm m = HmmFromJson(Valid(), "m.json");
+  SaveHmm(dir / "m.json", m);
+  EXPECT_EQ(LoadHmm(dir / "m.json").covars(), m.covars());
+  std::ofstream(dir / "bad.json") << "{\n  \"n_components\": 2,\n  oops\n}";
+  try {
+    LoadHmm(dir / "bad.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 3u);
+    EXPECT_GT(e.column(), 0u);
+  }
+  EXPECT_THROW(LoadHmm(dir / "absent.json"), InputError);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HmmJsonTest, SequencesAreCheckedSampleBySample) {
+  const auto seqs = SequencesFromJson(json::parse(R"({"sequences": [[[1, 2], [3, 4]], [[5, 6]]]})"), "d");
+  ASSERT_EQ(seqs.size(), 2u);
+  EXPECT_EQ(seqs[0](1, 0), 3.0);
+  EXPECT_EQ(seqs[1].rows(), 1);
+  auto field = [](const char* text) {
+    try {
+      SequencesFromJson(json::parse(text), "d.json");
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(field(R"({"sequences": [[[1, 2], [3, 4]], [[5, 6, 7]]]})"), "sequences[1][0]");
+  EXPECT_EQ(field(R"({"sequences": [[[1, 2]], []]})"), "sequences[1]");
+  EXPECT_EQ(field(R"({"sequences": [[[1, null]]]})"), "sequences[0][0][1]");
+  EXPECT_EQ(field(R"({"seqs": []})"), "sequences");
+  EXPECT_EQ(field(R"({"sequences": []})"), "sequences");
+}
+
+}  // namespace
+}  // namespace intentscope::hmm
