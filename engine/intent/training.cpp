@@ -1,5 +1,6 @@
 #include "engine/intent/training.h"
 
+#include <ctime>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -20,6 +21,15 @@ hmm::GaussianHmm Fit(std::span<const Eigen::MatrixXd> sequences, const TrainingO
   summary.converged = result.converged;
   summary.log_likelihood = result.log_likelihood;
   return model;
+}
+
+std::string NowUtcIso8601() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char buffer[32];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buffer;
 }
 
 }  // namespace
@@ -45,6 +55,7 @@ IntentionModel TrainIntentionModel(std::span<const Eigen::MatrixXd> pick_sequenc
   model.other_hand_as_place_target = options.other_hand_as_place_target;
   model.provenance = std::move(provenance);
   if (model.provenance.engine_version.empty()) model.provenance.engine_version = std::string(EngineVersion());
+  if (model.provenance.created.empty()) model.provenance.created = NowUtcIso8601();
   model.pick = Fit(pick_sequences, options, dims, "pick", model.provenance.pick);
   model.place = Fit(place_sequences, options, dims, "place", model.provenance.place);
   return model;

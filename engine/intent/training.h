@@ -21,12 +21,17 @@ struct TrainingOptions {
   double threshold = 0.0;
   bool other_hand_as_place_target = true;
   int n_states = 4;  ///< paper §IV
-  /// hmmlearn's defaults (full covariances, k-means init, min_covar 1e-3,
-  /// tol 1e-2) with more iterations than its 10, seeded.
+  /// hmmlearn's defaults (full covariances, k-means init, tol 1e-2) with
+  /// more iterations than its 10, a fixed seed, and min_covar 1e-5 instead of
+  /// 1e-3: the rearranged AOI dims (and the TPA dims) sum to 1 by
+  /// construction and GS is constant within a phase, so the M-step
+  /// covariances are singular and get min_covar·I; with 1e-3 a pick window
+  /// that has a frame or two of GS = 1 still scores above 0 (docs/INTENT.md).
   hmm::FitOptions fit = [] {
     hmm::FitOptions o;
-    o.n_iter = 30;
+    o.n_iter = 20;
     o.seed = 2022;
+    o.min_covar = 1e-5;
     return o;
   }();
 };

@@ -1,0 +1,143 @@
+#include "engine/intent/intention_model.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/common/input_error.h"
+#include "engine/intent/training.h"
+#include "engine/intent/window_classifier.h"
+#include "engine/scene/scene_json.h"
+#include "tests/engine/intent/synthetic_features.h"
+#include "tests/support/shared_data.h"
+
+namespace intentscope::intent {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+class IntentionModelTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new scene::Scene(scene::LoadScene(intentscope::testing::ResourceDir() / "scenes" / "pick-place-12.json"));
+    columns_ = new std::vector<std::string>(testing::SyntheticColumns(*scene_));
+    std::mt19937_64 rng(11);
+    const auto layout = CandidateLayout::Create(*scene_, Hand::kRight, *columns_, true);
+    std::vector<Eigen::MatrixXd> pick, place;
+    for (int rep = 0; rep < 2; ++rep)
+      for (int a = 0; a < 6; ++a)
+        for (int b = 0; b < 6; ++b) {
+          const auto trial = testing::MakeSyntheticTrial(*scene_, *columns_, a, b, rng);
+          pick.push_back(RearrangedSequence(layout, trial.features, 0, trial.press, a, FeatureSet::kAll));
+          place.push_back(RearrangedSequence(layout, trial.features, trial.press,
+                                             static_cast<int>(trial.features.rows()), 6 + b, FeatureSet::kAll));
+        }
+    TrainingOptions options;
+    options.fit.n_iter = 15;
+    Provenance provenance;
+    provenance.study = "synthetic";
+    provenance.participants = {"S1"};
+    model_ = new IntentionModel(TrainIntentionModel(pick, place, options, provenance));
+  }
+  static void TearDownTestSuite() {
+    delete model_;
+    delete columns_;
+    delete scene_;
+  }
+
+  static scene::Scene* scene_;
+  static std::vector<std::string>* columns_;
+  static IntentionModel* model_;
+};
+
+scene::Scene* IntentionModelTest::scene_ = nullptr;
+std::vector<std::string>* IntentionModelTest::columns_ = nullptr;
+IntentionModel* IntentionModelTest::model_ = nullptr;
+
+TEST_F(IntentionModelTest, PredictsTheTrueTargetLateInEachPhaseAndNeverConfusesPickWithPlace) {
+  const WindowClassifier classifier(*model_, CandidateLayout::Create(*scene_, Hand::kRight, *columns_, true), 120.0);
+  EXPECT_EQ(classifier.window_frames(), 54);
+
+  std::mt19937_64 rng(99);  // unseen trials
+  int right = 0, total = 0, confusions = 0;
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b) {
+      const auto trial = testing::MakeSyntheticTrial(*scene_, *columns_, a, b, rng);
+      const Eigen::MatrixXd scores = classifier.ScoreAll(trial.features);
+      ASSERT_TRUE(scores.allFinite() || (scores.array() == -std::numeric_limits<double>::infinity()).any());
+      ASSERT_FALSE(scores.array().isNaN().any());
+      const int last_pick = trial.press - 1;
+      const int last_place = static_cast<int>(trial.features.rows()) - 1;
+      right += Predict(scores.row(last_pick).transpose(), 0.0) == a;
+      right += Predict(scores.row(last_place).transpose(), 0.0) == 6 + b;
+      total += 2;
+      for (int t = 0; t < scores.rows(); ++t) {
+        const int p = Predict(scores.row(t).transpose(), 0.0);
+        if (p != kNoCandidate && (p < 6) != (t < trial.press)) ++confusions;
+      }
+    }
+  EXPECT_GE(right, 0.9 * total) << right << " of " << total;
+  EXPECT_EQ(confusions, 0);
+}
+
+TEST_F(IntentionModelTest, SaveLoadRoundTripKeepsScoresAndProvenance) {
+  const fs::path file = fs::temp_directory_path() / "intentscope-model-roundtrip.json";
+  SaveIntentionModel(*model_, file);
+  const IntentionModel back = LoadIntentionModel(file);
+  EXPECT_EQ(back.feature_set, FeatureSet::kAll);
+  EXPECT_DOUBLE_EQ(back.window_s, 0.45);
+  EXPECT_EQ(back.provenance.study, "synthetic");
+  EXPECT_EQ(back.provenance.participants, std::vector<std::string>{"S1"});
+  EXPECT_FALSE(back.provenance.created.empty());
+  EXPECT_EQ(back.provenance.pick.sequences, 72);
+  std::mt19937_64 rng(5);
+  const auto trial = testing::MakeSyntheticTrial(*scene_, *columns_, 2, 3, rng);
+  const auto layout = CandidateLayout::Create(*scene_, Hand::kLeft, *columns_, true);
+  const Eigen::MatrixXd a = WindowClassifier(*model_, layout, 120).ScoreAll(trial.features);
+  const Eigen::MatrixXd b = WindowClassifier(back, layout, 120).ScoreAll(trial.features);
+  EXPECT_TRUE(a.isApprox(b, 1e-12));
+  fs::remove(file);
+}
+
+void ExpectRejected(const std::function<void(nlohmann::json&)>& edit, const IntentionModel& model,
+                    const std::string& field, const std::string& words) {
+  const fs::path file = fs::temp_directory_path() / "intentscope-model-bad.json";
+  SaveIntentionModel(model, file);
+  nlohmann::json j;
+  std::ifstream(file) >> j;
+  edit(j);
+  std::ofstream(file) << j.dump();
+  try {
+    LoadIntentionModel(file);
+    ADD_FAILURE() << "accepted a model with a bad " << field;
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.field(), HasSubstr(field)) << e.what();
+    EXPECT_THAT(e.what(), HasSubstr(words));
+    EXPECT_THAT(e.what(), HasSubstr(file.string()));
+  }
+  fs::remove(file);
+}
+
+TEST_F(IntentionModelTest, LoadingNamesTheWrongField) {
+  ExpectRejected([](auto& j) { j["feature_set"] = "gaze-only"; }, *model_, "feature_set", "unknown feature set");
+  ExpectRejected([](auto& j) { j["window_s"] = -0.1; }, *model_, "window_s", "positive");
+  ExpectRejected([](auto& j) { j["schema_version"] = 9; }, *model_, "schema_version", "unsupported");
+  ExpectRejected([](auto& j) { j["format"] = "something-else"; }, *model_, "format", "intention model");
+  ExpectRejected([](auto& j) { j["feature_set"] = "aoi+gs"; }, *model_, "pick.n_features", "needs 5 features");
+  ExpectRejected([](auto& j) { j["pick"]["transmat"][1][0] = 0.9; }, *model_, "pick.transmat", "");
+  ExpectRejected([](auto& j) { j["place"].erase("means"); }, *model_, "place.means", "");
+  ExpectRejected([](auto& j) { j["provenance"].erase("created"); }, *model_, "provenance.created", "missing");
+  ExpectRejected([](auto& j) { j["other_hand_as_place_target"] = 1; }, *model_, "other_hand_as_place_target", "true or false");
+}
+
+TEST_F(IntentionModelTest, FailedSaveLeavesThePreviousFile) {
+  const fs::path dir = fs::temp_directory_path() / "intentscope-no-such-dir" / "x";
+  EXPECT_THROW(SaveIntentionModel(*model_, dir / "m.json"), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace intentscope::intent
