@@ -75,7 +75,7 @@ ParticipantModel DrawParticipant(const SceneLayout& layout, std::uint64_t seed, 
   m.p_global_first = rng.Uniform(0.2, 0.5);
   m.p_wrong_first = rng.Uniform(0.25, 0.6);
   m.p_obstacle_glance = rng.Uniform(0.35, 0.8);
-  m.lead_mean = rng.Uniform(0.44, 0.58);
+  m.lead_mean = rng.Uniform(0.40, 0.52);
   m.monitor_mean = rng.Uniform(0.30, 0.55);
   m.p_mid_check = rng.Uniform(0.1, 0.4);
   m.return_mean = rng.Uniform(0.32, 0.50);

@@ -49,12 +49,19 @@ class Rng {
     return i < n ? i : n - 1;
   }
   bool Bernoulli(double p) { return Uniform() < p; }
-  /// Standard normal by Box–Muller (the second value is discarded, so the
-  /// stream position does not depend on call history parity).
+  /// Standard normal by Box–Muller; the pair's second value is kept for the
+  /// next call (deterministic for a given call sequence).
   double Normal() {
+    if (has_spare_) {
+      has_spare_ = false;
+      return spare_;
+    }
     const double u1 = 1.0 - Uniform();  // (0, 1]
     const double u2 = Uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(6.283185307179586 * u2);
+    const double radius = std::sqrt(-2.0 * std::log(u1));
+    spare_ = radius * std::sin(6.283185307179586 * u2);
+    has_spare_ = true;
+    return radius * std::cos(6.283185307179586 * u2);
   }
   double Normal(double mean, double sd) { return mean + sd * Normal(); }
   /// Normal truncated to [lo, hi] by clamping a draw (draws are rarely clamped
@@ -74,6 +81,8 @@ class Rng {
 
  private:
   std::mt19937_64 engine_;
+  double spare_ = 0.0;
+  bool has_spare_ = false;
 };
 
 /// In-place Fisher–Yates shuffle with portable indices.

@@ -23,6 +23,7 @@ using study::Pose;
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kMeetY = 0.18;  // m, mean depth of the hand-over meeting point
 
 double Side(Hand hand) { return hand == Hand::kRight ? 1.0 : -1.0; }
 
@@ -323,9 +324,9 @@ class TrialBuilder {
     PlanCarry(hand, points, times, offset);
   }
 
-  double PlaceDuration(Hand hand, const Vector3d& from) {
+  double PlaceDuration(Hand hand, const Vector3d& from, double reference) {
     const double d = (from.head<2>() - coaster_.centre.head<2>()).norm();
-    return pm_.place_median * Factor(hand) * std::pow(d / ctx_.place_reference, 0.3) *
+    return pm_.place_median * Factor(hand) * std::pow(d / reference, 0.3) *
            rng_.LogNormal(1.0, 0.07);
   }
 
@@ -347,7 +348,7 @@ class TrialBuilder {
     const Vector3d offset = target_.centre - grasp;
 
     if (picker_ == placer_) {
-      const double place = PlaceDuration(placer_, target_.centre);
+      const double place = PlaceDuration(placer_, target_.centre, ctx_.place_reference);
       const double hold = rng_.Uniform(0.08, 0.16), release_delay = rng_.Uniform(0.02, 0.06);
       const double t_contact = t_press + std::max(place - hold - release_delay, 0.9) + hold;
       PlanPlace(placer_, target_.centre, t_press + hold, t_contact, offset, true);
@@ -363,7 +364,8 @@ class TrialBuilder {
     // midline, the receiver grasps it there, the giver lets go.
     const Hand giver = picker_, receiver = placer_;
     const double half = 0.5 * target_.height;
-    const Vector3d meet(rng_.Normal(0.0, 0.02), rng_.Uniform(0.14, 0.22), rng_.Uniform(0.26, 0.32));
+    const Vector3d meet(rng_.Normal(0.0, 0.02), rng_.Uniform(kMeetY - 0.04, kMeetY + 0.04),
+                        rng_.Uniform(0.26, 0.32));
     const double t_carry = t_press + rng_.Uniform(0.08, 0.16);
     const double carry = rng_.Uniform(0.75, 1.0) * Factor(giver) * rng_.LogNormal(1.0, 0.06);
     const double bottom =
@@ -394,7 +396,7 @@ class TrialBuilder {
     PlanRetract(giver, release_[Index(giver)] + rng_.Uniform(0.04, 0.1),
                 rng_.Uniform(0.6, 0.8) * Factor(giver), true);
 
-    const double place = PlaceDuration(receiver, meet);
+    const double place = PlaceDuration(receiver, meet, ctx_.handover_reference);
     const double hold = release_[Index(giver)] - t_press_r + rng_.Uniform(0.04, 0.1);
     const double release_delay = rng_.Uniform(0.02, 0.06);
     const double t_contact = t_press_r + hold + std::max(place - hold - release_delay, 0.9);
@@ -785,7 +787,9 @@ StudyContext MakeStudyContext(const SceneLayout& layout, double frame_rate) {
   StudyContext ctx;
   ctx.layout = &layout;
   ctx.frame_rate = frame_rate;
-  std::vector<double> pick, place;
+  std::vector<double> pick, place, handover;
+  for (const PlaceableInfo& c : layout.placeables)
+    handover.push_back((c.centre.head<2>() - Eigen::Vector2d(0.0, kMeetY)).norm());
   for (const PickableInfo& p : layout.pickables) {
     for (const Eigen::Vector3d& rest : layout.hand_rest) pick.push_back((rest - p.centre).head<2>().norm());
     for (const PlaceableInfo& c : layout.placeables) place.push_back((c.centre - p.centre).head<2>().norm());
@@ -796,6 +800,7 @@ StudyContext MakeStudyContext(const SceneLayout& layout, double frame_rate) {
   };
   ctx.pick_reference = std::max(median(pick), 0.05);
   ctx.place_reference = std::max(median(place), 0.05);
+  ctx.handover_reference = std::max(median(handover), 0.05);
   return ctx;
 }
 

@@ -22,6 +22,8 @@ struct StudyContext {
   /// (distance / reference)^k so that medians stay at the participant's.
   double pick_reference = 0.3;
   double place_reference = 0.4;
+  /// Median meeting point → placeable distance (hand-over blocks), m.
+  double handover_reference = 0.4;
 };
 
 StudyContext MakeStudyContext(const SceneLayout& layout, double frame_rate);
