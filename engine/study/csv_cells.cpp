@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -51,6 +52,51 @@ int ParseBoolCell(std::string_view cell) {
   return -1;
 }
 
+void SplitRow(const std::string& file, std::size_t line_number, std::string_view line,
+              std::size_t columns, std::vector<std::string_view>& cells) {
+  Split(line, cells);
+  if (cells.size() < columns) {
+    throw InputError(file, line_number, cells.size() + 1, "",
+                     fmt::format("truncated row: {} cells, the header has {}", cells.size(), columns));
+  }
+  if (cells.size() > columns) {
+    throw InputError(file, line_number, columns + 1, "",
+                     fmt::format("row has {} cells, the header has {}", cells.size(), columns));
+  }
+  if (std::memchr(line.data(), '"', line.size()) != nullptr) {
+    for (std::size_t c = 0; c < cells.size(); ++c)
+      if (cells[c].find('"') != std::string_view::npos)
+        throw InputError(file, line_number, c + 1, "", "quoted cells are not supported");
+  }
+}
+
+constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8,
+                             1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+
+// The fast path for the cells we write ("-12.345678"): at most 15 digits, no
+// exponent. The mantissa and the power of ten are exact doubles, so the one
+// division is correctly rounded: the same double std::from_chars gives.
+// Returns the end of the number, or nullptr if the cell is not of this form.
+const char* ParseSimpleDecimal(const char* p, const char* end, double& value) {
+  const bool negative = p < end && *p == '-';
+  if (negative) ++p;
+  std::uint64_t mantissa = 0;
+  int digits = 0, decimals = 0;
+  for (; p < end && static_cast<unsigned>(*p - '0') < 10u; ++p, ++digits)
+    mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+  if (digits == 0) return nullptr;
+  if (p < end && *p == '.') {
+    ++p;
+    for (; p < end && static_cast<unsigned>(*p - '0') < 10u; ++p, ++digits, ++decimals)
+      mantissa = mantissa * 10 + static_cast<unsigned>(*p - '0');
+    if (decimals == 0) return nullptr;
+  }
+  if (digits > 15) return nullptr;
+  value = static_cast<double>(mantissa) / kPow10[decimals];
+  if (negative) value = -value;
+  return p;
+}
+
 }  // namespace
 
 CsvHeader ReadCsvHeader(const std::string& file, std::string_view text) {
@@ -79,22 +125,8 @@ bool CsvRows::Next(std::vector<std::string_view>& cells) {
   const void* nl = std::memchr(text_.data() + pos_, '\n', text_.size() - pos_);
   const std::size_t eol =
       nl == nullptr ? text_.size() : static_cast<std::size_t>(static_cast<const char*>(nl) - text_.data());
-  const std::string_view line = Chomp(text_.substr(pos_, eol - pos_));
+  SplitRow(file_, line_, Chomp(text_.substr(pos_, eol - pos_)), columns_, cells);
   pos_ = eol + 1;
-  Split(line, cells);
-  if (cells.size() < columns_) {
-    throw InputError(file_, line_, cells.size() + 1, "",
-                     fmt::format("truncated row: {} cells, the header has {}", cells.size(), columns_));
-  }
-  if (cells.size() > columns_) {
-    throw InputError(file_, line_, columns_ + 1, "",
-                     fmt::format("row has {} cells, the header has {}", cells.size(), columns_));
-  }
-  if (std::memchr(line.data(), '"', line.size()) != nullptr) {
-    for (std::size_t c = 0; c < cells.size(); ++c)
-      if (cells[c].find('"') != std::string_view::npos)
-        throw InputError(file_, line_, c + 1, "", "quoted cells are not supported");
-  }
   return true;
 }
 
@@ -163,59 +195,99 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
       std::count(text.begin() + static_cast<std::ptrdiff_t>(header.body), text.end(), '\n')) + 1;
   if (table.values.size() < lines * n_canon) table.values.resize(lines * n_canon);
 
-  CsvRows rows(file, text, header.body, n_file);
   std::vector<std::string_view>& cells = table.cells;
+  std::vector<CellKind> kind_of(n_file);
+  for (std::size_t c = 0; c < n_file; ++c) kind_of[c] = layout[canon_of[c]].kind;
+  std::size_t time_column = kUnset;
+  for (std::size_t k = 0; k < n_canon; ++k)
+    if (layout[k].kind == CellKind::kTime) time_column = k;
   table.rows = 0;
   double previous_time = 0.0;
-  while (rows.Next(cells)) {
-    const std::size_t line = rows.line();
+  std::size_t line = 1;
+  const char* const text_end = text.data() + text.size();
+  for (const char* row = text.data() + header.body; row < text_end;) {
+    ++line;
+    const char* eol = static_cast<const char*>(std::memchr(row, '\n', static_cast<std::size_t>(text_end - row)));
+    if (eol == nullptr) eol = text_end;
+    const char* line_end = eol > row && eol[-1] == '\r' ? eol - 1 : eol;
     double* out = &table.values[table.rows * n_canon];
-    bool row_valid = true;
-    if (validity_file_column != kUnset) {
-      const std::string_view cell = TrimCell(cells[validity_file_column]);
-      const int flag = ParseBoolCell(cell);
-      if (flag < 0)
-        throw InputError(file, line, validity_file_column + 1, layout[static_cast<std::size_t>(validity_column)].name,
-                         fmt::format("expected 0 or 1, got '{}'", cell));
-      row_valid = flag == 1;
+
+    // Fast path: every cell a plain decimal, flags 0/1, time increasing.
+    bool fast = true;
+    const char* p = row;
+    for (std::size_t c = 0; c < n_file && fast; ++c) {
+      double v = 0.0;
+      const char* q = ParseSimpleDecimal(p, line_end, v);
+      const bool last = c + 1 == n_file;
+      if (q == nullptr || (last ? q != line_end : (q == line_end || *q != ','))) {
+        fast = false;
+        break;
+      }
+      switch (kind_of[c]) {
+        case CellKind::kBool: fast = v == 0.0 || v == 1.0; break;
+        case CellKind::kTime:
+          fast = table.rows == 0 || v > previous_time;
+          previous_time = v;
+          break;
+        default: break;
+      }
+      out[canon_of[c]] = v;
+      p = q + 1;
     }
-    for (std::size_t c = 0; c < n_file; ++c) {
-      const std::size_t k = canon_of[c];
-      const ColumnSpec& spec = layout[k];
-      const std::string_view cell = TrimCell(cells[c]);
-      if (spec.kind == CellKind::kBool) {
+    if (!fast) {
+      // The general path: trimming, words for flags, empty and NaN cells,
+      // and every error with its line and column.
+      SplitRow(file, line, std::string_view(row, static_cast<std::size_t>(line_end - row)), n_file, cells);
+      if (table.rows > 0 && time_column != kUnset)
+        previous_time = table.values[(table.rows - 1) * n_canon + time_column];
+      bool row_valid = true;
+      if (validity_file_column != kUnset) {
+        const std::string_view cell = TrimCell(cells[validity_file_column]);
         const int flag = ParseBoolCell(cell);
         if (flag < 0)
-          throw InputError(file, line, c + 1, spec.name, fmt::format("expected 0 or 1, got '{}'", cell));
-        out[k] = flag;
-        continue;
+          throw InputError(file, line, validity_file_column + 1, layout[static_cast<std::size_t>(validity_column)].name,
+                           fmt::format("expected 0 or 1, got '{}'", cell));
+        row_valid = flag == 1;
       }
-      double v = 0.0;
-      const CellParse parsed = ParseNumberCell(cell, v);
-      if (parsed != CellParse::kOk) {
-        const bool may_be_missing = spec.kind == CellKind::kGazeDirection && !row_valid &&
-                                    (parsed == CellParse::kEmpty || parsed == CellParse::kNotFinite);
-        if (!may_be_missing) {
-          std::string problem = DescribeCellProblem(parsed, cell);
-          if (spec.kind == CellKind::kGazeDirection && parsed != CellParse::kNotNumber)
-            problem += " (gaze direction may be empty or NaN only where valid is 0)";
-          throw InputError(file, line, c + 1, spec.name, problem);
+      for (std::size_t c = 0; c < n_file; ++c) {
+        const std::size_t k = canon_of[c];
+        const ColumnSpec& spec = layout[k];
+        const std::string_view cell = TrimCell(cells[c]);
+        if (spec.kind == CellKind::kBool) {
+          const int flag = ParseBoolCell(cell);
+          if (flag < 0)
+            throw InputError(file, line, c + 1, spec.name, fmt::format("expected 0 or 1, got '{}'", cell));
+          out[k] = flag;
+          continue;
         }
-        v = std::numeric_limits<double>::quiet_NaN();
+        double v = 0.0;
+        const CellParse parsed = ParseNumberCell(cell, v);
+        if (parsed != CellParse::kOk) {
+          const bool may_be_missing = spec.kind == CellKind::kGazeDirection && !row_valid &&
+                                      (parsed == CellParse::kEmpty || parsed == CellParse::kNotFinite);
+          if (!may_be_missing) {
+            std::string problem = DescribeCellProblem(parsed, cell);
+            if (spec.kind == CellKind::kGazeDirection && parsed != CellParse::kNotNumber)
+              problem += " (gaze direction may be empty or NaN only where valid is 0)";
+            throw InputError(file, line, c + 1, spec.name, problem);
+          }
+          v = std::numeric_limits<double>::quiet_NaN();
+        }
+        if (spec.kind == CellKind::kTime) {
+          if (table.rows > 0 && v == previous_time)
+            throw InputError(file, line, c + 1, spec.name,
+                             fmt::format("duplicate time {} (time must increase strictly)", cell));
+          if (table.rows > 0 && v < previous_time)
+            throw InputError(file, line, c + 1, spec.name,
+                             fmt::format("time {} is before the previous row's {} (non-monotonic; "
+                                         "time must increase strictly)", cell, previous_time));
+          previous_time = v;
+        }
+        out[k] = v;
       }
-      if (spec.kind == CellKind::kTime) {
-        if (table.rows > 0 && v == previous_time)
-          throw InputError(file, line, c + 1, spec.name,
-                           fmt::format("duplicate time {} (time must increase strictly)", cell));
-        if (table.rows > 0 && v < previous_time)
-          throw InputError(file, line, c + 1, spec.name,
-                           fmt::format("time {} is before the previous row's {} (non-monotonic; "
-                                       "time must increase strictly)", cell, previous_time));
-        previous_time = v;
-      }
-      out[k] = v;
     }
     ++table.rows;
+    row = eol + 1;
   }
   if (table.rows == 0)
     throw InputError(file, 2, 0, "", "no samples (expected at least one row after the header)");

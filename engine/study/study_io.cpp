@@ -45,13 +45,17 @@ void ReadWholeFile(const fs::path& path, std::string& out) {
                      fmt::format("cannot open file: {}",
                                  std::error_code(errno, std::generic_category()).message()));
   }
+  // One read into a buffer of the file's size (reused across files).
   out.clear();
-  char chunk[1 << 16];
   if (std::fseek(f, 0, SEEK_END) == 0) {
     const long size = std::ftell(f);
-    if (size > 0) out.reserve(static_cast<std::size_t>(size));
     std::fseek(f, 0, SEEK_SET);
+    if (size > 0) {
+      out.resize(static_cast<std::size_t>(size));
+      out.resize(std::fread(out.data(), 1, out.size(), f));
+    }
   }
+  char chunk[1 << 12];  // whatever the size did not cover (a growing or special file)
   for (std::size_t n; (n = std::fread(chunk, 1, sizeof chunk, f)) > 0;) out.append(chunk, n);
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
@@ -218,7 +222,7 @@ void AlignGaze(CsvTable& table, Trial& trial) {
     const Bracket b = bracketer.At(trial.time[i]);
     const double* r0 = &v[b.j0 * kStride];
     const double* r1 = &v[b.j1 * kStride];
-    GazeSample& g = trial.gaze[i];
+    GazeSample& g = trial.gaze.emplace_back();
     g.valid = r0[1] != 0.0;
     g.origin = (1.0 - b.alpha) * Vec3(r0 + 2) + b.alpha * Vec3(r1 + 2);
     g.direction = Vec3(r0 + 5);
@@ -236,8 +240,8 @@ void AlignHead(CsvTable& table, Trial& trial) {
   Bracketer bracketer(table.values.data(), table.rows, kStride);
   for (std::size_t i = 0; i < trial.FrameCount(); ++i) {
     const Bracket b = bracketer.At(trial.time[i]);
-    trial.head[i] = InterpolatePose(&table.values[b.j0 * kStride + 1],
-                                    &table.values[b.j1 * kStride + 1], b.alpha);
+    trial.head.push_back(InterpolatePose(&table.values[b.j0 * kStride + 1],
+                                    &table.values[b.j1 * kStride + 1], b.alpha));
   }
 }
 
@@ -251,7 +255,7 @@ void AlignHands(CsvTable& table, Trial& trial) {
     for (int h = 0; h < 2; ++h) {
       const double* r0 = &table.values[b.j0 * kStride + 1 + h * kHandColumns];
       const double* r1 = &table.values[b.j1 * kStride + 1 + h * kHandColumns];
-      HandSample& s = trial.hands[h][i];
+      HandSample& s = trial.hands[h].emplace_back();
       s.valid = r0[0] != 0.0;
       s.trigger = r0[1] != 0.0;
       s.pose = InterpolatePose(r0 + 2, r1 + 2, b.alpha);
@@ -264,14 +268,13 @@ void AlignObjects(CsvTable& table, Trial& trial) {
   const std::size_t stride = 1 + 7 * objects;
   for (std::size_t k = 0; k < objects; ++k)
     NormalizeQuaternions(table.values, table.rows, stride, 1 + 7 * k + 3, table);
-  trial.object_poses.resize(trial.FrameCount() * objects);
+  trial.object_poses.reserve(trial.FrameCount() * objects);
   Bracketer bracketer(table.values.data(), table.rows, stride);
   for (std::size_t i = 0; i < trial.FrameCount(); ++i) {
     const Bracket b = bracketer.At(trial.time[i]);
     for (std::size_t k = 0; k < objects; ++k) {
-      trial.object_poses[i * objects + k] =
-          InterpolatePose(&table.values[b.j0 * stride + 1 + 7 * k],
-                          &table.values[b.j1 * stride + 1 + 7 * k], b.alpha);
+      trial.object_poses.push_back(InterpolatePose(&table.values[b.j0 * stride + 1 + 7 * k],
+                                                   &table.values[b.j1 * stride + 1 + 7 * k], b.alpha));
     }
   }
 }
@@ -452,17 +455,17 @@ void LoadTrialStreams(const TrialPlan& plan, const scene::Scene& sc, Scratch& s)
 
   ReadWholeFile(plan.streams[kGaze], s.text);
   ParseCsv(plan.streams[kGaze].string(), s.text, gaze_layout, /*validity_column=*/1, s.table);
-  trial.gaze.resize(n);
+  trial.gaze.reserve(n);
   AlignGaze(s.table, trial);
 
   ReadWholeFile(plan.streams[kHead], s.text);
   ParseCsv(plan.streams[kHead].string(), s.text, head_layout, -1, s.table);
-  trial.head.resize(n);
+  trial.head.reserve(n);
   AlignHead(s.table, trial);
 
   ReadWholeFile(plan.streams[kHands], s.text);
   ParseCsv(plan.streams[kHands].string(), s.text, hands_layout, -1, s.table);
-  for (auto& h : trial.hands) h.resize(n);
+  for (auto& h : trial.hands) h.reserve(n);
   AlignHands(s.table, trial);
 
   const std::string objects_file = plan.streams[kObjects].string();
