@@ -5,3 +5,8 @@ target_link_libraries(intentscope-cli PRIVATE intentscope::engine CLI11::CLI11 f
                       nlohmann_json::nlohmann_json Threads::Threads)
 intentscope_set_warnings(intentscope-cli)
 install(TARGETS intentscope-cli RUNTIME DESTINATION bin)
+if(INTENTSCOPE_BUILD_GUI)
+  # Only to rasterize the evaluation report's SVG figures to PNG.
+  target_link_libraries(intentscope-cli PRIVATE Qt6::Gui Qt6::Svg)
+  target_compile_definitions(intentscope-cli PRIVATE INTENTSCOPE_CLI_PNG)
+endif()

@@ -1,0 +1,243 @@
+#include "engine/eval/report.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/common/atomic_file.h"
+#include "engine/common/version.h"
+#include "engine/eval/svg_figure.h"
+
+namespace intentscope::eval {
+namespace {
+
+using nlohmann::json;
+using intent::FeatureSet;
+
+// The paper's Table I (real data), for reference only (SPEC §9).
+struct PaperRow {
+  FeatureSet set;
+  double f1_users, f1_hands, pred_users, pred_hands;
+};
+constexpr PaperRow kPaper[] = {{FeatureSet::kAll, 0.82, 0.80, 0.71, 0.73},
+                               {FeatureSet::kAoiGs, 0.80, 0.81, 0.71, 0.73},
+                               {FeatureSet::kTpaGs, 0.38, 0.45, 0.71, 0.73},
+                               {FeatureSet::kAoiTpa, 0.48, 0.50, 0.99, 0.99}};
+
+const AblationRow* Find(const Report& r, FeatureSet set, const std::string& validation) {
+  for (const AblationRow& row : r.ablation)
+    if (row.features == set && row.validation == validation) return &row;
+  return nullptr;
+}
+
+json MatrixToJson(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+json EarlinessToJson(const std::vector<EarlinessPoint>& points) {
+  json out = json::array();
+  for (const EarlinessPoint& p : points)
+    out.push_back({{"offset_s", p.offset_s}, {"samples", p.samples}, {"accuracy", p.accuracy},
+                   {"predictability", p.predictability}});
+  return out;
+}
+
+std::string Percent(double v) { return fmt::format("{:.0f}%", 100 * v); }
+
+LineChart EarlinessChart(const std::vector<EarlinessPoint>& points, const std::string& phase) {
+  LineChart c;
+  c.title = fmt::format("Earliness: {} (users CV, all features)", phase);
+  c.x_label = "time to segment end [s]";
+  c.y_label = "fraction";
+  c.x_min = -0.9;
+  c.x_max = 0.0;
+  Series acc{"accuracy", {}, {}, PaletteColor(0), false};
+  Series pred{"predictability", {}, {}, PaletteColor(1), true};
+  for (const EarlinessPoint& p : points) {
+    acc.x.push_back(p.offset_s);
+    acc.y.push_back(p.samples > 0 && p.predictability > 0 ? p.accuracy : NAN);
+    pred.x.push_back(p.offset_s);
+    pred.y.push_back(p.samples > 0 ? p.predictability : NAN);
+  }
+  c.series = {acc, pred};
+  return c;
+}
+
+}  // namespace
+
+json ReportToJson(const Report& r) {
+  json ablation = json::array();
+  for (const AblationRow& row : r.ablation)
+    ablation.push_back({{"features", std::string(intent::ToString(row.features))},
+                        {"validation", row.validation},
+                        {"f1", row.f1},
+                        {"predictability", row.predictability},
+                        {"pick_place_confusions", row.pick_place_confusions}});
+  json per_class = json::array();
+  for (const ClassScores& c : r.per_class)
+    per_class.push_back({{"class", c.label}, {"f1_per_fold", c.f1_per_fold},
+                         {"predictability_per_fold", c.predictability_per_fold}});
+  json sweep = json::array();
+  for (const WindowPoint& w : r.window_sweep)
+    sweep.push_back({{"window_s", w.window_s}, {"f1", w.f1}, {"predictability", w.predictability}});
+  json findings = json::array();
+  for (const Finding& f : CheckFindings(r))
+    findings.push_back({{"claim", f.claim}, {"holds", f.holds}, {"detail", f.detail}});
+  return {{"study", r.study},
+          {"engine_version", std::string(EngineVersion())},
+          {"participants", r.participants},
+          {"trials", r.trials},
+          {"segments", r.segments},
+          {"seed", r.seed},
+          {"window_s", r.window_s},
+          {"threshold", r.threshold},
+          {"seconds", r.seconds},
+          {"classes", r.class_labels},
+          {"ablation", ablation},
+          {"baseline", {{"f1", r.baseline_f1}, {"predictability", r.baseline_predictability}}},
+          {"per_class", per_class},
+          {"confusion", {{"counts", MatrixToJson(r.confusion_counts)}, {"normalized", MatrixToJson(r.confusion)}}},
+          {"window_sweep", sweep},
+          {"earliness", {{"pick", EarlinessToJson(r.earliness_pick)}, {"place", EarlinessToJson(r.earliness_place)}}},
+          {"handover",
+           {{"trials", r.handover.trials},
+            {"detected", r.handover.detected},
+            {"rate", r.handover.rate},
+            {"median_lead_s", r.handover.median_lead_s},
+            {"lead_s", r.handover.lead_s}}},
+          {"findings", findings}};
+}
+
+std::vector<Finding> CheckFindings(const Report& r) {
+  std::vector<Finding> out;
+  auto f1 = [&](FeatureSet s) {
+    const AblationRow* row = Find(r, s, "users");
+    return row ? row->f1 : 0.0;
+  };
+  const double all = f1(FeatureSet::kAll), aoi = f1(FeatureSet::kAoiGs), tpa = f1(FeatureSet::kTpaGs);
+  out.push_back({"F1(all) >= F1(aoi+gs) - 0.02", all >= aoi - 0.02, fmt::format("{:.3f} vs {:.3f}", all, aoi)});
+  out.push_back({"F1(aoi+gs) - F1(tpa+gs) >= 0.2", aoi - tpa >= 0.2, fmt::format("{:.3f} - {:.3f} = {:.3f}", aoi, tpa, aoi - tpa)});
+  for (const std::string validation : {"users", "hands"}) {
+    const AblationRow* best = nullptr;
+    for (const AblationRow& row : r.ablation)
+      if (row.validation == validation && (!best || row.predictability > best->predictability)) best = &row;
+    const bool holds = best && best->features == FeatureSet::kAoiTpa;
+    out.push_back({fmt::format("aoi+tpa has the highest predictability ({})", validation), holds,
+                   best ? fmt::format("highest: {} ({:.3f})", intent::ToString(best->features), best->predictability)
+                        : "no rows"});
+  }
+  int confusions = 0;
+  for (const AblationRow& row : r.ablation)
+    if (row.features != FeatureSet::kAoiTpa) confusions += row.pick_place_confusions;
+  out.push_back({"pick and place are never confused when GS is in the feature set", confusions == 0,
+                 fmt::format("{} confused samples over the GS feature sets", confusions)});
+  out.push_back({"the GHMM beats the fixation baseline in F1", all > r.baseline_f1,
+                 fmt::format("{:.3f} vs {:.3f}", all, r.baseline_f1)});
+  return out;
+}
+
+std::string ReportToMarkdown(const Report& r) {
+  std::string md = fmt::format(
+      "# Intention estimation report: {}\n\n"
+      "{} participants, {} trials, {} labeled segments; window {:.2f} s, threshold {}; fold seed {}; "
+      "engine {}; computed in {:.1f} s.\n\n",
+      r.study, r.participants, r.trials, r.segments, r.window_s, r.threshold, r.seed, EngineVersion(), r.seconds);
+  md += "## Ablation (paper Table I beside this study)\n\n"
+        "F1 is macro-averaged over predicted samples only; predictability is the mean over classes of the "
+        "share of samples with a prediction (SPEC §9). Paper figures are from its real VR data, for "
+        "reference: the simulated study should reproduce their ordering, not their digits.\n\n"
+        "| features | validation | F1 | F1 (paper) | predictability | predictability (paper) | pick↔place confusions |\n"
+        "|---|---|---|---|---|---|---|\n";
+  for (const PaperRow& p : kPaper) {
+    for (const std::string validation : {"users", "hands"}) {
+      const AblationRow* row = Find(r, p.set, validation);
+      if (!row) continue;
+      const bool users = validation == "users";
+      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", intent::ToString(p.set), validation,
+                        Percent(row->f1), Percent(users ? p.f1_users : p.f1_hands), Percent(row->predictability),
+                        Percent(users ? p.pred_users : p.pred_hands), row->pick_place_confusions);
+    }
+  }
+  md += fmt::format("\nFixation baseline (winning AOI in the window, no HMM): F1 {}, predictability {}.\n\n",
+                    Percent(r.baseline_f1), Percent(r.baseline_predictability));
+  md += "## The paper's findings on this study\n\n";
+  for (const Finding& f : CheckFindings(r))
+    md += fmt::format("- {} **{}** — {}\n", f.holds ? "✔" : "✘", f.claim, f.detail);
+  md += fmt::format("\n## Hand-over detection\n\n{} of {} hand-over trials detected ({}) before the transfer; "
+                    "median lead {:.2f} s.\n",
+                    r.handover.detected, r.handover.trials, Percent(r.handover.rate), r.handover.median_lead_s);
+  md += "\n## Figures\n\n";
+  for (const Figure& f : ReportFigures(r)) md += fmt::format("![{0}]({0}.svg)\n", f.name);
+  return md;
+}
+
+std::vector<Figure> ReportFigures(const Report& r) {
+  std::vector<Figure> out;
+  BoxPlot f1{"F1 per class over folds (users CV, all features)", "F1", 0, 1, {}};
+  BoxPlot pred{"Predictability per class over folds (users CV, all features)", "predictability", 0, 1, {}};
+  for (std::size_t c = 0; c < r.per_class.size(); ++c) {
+    const ClassScores& cs = r.per_class[c];
+    if (cs.predictability_per_fold.empty()) continue;  // never a true class
+    const std::string color = PaletteColor(cs.label.rfind('a', 0) == 0 ? 0 : 1);
+    f1.groups.push_back({cs.label, cs.f1_per_fold, color});
+    pred.groups.push_back({cs.label, cs.predictability_per_fold, color});
+  }
+  out.push_back({"per_class_f1", RenderSvg(f1)});
+  out.push_back({"per_class_predictability", RenderSvg(pred)});
+
+  Heatmap cm{"Confusion matrix, row-normalized (users CV, all features)", {}, r.class_labels, r.confusion};
+  std::vector<Eigen::Index> true_rows;
+  for (std::size_t c = 0; c < r.per_class.size(); ++c)
+    if (!r.per_class[c].predictability_per_fold.empty()) true_rows.push_back(static_cast<Eigen::Index>(c));
+  cm.values = Eigen::MatrixXd(static_cast<Eigen::Index>(true_rows.size()), r.confusion.cols());
+  for (std::size_t i = 0; i < true_rows.size(); ++i) {
+    cm.values.row(static_cast<Eigen::Index>(i)) = r.confusion.row(true_rows[i]);
+    cm.row_labels.push_back(r.class_labels[static_cast<std::size_t>(true_rows[i])]);
+  }
+  out.push_back({"confusion_matrix", RenderSvg(cm)});
+
+  LineChart window{"F1 and predictability vs window size (users CV, all features)", "window [s]", "fraction",
+                   0.0, 1.25, 0, 1, {}, {r.window_s}};
+  Series wf{"F1", {}, {}, PaletteColor(0), false}, wp{"predictability", {}, {}, PaletteColor(1), true};
+  for (const WindowPoint& w : r.window_sweep) {
+    wf.x.push_back(w.window_s);
+    wf.y.push_back(w.f1);
+    wp.x.push_back(w.window_s);
+    wp.y.push_back(w.predictability);
+  }
+  window.series = {wf, wp};
+  out.push_back({"window_size", RenderSvg(window)});
+  out.push_back({"earliness_pick", RenderSvg(EarlinessChart(r.earliness_pick, "pick"))});
+  out.push_back({"earliness_place", RenderSvg(EarlinessChart(r.earliness_place, "place"))});
+
+  BoxPlot ablation{"Ablation: F1 (users | hands)", "F1", 0, 1, {}};
+  for (const AblationRow& row : r.ablation)
+    ablation.groups.push_back({fmt::format("{} / {}", intent::ToString(row.features), row.validation), {row.f1},
+                               PaletteColor(row.validation == "users" ? 2 : 4)});
+  ablation.groups.push_back({"fixation baseline", {r.baseline_f1}, PaletteColor(7)});
+  out.push_back({"ablation_f1", RenderSvg(ablation)});
+  return out;
+}
+
+std::vector<std::filesystem::path> WriteReport(const Report& r, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::vector<std::filesystem::path> written;
+  auto write = [&](const std::string& name, const std::string& text) {
+    WriteFileAtomically(dir / name, text);
+    written.push_back(dir / name);
+  };
+  write("report.json", ReportToJson(r).dump(1) + "\n");
+  write("report.md", ReportToMarkdown(r));
+  for (const Figure& f : ReportFigures(r)) write(f.name + ".svg", f.svg);
+  return written;
+}
+
+}  // namespace intentscope::eval
