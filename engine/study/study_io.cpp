@@ -631,41 +631,56 @@ LoadedStudy LoadStudy(const fs::path& dir, const LoadOptions& options) {
 void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
   if (!(study.frame_rate > 0.0) || !std::isfinite(study.frame_rate))
     throw std::invalid_argument("SaveStudy: frame_rate must be positive");
+  // The manifest, laid out for reading and diffing: one line per scene
+  // object and per trial.
+  auto str = [](const std::string& v) { return ordered_json(v).dump(); };
   std::vector<const Trial*> trials;
-  ordered_json participants = ordered_json::array();
-  for (const Participant& p : study.participants) {
-    ordered_json blocks = ordered_json::array();
-    for (const Block& b : p.blocks) {
-      ordered_json tj = ordered_json::array();
-      for (const Trial& t : b.trials) {
+  std::string m = "{\n";
+  m += fmt::format("  \"format\": \"{}\",\n", kFormatName);
+  m += fmt::format("  \"schema_version\": {},\n", kStudySchemaVersion);
+  m += fmt::format("  \"name\": {},\n", str(study.name));
+  m += fmt::format("  \"frame_rate\": {},\n", ordered_json(study.frame_rate).dump());
+  const ordered_json scene_json = ordered_json::parse(scene::SceneToJson(study.scene).dump());
+  m += "  \"scene\": {";
+  for (const auto& [key, value] : scene_json.items())
+    if (key != "objects") m += fmt::format("\"{}\": {}, ", key, value.dump());
+  m += "\"objects\": [";
+  const ordered_json& scene_objects = scene_json.at("objects");
+  for (std::size_t i = 0; i < scene_objects.size(); ++i)
+    m += (i ? ",\n    " : "\n    ") + scene_objects[i].dump();
+  m += "\n  ]},\n  \"participants\": [";
+  for (std::size_t p = 0; p < study.participants.size(); ++p) {
+    const Participant& part = study.participants[p];
+    m += fmt::format("{}\n    {{\"id\": {}, \"blocks\": [", p ? "," : "", str(part.id));
+    for (std::size_t bi = 0; bi < part.blocks.size(); ++bi) {
+      const Block& block = part.blocks[bi];
+      m += fmt::format("{}\n      {{\"type\": \"{}\", \"trials\": [", bi ? "," : "", ToString(block.type));
+      for (std::size_t ti = 0; ti < block.trials.size(); ++ti) {
+        const Trial& t = block.trials[ti];
         if (!UsableAsFileName(t.info.id))
           throw std::invalid_argument(
               fmt::format("SaveStudy: trial id '{}' cannot be used as a file name", t.info.id));
         const std::string base = "trials/" + t.info.id + "/";
-        tj.push_back(ordered_json{{"id", t.info.id},
-                                  {"index", t.info.index},
-                                  {"pick_target", t.info.pick_target},
-                                  {"place_target", t.info.place_target},
-                                  {"cue_color", t.info.cue_color},
-                                  {"start_time", t.time.empty() ? 0.0 : t.time.front()},
-                                  {"frames", t.FrameCount()},
-                                  {"streams",
-                                   {{"gaze", base + "gaze.csv"},
-                                    {"head", base + "head.csv"},
-                                    {"hands", base + "hands.csv"},
-                                    {"objects", base + "objects.csv"}}}});
+        const ordered_json tj{{"id", t.info.id},
+                              {"index", t.info.index},
+                              {"pick_target", t.info.pick_target},
+                              {"place_target", t.info.place_target},
+                              {"cue_color", t.info.cue_color},
+                              {"start_time", t.time.empty() ? 0.0 : t.time.front()},
+                              {"frames", t.FrameCount()},
+                              {"streams",
+                               {{"gaze", base + "gaze.csv"},
+                                {"head", base + "head.csv"},
+                                {"hands", base + "hands.csv"},
+                                {"objects", base + "objects.csv"}}}};
+        m += (ti ? ",\n        " : "\n        ") + tj.dump();
         trials.push_back(&t);
       }
-      blocks.push_back(ordered_json{{"type", std::string(ToString(b.type))}, {"trials", tj}});
+      m += "\n      ]}";
     }
-    participants.push_back(ordered_json{{"id", p.id}, {"blocks", blocks}});
+    m += "\n    ]}";
   }
-  const ordered_json manifest{{"format", kFormatName},
-                              {"schema_version", kStudySchemaVersion},
-                              {"name", study.name},
-                              {"frame_rate", study.frame_rate},
-                              {"scene", ordered_json::parse(scene::SceneToJson(study.scene).dump())},
-                              {"participants", participants}};
+  m += "\n  ]\n}\n";
 
   fs::create_directories(dir / "trials");
   std::vector<std::string> buffers(DefaultThreadCount());
@@ -675,7 +690,7 @@ void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
               });
   SaveLabels(labels, dir / kLabelsFileName);
   // Last, so that a reader never sees a manifest whose streams are not yet written.
-  WriteFileAtomically(dir / kManifestFileName, manifest.dump(1) + "\n");
+  WriteFileAtomically(dir / kManifestFileName, m);
 }
 
 Labels LoadLabels(const fs::path& path, const Study& study) {

@@ -639,12 +639,12 @@ TEST_F(StudyIoTest, RejectsManifestFieldOfTheWrongType) {
   SaveSmall();
   const fs::path f = dir_ / kManifestFileName;
   std::string text = ReadText(f);
-  const std::string key = "\"frames\": 40";
+  const std::string key = "\"frames\":40";
   const std::size_t at = text.find(key);
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, key.size(), "\"frames\": \"40\"");
+  text.replace(at, key.size(), "\"frames\":\"40\"");
   WriteText(f, text);
-  const TextPosition pos = PositionOfOffset(text, at + 10);
+  const TextPosition pos = PositionOfOffset(text, at + 9);
   ExpectLoadError(f, pos.line, pos.column,
                   {"participants[0].blocks[0].trials[0].frames", "expected an integer"});
 }
