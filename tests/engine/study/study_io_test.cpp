@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -723,6 +724,12 @@ TEST_F(LabelsIoTest, LoadLabelsAcceptsColumnsInAnyOrder) {
 // ---------------------------------------------------------------------------
 // Cell rules and helpers
 
+std::string Exponent(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9e", v);
+  return buf;
+}
+
 std::string Decimal(double v) {
   std::string s;
   AppendDecimal(s, v);
@@ -753,6 +760,44 @@ TEST(CsvCellsTest, NumberCellsFollowFromChars) {
   EXPECT_EQ(ParseNumberCell("inf", v), CellParse::kNotFinite);
   EXPECT_EQ(ParseNumberCell("1e999", v), CellParse::kNotFinite);
   EXPECT_EQ(TrimCell("  0.5\t"), "0.5");
+}
+
+// The parser's fast path (plain decimals) must give the very double
+// std::from_chars gives; cells it does not handle (exponents, '+', spaces,
+// long mantissas, words) go the general way. Both must agree.
+TEST(CsvCellsTest, FastAndGeneralPathsGiveTheDoublesOfFromChars) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> value(-50.0, 50.0);
+  const std::vector<ColumnSpec> layout = {{"t", CellKind::kTime}, {"v", CellKind::kNumber},
+                                          {"w", CellKind::kNumber}, {"f", CellKind::kBool}};
+  std::string text = "t,v,w,f\n";
+  std::vector<std::string> cells_v, cells_w;
+  for (int i = 0; i < 2000; ++i) {
+    std::string v, w;
+    AppendDecimal(v, value(rng));
+    switch (i % 5) {  // every fifth row has a cell only the general path reads
+      case 0: w = Exponent(value(rng)); break;
+      case 1: w = " " + v; break;
+      case 2: w = "+" + v; break;
+      case 3: w = "0.1234567890123456789"; break;
+      default: AppendDecimal(w, value(rng) * 1e-4); break;
+    }
+    cells_v.push_back(v);
+    cells_w.push_back(w);
+    text += std::to_string(i) + "," + v + "," + w + "," + (i % 2 ? (i % 3 ? "1" : "true") : "0") + "\n";
+  }
+  CsvTable table;
+  ParseCsv("mixed.csv", text, layout, -1, table);
+  ASSERT_EQ(table.rows, 2000u);
+  for (std::size_t i = 0; i < table.rows; ++i) {
+    double v = 0.0, w = 0.0;
+    ASSERT_EQ(ParseNumberCell(TrimCell(cells_v[i]), v), CellParse::kOk);
+    ASSERT_EQ(ParseNumberCell(TrimCell(cells_w[i]), w), CellParse::kOk) << cells_w[i];
+    EXPECT_EQ(table.values[i * 4 + 0], static_cast<double>(i));
+    EXPECT_EQ(table.values[i * 4 + 1], v) << cells_v[i];
+    EXPECT_EQ(table.values[i * 4 + 2], w) << cells_w[i];
+    EXPECT_EQ(table.values[i * 4 + 3], i % 2 ? 1.0 : 0.0);
+  }
 }
 
 TEST(JsonLocateTest, FindsNestedValuesAndTheDeepestExistingParent) {
