@@ -683,7 +683,9 @@ void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
   m += "\n  ]\n}\n";
 
   fs::create_directories(dir / "trials");
-  std::vector<std::string> buffers(DefaultThreadCount());
+  // Every file is fsynced (WriteFileAtomically): more writers than cores
+  // overlap the waits on the disk.
+  std::vector<std::string> buffers(std::max(DefaultThreadCount(), 8u));
   ParallelFor(trials.size(), static_cast<unsigned>(buffers.size()),
               [&](std::size_t i, unsigned worker) {
                 WriteTrial(*trials[i], dir / "trials" / trials[i]->info.id, buffers[worker]);

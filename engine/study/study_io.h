@@ -55,8 +55,10 @@ struct LoadOptions {
 /// if present, `labels.csv`). Streams are parsed in parallel over trials and
 /// aligned onto each trial's frame timeline as described above.
 ///
-/// Throws intentscope::InputError naming the file (path as given, relative
-/// to nothing), 1-based line and column and the field for: a missing or
+/// Throws intentscope::InputError naming the file (`dir` joined with the
+/// manifest's relative path), the 1-based line, the 1-based column (the CSV
+/// cell number; the character column in JSON; 0 = not applicable) and the
+/// field, for: a missing or
 /// unparsable manifest, an unknown schema version, a missing stream file,
 /// missing / unknown / duplicate columns, rows with fewer or more cells than
 /// the header, non-numeric cells, NaN/Inf anywhere except in the direction
