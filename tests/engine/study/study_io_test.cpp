@@ -369,6 +369,29 @@ TEST_F(StudyIoTest, SaveRejectsNonFiniteValues) {
   EXPECT_THROW(SaveStudy(s, {}, dir_), std::invalid_argument);
 }
 
+TEST_F(StudyIoTest, EmptyStudyRoundTrips) {
+  Study s;
+  s.name = "empty";
+  s.scene = PaperScene();
+  s.participants.push_back({"P01", {}});
+  SaveStudy(s, {}, dir_);
+  const LoadedStudy loaded = LoadStudy(dir_);
+  EXPECT_EQ(loaded.study.name, "empty");
+  ASSERT_EQ(loaded.study.participants.size(), 1u);
+  EXPECT_EQ(loaded.study.TrialCount(), 0u);
+  EXPECT_TRUE(loaded.labels.empty());
+}
+
+TEST_F(StudyIoTest, ObjectsStreamMayRecordNoObjectAndAcceptsSpacesAndABom) {
+  SaveSmall();
+  WriteText(TrialFile(kTrial, "objects"), "\xEF\xBB\xBFt\n0\n 0.1 \n");
+  const LoadedStudy loaded = LoadStudy(dir_);
+  const Trial& t = *loaded.study.FindTrial(kTrial);
+  EXPECT_TRUE(t.object_ids.empty());
+  EXPECT_TRUE(t.object_poses.empty());
+  EXPECT_EQ(t.FrameCount(), 40u);
+}
+
 // ---------------------------------------------------------------------------
 // Alignment of streams recorded at other rates
 
