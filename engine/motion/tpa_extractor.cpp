@@ -189,6 +189,20 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
     spline_var[j] = s * s;
   }
 
+  // The filter's covariance stays isotropic (P = P₂ ⊗ I₃) because its prior,
+  // Q and R are; then every D_B has a scalar closed form (one log, no
+  // factorization). Otherwise the general Cholesky form is used.
+  const ConstantVelocityKalman::Matrix6d& cov = filter_.covariance();
+  const double pp = cov(0, 0), pv = cov(0, 3), vv = cov(3, 3);
+  const double q_third = params_.kalman.acceleration_psd / 3.0;
+  const auto is_scalar_block = [&cov](int r, int c) {
+    const Eigen::Matrix3d block = cov.block<3, 3>(r, c);
+    const double scale = std::abs(block(0, 0)) + 1e-300;
+    return (block - block(0, 0) * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-12 * scale;
+  };
+  const bool isotropic = is_scalar_block(0, 0) && is_scalar_block(0, 3) && is_scalar_block(3, 0) &&
+                         is_scalar_block(3, 3);
+
   std::array<Eigen::Vector3d, kTpaPoints> points;
   std::array<Eigen::Vector3d, kTpaPoints> tangents;
   for (std::size_t t = 0; t < target_ids_.size(); ++t) {
@@ -230,16 +244,23 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
       double z = 0.0;
       for (int j = 0; j < kTpaPoints; ++j) {
         const double tau = horizon * (j + 1) / kTpaPoints;
-        const Eigen::Vector3d hand_mean = filter_.PredictedPosition(tau);
-        const Eigen::Matrix3d hand_cov = filter_.PredictedPositionCovariance(tau);
-        const Eigen::LLT<Eigen::Matrix3d> hand_llt(hand_cov);
-        const double hand_log_det = LogDetFromCholesky<3>(hand_llt);
-        const Eigen::Matrix3d spline_cov = spline_var[j] * Eigen::Matrix3d::Identity();
-        const double spline_log_det = 3.0 * std::log(spline_var[j]);
-        const double db = BhattacharyyaDistance<3>(hand_mean, hand_cov, hand_log_det, points[j], spline_cov,
-                                                   spline_log_det);
-        const double w = 2.0 - depart.dot(tangents[j]);
-        z += w * db;
+        const Eigen::Vector3d hand_mean = p + tau * v;
+        double db = 0.0;
+        if (isotropic) {
+          // Σ_h = s_h I, Σ_p = s_p I: D_B = |Δ|²/(8 s̄) + 3/2 ln(s̄ / √(s_h s_p)), s̄ = (s_h + s_p)/2.
+          const double s_h = pp + tau * (2.0 * pv + tau * vv) + q_third * tau * tau * tau;
+          const double s_p = spline_var[j];
+          const double s_mean = 0.5 * (s_h + s_p);
+          db = (hand_mean - points[j]).squaredNorm() / (8.0 * s_mean) +
+               0.75 * std::log(s_mean * s_mean / (s_h * s_p));
+        } else {
+          const Eigen::Matrix3d hand_cov = filter_.PredictedPositionCovariance(tau);
+          const double hand_log_det = LogDetFromCholesky<3>(Eigen::LLT<Eigen::Matrix3d>(hand_cov));
+          const Eigen::Matrix3d spline_cov = spline_var[j] * Eigen::Matrix3d::Identity();
+          db = BhattacharyyaDistance<3>(hand_mean, hand_cov, hand_log_det, points[j], spline_cov,
+                                        3.0 * std::log(spline_var[j]));
+        }
+        z += (2.0 - depart.dot(tangents[j])) * db;
       }
       if (z < best) {
         best = z;
@@ -248,6 +269,8 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
         path.horizon = horizon;
         path.segment = segment;
         path.spline = points;
+        path.tangent = tangents;
+        path.hand_direction = depart;
         for (int j = 0; j < kTpaPoints; ++j) {
           path.hand[j] = filter_.PredictedPosition(horizon * (j + 1) / kTpaPoints);
         }

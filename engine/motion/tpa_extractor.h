@@ -87,7 +87,9 @@ struct TpaTargetPath {
   double horizon = 0.0;                              ///< T, s
   CubicBezier3d segment;                             ///< the Hobby spline, m
   std::array<Eigen::Vector3d, kTpaPoints> spline;    ///< sample points j = 1..8
+  std::array<Eigen::Vector3d, kTpaPoints> tangent;   ///< unit spline tangents there
   std::array<Eigen::Vector3d, kTpaPoints> hand;      ///< predicted hand at τ_j
+  Eigen::Vector3d hand_direction = Eigen::Vector3d::Zero();  ///< v̂ (or the start tangent)
 };
 
 class TpaExtractor {

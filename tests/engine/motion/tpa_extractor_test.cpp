@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/input_error.h"
+#include "engine/motion/bhattacharyya.h"
 #include "engine/scene/scene_json.h"
 #include "tests/support/shared_data.h"
 
@@ -177,6 +178,36 @@ TEST(TpaExtractorTest, RejectsBadParameters) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "horizon_max");
+  }
+}
+
+TEST(TpaExtractorTest, DistancesEqualTheSpecFormulaWithTheGeneralBhattacharyya) {
+  // The extractor uses a scalar closed form while the filter covariance is
+  // isotropic; recompute z_o from the kept best paths with the general
+  // (Cholesky) D_B and the filter's full prediction covariance.
+  const scene::Scene s = DemoScene();
+  TpaExtractor tpa(s, Hand::kRight);
+  tpa.Reset();
+  const auto path = Reach(Eigen::Vector3d(0.25, 0.05, 0.2), Eigen::Vector3d(-0.1, 0.35, 0.25), 1.2);
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    tpa.Update(Frame(static_cast<double>(k) / 120.0, path[k]));
+    if (k % 20 != 5) continue;
+    for (std::size_t t = 0; t < tpa.target_count(); ++t) {
+      const TpaTargetPath& best = tpa.paths()[t];
+      ASSERT_TRUE(best.valid);
+      double z = 0.0;
+      for (int j = 0; j < kTpaPoints; ++j) {
+        const double tau = best.horizon * (j + 1) / kTpaPoints;
+        const double sigma = tpa.params().sigma_hand +
+                             (tpa.params().sigma_target - tpa.params().sigma_hand) * (j + 1) / kTpaPoints;
+        const double db = BhattacharyyaDistance<3>(tpa.filter().PredictedPosition(tau),
+                                                   tpa.filter().PredictedPositionCovariance(tau), best.spline[j],
+                                                   sigma * sigma * Eigen::Matrix3d::Identity());
+        z += (2.0 - best.hand_direction.dot(best.tangent[j])) * db;
+        EXPECT_NEAR((best.hand[j] - tpa.filter().PredictedPosition(tau)).norm(), 0.0, 1e-12);
+      }
+      EXPECT_NEAR(tpa.distances()[t], z, 1e-9 * (1.0 + z)) << "frame " << k << " target " << tpa.target_ids()[t];
+    }
   }
 }
 
