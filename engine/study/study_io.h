@@ -14,8 +14,9 @@
 // holding the previous sample. A frame before a stream's first sample or
 // after its last takes that first/last sample (clamping). An invalid gaze
 // sample never contributes to an interpolated direction: a frame whose
-// bracketing gaze samples are not both valid takes the previous sample
-// (hold), and is valid only if that sample is.
+// bracketing gaze samples are not both valid takes the previous sample's
+// direction (hold; the origin is still interpolated), and is valid only if
+// that sample is.
 //
 // Number formatting on save: every number with at most 6 decimals (1 µs,
 // 1 µm, 1e-6 for unit vector and quaternion components), trailing zeros
