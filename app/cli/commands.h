@@ -11,5 +11,6 @@ namespace intentscope::cli {
 
 void AddSceneCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
+void AddSplineCommand(CLI::App& app);
 
 }  // namespace intentscope::cli

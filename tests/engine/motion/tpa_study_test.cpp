@@ -5,7 +5,7 @@
 //
 // With INTENTSCOPE_TPA_CSV=<file> set, the TPA of every target over the
 // first right-hand trial's pick and place segments is also written there as
-// CSV (docs/figures/tpa_trial.csv; see docs/figures/README for the figure).
+// CSV (docs/figures/tpa_trial.csv; docs/figures/tpa_figure.py draws the figure).
 
 #include <algorithm>
 #include <cstdlib>
