@@ -64,7 +64,8 @@ ParticipantModel DrawParticipant(const SceneLayout& layout, std::uint64_t seed, 
   m.undershoot = rng.Uniform(0.04, 0.10);
   m.drift_sd_deg = rng.Uniform(0.08, 0.15);
   m.pursuit_lag = rng.Uniform(0.05, 0.09);
-  m.occluded_aim_bias = rng.Uniform(0.10, 0.40);
+  m.occluded_aim_bias = rng.Uniform(0.6, 0.85);
+  m.grasp_site_raise = rng.Uniform(0.0, 0.01);
 
   m.offset_deg = rng.Uniform(0.5, 1.1);
   m.offset_angle = rng.Uniform(0.0, 2.0 * M_PI);
@@ -84,11 +85,12 @@ ParticipantModel DrawParticipant(const SceneLayout& layout, std::uint64_t seed, 
   m.place_median = rng.Uniform(2.3, 2.5);
   m.left_slowdown = rng.Uniform(1.06, 1.14);
   m.onset_mean = rng.Uniform(0.28, 0.40);
-  m.path_wobble = {rng.Uniform(0.018, 0.03), rng.Uniform(0.008, 0.015)};
+  m.path_wobble = {rng.Uniform(0.035, 0.055), rng.Uniform(0.008, 0.015)};
 
   // Where this participant fixates each cylinder: the centre, pulled towards
   // the centroid of its visible part by occluded_aim_bias (amodal centre vs.
-  // visible centre of gravity; docs/SIMULATION.md).
+  // visible centre of gravity; docs/SIMULATION.md); on an unoccluded one,
+  // slightly above the centre, where the gripper will not cover it.
   for (std::size_t i = 0; i < layout.pickables.size(); ++i) {
     const PickableInfo& p = layout.pickables[i];
     const OcclusionStats occ = MeasureOcclusion(layout, i, m.eye);
@@ -96,7 +98,8 @@ ParticipantModel DrawParticipant(const SceneLayout& layout, std::uint64_t seed, 
         (occ.centre_direction + m.occluded_aim_bias * (occ.visible_direction - occ.centre_direction))
             .normalized();
     const double distance = (p.centre - m.eye).norm();
-    m.pickable_aim_offset.push_back(m.eye + aim * distance - p.centre);
+    m.pickable_aim_offset.push_back(m.eye + aim * distance - p.centre +
+                                    Eigen::Vector3d(0, 0, occ.hidden_fraction < 0.05 ? m.grasp_site_raise : 0.0));
   }
   return m;
 }

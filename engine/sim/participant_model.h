@@ -41,7 +41,10 @@ struct ParticipantModel {
   double pursuit_lag = 0.07;           ///< s, gaze behind a moving target
   /// Fraction (0 = centre, 1 = visible part's centroid) by which a fixation on
   /// a partly hidden cylinder aims at its visible part instead of its centre.
-  double occluded_aim_bias = 0.25;
+  double occluded_aim_bias = 0.6;
+  /// m above the centre at which an unoccluded cylinder is fixated (the part
+  /// the approaching gripper leaves visible).
+  double grasp_site_raise = 0.015;
   /// Per pickable (layout order): the point this participant fixates on it,
   /// as an offset from the cylinder's centre in world axes, m (zero for a
   /// fully visible cylinder; towards the visible part for a hidden one).

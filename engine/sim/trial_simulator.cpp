@@ -244,16 +244,19 @@ class TrialBuilder {
       const Vector3d horizontal(-s * std::sin(alpha), std::cos(alpha), 0.0);
       approach = horizontal + Vector3d(0, 0, -0.05);
       grasp = p.centre - 0.02 * horizontal +
-              Vector3d(rng_.Normal(0, 0.004), rng_.Normal(0, 0.004), rng_.Normal(0, 0.008));
-      pre = grasp - rng_.Uniform(0.08, 0.12) * horizontal + Vector3d(0, 0, rng_.Uniform(0.02, 0.05));
+              Vector3d(rng_.Normal(0, 0.004), rng_.Normal(0, 0.004), rng_.Normal(-0.015, 0.006));
+      pre = grasp - rng_.Uniform(0.08, 0.12) * horizontal + Vector3d(0, 0, rng_.Uniform(0.0, 0.03));
     }
     // Until late the path heads for a generic point in front of the rows on
-    // this hand's side, so the trajectory is compatible with several targets.
+    // this hand's side (low for a side grasp, above the front row for a grasp
+    // from above; out of the line of sight), so the trajectory is compatible
+    // with several targets.
     double front = kInf;
     for (const PickableInfo& q : layout_.pickables) front = std::min(front, q.centre.y() - q.radius);
     const Vector3d rest = rest_[Index(hand)];
-    const Vector3d generic(0.5 * (rest.x() + layout_.pickable_centroid.x()), front - 0.10,
-                           MaxPickableTop() + 0.08);
+    const Vector3d generic(0.7 * rest.x() + 0.3 * p.centre.x(), front - 0.10,
+                           p.top_grasp ? MaxPickableTop() + rng_.Uniform(0.09, 0.12)
+                                       : p.centre.z() + rng_.Uniform(0.06, 0.10));
     const double beta = rng_.Uniform(0.2, 0.45);
     Vector3d via = (1 - beta) * generic + beta * pre + WobbleVector(hand);
     if (p.top_grasp) via.z() = std::max(via.z(), MaxPickableTop() + 0.09);
