@@ -16,6 +16,8 @@ constexpr float kInfinity = std::numeric_limits<float>::infinity();
 // Direction components smaller than this are replaced by it in the slab test,
 // so that 1/d stays finite and (h − o)/d never becomes 0·∞ = NaN.
 constexpr float kTinyComponent = 1e-20f;
+// Mixed cells with more than one straight boundary are subdivided this often.
+constexpr int kMaxSubdivision = 3;
 
 inline float Guard(float d) { return std::abs(d) < kTinyComponent ? kTinyComponent : d; }
 
@@ -64,7 +66,7 @@ Eigen::Matrix3d TangentFrame(const Eigen::Vector3d& g) {
 }  // namespace
 
 AoiRenderer::AoiRenderer(const scene::Scene& scene, AoiOptions options)
-    : options_(options), pattern_(options.sigma, options.spokes, options.rings) {
+    : options_(options), pattern_(options.sigma, options.grid_cells) {
   if (options.refinement_steps < 0 || options.refinement_steps > 20) {
     throw InputError("<aoi options>", 0, 0, "refinement_steps",
                      "expected 0 to 20 bisection steps, got " +
@@ -98,6 +100,7 @@ AoiRenderer::AoiRenderer(const scene::Scene& scene, AoiOptions options)
   owner_.resize(pattern_.size());
   candidates_.reserve(n);
   object_mass_.resize(n);
+  crossing_.resize(static_cast<std::size_t>(2 * pattern_.cells() * (pattern_.cells() + 1)));
   mass_.resize(aoi_ids_.size());
   probability_.resize(aoi_ids_.size());
 }
@@ -133,7 +136,7 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
   const std::size_t n = pattern_.size();
   std::fill(depth_.begin(), depth_.end(), kInfinity);
   std::fill(owner_.begin(), owner_.end(), -1);
-  const double cap = pattern_.cap_angle();
+  const double reach = pattern_.theta().back();  // the grid's outermost ray
 
   // Candidates: objects whose bounding sphere meets the 3σ cone.
   candidates_.clear();
@@ -150,7 +153,7 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
       // direction, i.e. at angles [α − β, α + β] from the gaze.
       const double alpha = std::atan2(g.cross(to_centre).norm(), g.dot(to_centre));
       const double beta = std::asin(obj.bounding_radius / distance);
-      if (alpha - beta > cap) continue;
+      if (alpha - beta > reach) continue;
       c.theta_low = alpha - beta - 1e-9;
       c.theta_high = alpha + beta + 1e-9;
     }
@@ -165,33 +168,26 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
     if (first < last) Cast(c, first, last);
   }
 
-  // Integrate along each spoke, splitting cells at located boundaries.
   std::fill(object_mass_.begin(), object_mass_.end(), 0.0);
-  double miss = 0.0;
-  const std::size_t spokes = pattern_.spokes();
-  const std::size_t rings = pattern_.rings();
-  const double inv_spokes = 1.0 / static_cast<double>(spokes);
-  auto add = [&](std::int32_t owner, double mass) {
-    if (owner < 0) {
-      miss += mass;
-    } else {
-      object_mass_[static_cast<std::size_t>(owner)] += mass;
+  std::fill(crossing_.begin(), crossing_.end(), -1.0f);
+  miss_ = 0.0;
+  const int cells = pattern_.cells();
+  for (int r = 0; r < cells; ++r) {
+    for (int c = 0; c < cells; ++c) {
+      const double mass = pattern_.CellMass(r, c);
+      if (mass == 0.0) continue;
+      // Corners counter-clockwise from (r, c).
+      const std::int32_t owner[4] = {owner_[pattern_.Slot(r, c)], owner_[pattern_.Slot(r, c + 1)],
+                                     owner_[pattern_.Slot(r + 1, c + 1)],
+                                     owner_[pattern_.Slot(r + 1, c)]};
+      if (owner[0] == owner[1] && owner[1] == owner[2] && owner[2] == owner[3]) {
+        AddMass(owner[0], mass);
+      } else {
+        SplitCell(r, c, owner, mass);
+      }
     }
-  };
-  for (std::size_t j = 0; j < spokes; ++j) {
-    double start_mass = 0.0;
-    for (std::size_t k = 0; k + 1 < rings; ++k) {
-      const std::int32_t inner = owner_[k * spokes + j];
-      if (owner_[(k + 1) * spokes + j] == inner) continue;
-      const double split = options_.refinement_steps > 0
-                               ? SplitPoint(j, k, inner)
-                               : static_cast<double>(k + 1) * pattern_.ring_width();
-      const double split_mass = pattern_.MassWithin(split);
-      add(inner, (split_mass - start_mass) * inv_spokes);
-      start_mass = split_mass;
-    }
-    add(owner_[(rings - 1) * spokes + j], (pattern_.cap_mass() - start_mass) * inv_spokes);
   }
+  const double miss = miss_;
 
   double total = 0.0;
   double occluded = 0.0;
@@ -246,16 +242,23 @@ void AoiRenderer::Cast(const Candidate& candidate, std::size_t first, std::size_
   }
 }
 
-std::int32_t AoiRenderer::CastOne(double theta, std::size_t spoke) const {
-  const float px = static_cast<float>(std::sin(theta) * pattern_.cos_phi()[spoke]);
-  const float py = static_cast<float>(std::sin(theta) * pattern_.sin_phi()[spoke]);
-  const float pz = static_cast<float>(std::cos(theta));
+void AoiRenderer::AddMass(std::int32_t owner, double mass) {
+  if (owner < 0) {
+    miss_ += mass;
+  } else {
+    object_mass_[static_cast<std::size_t>(owner)] += mass;
+  }
+}
+
+std::int32_t AoiRenderer::CastOne(const Eigen::Vector2d& p) const {
+  const double theta = std::atan(p.norm());
+  const Eigen::Vector3f dir = Eigen::Vector3d(p.x(), p.y(), 1.0).normalized().cast<float>();
   float best = kInfinity;
   std::int32_t owner = -1;
   for (const Candidate& c : candidates_) {
     if (theta < c.theta_low || theta > c.theta_high) continue;
     const Object& object = objects_[static_cast<std::size_t>(c.object)];
-    const Eigen::Vector3f d = c.basis * Eigen::Vector3f(px, py, pz);
+    const Eigen::Vector3f d = c.basis * dir;
     const float t =
         object.exact_cylinder
             ? CylinderEntry(c.origin.x(), c.origin.y(), c.origin.z(),
@@ -272,20 +275,144 @@ std::int32_t AoiRenderer::CastOne(double theta, std::size_t spoke) const {
   return owner;
 }
 
-// The boundary on spoke j between ring k (first hit `inner_owner`) and ring
-// k + 1 (another first hit), by bisection on θ.
-double AoiRenderer::SplitPoint(std::size_t spoke, std::size_t ring, std::int32_t inner_owner) const {
-  double low = pattern_.ring_theta()[ring];
-  double high = pattern_.ring_theta()[ring + 1];
+double AoiRenderer::Crossing(int r0, int c0, int r1, int c1) {
+  const int cells = pattern_.cells();
+  // Horizontal edges first ((G+1) rows × G), then vertical ones (G rows × (G+1)).
+  const std::size_t edge = r1 == r0 ? static_cast<std::size_t>(r0 * cells + c0)
+                                    : static_cast<std::size_t>((cells + 1) * cells +
+                                                               r0 * (cells + 1) + c0);
+  if (crossing_[edge] >= 0.0f) return crossing_[edge];
+  const double t = Bisect(pattern_.Corner(r0, c0), pattern_.Corner(r1, c1),
+                         owner_[pattern_.Slot(r0, c0)]);
+  crossing_[edge] = static_cast<float>(t);
+  return t;
+}
+
+double AoiRenderer::Bisect(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
+                          std::int32_t base_owner) const {
+  double low = 0.0, high = 1.0;
   for (int step = 0; step < options_.refinement_steps; ++step) {
     const double mid = 0.5 * (low + high);
-    if (CastOne(mid, spoke) == inner_owner) {
+    if (CastOne(p0 + mid * (p1 - p0)) == base_owner) {
       low = mid;
     } else {
       high = mid;
     }
   }
   return 0.5 * (low + high);
+}
+
+// Marching squares on one grid cell with corners P0 = (r, c), P1 = (r, c+1),
+// P2 = (r+1, c+1), P3 = (r+1, c), counter-clockwise.
+void AoiRenderer::SplitCell(int row, int col, const std::int32_t (&owner)[4], double mass) {
+  const int rr[4] = {row, row, row + 1, row + 1};
+  const int cc[4] = {col, col + 1, col + 1, col};
+  Eigen::Vector2d corner[4];
+  for (int k = 0; k < 4; ++k) corner[k] = pattern_.Corner(rr[k], cc[k]);
+  SplitQuad(corner, owner, mass, 0, row, col);
+}
+
+// The boundary point on side k (corner k → k+1) of a quad. On grid cells
+// (row ≥ 0) crossings are shared with the neighbour cell and cached.
+Eigen::Vector2d AoiRenderer::SideCrossing(const Eigen::Vector2d (&corner)[4],
+                                          const std::int32_t (&owner)[4], int k, int row,
+                                          int col) {
+  const int k1 = (k + 1) % 4;
+  if (row < 0) return corner[k] + Bisect(corner[k], corner[k1], owner[k]) * (corner[k1] - corner[k]);
+  const int rr[4] = {row, row, row + 1, row + 1};
+  const int cc[4] = {col, col + 1, col + 1, col};
+  const int from = k < 2 ? k : k1;  // grid edges run right or up
+  const int to = k < 2 ? k1 : k;
+  const double t = Crossing(rr[from], cc[from], rr[to], cc[to]);
+  return corner[from] + t * (corner[to] - corner[from]);
+}
+
+void AoiRenderer::SplitQuad(const Eigen::Vector2d (&corner)[4], const std::int32_t (&owner)[4],
+                            double mass, int depth, int row, int col) {
+  if (owner[0] == owner[1] && owner[1] == owner[2] && owner[2] == owner[3]) {
+    AddMass(owner[0], mass);
+    return;
+  }
+  int changes = 0;
+  for (int k = 0; k < 4; ++k) changes += owner[k] != owner[(k + 1) % 4];
+  const std::int32_t a = owner[0];
+  std::int32_t b = a;
+  bool two_owners = true;
+  for (int k = 1; k < 4; ++k) {
+    if (owner[k] == a) continue;
+    if (b == a) b = owner[k];
+    two_owners = two_owners && owner[k] == b;
+  }
+  if (!two_owners || changes != 2) {
+    if (depth >= kMaxSubdivision) {
+      for (int k = 0; k < 4; ++k) AddMass(owner[k], 0.25 * mass);
+      return;
+    }
+    // Subdivide into 2 × 2 with five more rays; sub-cell masses ∝ area × density.
+    const Eigen::Vector2d mid[4] = {0.5 * (corner[0] + corner[1]), 0.5 * (corner[1] + corner[2]),
+                                    0.5 * (corner[2] + corner[3]), 0.5 * (corner[3] + corner[0])};
+    const Eigen::Vector2d centre = 0.25 * (corner[0] + corner[1] + corner[2] + corner[3]);
+    std::int32_t mid_owner[4];
+    for (int k = 0; k < 4; ++k) mid_owner[k] = CastOne(mid[k]);
+    const std::int32_t centre_owner = CastOne(centre);
+    Eigen::Vector2d sub[4][4];
+    std::int32_t sub_owner[4][4];
+    double weight[4];
+    double total = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      // Sub-cell k holds corner k, counter-clockwise.
+      const int prev = (k + 3) % 4;
+      const Eigen::Vector2d pts[4] = {corner[k], mid[k], centre, mid[prev]};
+      const std::int32_t own[4] = {owner[k], mid_owner[k], centre_owner, mid_owner[prev]};
+      for (int q = 0; q < 4; ++q) {
+        sub[k][(q + k) % 4] = pts[q];
+        sub_owner[k][(q + k) % 4] = own[q];
+      }
+      const Eigen::Vector2d c = 0.5 * (corner[k] + centre);
+      weight[k] = pattern_.Density(c.x(), c.y());
+      total += weight[k];
+    }
+    for (int k = 0; k < 4; ++k) {
+      const double sub_mass = total > 0.0 ? mass * weight[k] / total : 0.25 * mass;
+      SplitQuad(sub[k], sub_owner[k], sub_mass, depth + 1, -1, -1);
+    }
+    return;
+  }
+  // Two owners, each on a contiguous run of corners: one straight boundary.
+  // Area × density at the centroid of the part owned by `who` (≤ 6 vertices).
+  auto part_weight = [&](std::int32_t who, double* area_out) {
+    Eigen::Vector2d poly[8];
+    int n = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (owner[k] == who) poly[n++] = corner[k];
+      if (owner[k] != owner[(k + 1) % 4]) poly[n++] = SideCrossing(corner, owner, k, row, col);
+    }
+    double area2 = 0.0;
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d& p = poly[i];
+      const Eigen::Vector2d& q = poly[(i + 1) % n];
+      const double cross = p.x() * q.y() - q.x() * p.y();
+      area2 += cross;
+      centroid += cross * (p + q);
+    }
+    const double area = std::abs(0.5 * area2);
+    *area_out = area;
+    if (area <= 0.0) return 0.0;
+    centroid /= 3.0 * area2;
+    return area * pattern_.Density(centroid.x(), centroid.y());
+  };
+  double area_a = 0.0, area_b = 0.0;
+  const double wa = part_weight(a, &area_a);
+  const double wb = part_weight(b, &area_b);
+  double fraction = 0.5;
+  if (wa + wb > 0.0) {
+    fraction = wa / (wa + wb);
+  } else if (area_a + area_b > 0.0) {
+    fraction = area_a / (area_a + area_b);
+  }
+  AddMass(a, fraction * mass);
+  AddMass(b, (1.0 - fraction) * mass);
 }
 
 }  // namespace intentscope::gaze

@@ -5,20 +5,20 @@
 //
 // For a gaze ray from the eye e along unit direction g, the gaze is an
 // isotropic Gaussian over directions (σ = 1° by default, gaze_ray_pattern.h).
-// The renderer casts the pattern's rays (one per polar cell within 3σ of g)
-// from e; each ray's cell mass goes to the FIRST surface it hits among all
-// scene objects (AOIs and occluders such as the table) — a depth buffer.
-// Where two neighbouring rays of a spoke hit different surfaces, the
-// boundary between them is located by bisection along the spoke (a few more
-// rays) and the two cells' mass is split there exactly in θ (M(θ) is known),
-// so silhouette edges cost no more than the azimuthal (spoke) resolution.
-// Then
+// The renderer casts one ray through every corner of the pattern's grid of
+// G × G cells in the gaze's tangent plane (within 3σ); a ray's first hit among
+// ALL scene objects (AOIs and occluders such as the table) owns that corner —
+// a depth buffer. A cell whose four corners have one owner gives it its whole
+// mass (density × solid angle, precomputed). A cell with two owners is split
+// along the boundary: the crossing on each mixed cell side is located by
+// bisection (refinement_steps more rays), the boundary between the crossings
+// is taken straight (silhouette edges are straight in the gnomonic plane), and
+// the mass is shared by the two parts' area × density at their centroids. A
+// cell with three or more owners, or a checkerboard of two, is cut into 2 × 2
+// sub-cells (five more rays) and each treated the same way, three times at most;
+// then a quarter of the mass goes to each corner's owner. Then
 //
-//   mass(o)           = Σ mass of the spoke segments whose first hit is AOI o
-//                     ≈ ∫ over the visible part of o of the gaze density,
-//   P(AOI = o | g, e) = mass(o) / Σ_k mass(k),   or 0 for all o when no ray
-//                                                  hits an AOI.
-//
+//   mass(o)           ≈ ∫ over the visible part of o of the gaze density,
 // The AOI set, in this order (the order of every AOI vector): the scene's
 // pickables, then its placeables (each in scene order), then the left
 // gripper, then the right gripper (those the scene has). Occluders block but
@@ -58,9 +58,8 @@ enum class AoiShapes {
 
 struct AoiOptions {
   double sigma = std::numbers::pi / 180.0;  ///< gaze Gaussian σ, rad (1°)
-  int spokes = 48;           ///< azimuth wedges of the pattern (docs/AOI.md, accuracy table)
-  int rings = 16;            ///< radial cells per spoke within 3σ
-  int refinement_steps = 5;  ///< bisection steps per boundary (0: plain cell sums)
+  int grid_cells = 45;       ///< G: grid cells per side, (G+1)² rays (docs/AOI.md, accuracy)
+  int refinement_steps = 6;  ///< bisection steps per mixed cell side (0: midpoints)
   AoiShapes shapes = AoiShapes::kBoundingBoxes;
 };
 
@@ -120,9 +119,21 @@ class AoiRenderer {
   };
 
   void Cast(const Candidate& candidate, std::size_t first, std::size_t last);
-  /// Scene index of the first object hit along tangent direction (θ, spoke j), or −1.
-  std::int32_t CastOne(double theta, std::size_t spoke) const;
-  double SplitPoint(std::size_t spoke, std::size_t ring, std::int32_t inner_owner) const;
+  /// Scene index of the first object hit through tangent-plane point p, or −1.
+  std::int32_t CastOne(const Eigen::Vector2d& p) const;
+  /// Boundary on the grid edge from corner (r0, c0) to (r1, c1) (one step
+  /// right or up) as a fraction of the way, cached per frame.
+  double Crossing(int r0, int c0, int r1, int c1);
+  /// Fraction along p0 → p1 of the boundary of `base_owner` (owner at p0).
+  double Bisect(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, std::int32_t base_owner) const;
+  void SplitCell(int row, int col, const std::int32_t (&owner)[4], double mass);
+  /// Splits a quad's mass among its owners; (row, col) is its grid cell at
+  /// depth 0, (−1, −1) for sub-cells.
+  void SplitQuad(const Eigen::Vector2d (&corner)[4], const std::int32_t (&owner)[4], double mass,
+                 int depth, int row, int col);
+  Eigen::Vector2d SideCrossing(const Eigen::Vector2d (&corner)[4], const std::int32_t (&owner)[4],
+                               int k, int row, int col);
+  void AddMass(std::int32_t owner, double mass);
 
   AoiOptions options_;
   GaussianRayPattern pattern_;
@@ -135,6 +146,8 @@ class AoiRenderer {
   std::vector<std::int32_t> owner_;   ///< per ray: scene index of that hit, or −1
   std::vector<Candidate> candidates_;
   std::vector<double> object_mass_;  ///< per object
+  double miss_ = 0.0;
+  std::vector<float> crossing_;      ///< per grid edge: cached crossing, or −1
   std::vector<double> mass_;
   std::vector<double> probability_;
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -13,21 +14,18 @@ namespace intentscope::gaze {
 namespace {
 
 constexpr int kTableSteps = 16384;
+constexpr int kCellSubsamples = 16;
 
 }  // namespace
 
-GaussianRayPattern::GaussianRayPattern(double sigma, int spokes, int rings) : sigma_(sigma) {
-  if (!(sigma > 0.0) || !(sigma <= std::numbers::pi / 6.0)) {
+GaussianRayPattern::GaussianRayPattern(double sigma, int cells) : sigma_(sigma), cells_(cells) {
+  if (!(sigma > 0.0) || !(sigma <= std::numbers::pi / 12.0)) {
     throw InputError("<aoi options>", 0, 0, "sigma",
-                     fmt::format("expected a gaze σ in (0, π/6] rad, got {}", sigma));
+                     fmt::format("expected a gaze σ in (0, π/12] rad, got {}", sigma));
   }
-  if (spokes < 8) {
-    throw InputError("<aoi options>", 0, 0, "spokes",
-                     fmt::format("expected at least 8 spokes, got {}", spokes));
-  }
-  if (rings < 4) {
-    throw InputError("<aoi options>", 0, 0, "rings",
-                     fmt::format("expected at least 4 rings, got {}", rings));
+  if (cells < 4 || cells > 512) {
+    throw InputError("<aoi options>", 0, 0, "grid_cells",
+                     fmt::format("expected 4 to 512 grid cells per side, got {}", cells));
   }
   // G(θ) = ∫₀^θ exp(−t²/2σ²) sin t dt by Simpson's rule on each table
   // interval, up to θ_max = min(π, 10σ) (the tail beyond 10σ is below e^-50).
@@ -42,29 +40,62 @@ GaussianRayPattern::GaussianRayPattern(double sigma, int spokes, int rings) : si
     mass_table_[k + 1] = mass_table_[k] + table_step_ / 6.0 * (f(a) + 4.0 * f(0.5 * (a + b)) + f(b));
   }
   const double total = mass_table_.back();  // Z / 2π
+  inv_z_ = 1.0 / (2.0 * std::numbers::pi * total);
   for (double& m : mass_table_) m /= total;
-  cap_mass_ = MassWithin(cap_angle());
 
-  const auto s = static_cast<std::size_t>(spokes);
-  const auto r = static_cast<std::size_t>(rings);
-  const double width = cap_angle() / static_cast<double>(r);
-  for (std::size_t j = 0; j < s; ++j) {
-    const double phi = (static_cast<double>(j) + 0.5) * 2.0 * std::numbers::pi / static_cast<double>(s);
-    cos_phi_.push_back(std::cos(phi));
-    sin_phi_.push_back(std::sin(phi));
-  }
-  for (std::size_t k = 0; k < r; ++k) {
-    const double theta = (static_cast<double>(k) + 0.5) * width;
-    ring_theta_.push_back(theta);
-    cell_mass_.push_back((MassWithin((static_cast<double>(k) + 1.0) * width) -
-                          MassWithin(static_cast<double>(k) * width)) /
-                         static_cast<double>(s));
-    for (std::size_t j = 0; j < s; ++j) {
-      x_.push_back(static_cast<float>(std::sin(theta) * cos_phi_[j]));
-      y_.push_back(static_cast<float>(std::sin(theta) * sin_phi_[j]));
-      z_.push_back(static_cast<float>(std::cos(theta)));
+  half_width_ = std::tan(cap_angle());
+  cell_size_ = 2.0 * half_width_ / cells_;
+  const int corners_per_side = cells_ + 1;
+  const auto corner_count = static_cast<std::size_t>(corners_per_side * corners_per_side);
+  std::vector<double> corner_theta(corner_count);
+  for (int r = 0; r < corners_per_side; ++r) {
+    for (int c = 0; c < corners_per_side; ++c) {
+      corner_theta[r * corners_per_side + c] = std::atan(Corner(r, c).norm());
     }
   }
+  std::vector<std::int32_t> order(corner_count);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::int32_t a, std::int32_t b) { return corner_theta[a] < corner_theta[b]; });
+  slot_.resize(corner_count);
+  for (std::size_t i = 0; i < corner_count; ++i) {
+    const std::int32_t corner = order[i];
+    slot_[corner] = static_cast<std::int32_t>(i);
+    const Eigen::Vector2d p = Corner(corner / corners_per_side, corner % corners_per_side);
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), 1.0).normalized();
+    theta_.push_back(corner_theta[corner]);
+    x_.push_back(static_cast<float>(d.x()));
+    y_.push_back(static_cast<float>(d.y()));
+    z_.push_back(static_cast<float>(d.z()));
+  }
+
+  cell_mass_.assign(static_cast<std::size_t>(cells_ * cells_), 0.0);
+  const double sub = cell_size_ / kCellSubsamples;
+  for (int r = 0; r < cells_; ++r) {
+    for (int c = 0; c < cells_; ++c) {
+      const Eigen::Vector2d p0 = Corner(r, c);
+      double m = 0.0;
+      for (int a = 0; a < kCellSubsamples; ++a) {
+        for (int b = 0; b < kCellSubsamples; ++b) {
+          m += Density(p0.x() + (b + 0.5) * sub, p0.y() + (a + 0.5) * sub);
+        }
+      }
+      cell_mass_[r * cells_ + c] = m * sub * sub;
+      cap_mass_ += m * sub * sub;
+    }
+  }
+}
+
+Eigen::Vector2d GaussianRayPattern::Corner(int row, int col) const {
+  return {-half_width_ + col * cell_size_, -half_width_ + row * cell_size_};
+}
+
+double GaussianRayPattern::Density(double x, double y) const {
+  const double r2 = x * x + y * y;
+  const double theta = std::atan(std::sqrt(r2));
+  if (theta > cap_angle()) return 0.0;
+  const double jacobian = 1.0 / ((1.0 + r2) * std::sqrt(1.0 + r2));
+  return std::exp(-theta * theta / (2.0 * sigma_ * sigma_)) * inv_z_ * jacobian;
 }
 
 double GaussianRayPattern::MassWithin(double theta) const {
@@ -77,10 +108,8 @@ double GaussianRayPattern::MassWithin(double theta) const {
 }
 
 std::size_t GaussianRayPattern::FirstRayAtOrBeyond(double theta) const {
-  // Ring k is reached when θ_k ≥ theta.
-  const auto k = static_cast<std::size_t>(
-      std::lower_bound(ring_theta_.begin(), ring_theta_.end(), theta) - ring_theta_.begin());
-  return k * spokes();
+  return static_cast<std::size_t>(std::lower_bound(theta_.begin(), theta_.end(), theta) -
+                                  theta_.begin());
 }
 
 }  // namespace intentscope::gaze
