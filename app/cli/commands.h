@@ -12,5 +12,6 @@ namespace intentscope::cli {
 void AddSceneCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
 void AddSplineCommand(CLI::App& app);
+void AddSimulateCommand(CLI::App& app);
 
 }  // namespace intentscope::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   intentscope::cli::AddSceneCommand(app);
   intentscope::cli::AddInfoCommand(app);
   intentscope::cli::AddSplineCommand(app);
+  intentscope::cli::AddSimulateCommand(app);
 
   try {
     app.parse(argc, argv);
