@@ -11,6 +11,7 @@ namespace intentscope::cli {
 
 void AddSceneCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
+void AddFeaturesCommand(CLI::App& app);
 void AddSplineCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 

@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
 
   intentscope::cli::AddSceneCommand(app);
   intentscope::cli::AddInfoCommand(app);
+  intentscope::cli::AddFeaturesCommand(app);
   intentscope::cli::AddSplineCommand(app);
   intentscope::cli::AddSimulateCommand(app);
 
