@@ -121,7 +121,10 @@ class TpaExtractor {
   std::span<const double> distances() const { return z_; }
   bool has_prediction() const { return has_prediction_; }
   const ConstantVelocityKalman& filter() const { return filter_; }
-  /// Best approach per target in the last frame (valid only with a prediction).
+  /// Best approach per target in the last frame (valid only with a prediction),
+  /// for the 3D view: the spline to every target (`spline`, `segment`) and the
+  /// Kalman-predicted hand path over that target's horizon (`hand`); the
+  /// leading target's `hand` is "the" predicted hand path.
   std::span<const TpaTargetPath> paths() const { return paths_; }
 
  private:
