@@ -19,7 +19,7 @@ constexpr float kTinyComponent = 1e-20f;
 // Mixed cells with more than one straight boundary are subdivided this often.
 constexpr int kMaxSubdivision = 3;
 
-inline float Guard(float d) { return std::abs(d) < kTinyComponent ? kTinyComponent : d; }
+inline float Guard(float d) { return std::copysign(std::max(std::abs(d), kTinyComponent), d); }
 
 // Entry distance t > 0 of the ray o + t d into the local box [−h, h]³ (slab
 // test), or +∞ when it misses or starts inside.
@@ -31,7 +31,8 @@ inline float BoxEntry(float ox, float oy, float oz, float dx, float dy, float dz
   const float tz1 = (-hz - oz) * iz, tz2 = (hz - oz) * iz;
   const float near = std::max(std::max(std::min(tx1, tx2), std::min(ty1, ty2)), std::min(tz1, tz2));
   const float far = std::min(std::min(std::max(tx1, tx2), std::max(ty1, ty2)), std::max(tz1, tz2));
-  return near <= far && near > 0.0f ? near : kInfinity;
+  const bool hit = (near <= far) & (near > 0.0f);  // no short-circuit: keeps the loop vectorizable
+  return hit ? near : kInfinity;
 }
 
 // Entry distance into the local cylinder x² + y² ≤ r², |z| ≤ h: the z slab
@@ -48,7 +49,8 @@ inline float CylinderEntry(float ox, float oy, float oz, float c, float dx, floa
   const float t1 = (-b - root) / a, t2 = (-b + root) / a;
   const float near = std::max(std::min(tz1, tz2), t1);
   const float far = std::min(std::max(tz1, tz2), t2);
-  return disc >= 0.0f && near <= far && near > 0.0f ? near : kInfinity;
+  const bool hit = (disc >= 0.0f) & (near <= far) & (near > 0.0f);
+  return hit ? near : kInfinity;
 }
 
 // A tangent frame (u, v, g) with u × v = g, continuous in g except near ±z.
@@ -65,6 +67,12 @@ Eigen::Matrix3d TangentFrame(const Eigen::Vector3d& g) {
 
 }  // namespace
 
+// Within one cell only density ratios matter; the planar Gaussian in the
+// tangent plane matches p(θ) J to 1e-3 relative within 3σ = 3° and costs one exp.
+double AoiRenderer::RelativeDensity(const Eigen::Vector2d& p) const {
+  return std::exp(-p.squaredNorm() * inv_two_sigma2_);
+}
+
 AoiRenderer::AoiRenderer(const scene::Scene& scene, AoiOptions options)
     : options_(options), pattern_(options.sigma, options.grid_cells) {
   if (options.refinement_steps < 0 || options.refinement_steps > 20) {
@@ -72,6 +80,7 @@ AoiRenderer::AoiRenderer(const scene::Scene& scene, AoiOptions options)
                      "expected 0 to 20 bisection steps, got " +
                          std::to_string(options.refinement_steps));
   }
+  inv_two_sigma2_ = 1.0 / (2.0 * options.sigma * options.sigma);
   const std::size_t n = scene.size();
   objects_.resize(n);
   initial_poses_.resize(n);
@@ -133,7 +142,6 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
   }
   const Eigen::Vector3d g = gaze / length;
   const Eigen::Matrix3d frame = TangentFrame(g);
-  const std::size_t n = pattern_.size();
   std::fill(depth_.begin(), depth_.end(), kInfinity);
   std::fill(owner_.begin(), owner_.end(), -1);
   const double reach = pattern_.theta().back();  // the grid's outermost ray
@@ -144,28 +152,65 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
     const Object& obj = objects_[j];
     const Eigen::Vector3d to_centre = obj.position - eye;
     const double distance = to_centre.norm();
-    Candidate c;
-    c.object = static_cast<std::int32_t>(j);
-    c.theta_low = 0.0;
-    c.theta_high = std::numeric_limits<double>::infinity();
     if (distance > obj.bounding_radius) {
       // Rays that can touch the bounding sphere lie within β of its centre's
       // direction, i.e. at angles [α − β, α + β] from the gaze.
       const double alpha = std::atan2(g.cross(to_centre).norm(), g.dot(to_centre));
       const double beta = std::asin(obj.bounding_radius / distance);
       if (alpha - beta > reach) continue;
-      c.theta_low = alpha - beta - 1e-9;
-      c.theta_high = alpha + beta + 1e-9;
     }
+    Candidate c;
+    c.object = static_cast<std::int32_t>(j);
+    // The projection of the box lies in the rectangle of its 8 corners'
+    // projections (when all are in front of the eye); else use the whole grid.
+    const double big = 2.0 * pattern_.half_width();
+    c.x0 = c.y0 = big;
+    c.x1 = c.y1 = -big;
+    bool in_front = true;
+    for (int k = 0; k < 8 && in_front; ++k) {
+      const Eigen::Vector3d local((k & 1 ? 1.0 : -1.0) * obj.half_extents.x(),
+                                  (k & 2 ? 1.0 : -1.0) * obj.half_extents.y(),
+                                  (k & 4 ? 1.0 : -1.0) * obj.half_extents.z());
+      const Eigen::Vector3d q =
+          frame.transpose() * (to_centre + obj.world_from_object_rotation * local);
+      if (q.z() <= 1e-9) {
+        in_front = false;
+        break;
+      }
+      c.x0 = std::min(c.x0, q.x() / q.z());
+      c.x1 = std::max(c.x1, q.x() / q.z());
+      c.y0 = std::min(c.y0, q.y() / q.z());
+      c.y1 = std::max(c.y1, q.y() / q.z());
+    }
+    if (!in_front) {
+      c.x0 = c.y0 = -big;
+      c.x1 = c.y1 = big;
+    }
+    constexpr double kMargin = 1e-6;
+    c.x0 -= kMargin;
+    c.y0 -= kMargin;
+    c.x1 += kMargin;
+    c.y1 += kMargin;
+    const double lo = -pattern_.half_width();
+    const double h = pattern_.cell_size();
+    const int cells = pattern_.cells();
+    c.c0 = std::max(0, static_cast<int>(std::ceil((c.x0 - lo) / h)));
+    c.c1 = std::min(cells, static_cast<int>(std::floor((std::min(c.x1, big) - lo) / h)));
+    c.r0 = std::max(0, static_cast<int>(std::ceil((c.y0 - lo) / h)));
+    c.r1 = std::min(cells, static_cast<int>(std::floor((std::min(c.y1, big) - lo) / h)));
+    if (c.x1 < lo || c.y1 < lo || c.x0 > -lo || c.y0 > -lo) continue;
     const Eigen::Matrix3d rt = obj.world_from_object_rotation.transpose();
     c.origin = (rt * (eye - obj.position)).cast<float>();
     c.basis = (rt * frame).cast<float>();
     candidates_.push_back(c);
   }
+  const std::size_t stride = static_cast<std::size_t>(pattern_.cells() + 1);
   for (const Candidate& c : candidates_) {
-    const std::size_t first = pattern_.FirstRayAtOrBeyond(c.theta_low);
-    const std::size_t last = std::min(n, pattern_.FirstRayAtOrBeyond(c.theta_high));
-    if (first < last) Cast(c, first, last);
+    if (c.c0 > c.c1) continue;
+    for (int r = c.r0; r <= c.r1; ++r) {
+      const std::size_t row = static_cast<std::size_t>(r) * stride;
+      Cast(c, row + static_cast<std::size_t>(c.c0), row + static_cast<std::size_t>(c.c1) + 1);
+    }
   }
 
   std::fill(object_mass_.begin(), object_mass_.end(), 0.0);
@@ -227,8 +272,8 @@ void AoiRenderer::Cast(const Candidate& candidate, std::size_t first, std::size_
                                     b10 * px[i] + b11 * py[i] + b12 * pz[i],
                                     b20 * px[i] + b21 * py[i] + b22 * pz[i], hz);
       const bool hit = t < depth[i];
-      depth[i] = hit ? t : depth[i];
       owner[i] = hit ? id : owner[i];
+      depth[i] = std::min(t, depth[i]);
     }
   } else {
     for (std::size_t i = first; i < last; ++i) {
@@ -236,8 +281,8 @@ void AoiRenderer::Cast(const Candidate& candidate, std::size_t first, std::size_
                                b10 * px[i] + b11 * py[i] + b12 * pz[i],
                                b20 * px[i] + b21 * py[i] + b22 * pz[i], hx, hy, hz);
       const bool hit = t < depth[i];
-      depth[i] = hit ? t : depth[i];
       owner[i] = hit ? id : owner[i];
+      depth[i] = std::min(t, depth[i]);
     }
   }
 }
@@ -251,12 +296,11 @@ void AoiRenderer::AddMass(std::int32_t owner, double mass) {
 }
 
 std::int32_t AoiRenderer::CastOne(const Eigen::Vector2d& p) const {
-  const double theta = std::atan(p.norm());
   const Eigen::Vector3f dir = Eigen::Vector3d(p.x(), p.y(), 1.0).normalized().cast<float>();
   float best = kInfinity;
   std::int32_t owner = -1;
   for (const Candidate& c : candidates_) {
-    if (theta < c.theta_low || theta > c.theta_high) continue;
+    if (p.x() < c.x0 || p.x() > c.x1 || p.y() < c.y0 || p.y() > c.y1) continue;
     const Object& object = objects_[static_cast<std::size_t>(c.object)];
     const Eigen::Vector3f d = c.basis * dir;
     const float t =
@@ -369,7 +413,7 @@ void AoiRenderer::SplitQuad(const Eigen::Vector2d (&corner)[4], const std::int32
         sub_owner[k][(q + k) % 4] = own[q];
       }
       const Eigen::Vector2d c = 0.5 * (corner[k] + centre);
-      weight[k] = pattern_.Density(c.x(), c.y());
+      weight[k] = RelativeDensity(c);
       total += weight[k];
     }
     for (int k = 0; k < 4; ++k) {
@@ -400,7 +444,7 @@ void AoiRenderer::SplitQuad(const Eigen::Vector2d (&corner)[4], const std::int32
     *area_out = area;
     if (area <= 0.0) return 0.0;
     centroid /= 3.0 * area2;
-    return area * pattern_.Density(centroid.x(), centroid.y());
+    return area * RelativeDensity(centroid);
   };
   double area_a = 0.0, area_b = 0.0;
   const double wa = part_weight(a, &area_a);

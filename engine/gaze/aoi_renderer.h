@@ -31,9 +31,9 @@
 // (the held cylinder, the grippers); trial_poses.h does that from a recording.
 //
 // Cost: no allocation in SetPose/Render (all scratch is sized in the
-// constructor). An object is tested only against the rays that can reach its
-// bounding sphere (rays are sorted by angle from the gaze). One renderer is
-// not thread-safe; use one per worker thread.
+// constructor). An object is tested only against the rays inside the
+// rectangle that bounds its box's projection on the tangent plane. One
+// renderer is not thread-safe; use one per worker thread.
 
 #include <cstddef>
 #include <cstdint>
@@ -115,7 +115,10 @@ class AoiRenderer {
     std::int32_t object = 0;
     Eigen::Vector3f origin;  ///< eye, object-local
     Eigen::Matrix3f basis;   ///< object_from_tangent-frame rotation
-    double theta_low = 0.0, theta_high = 0.0;  ///< θ range of rays that can reach it
+    /// Grid corners [r0, r1] × [c0, c1] inside the projected bounding box
+    /// (tangent-plane rectangle [x0, x1] × [y0, y1]); empty when r0 > r1.
+    int r0 = 0, r1 = -1, c0 = 0, c1 = -1;
+    double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
   };
 
   void Cast(const Candidate& candidate, std::size_t first, std::size_t last);
@@ -134,6 +137,8 @@ class AoiRenderer {
   Eigen::Vector2d SideCrossing(const Eigen::Vector2d (&corner)[4], const std::int32_t (&owner)[4],
                                int k, int row, int col);
   void AddMass(std::int32_t owner, double mass);
+  /// Density ratio weight for splitting a cell (planar Gaussian, exact to ~1e-3 within 3σ).
+  double RelativeDensity(const Eigen::Vector2d& p) const;
 
   AoiOptions options_;
   GaussianRayPattern pattern_;
@@ -147,6 +152,7 @@ class AoiRenderer {
   std::vector<Candidate> candidates_;
   std::vector<double> object_mass_;  ///< per object
   double miss_ = 0.0;
+  double inv_two_sigma2_ = 0.0;
   std::vector<float> crossing_;      ///< per grid edge: cached crossing, or −1
   std::vector<double> mass_;
   std::vector<double> probability_;

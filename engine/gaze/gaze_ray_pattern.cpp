@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <numeric>
 
 #include <fmt/format.h>
 
@@ -46,27 +45,15 @@ GaussianRayPattern::GaussianRayPattern(double sigma, int cells) : sigma_(sigma),
   half_width_ = std::tan(cap_angle());
   cell_size_ = 2.0 * half_width_ / cells_;
   const int corners_per_side = cells_ + 1;
-  const auto corner_count = static_cast<std::size_t>(corners_per_side * corners_per_side);
-  std::vector<double> corner_theta(corner_count);
   for (int r = 0; r < corners_per_side; ++r) {
     for (int c = 0; c < corners_per_side; ++c) {
-      corner_theta[r * corners_per_side + c] = std::atan(Corner(r, c).norm());
+      const Eigen::Vector2d p = Corner(r, c);
+      const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), 1.0).normalized();
+      theta_.push_back(std::atan(p.norm()));
+      x_.push_back(static_cast<float>(d.x()));
+      y_.push_back(static_cast<float>(d.y()));
+      z_.push_back(static_cast<float>(d.z()));
     }
-  }
-  std::vector<std::int32_t> order(corner_count);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::int32_t a, std::int32_t b) { return corner_theta[a] < corner_theta[b]; });
-  slot_.resize(corner_count);
-  for (std::size_t i = 0; i < corner_count; ++i) {
-    const std::int32_t corner = order[i];
-    slot_[corner] = static_cast<std::int32_t>(i);
-    const Eigen::Vector2d p = Corner(corner / corners_per_side, corner % corners_per_side);
-    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), 1.0).normalized();
-    theta_.push_back(corner_theta[corner]);
-    x_.push_back(static_cast<float>(d.x()));
-    y_.push_back(static_cast<float>(d.y()));
-    z_.push_back(static_cast<float>(d.z()));
   }
 
   cell_mass_.assign(static_cast<std::size_t>(cells_ * cells_), 0.0);
@@ -105,11 +92,6 @@ double GaussianRayPattern::MassWithin(double theta) const {
   const auto k = static_cast<std::size_t>(u);
   const double frac = u - static_cast<double>(k);
   return mass_table_[k] + frac * (mass_table_[k + 1] - mass_table_[k]);
-}
-
-std::size_t GaussianRayPattern::FirstRayAtOrBeyond(double theta) const {
-  return static_cast<std::size_t>(std::lower_bound(theta_.begin(), theta_.end(), theta) -
-                                  theta_.begin());
 }
 
 }  // namespace intentscope::gaze

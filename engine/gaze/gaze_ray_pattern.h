@@ -23,9 +23,9 @@
 // i.e. density × solid angle, integrated at construction on 16 × 16 points
 // per cell. The cell masses sum to cap_mass() ≈ M(3σ) ≈ 0.9889.
 //
-// Rays are stored sorted by θ (a permutation of the corners), so the rays
-// that can reach an object seen at angle ≥ α off the gaze are a suffix and
-// those within [α − β, α + β] a contiguous range (FirstRayAtOrBeyond).
+// Rays are stored row-major by corner (ray r·(G+1) + c is corner (r, c)), so
+// the rays inside an object's projected bounding rectangle are a few
+// contiguous runs.
 
 #include <cstddef>
 #include <cstdint>
@@ -47,13 +47,16 @@ class GaussianRayPattern {
   double cell_size() const { return cell_size_; }    ///< h, tangent-plane units
   std::size_t size() const { return x_.size(); }     ///< (G+1)² rays
 
-  /// Tangent-frame unit direction of ray i (θ-sorted), SoA, float for the vector loop.
+  /// Tangent-frame unit direction of ray i, SoA, float for the vector loop.
   const std::vector<float>& x() const { return x_; }
   const std::vector<float>& y() const { return y_; }
   const std::vector<float>& z() const { return z_; }
-  const std::vector<double>& theta() const { return theta_; }  ///< non-decreasing
+  const std::vector<double>& theta() const { return theta_; }  ///< θ of ray i, rad
   /// Ray index of grid corner (row, col), rows along y, both in [0, G].
-  std::int32_t Slot(int row, int col) const { return slot_[row * (cells_ + 1) + col]; }
+  std::int32_t Slot(int row, int col) const { return row * (cells_ + 1) + col; }
+  /// Tangent-plane coordinate of grid line k (column k in x, row k in y).
+  double GridLine(int k) const { return -half_width_ + k * cell_size_; }
+  double half_width() const { return half_width_; }  ///< L = tan 3σ
   /// Tangent-plane point of grid corner (row, col).
   Eigen::Vector2d Corner(int row, int col) const;
   /// Mass of cell (row, col), both in [0, G): corners (row..row+1, col..col+1).
@@ -63,8 +66,6 @@ class GaussianRayPattern {
   double Density(double x, double y) const;
   /// Gaussian mass within angle `theta` (rad) of the gaze, in [0, 1].
   double MassWithin(double theta) const;
-  /// Index of the first ray with θ ≥ theta (size() when none).
-  std::size_t FirstRayAtOrBeyond(double theta) const;
 
  private:
   double sigma_;
@@ -76,7 +77,6 @@ class GaussianRayPattern {
   double table_step_ = 0.0;  // M(θ) on a uniform grid over [0, min(π, 10σ)]
   std::vector<double> mass_table_;
   std::vector<double> cell_mass_;
-  std::vector<std::int32_t> slot_;
   std::vector<double> theta_;
   std::vector<float> x_, y_, z_;
 };

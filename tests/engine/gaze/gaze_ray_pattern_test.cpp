@@ -34,19 +34,23 @@ TEST(GaussianRayPatternTest, CellMassesIntegrateTheGaussianOverTheCap) {
   EXPECT_EQ(pattern.CellMass(0, 0), 0.0);  // a corner cell lies beyond 3σ
 }
 
-TEST(GaussianRayPatternTest, RaysAreUnitAndSortedByAngle) {
+TEST(GaussianRayPatternTest, RaysGoThroughTheGridCorners) {
   const GaussianRayPattern pattern(kDeg, 20);
   ASSERT_EQ(pattern.size(), 21u * 21u);
-  for (std::size_t i = 0; i < pattern.size(); ++i) {
-    const double x = pattern.x()[i], y = pattern.y()[i], z = pattern.z()[i];
-    EXPECT_NEAR(x * x + y * y + z * z, 1.0, 1e-6);
-    EXPECT_NEAR(std::atan2(std::hypot(x, y), z), pattern.theta()[i], 1e-6);
-    if (i > 0) {
-      EXPECT_GE(pattern.theta()[i], pattern.theta()[i - 1]);
+  for (int r = 0; r <= 20; ++r) {
+    for (int c = 0; c <= 20; ++c) {
+      const auto i = static_cast<std::size_t>(pattern.Slot(r, c));
+      const double x = pattern.x()[i], y = pattern.y()[i], z = pattern.z()[i];
+      EXPECT_NEAR(x * x + y * y + z * z, 1.0, 1e-6);
+      // Gnomonic: the direction's tangent-plane point is the corner.
+      EXPECT_NEAR(x / z, pattern.Corner(r, c).x(), 1e-6);
+      EXPECT_NEAR(y / z, pattern.Corner(r, c).y(), 1e-6);
+      EXPECT_NEAR(pattern.theta()[i], std::atan(pattern.Corner(r, c).norm()), 1e-12);
     }
   }
-  // The centre corner (10, 10) is the gaze itself.
+  // The centre corner (10, 10) is the gaze itself; the grid reaches 3σ on its axes.
   EXPECT_NEAR(pattern.theta()[static_cast<std::size_t>(pattern.Slot(10, 10))], 0.0, 1e-12);
+  EXPECT_NEAR(pattern.theta()[static_cast<std::size_t>(pattern.Slot(10, 20))], 3.0 * kDeg, 1e-12);
 }
 
 TEST(GaussianRayPatternTest, RejectsBadParametersNamingTheField) {
