@@ -10,6 +10,7 @@
 namespace intentscope::cli {
 
 void AddSceneCommand(CLI::App& app);
+void AddHmmCommand(CLI::App& app);
 void AddInfoCommand(CLI::App& app);
 void AddFeaturesCommand(CLI::App& app);
 void AddSplineCommand(CLI::App& app);

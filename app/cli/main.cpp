@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   intentscope::cli::AddSceneCommand(app);
+  intentscope::cli::AddHmmCommand(app);
   intentscope::cli::AddInfoCommand(app);
   intentscope::cli::AddFeaturesCommand(app);
   intentscope::cli::AddSplineCommand(app);

@@ -13,6 +13,7 @@
 
 #include "engine/common/parallel_for.h"
 #include "engine/hmm/kmeans.h"
+#include "engine/hmm/vector_exp.h"
 
 namespace intentscope::hmm {
 
@@ -205,9 +206,51 @@ struct HmmInternals {
     }
   }
 
+  // The same for a compile-time D (full covariances): the substitution is
+  // unrolled completely, so y_0..y_{D−1} live in registers and the loop over
+  // samples carries no memory traffic but the D inputs and one output; GCC
+  // vectorises that loop (two samples per SSE2 register).
+  template <int D>
+  static void EmissionsFixed(const GaussianHmm& m, const double* x, Index ld, Index B, double* out,
+                             Index ldo) {
+    for (int k = 0; k < m.n_components_; ++k) {
+      const double* L = m.chol_.data() + static_cast<Index>(k) * D * D;
+      double l[D][D], mu[D], inv[D];
+      for (int i = 0; i < D; ++i) {
+        mu[i] = m.means_(k, i);
+        inv[i] = m.inv_diag_(i, k);
+        for (int j = 0; j < D; ++j) l[i][j] = L[i + j * D];
+      }
+      const double c = m.log_norm_[k];
+      double* __restrict acc = out + k * ldo;
+      for (Index t = 0; t < B; ++t) {
+        double y[D];
+        double sum = 0.0;
+#pragma GCC unroll 8
+        for (int i = 0; i < D; ++i) {
+          double v = x[i * ld + t] - mu[i];
+#pragma GCC unroll 8
+          for (int j = 0; j < i; ++j) v -= l[i][j] * y[j];
+          y[i] = v * inv[i];
+          sum += y[i] * y[i];
+        }
+        acc[t] = c - 0.5 * sum;
+      }
+    }
+  }
+
   static void Emissions(const GaussianHmm& m, const SeqView& s, double* y, double* out, Index ldo) {
+    const bool full = m.type_ == CovarianceType::kFull;
     for (Index t0 = 0; t0 < s.rows; t0 += kBlock) {
-      EmissionsBlock(m, s.data + t0, s.ld, std::min(kBlock, s.rows - t0), y, out + t0, ldo);
+      const Index B = std::min(kBlock, s.rows - t0);
+      const double* x = s.data + t0;
+      switch (full ? m.n_features_ : 0) {
+        case 4: EmissionsFixed<4>(m, x, s.ld, B, out + t0, ldo); break;
+        case 5: EmissionsFixed<5>(m, x, s.ld, B, out + t0, ldo); break;
+        case 7: EmissionsFixed<7>(m, x, s.ld, B, out + t0, ldo); break;
+        case 8: EmissionsFixed<8>(m, x, s.ld, B, out + t0, ldo); break;
+        default: EmissionsBlock(m, x, s.ld, B, y, out + t0, ldo);
+      }
     }
   }
 
@@ -223,53 +266,69 @@ struct HmmInternals {
     for (Index t = 0; t < T; ++t) finite &= (max[t] > -kInf);
     if (!finite) return false;
     for (int k = 0; k < K; ++k) {
-      Eigen::Map<Eigen::ArrayXd> ek(e + k * ld, T);
-      ek = Eigen::Map<const Eigen::ArrayXd>(log_b + k * ld, T) - Eigen::Map<const Eigen::ArrayXd>(max, T);
-      ek = ek.exp();
+      ExpOfDifference(log_b + k * ld, max, e + k * ld, T);
     }
     return true;
   }
 
-  // Scaled forward pass; alpha (K × T) optional. Returns log p(X) or NaN if the
-  // scaling underflowed (caller falls back to log space).
-  static double ForwardScaled(const GaussianHmm& m, Index T, const double* e, Index ld,
-                              const double* max, double* alpha_out, double* scale,
-                              double* alpha_tmp) {
-    const int K = m.n_components_;
+  // Scaled forward pass (Rabiner): α̂_t = α_t / Π_{s≤t} c_s with Σ_k α̂_t(k) = 1.
+  // `cur` holds α̂_{t−1}A∘b̃_t, whose sum is c_t; the division by c_t is folded
+  // into the next step's emission factor, so it runs beside the K × K
+  // product instead of on the recursion's critical path. alpha_out (K × T,
+  // column t = α̂_t) and scale (c_t) are optional. Returns log p(X), or NaN if
+  // a scale factor underflowed (the caller falls back to log space).
+  template <int KF>
+  static double ForwardScaledK(const GaussianHmm& m, Index T, const double* e, Index ld,
+                               const double* max, double* alpha_out, double* scale,
+                               double* tmp) {
+    const int K = KF > 0 ? KF : m.n_components_;
     const double* A = m.transmat_.data();  // col-major: A(i, j) = A[i + j K]
-    double* prev = alpha_tmp;
-    double* cur = alpha_tmp + K;
-    double c = 0.0;
-    for (int k = 0; k < K; ++k) {
-      cur[k] = m.startprob_[k] * e[k * ld];
-      c += cur[k];
-    }
+    double* cur = tmp;
+    double* next = tmp + K;
+    for (int k = 0; k < K; ++k) cur[k] = m.startprob_[k] * e[k * ld];
     double log_lik = 0.0, product = 1.0, max_sum = 0.0;
     for (Index t = 0;; ++t) {
+      double c = 0.0;
+      for (int k = 0; k < K; ++k) c += cur[k];
       if (!(c >= kMinScale)) return std::numeric_limits<double>::quiet_NaN();
       const double inv = 1.0 / c;
-      for (int k = 0; k < K; ++k) cur[k] *= inv;
       if (scale) scale[t] = c;
-      if (alpha_out) std::copy(cur, cur + K, alpha_out + t * K);
+      if (alpha_out)
+        for (int k = 0; k < K; ++k) alpha_out[t * K + k] = cur[k] * inv;
       max_sum += max[t];
       // Σ log c_t with few logs: multiply while the product stays normal.
-      product *= c;
-      if (product < 1e-200) {
-        log_lik += std::log(product);
-        product = 1.0;
+      if (c < 1e-100) {
+        log_lik += std::log(c);
+      } else {
+        product *= c;
+        if (product < 1e-200) {
+          log_lik += std::log(product);
+          product = 1.0;
+        }
       }
       if (t + 1 == T) break;
-      std::swap(prev, cur);
-      c = 0.0;
       for (int j = 0; j < K; ++j) {
         const double* Aj = A + j * K;
         double s = 0.0;
-        for (int i = 0; i < K; ++i) s += prev[i] * Aj[i];
-        cur[j] = s * e[j * ld + t + 1];
-        c += cur[j];
+        for (int i = 0; i < K; ++i) s += cur[i] * Aj[i];
+        next[j] = s * (e[j * ld + t + 1] * inv);
       }
+      std::swap(cur, next);
     }
     return log_lik + std::log(product) + max_sum;
+  }
+
+  static double ForwardScaled(const GaussianHmm& m, Index T, const double* e, Index ld,
+                              const double* max, double* alpha_out, double* scale,
+                              double* tmp) {
+    switch (m.n_components_) {
+      case 2: return ForwardScaledK<2>(m, T, e, ld, max, alpha_out, scale, tmp);
+      case 3: return ForwardScaledK<3>(m, T, e, ld, max, alpha_out, scale, tmp);
+      case 4: return ForwardScaledK<4>(m, T, e, ld, max, alpha_out, scale, tmp);
+      case 5: return ForwardScaledK<5>(m, T, e, ld, max, alpha_out, scale, tmp);
+      case 6: return ForwardScaledK<6>(m, T, e, ld, max, alpha_out, scale, tmp);
+      default: return ForwardScaledK<0>(m, T, e, ld, max, alpha_out, scale, tmp);
+    }
   }
 
   // Log-space forward (hmmlearn's forward_log); fwd is T × K (column stride ldf).
@@ -456,6 +515,7 @@ void ScoreWorkspace::Reserve(int max_length, int n_components, int n_features) {
     return;
   capacity_ = std::max(capacity_, max_length);
   log_b_.resize(static_cast<Index>(capacity_) * n_components);
+  e_.resize(static_cast<Index>(capacity_) * n_components);
   y_.resize(kBlock * n_features);
   max_.resize(capacity_);
   alpha_.resize(2 * n_components);
@@ -647,20 +707,22 @@ double GaussianHmm::ScoreWindow(const SequenceRef& window, ScoreWorkspace& ws) c
     Invalid(fmt::format("ScoreWindow: expected {} feature columns, got {}", n_features_,
                         window.cols()));
   if (T == 0) return 0.0;
-  if (!window.allFinite()) Invalid("ScoreWindow: data has non-finite entries");
+  // x·0 is 0 for finite x and NaN otherwise; the sum is a vectorised
+  // reduction, unlike allFinite()'s early-exit loop.
+  if (std::isnan((window.array() * 0.0).sum())) Invalid("ScoreWindow: data has non-finite entries");
   ws.Reserve(static_cast<int>(T), K, n_features_);
   const Index ld = ws.capacity_;
   double* log_b = ws.log_b_.data();
   HmmInternals::Emissions(*this, View(window), ws.y_.data(), log_b, ld);
-  // Scaled in place: log_b becomes e; the log fallback needs log_b, so it
-  // recomputes the emissions (rare: only when the scaling underflows).
-  if (HmmInternals::ScaleEmissions(K, T, log_b, ld, log_b, ws.max_.data())) {
-    const double ll = HmmInternals::ForwardScaled(*this, T, log_b, ld, ws.max_.data(), nullptr,
-                                                  nullptr, ws.alpha_.data());
+  if (HmmInternals::ScaleEmissions(K, T, log_b, ld, ws.e_.data(), ws.max_.data())) {
+    const double ll = HmmInternals::ForwardScaled(*this, T, ws.e_.data(), ld, ws.max_.data(),
+                                                  nullptr, nullptr, ws.alpha_.data());
     if (!std::isnan(ll)) return ll;
   }
-  Scratch w;
-  return HmmInternals::ScoreOne(*this, View(window), w, Implementation::kLog);
+  // Rare (the scaling underflowed): hmmlearn's log-space recursion, which
+  // allocates its lattice.
+  Eigen::MatrixXd fwd(T, K);
+  return HmmInternals::ForwardLog(*this, T, log_b, ld, fwd.data(), T);
 }
 
 Posteriors GaussianHmm::ScoreSamples(const SequenceRef& X, Implementation implementation) const {

@@ -127,7 +127,7 @@ class ScoreWorkspace {
 
  private:
   friend class GaussianHmm;
-  Eigen::VectorXd log_b_, y_, max_, alpha_;
+  Eigen::VectorXd log_b_, e_, y_, max_, alpha_;
   int capacity_ = 0;
 };
 

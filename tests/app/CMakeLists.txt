@@ -4,6 +4,11 @@ intentscope_add_test(cli_test
   LIBS intentscope_test_support)
 target_compile_definitions(cli_test PRIVATE INTENTSCOPE_CLI="$<TARGET_FILE:intentscope-cli>")
 add_dependencies(cli_test intentscope-cli)
+intentscope_add_test(cli_hmm_test
+  SOURCES cli_hmm_test.cpp
+  LIBS intentscope::hmm intentscope_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_hmm_test PRIVATE INTENTSCOPE_CLI="$<TARGET_FILE:intentscope-cli>")
+add_dependencies(cli_hmm_test intentscope-cli)
 intentscope_add_test(cli_info_test
   SOURCES cli_info_test.cpp
   LIBS intentscope::study intentscope_test_support)
