@@ -6,8 +6,19 @@ add_library(intentscope_widgets STATIC ${_widget_sources})
 add_library(intentscope::widgets ALIAS intentscope_widgets)
 target_include_directories(intentscope_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(intentscope_widgets
-  PUBLIC intentscope::engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::Charts
-  PRIVATE Qt6::OpenGL Qt6::Svg assimp::assimp fmt::fmt)
+  PUBLIC intentscope::engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL Qt6::Charts
+  PRIVATE Qt6::Svg assimp::assimp fmt::fmt)
 target_compile_definitions(intentscope_widgets PRIVATE
   INTENTSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 intentscope_set_warnings(intentscope_widgets)
+
+# Shaders and the built-in gripper mesh are compiled into the program, so the
+# installed binary needs no resource directory: :/shaders/…, :/meshes/….
+qt_add_resources(intentscope_widgets intentscope_widget_resources
+  PREFIX "/"
+  BASE ${PROJECT_SOURCE_DIR}/resources
+  FILES
+    ${PROJECT_SOURCE_DIR}/resources/shaders/scene.vert
+    ${PROJECT_SOURCE_DIR}/resources/shaders/scene.frag
+    ${PROJECT_SOURCE_DIR}/resources/shaders/gaze_depth.frag
+    ${PROJECT_SOURCE_DIR}/resources/meshes/gripper.obj)

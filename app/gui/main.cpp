@@ -1,9 +1,43 @@
 // intentscope: the desktop tool. Composition only; see widgets/.
+//
+//   intentscope [--open DIR] [--trial ID] [--time S] [--gripper-mesh FILE]
+//               [--eye-view] [--screenshot FILE.png]
+//
+// With --screenshot the window is rendered in the requested state into the
+// PNG and the program exits: 0 on success; on any error (unreadable study,
+// unknown trial, missing mesh, no OpenGL 3.3) the problem goes to stderr and
+// the exit code is 1 — no dialog waits for a click.
 
+#include <cstdio>
+
+#include <QAction>
 #include <QApplication>
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QThread>
 
 #include "engine/common/version.h"
 #include "widgets/mainwindow/main_window.h"
+#include "widgets/sceneview/scene_view.h"
+
+namespace {
+
+using intentscope::widgets::MainWindow;
+
+/// Processes events until the 3D view has a context (or failed to), at most
+/// `timeoutMs`, then lets pending repaints run.
+void settle(MainWindow& window, int timeoutMs) {
+  QElapsedTimer timer;
+  timer.start();
+  while (timer.elapsed() < timeoutMs && !window.sceneView()->glReady() &&
+         window.sceneView()->glError().isEmpty()) {
+    QApplication::processEvents(QEventLoop::AllEvents, 20);
+    QThread::msleep(5);
+  }
+  for (int i = 0; i < 5; ++i) QApplication::processEvents();
+}
+
+}  // namespace
 
 int main(int argc, char* argv[]) {
   QApplication app(argc, argv);
@@ -11,7 +45,54 @@ int main(int argc, char* argv[]) {
   QApplication::setApplicationName("intentscope");
   QApplication::setApplicationVersion(QString::fromUtf8(intentscope::EngineVersion().data()));
 
-  intentscope::widgets::MainWindow window;
+  QCommandLineParser parser;
+  parser.setApplicationDescription(
+      QApplication::translate("main", "Replay and analyse pick/place intention studies."));
+  parser.addHelpOption();
+  parser.addVersionOption();
+  const QCommandLineOption open("open", QApplication::translate("main", "Open the study in <dir>."), "dir");
+  const QCommandLineOption trial("trial", QApplication::translate("main", "Select trial <id>."), "id");
+  const QCommandLineOption time("time", QApplication::translate("main", "Seek to <seconds> of the trial."), "seconds");
+  const QCommandLineOption mesh("gripper-mesh",
+                                QApplication::translate("main", "Draw the grippers with mesh <file>."), "file");
+  const QCommandLineOption eye("eye-view", QApplication::translate("main", "Start in the participant's-eye view."));
+  const QCommandLineOption screenshot(
+      "screenshot", QApplication::translate("main", "Render the window into <png> and exit."), "png");
+  parser.addOptions({open, trial, time, mesh, eye, screenshot});
+  parser.process(app);
+
+  const bool batch = parser.isSet(screenshot);
+  MainWindow::Options options;
+  options.restoreSession = !batch;
+  options.reopenLastStudy = !parser.isSet(open);
+  options.errorDialogs = !batch;
+  MainWindow window(options);
+  if (batch) window.resize(1600, 1000);
   window.show();
-  return QApplication::exec();
+  if (batch) settle(window, 5000);
+
+  bool ok = true;
+  if (parser.isSet(mesh)) ok = window.loadGripperMesh(parser.value(mesh)) && ok;
+  if (parser.isSet(open)) ok = ok && window.openStudyNow(parser.value(open));
+  if (ok && parser.isSet(trial)) ok = window.selectTrial(parser.value(trial));
+  if (ok && parser.isSet(time)) {
+    bool number = false;
+    const double seconds = parser.value(time).toDouble(&number);
+    if (!number) {
+      std::fprintf(stderr, "intentscope: --time expects seconds, got \"%s\"\n",
+                   qPrintable(parser.value(time)));
+      ok = false;
+    } else {
+      window.seek(seconds);
+    }
+  }
+  if (parser.isSet(eye)) {
+    if (auto* action = window.findChild<QAction*>("eyeViewAction")) action->setChecked(true);
+  }
+  if (!batch) return QApplication::exec();
+
+  settle(window, 5000);
+  if (!window.sceneView()->glReady()) ok = false;  // the error was printed when it happened
+  if (ok) ok = window.saveScreenshot(parser.value(screenshot));
+  return ok ? 0 : 1;
 }

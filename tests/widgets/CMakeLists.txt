@@ -14,4 +14,19 @@ function(intentscope_add_gui_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                        DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gui TIMEOUT 600)
 endfunction()
-intentscope_add_gui_test(main_window_test main_window_test.cpp)
+
+# The closed-form test study every widget test replays (test_study.h).
+add_library(intentscope_widgets_test_study STATIC test_study.cpp)
+target_link_libraries(intentscope_widgets_test_study PUBLIC intentscope::engine intentscope_test_support)
+target_compile_definitions(intentscope_widgets_test_study PRIVATE
+  INTENTSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INTENTSCOPE_SHARED_DIR="${INTENTSCOPE_SHARED_DIR}")
+intentscope_set_warnings(intentscope_widgets_test_study)
+
+intentscope_add_gui_test(widgets_test
+  main_window_test.cpp study_tree_model_test.cpp playback_clock_test.cpp mesh_test.cpp
+  command_line_test.cpp)
+target_link_libraries(widgets_test PRIVATE intentscope_widgets_test_study)
+# The command-line test runs the real program.
+add_dependencies(widgets_test intentscope)
+target_compile_definitions(widgets_test PRIVATE
+  INTENTSCOPE_GUI_EXECUTABLE="$<TARGET_FILE:intentscope>")

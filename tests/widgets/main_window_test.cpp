@@ -1,39 +1,351 @@
 #include "widgets/mainwindow/main_window.h"
 
+#include <unistd.h>
+
+#include <QAction>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QSignalSpy>
+#include <QDoubleSpinBox>
+#include <QLegend>
+#include <QLegendMarker>
+#include <QLineSeries>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QSlider>
 #include <QTest>
+#include <QTreeView>
 #include <gtest/gtest.h>
 
+#include "engine/sim/demo_study.h"
 #include "tests/support/gui_test.h"
+#include "tests/support/shared_data.h"
+#include "tests/widgets/gui_test_support.h"
+#include "tests/widgets/test_study.h"
+#include "widgets/playback/playback_bar.h"
+#include "widgets/playback/playback_clock.h"
+#include "widgets/replay/replay_session.h"
 #include "widgets/sceneview/scene_view.h"
-#include "widgets/timeline/timeline_view.h"
+#include "widgets/study/study_browser.h"
+#include "widgets/timeline/segment_model.h"
+#include "widgets/timeline/timeline_panel.h"
 
 namespace intentscope::widgets {
 namespace {
 
-TEST(MainWindowTest, OpensWithMenusA3dViewAndATimeline) {
-  MainWindow window;
-  window.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+const auto* const kSettingsEnvironment =
+    ::testing::AddGlobalTestEnvironment(new testing::IsolatedSettings);
 
-  QStringList menus;
-  for (QAction* a : window.menuBar()->actions()) menus << a->text().remove('&');
-  EXPECT_TRUE(menus.contains("File")) << menus.join(",").toStdString();
-  EXPECT_TRUE(menus.contains("View"));
-  EXPECT_TRUE(menus.contains("Help"));
-  ASSERT_NE(window.sceneView(), nullptr);
-  ASSERT_NE(window.timeline(), nullptr);
-  EXPECT_TRUE(window.sceneView()->isVisible());
-  EXPECT_TRUE(window.timeline()->isVisible());
+MainWindow::Options TestOptions() {
+  MainWindow::Options options;
+  options.restoreSession = false;
+  options.errorDialogs = true;  // dialogs are non-blocking; tests close them
+  return options;
 }
 
-TEST(MainWindowTest, SceneViewGetsAnOpenGl33CoreContext) {
-  INTENTSCOPE_REQUIRE_GL();
-  MainWindow window;
+class MainWindowTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { study_dir_ = new std::filesystem::path(testing::SaveTestStudy("gui")); }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*study_dir_);
+    delete study_dir_;
+  }
+  QString studyDir() const { return QString::fromStdString(study_dir_->string()); }
+
+  /// A shown window with the test study open on its first trial.
+  std::unique_ptr<MainWindow> OpenWindow() {
+    auto window = std::make_unique<MainWindow>(TestOptions());
+    window->show();
+    EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+    EXPECT_TRUE(window->openStudyNow(studyDir())) << window->lastError().toStdString();
+    window->activateWindow();
+    (void)QTest::qWaitForWindowActive(window.get(), 2000);
+    window->setFocus();
+    return window;
+  }
+
+  /// Every view shows time `t`: the clock, the 3D view and every plot's cursor.
+  static void ExpectSynchronized(MainWindow& window, double t) {
+    EXPECT_NEAR(window.session()->clock()->time(), t, 1e-9);
+    EXPECT_NEAR(window.sceneView()->time(), t, 1e-9);
+    for (TimelinePlot* plot : window.timelines()->plots())
+      EXPECT_NEAR(plot->cursorTime(), t, 1e-9) << plot->objectName().toStdString();
+  }
+
+  static std::filesystem::path* study_dir_;
+};
+
+std::filesystem::path* MainWindowTest::study_dir_ = nullptr;
+
+TEST_F(MainWindowTest, HasMenusDocksA3dViewTimelinesAndAPlaybackBar) {
+  MainWindow window(TestOptions());
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QStringList menus;
+  for (QAction* a : window.menuBar()->actions()) menus << a->text().remove('&');
+  EXPECT_EQ(menus, QStringList({"File", "View", "Playback", "Help"}));
+  EXPECT_TRUE(window.sceneView()->isVisible());
+  EXPECT_TRUE(window.timelines()->isVisible());
+  EXPECT_TRUE(window.studyBrowser()->isVisible());
+  EXPECT_TRUE(window.playbackBar()->isVisible());
+  EXPECT_EQ(window.timelines()->plots().size(), TimelinePanel::kPlotCount);
+}
+
+TEST_F(MainWindowTest, OpeningAStudyFillsTheBrowserAndSelectsTheFirstTrial) {
+  auto window = OpenWindow();
+  QTreeView* tree = window->studyBrowser()->tree();
+  ASSERT_EQ(tree->model()->rowCount(), 1);
+  ASSERT_NE(window->session()->trial(), nullptr);
+  EXPECT_EQ(window->session()->trial()->info.id, testing::kFirstTestTrial);
+  EXPECT_EQ(window->sceneView()->trial(), window->session()->trial());
+  // The default labels of the trial (pick, place) are drawn under every plot.
+  EXPECT_EQ(window->session()->segments()->rowCount(), 2);
+  for (TimelinePlot* plot : window->timelines()->plots()) EXPECT_EQ(plot->segmentCount(), 2);
+  // Without an intention model the log-likelihood plot shows the 0 threshold only.
+  EXPECT_EQ(window->timelines()->plot(TimelinePanel::kLikelihood)->threshold().value_or(-1.0), 0.0);
+}
+
+TEST_F(MainWindowTest, SelectingATrialInTheBrowserReplaysIt) {
+  auto window = OpenWindow();
+  QTreeView* tree = window->studyBrowser()->tree();
+  const QModelIndex participant = tree->model()->index(0, 0);
+  const QModelIndex leftBlock = tree->model()->index(1, 0, participant);
+  const QModelIndex trial = tree->model()->index(1, 0, leftBlock);
+  tree->expand(participant);
+  tree->expand(leftBlock);
+  tree->scrollTo(trial);
+  const QRect rect = tree->visualRect(trial);
+  ASSERT_TRUE(rect.isValid());
+  QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, rect.center());
+  ASSERT_NE(window->session()->trial(), nullptr);
+  EXPECT_EQ(window->session()->trial()->info.id, "P01-left-01");
+  EXPECT_EQ(window->sceneView()->trial()->info.id, "P01-left-01");
+  ExpectSynchronized(*window, 0.0);
+  EXPECT_TRUE(window->selectTrial("P01-right-01"));
+  EXPECT_EQ(window->session()->trial()->info.id, "P01-right-01");
+}
+
+TEST_F(MainWindowTest, PlaysInRealTimeAndKeepsEveryViewOnTheCursor) {
+  auto window = OpenWindow();
+  PlaybackClock* clock = window->session()->clock();
+  QElapsedTimer wall;
+  QTest::keyClick(window.get(), Qt::Key_Space);
+  wall.start();
+  ASSERT_TRUE(clock->isPlaying());
+  QTest::qWait(300);
+  QTest::keyClick(window.get(), Qt::Key_Space);
+  const double elapsed = static_cast<double>(wall.elapsed()) / 1000.0;
+  EXPECT_FALSE(clock->isPlaying());
+  // Driven by the wall clock: the replay advanced by the elapsed time at 1×.
+  EXPECT_GT(clock->time(), 0.25);
+  EXPECT_LE(clock->time(), elapsed + 0.02);
+  ExpectSynchronized(*window, clock->time());
+}
+
+TEST_F(MainWindowTest, KeysStepFramesHundredMillisecondsAndJumpToTheEnds) {
+  auto window = OpenWindow();
+  PlaybackClock* clock = window->session()->clock();
+  const study::Trial* trial = window->session()->trial();
+  QTest::keyClick(window.get(), Qt::Key_Right);
+  ExpectSynchronized(*window, trial->time[1]);
+  EXPECT_EQ(window->sceneView()->frame(), 1u);
+  QTest::keyClick(window.get(), Qt::Key_Right, Qt::ShiftModifier);
+  EXPECT_NEAR(clock->time(), trial->time[1] + 0.1, 1e-9);
+  QTest::keyClick(window.get(), Qt::Key_Left);
+  EXPECT_EQ(window->sceneView()->frame(), 12u);  // frame 13 (t = 0.1083) back by one
+  QTest::keyClick(window.get(), Qt::Key_End);
+  ExpectSynchronized(*window, testing::kTestTrialSeconds);
+  QTest::keyClick(window.get(), Qt::Key_Left, Qt::ShiftModifier);
+  EXPECT_NEAR(clock->time(), testing::kTestTrialSeconds - 0.1, 1e-9);
+  QTest::keyClick(window.get(), Qt::Key_Home);
+  ExpectSynchronized(*window, 0.0);
+}
+
+TEST_F(MainWindowTest, ScrubbingTheSliderAndClickingAPlotSeek) {
+  auto window = OpenWindow();
+  QSlider* slider = window->playbackBar()->slider();
+  slider->setValue(1250);  // milliseconds
+  ExpectSynchronized(*window, 1.25);
+  EXPECT_EQ(window->sceneView()->frame(), 150u);
+
+  TimelinePlot* plot = window->timelines()->plot(TimelinePanel::kGs);
+  QTest::mouseClick(plot->viewport(), Qt::LeftButton, {}, plot->positionOfTime(0.5));
+  const double t = window->session()->clock()->time();
+  EXPECT_NEAR(t, 0.5, 0.03);  // a pixel is ~5 ms here
+  ExpectSynchronized(*window, t);
+  EXPECT_EQ(slider->value(), static_cast<int>(std::lround(t * 1000)));
+}
+
+TEST_F(MainWindowTest, SpeedBoxSetsTheReplaySpeedWithinItsRange) {
+  auto window = OpenWindow();
+  QDoubleSpinBox* speed = window->playbackBar()->speedBox();
+  speed->setValue(2.5);
+  EXPECT_DOUBLE_EQ(window->session()->clock()->speed(), 2.5);
+  speed->setValue(9.0);
+  EXPECT_DOUBLE_EQ(window->session()->clock()->speed(), 4.0);
+  speed->setValue(0.0);
+  EXPECT_NEAR(window->session()->clock()->speed(), 0.1, 1e-12);
+}
+
+TEST_F(MainWindowTest, ScreenshotShowsTheSceneInThe3dArea) {
+  INTENTSCOPE_REQUIRE_GL();
+  auto window = OpenWindow();
   QTest::qWait(50);
-  EXPECT_TRUE(window.sceneView()->glReady()) << window.sceneView()->glError().toStdString();
+  ASSERT_TRUE(window->sceneView()->glReady()) << window->sceneView()->glError().toStdString();
+  window->seek(0.4);
+  const QString file = QString::fromStdString(
+      (std::filesystem::temp_directory_path() / ("intentscope-shot-" + std::to_string(::getpid()) + ".png"))
+          .string());
+  ASSERT_TRUE(window->saveScreenshot(file)) << window->lastError().toStdString();
+  QImage image(file);
+  ASSERT_FALSE(image.isNull());
+  const QRect scene(window->sceneView()->mapTo(window.get(), QPoint(0, 0)), window->sceneView()->size());
+  // A blank (cleared) GL area has variance 0; the table, cylinders and coasters give plenty.
+  EXPECT_GT(testing::GreyVariance(image, scene), 100.0);
+  std::filesystem::remove(file.toStdString());
+}
+
+TEST_F(MainWindowTest, LegendClicksToggleSeries) {
+  auto window = OpenWindow();
+  TimelinePlot* plot = window->timelines()->plot(TimelinePanel::kLikelihood);
+  // The likelihood plot's only series is the threshold, which has no legend entry.
+  for (QLegendMarker* marker : plot->chart()->legend()->markers())
+    EXPECT_FALSE(marker->isVisible());
+  QList<TimelineSeries> series = {{"one", Qt::red, {{0.0, 0.1}, {1.0, 0.9}}},
+                                  {"two", Qt::blue, {{0.0, 0.9}, {1.0, 0.1}}}};
+  plot = window->timelines()->plot(TimelinePanel::kAoi);
+  window->timelines()->setFeatureSeries(TimelinePanel::kAoi, series);
+  QList<QLegendMarker*> markers = plot->chart()->legend()->markers(plot->lineSeries()[0]);
+  ASSERT_EQ(markers.size(), 1);
+  emit markers[0]->clicked();
+  EXPECT_FALSE(plot->lineSeries()[0]->isVisible());
+  EXPECT_TRUE(plot->lineSeries()[1]->isVisible());
+  EXPECT_TRUE(markers[0]->isVisible());  // still there to switch it back on
+  emit markers[0]->clicked();
+  EXPECT_TRUE(plot->lineSeries()[0]->isVisible());
+}
+
+TEST_F(MainWindowTest, ParticipantsEyeViewChangesTheCamera) {
+  INTENTSCOPE_REQUIRE_GL();
+  auto window = OpenWindow();
+  window->seek(0.3);
+  const QImage orbit = window->sceneView()->grabFramebuffer();
+  window->findChild<QAction*>("eyeViewAction")->setChecked(true);
+  EXPECT_EQ(window->sceneView()->cameraMode(), SceneView::CameraMode::kParticipantEye);
+  const QImage eye = window->sceneView()->grabFramebuffer();
+  EXPECT_NE(orbit, eye);
+  EXPECT_GT(testing::GreyVariance(eye, eye.rect()), 100.0);
+}
+
+TEST_F(MainWindowTest, AnUnreadableStudyIsReportedInADialogNamingIt) {
+  MainWindow window(TestOptions());
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  const std::filesystem::path bad =
+      std::filesystem::temp_directory_path() / ("intentscope-bad-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(bad);
+  {
+    std::FILE* f = std::fopen((bad / "study.json").c_str(), "w");
+    std::fputs("{ \"schema_version\": 1, \"name\": ", f);
+    std::fclose(f);
+  }
+  EXPECT_FALSE(window.openStudyNow(QString::fromStdString(bad.string())));
+  EXPECT_TRUE(window.lastError().contains("study.json")) << window.lastError().toStdString();
+  auto* dialog = window.findChild<QMessageBox*>("errorDialog");
+  ASSERT_NE(dialog, nullptr);
+  EXPECT_TRUE(dialog->text().contains("study.json"));
+  dialog->close();
+  EXPECT_EQ(window.session()->study(), nullptr);  // nothing half-loaded
+  std::filesystem::remove_all(bad);
+}
+
+TEST_F(MainWindowTest, OpensAStudyOffTheGuiThread) {
+  MainWindow window(TestOptions());
+  window.show();
+  QSignalSpy opened(&window, &MainWindow::studyOpened);
+  window.openStudy(studyDir());
+  ASSERT_TRUE(opened.wait(10000));
+  ASSERT_NE(window.session()->trial(), nullptr);
+}
+
+TEST_F(MainWindowTest, AMissingMeshIsReportedAndTheGripperKept) {
+  auto window = OpenWindow();
+  const std::size_t triangles = window->sceneView()->gripperMesh().triangleCount();
+  EXPECT_FALSE(window->loadGripperMesh("/nonexistent/hand.stl"));
+  EXPECT_TRUE(window->lastError().contains("/nonexistent/hand.stl"));
+  EXPECT_EQ(window->sceneView()->gripperMesh().triangleCount(), triangles);
+  if (auto* dialog = window->findChild<QMessageBox*>("errorDialog")) dialog->close();
+}
+
+TEST_F(MainWindowTest, RestoresTheLastStudyTrialAndLayoutFromSettings) {
+  MainWindow::Options persistent;
+  persistent.restoreSession = true;
+  {
+    AppSettings seeded;  // not a first launch: no demo study
+    seeded.recentStudies = {studyDir()};
+    seeded.save();
+  }
+  {
+    MainWindow first(persistent);
+    first.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&first));
+    ASSERT_TRUE(first.openStudyNow(studyDir()));
+    ASSERT_TRUE(first.selectTrial("P01-left-00"));
+    first.session()->clock()->setSpeed(0.5);
+    first.close();
+  }
+  MainWindow second(persistent);
+  QSignalSpy opened(&second, &MainWindow::studyOpened);
+  second.show();
+  ASSERT_TRUE(opened.count() > 0 || opened.wait(10000));
+  ASSERT_NE(second.session()->trial(), nullptr);
+  EXPECT_EQ(second.session()->trial()->info.id, "P01-left-00");
+  EXPECT_DOUBLE_EQ(second.session()->clock()->speed(), 0.5);
+  auto* recent = second.findChild<QMenu*>("recentMenu");
+  ASSERT_NE(recent, nullptr);
+  emit recent->aboutToShow();
+  ASSERT_FALSE(recent->actions().isEmpty());
+  EXPECT_EQ(recent->actions().front()->text(), QFileInfo(studyDir()).absoluteFilePath());
+  second.close();
+}
+
+}  // namespace
+}  // namespace intentscope::widgets
+
+namespace intentscope::widgets {
+namespace {
+
+TEST(MainWindowDemoTest, OpensTheSimulatedDemoStudyOnFirstLaunch) {
+  QSettings().clear();  // first launch: no last study, no recent studies
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("intentscope-demo-" + std::to_string(::getpid()));
+  MainWindow::Options options;
+  options.restoreSession = true;
+  // The real generator and demo-study cache, only smaller than the default for speed.
+  options.demoStudy = [dir] {
+    sim::SimulationOptions small;
+    small.scene = sim::LoadDefaultScene(testing::ResourceDir() / "scenes" / "pick-place-12.json");
+    small.participants = 1;
+    small.trials_per_block = 2;
+    return sim::EnsureDemoStudy(dir, small);
+  };
+  {
+    MainWindow window(options);
+    QSignalSpy opened(&window, &MainWindow::studyOpened);
+    window.show();
+    ASSERT_TRUE(opened.wait(60000)) << window.lastError().toStdString();
+    ASSERT_NE(window.session()->study(), nullptr);
+    EXPECT_EQ(window.session()->study()->TrialCount(), 8u);  // 4 blocks × 2
+    ASSERT_NE(window.session()->trial(), nullptr);
+    EXPECT_FALSE(window.session()->labels().empty());
+    // A simulated trial has a real TPA run and AOI values to show.
+    EXPECT_FALSE(window.session()->motion().empty());
+    EXPECT_FALSE(window.session()->aoi().empty());
+    EXPECT_FALSE(window.timelines()->plot(TimelinePanel::kAoi)->lineSeries().isEmpty());
+    window.close();
+  }
+  QSettings().clear();
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,44 +1,158 @@
 #include "widgets/mainwindow/main_window.h"
 
+#include <cstdio>
+
 #include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QSplitter>
+#include <QProgressDialog>
+#include <QStatusBar>
+#include <QVBoxLayout>
 
 #include "engine/common/version.h"
+#include "engine/sim/demo_study.h"
+#include "widgets/playback/playback_bar.h"
+#include "widgets/playback/playback_clock.h"
+#include "widgets/replay/feature_series.h"
+#include "widgets/replay/replay_session.h"
+#include "widgets/sceneview/mesh.h"
 #include "widgets/sceneview/scene_view.h"
-#include "widgets/timeline/timeline_view.h"
+#include "widgets/study/study_browser.h"
+#include "widgets/study/study_loader.h"
+#include "widgets/study/study_tree_model.h"
+#include "widgets/timeline/timeline_panel.h"
 
 namespace intentscope::widgets {
+namespace {
+// The largest extent of a user-chosen gripper mesh: the gripper box of SPEC §1.
+constexpr float kGripperLength = 0.14f;
+}  // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(Options options, QWidget* parent)
+    : QMainWindow(parent), m_options(options) {
   setWindowTitle(tr("Intentscope"));
   setObjectName("MainWindow");
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
-  auto* splitter = new QSplitter(Qt::Vertical, this);
-  m_sceneView = new SceneView(splitter);
+  m_session = new ReplaySession(this);
+  m_loader = new StudyLoader(this);
+  m_treeModel = new StudyTreeModel(this);
+
+  auto* centre = new QWidget(this);
+  auto* centreLayout = new QVBoxLayout(centre);
+  centreLayout->setContentsMargins(0, 0, 0, 0);
+  centreLayout->setSpacing(0);
+  m_sceneView = new SceneView(centre);
   m_sceneView->setObjectName("sceneView");
-  m_timeline = new TimelineView(tr("Timeline"), splitter);
-  m_timeline->setObjectName("timeline");
-  splitter->setStretchFactor(0, 3);
-  splitter->setStretchFactor(1, 1);
-  setCentralWidget(splitter);
+  m_playbackBar = new PlaybackBar(m_session->clock(), centre);
+  m_playbackBar->setObjectName("playbackBar");
+  centreLayout->addWidget(m_sceneView, 1);
+  centreLayout->addWidget(m_playbackBar);
+  setCentralWidget(centre);
 
-  connect(m_sceneView, &SceneView::glFailed, this, [this](const QString& message) {
-    QMessageBox::critical(this, tr("3D view unavailable"), message);
+  m_browser = new StudyBrowser(m_treeModel, this);
+  m_browser->setObjectName("studyBrowser");
+  m_browserDock = new QDockWidget(tr("Study"), this);
+  m_browserDock->setObjectName("studyDock");
+  m_browserDock->setWidget(m_browser);
+  addDockWidget(Qt::LeftDockWidgetArea, m_browserDock);
+
+  m_timelines = new TimelinePanel(m_session->segments(), m_session->likelihoods(), this);
+  m_timelines->setObjectName("timelines");
+  m_timelineDock = new QDockWidget(tr("Timelines"), this);
+  m_timelineDock->setObjectName("timelineDock");
+  m_timelineDock->setWidget(m_timelines);
+  addDockWidget(Qt::RightDockWidgetArea, m_timelineDock);
+
+  connect(m_sceneView, &SceneView::glFailed, this,
+          [this](const QString& message) { reportError(tr("3D view unavailable"), message); });
+  connect(m_browser, &StudyBrowser::trialSelected, this,
+          [this](const QString& id) { m_session->selectTrial(id); });
+  connect(m_session, &ReplaySession::trialChanged, this, &MainWindow::showTrial);
+  connect(m_session->clock(), &PlaybackClock::timeChanged, this, &MainWindow::showTime);
+  connect(m_timelines, &TimelinePanel::seekRequested, m_session->clock(), &PlaybackClock::seek);
+  connect(m_loader, &StudyLoader::loaded, this, &MainWindow::adoptStudy);
+  connect(m_loader, &StudyLoader::failed, this, [this](const QString&, const QString& message) {
+    reportError(tr("Cannot open study"), message);
   });
+
   createMenus();
-  resize(1280, 800);
+  resize(1400, 860);
+  // Default layout (replaced by the saved one below): a readable browser and
+  // timelines as wide as the 3D view's half.
+  resizeDocks({m_browserDock, m_timelineDock}, {300, 560}, Qt::Horizontal);
+  statusBar()->showMessage(tr("Open a study with File → Open Study…"));
+
+  if (m_options.restoreSession) {
+    m_settings = AppSettings::load();
+    restoreGeometry(m_settings.windowGeometry);
+    restoreState(m_settings.windowState);
+    m_session->clock()->setSpeed(m_settings.playbackSpeed);
+    if (!m_settings.gripperMesh.isEmpty()) loadGripperMesh(m_settings.gripperMesh);
+    if (m_options.reopenLastStudy && !m_settings.lastStudy.isEmpty()) {
+      m_trialToRestore = m_settings.lastTrial;
+      openStudy(m_settings.lastStudy);
+    } else if (m_options.reopenLastStudy && m_settings.recentStudies.isEmpty()) {
+      openDemoStudy();  // first launch
+    }
+  }
 }
+
+MainWindow::~MainWindow() = default;
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   file->setObjectName("fileMenu");
-  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::quit);
+  QAction* open = file->addAction(tr("&Open Study…"), this, &MainWindow::chooseStudy);
+  open->setObjectName("openStudyAction");
+  open->setShortcut(QKeySequence::Open);
+  QAction* demo = file->addAction(tr("Open &Demo Study"), this, &MainWindow::openDemoStudy);
+  demo->setObjectName("openDemoAction");
+  m_recentMenu = file->addMenu(tr("Open &Recent"));
+  m_recentMenu->setObjectName("recentMenu");
+  connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  file->addSeparator();
+  QAction* mesh = file->addAction(tr("Load &Gripper Mesh…"), this, &MainWindow::chooseGripperMesh);
+  mesh->setObjectName("loadGripperMeshAction");
+  file->addAction(tr("Use &Built-in Gripper Mesh"), this, [this] {
+    m_sceneView->setGripperMesh(builtinGripperMesh());
+    m_settings.gripperMesh.clear();
+  });
+  file->addAction(tr("Save &Screenshot…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), {},
+                                                      tr("PNG image (*.png)"));
+    if (!path.isEmpty()) saveScreenshot(path);
+  });
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName("viewMenu");
+  view->addAction(m_browserDock->toggleViewAction());
+  view->addAction(m_timelineDock->toggleViewAction());
+  view->addSeparator();
+  QAction* eye = view->addAction(tr("&Participant's-Eye View"));
+  eye->setObjectName("eyeViewAction");
+  eye->setCheckable(true);
+  eye->setShortcut(Qt::Key_E);
+  connect(eye, &QAction::toggled, this, [this](bool on) {
+    m_sceneView->setCameraMode(on ? SceneView::CameraMode::kParticipantEye
+                                  : SceneView::CameraMode::kOrbit);
+  });
+  addAction(eye);
+  view->addAction(tr("&Reset Camera"), this, [this] {
+    m_sceneView->camera().reset();
+    m_sceneView->update();
+  });
+
+  QMenu* playback = menuBar()->addMenu(tr("&Playback"));
+  playback->setObjectName("playbackMenu");
+  createPlaybackActions(playback);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->setObjectName("helpMenu");
@@ -48,6 +162,188 @@ void MainWindow::createMenus() {
                            .arg(QString::fromUtf8(EngineVersion().data(),
                                                   static_cast<int>(EngineVersion().size()))));
   });
+}
+
+void MainWindow::createPlaybackActions(QMenu* menu) {
+  PlaybackClock* clock = m_session->clock();
+  const auto add = [&](const QString& text, const QKeySequence& key, const char* name,
+                       auto slot) {
+    QAction* action = menu->addAction(text);
+    action->setObjectName(name);
+    action->setShortcut(key);
+    action->setShortcutContext(Qt::WindowShortcut);
+    connect(action, &QAction::triggered, clock, slot);
+    addAction(action);  // shortcuts work while the menu bar is hidden, too
+    return action;
+  };
+  add(tr("Play / Pause"), Qt::Key_Space, "playPauseAction", [clock] { clock->togglePlay(); });
+  menu->addSeparator();
+  add(tr("Next Frame"), Qt::Key_Right, "nextFrameAction", [clock] { clock->stepFrames(1); });
+  add(tr("Previous Frame"), Qt::Key_Left, "previousFrameAction", [clock] { clock->stepFrames(-1); });
+  add(tr("Forward 100 ms"), Qt::SHIFT | Qt::Key_Right, "forwardAction",
+      [clock] { clock->stepSeconds(0.1); });
+  add(tr("Back 100 ms"), Qt::SHIFT | Qt::Key_Left, "backAction", [clock] { clock->stepSeconds(-0.1); });
+  add(tr("Trial Start"), Qt::Key_Home, "startAction", [clock] { clock->toStart(); });
+  add(tr("Trial End"), Qt::Key_End, "endAction", [clock] { clock->toEnd(); });
+  menu->addSeparator();
+  add(tr("Faster"), Qt::Key_BracketRight, "fasterAction",
+      [clock] { clock->setSpeed(clock->speed() * 2.0); });
+  add(tr("Slower"), Qt::Key_BracketLeft, "slowerAction",
+      [clock] { clock->setSpeed(clock->speed() / 2.0); });
+  add(tr("Real Time (1×)"), Qt::Key_1, "realTimeAction", [clock] { clock->setSpeed(1.0); });
+}
+
+void MainWindow::rebuildRecentMenu() {
+  m_recentMenu->clear();
+  for (const QString& dir : m_settings.recentStudies)
+    m_recentMenu->addAction(dir, this, [this, dir] { openStudy(dir); });
+  if (m_settings.recentStudies.isEmpty()) m_recentMenu->addAction(tr("(none)"))->setEnabled(false);
+}
+
+void MainWindow::chooseStudy() {
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open study directory"),
+                                                        m_session->directory());
+  if (!dir.isEmpty()) openStudy(dir);
+}
+
+void MainWindow::chooseGripperMesh() {
+  const QString file = QFileDialog::getOpenFileName(
+      this, tr("Load gripper mesh"), {},
+      tr("Meshes (*.obj *.stl *.STL *.dae *.gltf *.glb);;All files (*)"));
+  if (!file.isEmpty()) loadGripperMesh(file);
+}
+
+void MainWindow::openStudy(const QString& dir) {
+  openPrepared([dir] { return std::filesystem::path(dir.toStdString()); }, dir);
+}
+
+void MainWindow::openDemoStudy() {
+  std::function<std::filesystem::path()> prepare = m_options.demoStudy;
+  if (!prepare) prepare = [] { return sim::EnsureDemoStudy(); };
+  openPrepared(std::move(prepare), tr("the demo study"));
+}
+
+void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, const QString& what) {
+  auto* progress = new QProgressDialog(tr("Loading %1…").arg(what), tr("Cancel"), 0, 0, this);
+  progress->setObjectName("loadProgress");
+  progress->setWindowModality(Qt::WindowModal);
+  progress->setMinimumDuration(300);
+  progress->setAttribute(Qt::WA_DeleteOnClose);
+  connect(progress, &QProgressDialog::canceled, m_loader, &StudyLoader::cancel);
+  connect(m_loader, &StudyLoader::loaded, progress, &QWidget::close);
+  connect(m_loader, &StudyLoader::failed, progress, &QWidget::close);
+  m_loader->loadPrepared(std::move(prepare), what);
+}
+
+bool MainWindow::openStudyNow(const QString& dir) {
+  try {
+    adoptStudy(dir, StudyLoader::loadNow(dir));
+    return true;
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot open study"), StudyLoader::describe(e, dir));
+    return false;
+  }
+}
+
+void MainWindow::adoptStudy(const QString& dir, std::shared_ptr<study::LoadedStudy> loaded) {
+  const QString absolute = QFileInfo(dir).absoluteFilePath();
+  m_session->setStudy(absolute, std::move(loaded));
+  m_sceneView->setStudy(m_session->study());
+  m_treeModel->setStudy(m_session->study());
+  m_settings.lastStudy = absolute;
+  m_settings.addRecentStudy(absolute);
+  setWindowTitle(tr("%1 — Intentscope").arg(QString::fromStdString(m_session->study()->name)));
+  statusBar()->showMessage(tr("Opened %1 (%2 trials)").arg(absolute).arg(m_session->study()->TrialCount()));
+  // Restore the last trial once, else start on the first one.
+  QString trial = m_trialToRestore;
+  m_trialToRestore.clear();
+  if (trial.isEmpty() || m_session->study()->FindTrial(trial.toStdString()) == nullptr) {
+    const QModelIndex first = m_treeModel->index(0, 0, m_treeModel->index(0, 0, m_treeModel->index(0, 0)));
+    trial = m_treeModel->data(first, StudyTreeModel::TrialIdRole).toString();
+  }
+  if (!trial.isEmpty()) m_browser->selectTrial(trial);
+  emit studyOpened(absolute);
+}
+
+bool MainWindow::selectTrial(const QString& id) {
+  if (!m_session->study() || !m_browser->selectTrial(id)) {
+    reportError(tr("Unknown trial"), tr("The open study has no trial \"%1\".").arg(id));
+    return false;
+  }
+  return m_session->selectTrial(id);
+}
+
+void MainWindow::seek(double seconds) { m_session->clock()->seek(seconds); }
+
+bool MainWindow::loadGripperMesh(const QString& file) {
+  try {
+    Mesh mesh = loadMesh(file.toStdString());
+    mesh.fitToBox(kGripperLength);
+    m_sceneView->setGripperMesh(std::move(mesh));
+    m_settings.gripperMesh = file;
+    statusBar()->showMessage(tr("Gripper mesh: %1").arg(file));
+    return true;
+  } catch (const MeshError& e) {
+    reportError(tr("Cannot load gripper mesh"), QString::fromUtf8(e.what()));
+    return false;
+  }
+}
+
+bool MainWindow::saveScreenshot(const QString& file) {
+  const QPixmap pixmap = grab();
+  if (pixmap.isNull() || !pixmap.save(file, "PNG")) {
+    reportError(tr("Cannot save screenshot"), tr("Cannot write the image %1").arg(file));
+    return false;
+  }
+  return true;
+}
+
+void MainWindow::showTrial(const study::Trial* trial) {
+  m_sceneView->setTrial(trial);
+  m_timelines->setTrial(trial);
+  if (trial != nullptr) {
+    const scene::Scene& scene = m_session->study()->scene;
+    m_timelines->setFeatureSeries(TimelinePanel::kTpa, tpaSeries(m_session->motion(), *trial, scene),
+                                  m_session->motionError());
+    m_timelines->setFeatureSeries(TimelinePanel::kGs, gsSeries(*trial, m_session->actingHand()));
+    m_timelines->setFeatureSeries(TimelinePanel::kAoi, aoiSeries(m_session->aoi(), *trial, scene),
+                                  m_session->aoiError());
+  } else {
+    for (auto plot : {TimelinePanel::kAoi, TimelinePanel::kTpa, TimelinePanel::kGs})
+      m_timelines->setFeatureSeries(plot, {});
+  }
+  if (trial != nullptr) m_settings.lastTrial = QString::fromStdString(trial->info.id);
+  showTime(m_session->clock()->time());
+}
+
+void MainWindow::showTime(double seconds) {
+  m_sceneView->setTime(seconds);
+  m_sceneView->setMotionOverlay(m_session->motion().overlayAt(m_sceneView->frame()));
+  m_sceneView->setAoiHighlight(m_session->aoi().winnerAt(m_sceneView->frame()));
+  m_timelines->setCursorTime(seconds);
+}
+
+void MainWindow::reportError(const QString& title, const QString& message) {
+  m_lastError = message;
+  emit errorReported(message);
+  if (!m_options.errorDialogs) {
+    std::fprintf(stderr, "intentscope: %s: %s\n", qPrintable(title), qPrintable(message));
+    return;
+  }
+  auto* box = new QMessageBox(QMessageBox::Critical, title, message, QMessageBox::Ok, this);
+  box->setObjectName("errorDialog");
+  box->setAttribute(Qt::WA_DeleteOnClose);
+  box->open();  // window-modal but not blocking: replay and tests keep running
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (m_options.restoreSession) {
+    m_settings.windowGeometry = saveGeometry();
+    m_settings.windowState = saveState();
+    m_settings.playbackSpeed = m_session->clock()->speed();
+    m_settings.save();
+  }
+  QMainWindow::closeEvent(event);
 }
 
 }  // namespace intentscope::widgets

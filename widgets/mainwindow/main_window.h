@@ -1,28 +1,117 @@
 #pragma once
 
+#include <filesystem>
+#include <functional>
+#include <memory>
+
 #include <QMainWindow>
+
+#include "widgets/mainwindow/app_settings.h"
+
+class QDockWidget;
+class QMenu;
+
+namespace intentscope::study {
+struct LoadedStudy;
+struct Trial;
+}  // namespace intentscope::study
 
 namespace intentscope::widgets {
 
+class PlaybackBar;
+class ReplaySession;
 class SceneView;
-class TimelineView;
+class StudyBrowser;
+class StudyLoader;
+class StudyTreeModel;
+class TimelinePanel;
 
-/// The application window: composes the views and routes actions. It owns no
-/// algorithm and no file format.
+/// The application window (SPEC §11): the study browser and the timelines in
+/// docks around the 3D replay and its playback bar. It composes the widgets
+/// and routes actions; models and engine calls live in ReplaySession and the
+/// widgets' models, files in the engine.
 class MainWindow : public QMainWindow {
   Q_OBJECT
 
  public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  struct Options {
+    /// Restore layout, last study (or the demo study on first launch) and
+    /// save them again on close. Off for --screenshot runs and tests.
+    bool restoreSession = true;
+    /// With restoreSession: reopen the last study. Off when the command line
+    /// names a study.
+    bool reopenLastStudy = true;
+    /// Show errors as dialogs; otherwise they go to stderr only.
+    bool errorDialogs = true;
+    /// Produces the demo study's directory (runs off the GUI thread); empty
+    /// means sim::EnsureDemoStudy(), the full simulated study.
+    std::function<std::filesystem::path()> demoStudy;
+  };
 
+  MainWindow() : MainWindow(Options{}) {}
+  explicit MainWindow(Options options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Opens a study directory off the GUI thread (progress dialog, cancel).
+  void openStudy(const QString& dir);
+  /// Runs `prepare` (which returns a study directory) and opens the result,
+  /// both off the GUI thread, with a progress dialog that can cancel.
+  void openPrepared(std::function<std::filesystem::path()> prepare, const QString& what);
+  /// Opens the simulated demo study, generating it on first use (off the GUI
+  /// thread; engine/sim/demo_study.h says where it lives).
+  void openDemoStudy();
+  /// Opens a study on the calling thread; reports and returns false on error.
+  bool openStudyNow(const QString& dir);
+  /// Selects a trial of the open study; reports and returns false if unknown.
+  bool selectTrial(const QString& id);
+  void seek(double seconds);
+  /// Loads a gripper mesh (OBJ/STL/COLLADA/glTF, fitted to the gripper box);
+  /// reports and keeps the current mesh on error.
+  bool loadGripperMesh(const QString& file);
+  /// Renders the whole window into a PNG; reports and returns false on error.
+  bool saveScreenshot(const QString& file);
+
+  ReplaySession* session() const { return m_session; }
   SceneView* sceneView() const { return m_sceneView; }
-  TimelineView* timeline() const { return m_timeline; }
+  TimelinePanel* timelines() const { return m_timelines; }
+  PlaybackBar* playbackBar() const { return m_playbackBar; }
+  StudyBrowser* studyBrowser() const { return m_browser; }
+  StudyLoader* loader() const { return m_loader; }
+  QString lastError() const { return m_lastError; }
+
+ signals:
+  void studyOpened(const QString& dir);
+  /// Every reported problem, also when dialogs are off.
+  void errorReported(const QString& message);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
   void createMenus();
+  void createPlaybackActions(QMenu* menu);
+  void rebuildRecentMenu();
+  void chooseStudy();
+  void chooseGripperMesh();
+  void adoptStudy(const QString& dir, std::shared_ptr<study::LoadedStudy> loaded);
+  void showTrial(const study::Trial* trial);
+  void showTime(double seconds);
+  void reportError(const QString& title, const QString& message);
 
+  Options m_options;
+  AppSettings m_settings;
+  QString m_lastError;
+  ReplaySession* m_session = nullptr;
+  StudyLoader* m_loader = nullptr;
+  StudyTreeModel* m_treeModel = nullptr;
+  StudyBrowser* m_browser = nullptr;
   SceneView* m_sceneView = nullptr;
-  TimelineView* m_timeline = nullptr;
+  PlaybackBar* m_playbackBar = nullptr;
+  TimelinePanel* m_timelines = nullptr;
+  QDockWidget* m_browserDock = nullptr;
+  QDockWidget* m_timelineDock = nullptr;
+  QMenu* m_recentMenu = nullptr;
+  QString m_trialToRestore;
 };
 
 }  // namespace intentscope::widgets

@@ -1,9 +1,101 @@
 #include "widgets/sceneview/scene_view.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <QColor>
+#include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QOpenGLFramebufferObject>
+#include <QOpenGLShaderProgram>
+#include <QPainter>
+#include <QResizeEvent>
 #include <QSurfaceFormat>
+#include <QWheelEvent>
+
+#include "widgets/playback/trial_time.h"
+#include "widgets/sceneview/gpu_mesh.h"
+#include "widgets/sceneview/ribbon.h"
 
 namespace intentscope::widgets {
+namespace {
+
+constexpr float kFootprintDegrees = 1.0f;  // SPEC §4: σ = 1°
+constexpr int kGazeTargetSize = 128;       // texels across the eye's 4° field
+constexpr float kGazeFieldDegrees = 4.0f;
+constexpr float kMissDistance = 1.5f;      // drawn length of a gaze that hits nothing, m
+const QColor kBackground(41, 44, 52);
+const QColor kGazeColor(255, 214, 10);
+const QColor kAoiColor(46, 204, 64);
+const QColor kTargetPathColor(214, 51, 198);
+const QColor kPredictedHandColor(0, 200, 255);
+
+QVector3D toQt(const Eigen::Vector3d& v) {
+  return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
+}
+
+QMatrix4x4 toMatrix(const scene::Pose& pose) {
+  QMatrix4x4 m;
+  m.translate(toQt(pose.position));
+  const Eigen::Quaterniond& q = pose.orientation;
+  m.rotate(QQuaternion(static_cast<float>(q.w()), static_cast<float>(q.x()),
+                       static_cast<float>(q.y()), static_cast<float>(q.z())));
+  return m;
+}
+
+QVector4D rgba(const QColor& c, float alpha = 1.0f) {
+  return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
+          static_cast<float>(c.blueF()), alpha};
+}
+
+QColor objectColor(const scene::SceneObject& object) {
+  const QColor c(QString::fromStdString(object.color));
+  return c.isValid() ? c : QColor(170, 170, 170);
+}
+
+Mesh shapeMesh(const scene::Shape& shape) {
+  const QVector3D size(static_cast<float>(shape.size.x()), static_cast<float>(shape.size.y()),
+                       static_cast<float>(shape.size.z()));
+  if (shape.type == scene::ShapeType::kCylinder)
+    return makeCylinder(0.5f * size.x(), size.z());
+  return makeBox(size);
+}
+
+/// The twelve edges of a unit cube centred at the origin, as GL_LINES.
+Mesh cubeEdges() {
+  Mesh mesh;
+  for (int corner = 0; corner < 8; ++corner) {
+    mesh.positions.emplace_back(corner & 1 ? 0.5f : -0.5f, corner & 2 ? 0.5f : -0.5f,
+                                corner & 4 ? 0.5f : -0.5f);
+    mesh.normals.emplace_back(0, 0, 1);
+  }
+  for (std::uint32_t a = 0; a < 8; ++a)
+    for (std::uint32_t bit : {1u, 2u, 4u})
+      if ((a & bit) == 0) mesh.indices.insert(mesh.indices.end(), {a, a | bit});
+  return mesh;
+}
+
+}  // namespace
+
+/// A transparent raster child of the GL view that draws its text labels.
+class SceneLabelOverlay : public QWidget {
+ public:
+  explicit SceneLabelOverlay(SceneView* view) : QWidget(view), m_view(view) {
+    setAttribute(Qt::WA_TransparentForMouseEvents);
+    setAttribute(Qt::WA_NoSystemBackground);
+    setAttribute(Qt::WA_TranslucentBackground);
+  }
+
+ protected:
+  void paintEvent(QPaintEvent*) override {
+    QPainter painter(this);
+    m_view->paintLabels(painter);
+  }
+
+ private:
+  SceneView* m_view;
+};
 
 SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
   QSurfaceFormat format;
@@ -13,28 +105,446 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
   format.setSamples(4);
   setFormat(format);
   setMinimumSize(320, 240);
+  setFocusPolicy(Qt::ClickFocus);
+  m_labelOverlay = new SceneLabelOverlay(this);
+  try {
+    m_gripperMesh = builtinGripperMesh();
+  } catch (const MeshError&) {
+    // Only a broken build lacks the compiled-in resource; a box keeps the view usable.
+    m_gripperMesh = makeBox({0.08f, 0.08f, 0.14f});
+  }
 }
 
-SceneView::~SceneView() = default;
+SceneView::~SceneView() {
+  if (context() != nullptr) {
+    // QOpenGLWidget's destructor destroys the context after this one has run:
+    // release now, and do not let aboutToBeDestroyed reach a half-destroyed view.
+    disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
+    makeCurrent();
+    releaseGl();
+    doneCurrent();
+  }
+}
+
+void SceneView::setStudy(std::shared_ptr<const study::Study> study) {
+  m_study = std::move(study);
+  m_trial = nullptr;
+  m_frame = 0;
+  m_time = 0.0;
+  m_aoi.reset();
+  m_motion = {};
+  m_sceneDirty = true;
+  update();
+}
+
+void SceneView::setTrial(const study::Trial* trial) {
+  m_trial = trial;
+  m_aoi.reset();
+  m_motion = {};
+  setTime(trial != nullptr && trial->FrameCount() > 0 ? trial->time.front() : 0.0);
+}
+
+void SceneView::setTime(double seconds) {
+  m_time = seconds;
+  m_frame = m_trial != nullptr ? frameAtTime(*m_trial, seconds) : 0;
+  update();
+}
+
+void SceneView::setGripperMesh(Mesh mesh) {
+  m_gripperMesh = std::move(mesh);
+  m_gripperDirty = true;
+  update();
+}
+
+void SceneView::setAoiHighlight(std::optional<AoiHighlight> highlight) {
+  m_aoi = highlight;
+  update();
+}
+
+void SceneView::setMotionOverlay(MotionOverlay overlay) {
+  m_motion = std::move(overlay);
+  update();
+}
+
+void SceneView::setCameraMode(CameraMode mode) {
+  m_cameraMode = mode;
+  update();
+}
+
+void SceneView::fail(const QString& message) {
+  m_glReady = false;
+  if (m_glFailed) return;
+  m_glFailed = true;
+  m_glError = message;
+  emit glFailed(message);
+}
 
 void SceneView::initializeGL() {
   const QSurfaceFormat actual = context()->format();
   const bool core33 = actual.version() >= qMakePair(3, 3) && initializeOpenGLFunctions();
   if (!core33) {
-    m_glError = tr("OpenGL 3.3 core is not available (got %1.%2)")
-                    .arg(actual.majorVersion())
-                    .arg(actual.minorVersion());
-    emit glFailed(m_glError);
+    fail(tr("OpenGL 3.3 core is not available (got %1.%2)")
+             .arg(actual.majorVersion())
+             .arg(actual.minorVersion()));
     return;
   }
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    makeCurrent();
+    releaseGl();
+    doneCurrent();
+  });
+  if (!buildPrograms()) return;
+  QOpenGLFramebufferObjectFormat gazeFormat;
+  gazeFormat.setAttachment(QOpenGLFramebufferObject::Depth);
+  gazeFormat.setInternalTextureFormat(GL_R32F);
+  m_gazeTarget = std::make_unique<QOpenGLFramebufferObject>(kGazeTargetSize, kGazeTargetSize,
+                                                            gazeFormat);
+  if (!m_gazeTarget->isValid()) {
+    fail(tr("OpenGL: cannot create the gaze footprint buffer (GL_R32F)"));
+    return;
+  }
+  m_overlay = std::make_unique<GpuMesh>();
+  m_boxEdges = std::make_unique<GpuMesh>();
+  m_boxEdges->upload(*this, cubeEdges());
+  m_sceneDirty = true;
+  m_gripperDirty = true;
   m_glReady = true;
-  glEnable(GL_DEPTH_TEST);
+}
+
+bool SceneView::buildPrograms() {
+  m_sceneProgram = std::make_unique<QOpenGLShaderProgram>();
+  m_gazeDepthProgram = std::make_unique<QOpenGLShaderProgram>();
+  const auto build = [this](QOpenGLShaderProgram& program, const QString& fragment) {
+    if (!program.addShaderFromSourceFile(QOpenGLShader::Vertex, ":/shaders/scene.vert") ||
+        !program.addShaderFromSourceFile(QOpenGLShader::Fragment, fragment) || !program.link()) {
+      fail(tr("OpenGL: shader %1 failed to build: %2").arg(fragment, program.log()));
+      return false;
+    }
+    return true;
+  };
+  return build(*m_sceneProgram, ":/shaders/scene.frag") &&
+         build(*m_gazeDepthProgram, ":/shaders/gaze_depth.frag");
+}
+
+void SceneView::releaseGl() {
+  for (Drawable& d : m_objects) d.mesh->destroy();
+  m_objects.clear();
+  if (m_gripper) m_gripper->destroy();
+  if (m_overlay) m_overlay->destroy();
+  if (m_boxEdges) m_boxEdges->destroy();
+  m_gripper.reset();
+  m_overlay.reset();
+  m_boxEdges.reset();
+  m_gazeTarget.reset();
+  m_sceneProgram.reset();
+  m_gazeDepthProgram.reset();
+  m_glReady = false;
+}
+
+void SceneView::rebuildSceneMeshes() {
+  for (Drawable& d : m_objects) d.mesh->destroy();
+  m_objects.clear();
+  if (m_study) {
+    const scene::Scene& scene = m_study->scene;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+      if (scene.object(i).kind == scene::ObjectKind::kHand) continue;
+      Drawable d{i, std::make_unique<GpuMesh>()};
+      d.mesh->upload(*this, shapeMesh(scene.object(i).shape));
+      m_objects.push_back(std::move(d));
+    }
+  }
+  m_sceneDirty = false;
+}
+
+void SceneView::uploadGripper() {
+  if (!m_gripper) m_gripper = std::make_unique<GpuMesh>();
+  m_gripper->upload(*this, m_gripperMesh);
+  m_gripperDirty = false;
+}
+
+QMatrix4x4 SceneView::objectTransform(std::size_t index, bool* tracked) const {
+  const scene::SceneObject& object = m_study->scene.object(index);
+  if (tracked != nullptr) *tracked = true;
+  if (m_trial == nullptr || m_trial->FrameCount() == 0) return toMatrix(object.pose);
+  if (object.hand) {
+    const study::HandSample& sample = m_trial->hand(*object.hand, m_frame);
+    if (tracked != nullptr) *tracked = sample.valid;
+    return toMatrix(sample.pose);
+  }
+  if (const auto column = m_trial->ObjectColumn(object.id))
+    return toMatrix(m_trial->ObjectPose(m_frame, *column));
+  return toMatrix(object.pose);
+}
+
+const study::GazeSample* SceneView::currentGaze() const {
+  if (m_trial == nullptr || m_frame >= m_trial->gaze.size()) return nullptr;
+  const study::GazeSample& gaze = m_trial->gaze[m_frame];
+  return gaze.valid ? &gaze : nullptr;
+}
+
+QMatrix4x4 SceneView::viewMatrix(QVector3D* cameraPosition) const {
+  if (m_cameraMode == CameraMode::kParticipantEye && m_trial != nullptr &&
+      m_frame < m_trial->head.size()) {
+    // Head frame: +y faces forward, +z is up (identity = looking across the table).
+    const QMatrix4x4 head = toMatrix(m_trial->head[m_frame]);
+    const study::GazeSample& gaze = m_trial->gaze[m_frame];
+    const QVector3D eye = gaze.valid ? toQt(gaze.origin) : head.map(QVector3D(0, 0, 0));
+    const QVector3D forward = head.mapVector(QVector3D(0, 1, 0));
+    const QVector3D up = head.mapVector(QVector3D(0, 0, 1));
+    *cameraPosition = eye;
+    QMatrix4x4 view;
+    view.lookAt(eye, eye + forward, up);
+    return view;
+  }
+  *cameraPosition = m_camera.position();
+  return m_camera.view();
+}
+
+QMatrix4x4 SceneView::projection() const {
+  QMatrix4x4 projection;
+  const float aspect = height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 1.0f;
+  projection.perspective(m_cameraMode == CameraMode::kParticipantEye ? 60.0f : 45.0f, aspect,
+                         0.01f, 20.0f);
+  return projection;
+}
+
+void SceneView::resizeGL(int, int) {}
+
+float SceneView::renderGazeDistance() {
+  const study::GazeSample* gaze = currentGaze();
+  if (gaze == nullptr) return 0.0f;
+  const QVector3D origin = toQt(gaze->origin);
+  const QVector3D direction = toQt(gaze->direction).normalized();
+  const QVector3D up = std::abs(direction.z()) > 0.95f ? QVector3D(0, 1, 0) : QVector3D(0, 0, 1);
+  QMatrix4x4 view, lens;
+  view.lookAt(origin, origin + direction, up);
+  lens.perspective(kGazeFieldDegrees, 1.0f, 0.01f, 20.0f);
+  m_gazeViewProjection = lens * view;
+
+  m_gazeTarget->bind();
+  glViewport(0, 0, kGazeTargetSize, kGazeTargetSize);
+  const GLfloat far[] = {100.0f, 100.0f, 100.0f, 100.0f};
+  glClearBufferfv(GL_COLOR, 0, far);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glDisable(GL_BLEND);
+  m_gazeDepthProgram->bind();
+  m_gazeDepthProgram->setUniformValue("uViewProjection", m_gazeViewProjection);
+  m_gazeDepthProgram->setUniformValue("uGazeOrigin", origin);
+  drawSolids(*m_gazeDepthProgram, false);
+  // The texel on the gaze axis holds the distance to the first surface hit.
+  GLfloat centre = 100.0f;
+  glReadPixels(kGazeTargetSize / 2, kGazeTargetSize / 2, 1, 1, GL_RED, GL_FLOAT, &centre);
+  m_gazeTarget->bindDefault();
+  glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+  return centre < 99.0f ? centre : kMissDistance;
+}
+
+void SceneView::drawSolids(QOpenGLShaderProgram& program, bool transparentPass) {
+  const scene::Scene& scene = m_study->scene;
+  for (const Drawable& d : m_objects) {
+    if (transparentPass) continue;
+    const QMatrix4x4 model = objectTransform(d.sceneIndex, nullptr);
+    program.setUniformValue("uModel", model);
+    program.setUniformValue("uNormalMatrix", model.normalMatrix());
+    program.setUniformValue("uColor", rgba(objectColor(scene.object(d.sceneIndex))));
+    d.mesh->draw(*this);
+  }
+  for (Hand hand : kBothHands) {
+    const auto index = scene.HandIndex(hand);
+    if (!index || !m_gripper) continue;
+    bool tracked = true;
+    const QMatrix4x4 model = objectTransform(*index, &tracked);
+    // Untracked grippers are drawn faded in the transparent pass.
+    if (transparentPass == tracked) continue;
+    program.setUniformValue("uModel", model);
+    program.setUniformValue("uNormalMatrix", model.normalMatrix());
+    program.setUniformValue("uColor", rgba(objectColor(scene.object(*index)), tracked ? 1.0f : 0.3f));
+    m_gripper->draw(*this);
+  }
 }
 
 void SceneView::paintGL() {
   if (!m_glReady) return;
-  glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
+  if (m_sceneDirty) rebuildSceneMeshes();
+  if (m_gripperDirty) uploadGripper();
+
+  float gazeDistance = 0.0f;
+  if (m_study) gazeDistance = renderGazeDistance();
+
+  const qreal dpr = devicePixelRatioF();
+  glViewport(0, 0, static_cast<GLsizei>(width() * dpr), static_cast<GLsizei>(height() * dpr));
+  glClearColor(static_cast<float>(kBackground.redF()), static_cast<float>(kBackground.greenF()),
+               static_cast<float>(kBackground.blueF()), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  if (!m_study) return;
+
+  QVector3D cameraPosition;
+  const QMatrix4x4 viewProjection = projection() * viewMatrix(&cameraPosition);
+  const study::GazeSample* gaze = currentGaze();
+  QOpenGLShaderProgram& program = *m_sceneProgram;
+  program.bind();
+  program.setUniformValue("uViewProjection", viewProjection);
+  program.setUniformValue("uCameraPosition", cameraPosition);
+  program.setUniformValue("uLightDirection", QVector3D(0.3f, -0.5f, 0.8f).normalized());
+  program.setUniformValue("uLit", true);
+  program.setUniformValue("uGazeValid", gaze != nullptr);
+  if (gaze != nullptr) {
+    program.setUniformValue("uGazeOrigin", toQt(gaze->origin));
+    program.setUniformValue("uGazeDirection", toQt(gaze->direction).normalized());
+    program.setUniformValue(
+        "uFootprintCos",
+        static_cast<float>(std::cos(kFootprintDegrees * std::numbers::pi / 180.0)));
+    program.setUniformValue("uGazeViewProjection", m_gazeViewProjection);
+    program.setUniformValue("uFootprintColor", rgba(kGazeColor, 0.8f));
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, m_gazeTarget->texture());
+    program.setUniformValue("uGazeDistance", 0);
+  }
+  glDisable(GL_BLEND);
+  drawSolids(program, false);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  drawSolids(program, true);
+  program.setUniformValue("uGazeValid", false);
+  drawOverlays(viewProjection, cameraPosition, gazeDistance);
+  program.release();
+  m_labelOverlay->update();
+}
+
+void SceneView::resizeEvent(QResizeEvent* event) {
+  QOpenGLWidget::resizeEvent(event);
+  m_labelOverlay->setGeometry(rect());
+}
+
+void SceneView::drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& cameraPosition,
+                             float gazeDistance) {
+  (void)viewProjection;
+  QOpenGLShaderProgram& program = *m_sceneProgram;
+  program.setUniformValue("uLit", false);
+  program.setUniformValue("uModel", QMatrix4x4());
+  program.setUniformValue("uNormalMatrix", QMatrix3x3());
+
+  const auto drawRibbons = [&](const std::vector<std::vector<QVector3D>>& paths,
+                               const std::vector<float>& widths, const QColor& color) {
+    Mesh ribbons;
+    for (std::size_t i = 0; i < paths.size(); ++i)
+      appendRibbon(ribbons, paths[i], widths[i], cameraPosition);
+    if (ribbons.empty()) return;
+    m_overlay->upload(*this, ribbons, true);
+    program.setUniformValue("uColor", rgba(color, 0.9f));
+    m_overlay->draw(*this);
+  };
+
+  if (const study::GazeSample* gaze = currentGaze(); gaze != nullptr && gazeDistance > 0.0f) {
+    const QVector3D origin = toQt(gaze->origin);
+    const QVector3D direction = toQt(gaze->direction).normalized();
+    // Start a little ahead of the eye so the participant's-eye view is not filled by it.
+    drawRibbons({{origin + 0.05f * direction, origin + gazeDistance * direction}}, {0.003f},
+                kGazeColor);
+  }
+  if (!m_motion.targets.empty()) {
+    std::vector<std::vector<QVector3D>> paths;
+    std::vector<float> widths;
+    for (const TargetPath& target : m_motion.targets) {
+      paths.push_back(target.points);
+      widths.push_back(0.001f + 0.012f * static_cast<float>(std::clamp(target.tpa, 0.0, 1.0)));
+    }
+    drawRibbons(paths, widths, kTargetPathColor);
+  }
+  if (!m_motion.predictedHand.empty())
+    drawRibbons({m_motion.predictedHand}, {0.006f}, kPredictedHandColor);
+
+  if (m_aoi && m_aoi->sceneIndex < m_study->scene.size()) {
+    const scene::SceneObject& object = m_study->scene.object(m_aoi->sceneIndex);
+    QMatrix4x4 model = objectTransform(m_aoi->sceneIndex, nullptr);
+    const Eigen::Vector3d size = object.shape.size;
+    model.scale(static_cast<float>(size.x()) + 0.004f, static_cast<float>(size.y()) + 0.004f,
+                static_cast<float>(size.z()) + 0.004f);
+    program.setUniformValue("uModel", model);
+    program.setUniformValue("uColor", rgba(kAoiColor));
+    glDisable(GL_DEPTH_TEST);
+    m_boxEdges->draw(*this, GL_LINES);
+    glEnable(GL_DEPTH_TEST);
+  }
+}
+
+void SceneView::paintLabels(QPainter& painter) const {
+  if (!m_study || !m_glReady) return;
+  QVector3D cameraPosition;
+  const QMatrix4x4 viewProjection = projection() * viewMatrix(&cameraPosition);
+  painter.setRenderHint(QPainter::TextAntialiasing);
+  const auto toScreen = [&](const QVector3D& world, QPointF* screen) {
+    const QVector4D clip = viewProjection * QVector4D(world, 1.0f);
+    if (clip.w() <= 1e-4f) return false;
+    const QVector3D ndc = clip.toVector3DAffine();
+    *screen = QPointF((ndc.x() * 0.5 + 0.5) * width(), (0.5 - ndc.y() * 0.5) * height());
+    return std::abs(ndc.x()) <= 1.2f && std::abs(ndc.y()) <= 1.2f;
+  };
+  const scene::Scene& scene = m_study->scene;
+  QFont font = painter.font();
+  font.setPointSizeF(9.0);
+  painter.setFont(font);
+  for (std::size_t i = 0; i < scene.size(); ++i) {
+    const scene::SceneObject& object = scene.object(i);
+    if (object.kind != scene::ObjectKind::kPickable && object.kind != scene::ObjectKind::kPlaceable)
+      continue;
+    const QVector3D top = objectTransform(i, nullptr)
+                              .map(QVector3D(0, 0, 0.5f * static_cast<float>(object.shape.height()) + 0.02f));
+    QPointF at;
+    if (!toScreen(top, &at)) continue;
+    painter.setPen(Qt::white);
+    painter.drawText(at + QPointF(-6, 0), QString::fromStdString(object.id));
+  }
+  if (m_aoi && m_aoi->sceneIndex < scene.size()) {
+    const scene::SceneObject& object = scene.object(m_aoi->sceneIndex);
+    const QVector3D top =
+        objectTransform(m_aoi->sceneIndex, nullptr)
+            .map(QVector3D(0, 0, 0.5f * static_cast<float>(object.shape.height()) + 0.05f));
+    QPointF at;
+    if (toScreen(top, &at)) {
+      font.setBold(true);
+      painter.setFont(font);
+      painter.setPen(kAoiColor);
+      painter.drawText(at + QPointF(-14, 0), QStringLiteral("AOI %1").arg(m_aoi->probability, 0, 'f', 2));
+    }
+  }
+  if (m_trial != nullptr) {
+    painter.setPen(QColor(220, 220, 220));
+    painter.drawText(QPointF(10, 20), tr("%1   t = %2 s   frame %3%4")
+                                          .arg(QString::fromStdString(m_trial->info.id))
+                                          .arg(m_time, 0, 'f', 3)
+                                          .arg(m_frame)
+                                          .arg(m_cameraMode == CameraMode::kParticipantEye
+                                                   ? tr("   (participant's eye)")
+                                                   : QString()));
+  }
+}
+
+void SceneView::mousePressEvent(QMouseEvent* event) { m_lastMouse = event->position().toPoint(); }
+
+void SceneView::mouseMoveEvent(QMouseEvent* event) {
+  const QPoint now = event->position().toPoint();
+  const QPoint delta = now - m_lastMouse;
+  m_lastMouse = now;
+  if (m_cameraMode != CameraMode::kOrbit) return;
+  if (event->buttons() & Qt::LeftButton) {
+    m_camera.orbit(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
+  } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
+    // Pixels per metre at the target for a 45° vertical field of view.
+    const float pixelsPerMetre =
+        static_cast<float>(height()) / (2.0f * m_camera.distance() * std::tan(22.5f * std::numbers::pi_v<float> / 180.0f));
+    m_camera.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()), pixelsPerMetre);
+  } else {
+    return;
+  }
+  update();
+}
+
+void SceneView::wheelEvent(QWheelEvent* event) {
+  if (m_cameraMode != CameraMode::kOrbit) return;
+  m_camera.zoom(static_cast<float>(event->angleDelta().y()));
+  update();
 }
 
 }  // namespace intentscope::widgets

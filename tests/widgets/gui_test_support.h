@@ -1,0 +1,48 @@
+#pragma once
+
+// Helpers shared by the widget tests: a private QSettings location (tests
+// never touch the user's settings) and image statistics.
+
+#include <filesystem>
+#include <string>
+
+#include <unistd.h>
+
+#include <QImage>
+#include <QSettings>
+#include <QStandardPaths>
+#include <gtest/gtest.h>
+
+namespace intentscope::testing {
+
+/// Per-channel variance of the grey levels in `region` of `image`.
+inline double GreyVariance(const QImage& image, const QRect& region) {
+  double sum = 0.0, sum2 = 0.0;
+  long n = 0;
+  const QRect r = region.intersected(image.rect());
+  for (int y = r.top(); y <= r.bottom(); ++y)
+    for (int x = r.left(); x <= r.right(); ++x) {
+      const double g = qGray(image.pixel(x, y));
+      sum += g;
+      sum2 += g * g;
+      ++n;
+    }
+  if (n == 0) return 0.0;
+  const double mean = sum / static_cast<double>(n);
+  return sum2 / static_cast<double>(n) - mean * mean;
+}
+
+/// Installs a temporary settings directory for the whole test binary.
+class IsolatedSettings : public ::testing::Environment {
+ public:
+  void SetUp() override {
+    QStandardPaths::setTestModeEnabled(true);
+    const QString dir = QString::fromStdString(
+        (std::filesystem::temp_directory_path() / ("intentscope-settings-" + std::to_string(::getpid())))
+            .string());
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir);
+    QSettings().clear();
+  }
+};
+
+}  // namespace intentscope::testing

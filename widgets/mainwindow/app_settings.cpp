@@ -1,0 +1,46 @@
+#include "widgets/mainwindow/app_settings.h"
+
+#include <QSettings>
+
+namespace intentscope::widgets {
+namespace {
+constexpr auto kWindowGeometry = "window/geometry";
+constexpr auto kWindowState = "window/state";
+constexpr auto kLastStudy = "study/last";
+constexpr auto kLastTrial = "study/lastTrial";
+constexpr auto kRecentStudies = "study/recent";
+constexpr auto kPlaybackSpeed = "playback/speed";
+constexpr auto kGripperMesh = "scene/gripperMesh";
+}  // namespace
+
+AppSettings AppSettings::load() {
+  const QSettings settings;
+  AppSettings s;
+  s.windowGeometry = settings.value(kWindowGeometry).toByteArray();
+  s.windowState = settings.value(kWindowState).toByteArray();
+  s.lastStudy = settings.value(kLastStudy).toString();
+  s.lastTrial = settings.value(kLastTrial).toString();
+  s.recentStudies = settings.value(kRecentStudies).toStringList().mid(0, kMaxRecentStudies);
+  s.playbackSpeed = settings.value(kPlaybackSpeed, 1.0).toDouble();
+  s.gripperMesh = settings.value(kGripperMesh).toString();
+  return s;
+}
+
+void AppSettings::save() const {
+  QSettings settings;
+  settings.setValue(kWindowGeometry, windowGeometry);
+  settings.setValue(kWindowState, windowState);
+  settings.setValue(kLastStudy, lastStudy);
+  settings.setValue(kLastTrial, lastTrial);
+  settings.setValue(kRecentStudies, recentStudies);
+  settings.setValue(kPlaybackSpeed, playbackSpeed);
+  settings.setValue(kGripperMesh, gripperMesh);
+}
+
+void AppSettings::addRecentStudy(const QString& dir) {
+  recentStudies.removeAll(dir);
+  recentStudies.prepend(dir);
+  while (recentStudies.size() > kMaxRecentStudies) recentStudies.removeLast();
+}
+
+}  // namespace intentscope::widgets

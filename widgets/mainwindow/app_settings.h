@@ -1,0 +1,30 @@
+#pragma once
+
+#include <QByteArray>
+#include <QString>
+#include <QStringList>
+
+namespace intentscope::widgets {
+
+/// The desktop tool's persistent settings (QSettings, under the organization
+/// and application names set once in main()). The keys are defined once, in
+/// app_settings.cpp; load() is the only place that reads them and save() the
+/// only place that writes them.
+struct AppSettings {
+  static constexpr int kMaxRecentStudies = 8;
+
+  QByteArray windowGeometry;
+  QByteArray windowState;   ///< dock layout (QMainWindow::saveState)
+  QString lastStudy;        ///< directory of the study open at exit
+  QString lastTrial;        ///< trial id selected at exit
+  QStringList recentStudies;  ///< most recent first, at most kMaxRecentStudies
+  double playbackSpeed = 1.0;
+  QString gripperMesh;      ///< user-chosen gripper mesh file; empty = built-in
+
+  static AppSettings load();
+  void save() const;
+  /// Moves `dir` to the front of recentStudies (deduplicated, capped).
+  void addRecentStudy(const QString& dir);
+};
+
+}  // namespace intentscope::widgets

@@ -1,0 +1,78 @@
+#include "widgets/playback/playback_bar.h"
+
+#include <cmath>
+
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSlider>
+#include <QStyle>
+#include <QToolButton>
+
+#include "widgets/playback/playback_clock.h"
+
+namespace intentscope::widgets {
+namespace {
+constexpr int kSliderStepsPerSecond = 1000;  // the slider counts milliseconds
+}
+
+PlaybackBar::PlaybackBar(PlaybackClock* clock, QWidget* parent) : QWidget(parent), m_clock(clock) {
+  m_play = new QToolButton(this);
+  m_play->setObjectName("playButton");
+  m_play->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  m_play->setToolTip(tr("Play / pause (Space)"));
+  m_play->setFocusPolicy(Qt::NoFocus);
+  m_slider = new QSlider(Qt::Horizontal, this);
+  m_slider->setObjectName("scrubSlider");
+  m_slider->setFocusPolicy(Qt::NoFocus);
+  m_readout = new QLabel(this);
+  m_readout->setObjectName("timeReadout");
+  m_readout->setMinimumWidth(140);
+  m_speed = new QDoubleSpinBox(this);
+  m_speed->setObjectName("speedBox");
+  m_speed->setRange(PlaybackClock::kMinSpeed, PlaybackClock::kMaxSpeed);
+  m_speed->setSingleStep(0.1);
+  m_speed->setDecimals(1);
+  m_speed->setSuffix(QStringLiteral("×"));
+  m_speed->setValue(clock->speed());
+  m_speed->setToolTip(tr("Replay speed"));
+
+  auto* layout = new QHBoxLayout(this);
+  layout->setContentsMargins(6, 2, 6, 2);
+  layout->addWidget(m_play);
+  layout->addWidget(m_slider, 1);
+  layout->addWidget(m_readout);
+  layout->addWidget(new QLabel(tr("Speed"), this));
+  layout->addWidget(m_speed);
+
+  connect(m_play, &QToolButton::clicked, clock, &PlaybackClock::togglePlay);
+  connect(m_slider, &QSlider::valueChanged, this, [this](int value) {
+    if (!m_updatingSlider) m_clock->seek(static_cast<double>(value) / kSliderStepsPerSecond);
+  });
+  connect(m_speed, &QDoubleSpinBox::valueChanged, clock, &PlaybackClock::setSpeed);
+  connect(clock, &PlaybackClock::speedChanged, this, [this](double speed) {
+    if (std::abs(m_speed->value() - speed) > 1e-9) m_speed->setValue(speed);
+  });
+  connect(clock, &PlaybackClock::playingChanged, this, [this](bool playing) {
+    m_play->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  });
+  connect(clock, &PlaybackClock::timeChanged, this, &PlaybackBar::syncTime);
+  syncRange();
+}
+
+void PlaybackBar::syncRange() {
+  m_updatingSlider = true;
+  m_slider->setRange(static_cast<int>(std::lround(m_clock->start() * kSliderStepsPerSecond)),
+                     static_cast<int>(std::lround(m_clock->end() * kSliderStepsPerSecond)));
+  m_updatingSlider = false;
+}
+
+void PlaybackBar::syncTime(double seconds) {
+  syncRange();
+  m_updatingSlider = true;
+  m_slider->setValue(static_cast<int>(std::lround(seconds * kSliderStepsPerSecond)));
+  m_updatingSlider = false;
+  m_readout->setText(tr("%1 / %2 s").arg(seconds, 0, 'f', 3).arg(m_clock->end(), 0, 'f', 3));
+}
+
+}  // namespace intentscope::widgets

@@ -1,0 +1,67 @@
+#include "widgets/study/study_browser.h"
+
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QLabel>
+#include <QTreeView>
+#include <QVBoxLayout>
+
+#include "widgets/study/study_tree_model.h"
+
+namespace intentscope::widgets {
+
+StudyBrowser::StudyBrowser(StudyTreeModel* model, QWidget* parent)
+    : QWidget(parent), m_model(model) {
+  m_summary = new QLabel(this);
+  m_summary->setObjectName("studySummary");
+  m_summary->setWordWrap(true);
+  m_tree = new QTreeView(this);
+  m_tree->setObjectName("studyTree");
+  m_tree->setModel(model);
+  m_tree->setUniformRowHeights(true);
+  m_tree->setAlternatingRowColors(true);
+  m_tree->setSelectionMode(QAbstractItemView::SingleSelection);
+  m_tree->setSelectionBehavior(QAbstractItemView::SelectRows);
+  m_tree->header()->setStretchLastSection(false);
+  m_tree->header()->setSectionResizeMode(StudyTreeModel::kName, QHeaderView::Stretch);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addWidget(m_summary);
+  layout->addWidget(m_tree, 1);
+
+  connect(m_tree->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+          [this](const QModelIndex& current) {
+            const QString id = m_model->data(current, StudyTreeModel::TrialIdRole).toString();
+            if (!id.isEmpty()) emit trialSelected(id);
+          });
+  connect(model, &QAbstractItemModel::modelReset, this, &StudyBrowser::refresh);
+  refresh();
+}
+
+bool StudyBrowser::selectTrial(const QString& id) {
+  const QModelIndex index = m_model->indexOfTrial(id);
+  if (!index.isValid()) return false;
+  m_tree->expand(index.parent().parent());
+  m_tree->expand(index.parent());
+  m_tree->selectionModel()->setCurrentIndex(
+      index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  m_tree->scrollTo(index);
+  return true;
+}
+
+void StudyBrowser::refresh() {
+  const study::Study* study = m_model->study();
+  if (study == nullptr) {
+    m_summary->setText(tr("No study open (File → Open Study…)"));
+    return;
+  }
+  m_summary->setText(tr("<b>%1</b>: %2 participants, %3 trials, %4 Hz")
+                         .arg(QString::fromStdString(study->name).toHtmlEscaped())
+                         .arg(study->participants.size())
+                         .arg(study->TrialCount())
+                         .arg(study->frame_rate));
+  m_tree->expandToDepth(0);
+  m_tree->resizeColumnToContents(StudyTreeModel::kBlockType);
+}
+
+}  // namespace intentscope::widgets

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <memory>
+
+#include <QAbstractItemModel>
+
+#include "engine/study/study.h"
+
+namespace intentscope::widgets {
+
+/// Read-only tree over a Study: participants → blocks → trials (SPEC §2).
+/// Columns: name, block type, pick target, place target, duration. A trial's
+/// id is in TrialIdRole of every column; participants and blocks have none.
+class StudyTreeModel : public QAbstractItemModel {
+  Q_OBJECT
+
+ public:
+  enum Column { kName, kBlockType, kPickTarget, kPlaceTarget, kDuration, kColumnCount };
+  enum Role { TrialIdRole = Qt::UserRole + 1 };
+
+  explicit StudyTreeModel(QObject* parent = nullptr);
+
+  /// Replaces the study shown (resetting the model); keeps it alive.
+  void setStudy(std::shared_ptr<const study::Study> study);
+  const study::Study* study() const { return m_study.get(); }
+
+  /// The trial at `index` (any column), or nullptr for participants and blocks.
+  const study::Trial* trialAt(const QModelIndex& index) const;
+  /// Index (column 0) of the trial with `id`; invalid if there is none.
+  QModelIndex indexOfTrial(const QString& id) const;
+
+  static QString blockTypeName(study::BlockType type);
+
+  QModelIndex index(int row, int column, const QModelIndex& parent = {}) const override;
+  QModelIndex parent(const QModelIndex& child) const override;
+  int rowCount(const QModelIndex& parent = {}) const override;
+  int columnCount(const QModelIndex& parent = {}) const override;
+  QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+  QVariant headerData(int section, Qt::Orientation orientation,
+                      int role = Qt::DisplayRole) const override;
+
+ private:
+  /// A node is identified by 1-based (participant, block, trial) indices packed
+  /// into the index's internal id; trailing zeros mark the level.
+  struct Node {
+    quintptr participant = 0, block = 0, trial = 0;
+  };
+  static quintptr pack(Node node);
+  static Node unpack(quintptr id);
+
+  std::shared_ptr<const study::Study> m_study;
+};
+
+}  // namespace intentscope::widgets
