@@ -3,6 +3,11 @@
 #include <algorithm>
 
 namespace intentscope::eval {
+namespace {
+
+constexpr double kTimeTolerance = 1e-6;  // s
+
+}  // namespace
 
 void EvaluationData::ResolveSegments() {
   std::unordered_map<std::string, int> index;
@@ -12,11 +17,43 @@ void EvaluationData::ResolveSegments() {
     auto it = index.find(s.trial);
     if (it == index.end()) continue;
     const std::vector<double>& time = trials[static_cast<std::size_t>(it->second)].trial->time;
-    const auto first = std::lower_bound(time.begin(), time.end(), s.start - 1e-9) - time.begin();
-    const auto end = std::lower_bound(time.begin(), time.end(), s.end - 1e-9) - time.begin();
+    // Label times are written with 1 µs resolution (docs/FORMAT.md): a label
+    // boundary within 1 µs of a frame time means that frame.
+    const auto first = std::lower_bound(time.begin(), time.end(), s.start - kTimeTolerance) - time.begin();
+    const auto end = std::lower_bound(time.begin(), time.end(), s.end - kTimeTolerance) - time.begin();
     if (end <= first) continue;
     segments.push_back({&s, it->second, static_cast<int>(first), static_cast<int>(end)});
   }
+}
+
+std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, study::Labels labels,
+                                                  const features::StudyFeaturesOptions& options,
+                                                  const features::ProgressCallback& progress,
+                                                  const std::atomic<bool>* cancel) {
+  EvaluationData data;
+  data.study = &study;
+  data.labels = std::move(labels);
+  const std::vector<const study::Trial*> trials = features::TrialsInOrder(study);
+  data.trials.resize(trials.size());
+  for (std::size_t i = 0; i < trials.size(); ++i) data.trials[i].trial = trials[i];
+  const std::size_t total = 2 * trials.size();
+  for (Hand hand : kBothHands) {
+    const std::size_t offset = hand == Hand::kLeft ? 0 : trials.size();
+    const auto choice = hand == Hand::kLeft ? features::HandChoice::kLeft : features::HandChoice::kRight;
+    features::StudyFeatures computed = features::ComputeStudyFeatures(
+        study, choice, &data.labels, options,
+        [&](std::size_t done, std::size_t) {
+          if (progress) progress(offset + done, total);
+        },
+        cancel);
+    if (computed.cancelled) return std::nullopt;
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      if (data.columns.empty()) data.columns = computed.tables[i].columns;
+      data.trials[i].features[Index(hand)] = std::move(computed.tables[i].values);
+    }
+  }
+  data.ResolveSegments();
+  return std::optional<EvaluationData>(std::move(data));
 }
 
 }  // namespace intentscope::eval

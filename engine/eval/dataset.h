@@ -5,12 +5,16 @@
 // CSV"), plus the bookkeeping that maps a labeled segment to frames.
 
 #include <array>
+#include <optional>
+#include <atomic>
+#include <functional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "engine/features/study_features.h"
 #include "engine/study/labels.h"
 #include "engine/study/study.h"
 
@@ -30,15 +34,28 @@ struct SegmentFrames {
 };
 
 struct EvaluationData {
+  EvaluationData() = default;
+  EvaluationData(EvaluationData&&) = default;
+  EvaluationData& operator=(EvaluationData&&) = default;
+  EvaluationData(const EvaluationData&) = delete;  // `segments` points into `labels`
+
   const study::Study* study = nullptr;
   std::vector<std::string> columns;
   std::vector<TrialFeatures> trials;  ///< one per trial, study order
   study::Labels labels;
   std::vector<SegmentFrames> segments;  ///< one per label that has ≥ 1 frame
 
-  /// Fills `segments` from `labels` (frames with start ≤ time < end; the
-  /// segment's last frame is included when the label ends exactly on it).
+  /// Fills `segments` from `labels` (frames with start ≤ time < end).
+  /// `segments` points into `labels`: move an EvaluationData, never copy it.
   void ResolveSegments();
 };
+
+/// Computes both hands' feature tables of every trial (in parallel, with
+/// progress (trials done, total) and cancel) and resolves the segments.
+/// Returns nullopt when cancelled. `study` must outlive the result.
+std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, study::Labels labels,
+                                                  const features::StudyFeaturesOptions& options = {},
+                                                  const features::ProgressCallback& progress = {},
+                                                  const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace intentscope::eval

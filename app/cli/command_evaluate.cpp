@@ -1,0 +1,79 @@
+// intentscope-cli evaluate STUDY --out DIR: the paper's section VII on a
+// study — cross-validation across users and hands, ablation, window sweep,
+// earliness, fixation baseline, hand-over detection — written as
+// report.json, report.md and figures (SVG and PNG). docs/REPORT.md.
+
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "app/cli/commands.h"
+#include "app/cli/study_argument.h"
+#include "app/cli/svg_raster.h"
+#include "engine/eval/dataset.h"
+#include "engine/eval/report.h"
+#include "engine/study/study_io.h"
+
+namespace intentscope::cli {
+namespace {
+
+struct EvaluateArgs {
+  std::string study;
+  std::string out;
+  std::uint64_t seed = 2022;
+  unsigned threads = 0;
+  bool png = true;
+};
+
+void ProgressLine(double fraction, const std::string& stage) {
+  std::cerr << fmt::format("\r[{:3.0f}%] {:<60}", 100 * fraction, stage) << std::flush;
+}
+
+void Evaluate(const EvaluateArgs& a) {
+  const auto started = std::chrono::steady_clock::now();
+  const auto dir = ResolveStudy(a.study);
+  const study::LoadedStudy loaded = study::LoadStudy(dir, {a.threads});
+  features::StudyFeaturesOptions fopts;
+  fopts.threads = a.threads;
+  // Features take about a third of the run; report them as the first third.
+  auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, [](std::size_t done, std::size_t total) {
+    ProgressLine(0.3 * static_cast<double>(done) / static_cast<double>(total), "features");
+  });
+  eval::EvaluationOptions options;
+  options.seed = a.seed;
+  options.threads = a.threads;
+  options.training.fit.threads = a.threads;
+  options.progress = [](double f, const std::string& stage) { ProgressLine(0.3 + 0.7 * f, stage); };
+  const eval::Report report = eval::Evaluate(*data, options);
+  std::cerr << "\n";
+  std::vector<std::filesystem::path> written = eval::WriteReport(report, a.out);
+  if (a.png && CanRasterize()) {
+    for (const eval::Figure& f : eval::ReportFigures(report)) {
+      const auto png = std::filesystem::path(a.out) / (f.name + ".png");
+      SvgToPng(f.svg, png);
+      written.push_back(png);
+    }
+  }
+  for (const eval::Finding& f : eval::CheckFindings(report))
+    std::cout << fmt::format("{} {} ({})\n", f.holds ? "holds:" : "FAILS:", f.claim, f.detail);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  std::cout << fmt::format("wrote {} files to {} in {:.1f} s\n", written.size(), a.out, seconds);
+}
+
+}  // namespace
+
+void AddEvaluateCommand(CLI::App& app) {
+  auto args = std::make_shared<EvaluateArgs>();
+  CLI::App* cmd = app.add_subcommand("evaluate", "Reproduce the paper's evaluation on a study (report + figures)");
+  cmd->add_option("study", args->study, kStudyHelp)->required();
+  cmd->add_option("--out", args->out, "Report directory (created if needed)")->required();
+  cmd->add_option("--seed", args->seed, "Seed of the user-fold assignment");
+  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
+  cmd->add_flag("!--no-png", args->png, "Write SVG figures only");
+  cmd->callback([args] { Evaluate(*args); });
+}
+
+}  // namespace intentscope::cli

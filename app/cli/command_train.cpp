@@ -1,0 +1,105 @@
+// intentscope-cli train STUDY --features SET --window S --out MODEL.json:
+// fit the pick and place models on every labeled segment of the study (or of
+// the chosen participants / hand) and save them as one model file.
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "app/cli/commands.h"
+#include "app/cli/study_argument.h"
+#include "engine/eval/dataset.h"
+#include "engine/intent/training.h"
+#include "engine/study/study_io.h"
+
+namespace intentscope::cli {
+namespace {
+
+struct TrainArgs {
+  std::string study;
+  std::string features = "all";
+  double window = 0.45;
+  double threshold = 0.0;
+  std::string out;
+  std::vector<std::string> participants;
+  std::string hands = "both";
+  unsigned threads = 0;
+};
+
+void Train(const TrainArgs& a) {
+  const auto set = intent::ParseFeatureSet(a.features);
+  if (!set) throw std::invalid_argument(fmt::format("--features: unknown feature set '{}'", a.features));
+  const auto dir = ResolveStudy(a.study);
+  const study::LoadedStudy loaded = study::LoadStudy(dir, {a.threads});
+  features::StudyFeaturesOptions fopts;
+  fopts.threads = a.threads;
+  fopts.features.with_tpa = intent::UsesTpa(*set);
+  std::cerr << fmt::format("computing features of {} trials…\n", loaded.study.TrialCount());
+  auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts);
+
+  const std::set<std::string> chosen(a.participants.begin(), a.participants.end());
+  for (const std::string& p : chosen) {
+    const bool known = std::any_of(loaded.study.participants.begin(), loaded.study.participants.end(),
+                                   [&](const study::Participant& q) { return q.id == p; });
+    if (!known) throw std::invalid_argument(fmt::format("--participants: no participant '{}' in {}", p, dir.string()));
+  }
+  std::array<intent::CandidateLayout, 2> layouts;
+  for (Hand h : kBothHands) layouts[Index(h)] = intent::CandidateLayout::Create(loaded.study.scene, h, data->columns, true);
+  std::vector<Eigen::MatrixXd> sequences[2];
+  std::set<std::string> used;
+  for (const eval::SegmentFrames& s : data->segments) {
+    const study::Trial& trial = *data->trials[static_cast<std::size_t>(s.trial)].trial;
+    if (!chosen.empty() && !chosen.count(trial.info.participant)) continue;
+    if (a.hands != "both" && ToString(s.segment->hand) != a.hands) continue;
+    const intent::CandidateLayout& layout = layouts[Index(s.segment->hand)];
+    const auto c = layout.Find(s.segment->target, s.segment->phase);
+    if (!c) continue;
+    sequences[s.segment->phase == study::Phase::kPick ? 0 : 1].push_back(intent::RearrangedSequence(
+        layout, data->trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)], s.first, s.end, *c,
+        *set));
+    used.insert(trial.info.participant);
+  }
+  intent::TrainingOptions options;
+  options.feature_set = *set;
+  options.window_s = a.window;
+  options.threshold = a.threshold;
+  options.fit.threads = a.threads;
+  intent::Provenance provenance;
+  provenance.study = loaded.study.name;
+  provenance.participants.assign(used.begin(), used.end());
+  provenance.hands = a.hands;
+  std::cerr << fmt::format("training on {} pick and {} place segments…\n", sequences[0].size(), sequences[1].size());
+  const intent::IntentionModel model = intent::TrainIntentionModel(sequences[0], sequences[1], options, provenance);
+  intent::SaveIntentionModel(model, a.out);
+  std::cout << fmt::format("wrote {} ({} / {} features, window {:.2f} s; pick: {} iterations{}, place: {} iterations{})\n",
+                           a.out, intent::ToString(model.feature_set), Dims(model.feature_set).size(), model.window_s,
+                           model.provenance.pick.iterations, model.provenance.pick.converged ? ", converged" : "",
+                           model.provenance.place.iterations, model.provenance.place.converged ? ", converged" : "");
+}
+
+}  // namespace
+
+void AddTrainCommand(CLI::App& app) {
+  auto args = std::make_shared<TrainArgs>();
+  CLI::App* cmd = app.add_subcommand("train", "Train the pick and place models on a study's labeled segments");
+  cmd->add_option("study", args->study, kStudyHelp)->required();
+  cmd->add_option("--features", args->features, "Feature set: all, aoi+gs, tpa+gs, aoi+tpa")
+      ->check(CLI::IsMember({"all", "aoi+gs", "tpa+gs", "aoi+tpa"}));
+  cmd->add_option("--window", args->window, "Scoring window Δt in seconds (stored in the model)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threshold", args->threshold, "Log-likelihood threshold (stored in the model)");
+  cmd->add_option("--out", args->out, "Model file to write (JSON)")->required();
+  cmd->add_option("--participants", args->participants, "Train only on these participants (default: all)")
+      ->delimiter(',');
+  cmd->add_option("--hands", args->hands, "Train only on this hand's segments: both, left, right")
+      ->check(CLI::IsMember({"both", "left", "right"}));
+  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
+  cmd->callback([args] { Train(*args); });
+}
+
+}  // namespace intentscope::cli
