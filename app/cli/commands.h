@@ -15,5 +15,8 @@ void AddInfoCommand(CLI::App& app);
 void AddFeaturesCommand(CLI::App& app);
 void AddSplineCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
+void AddTrainCommand(CLI::App& app);
+void AddPredictCommand(CLI::App& app);
+void AddEvaluateCommand(CLI::App& app);
 
 }  // namespace intentscope::cli

@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
   intentscope::cli::AddFeaturesCommand(app);
   intentscope::cli::AddSplineCommand(app);
   intentscope::cli::AddSimulateCommand(app);
+  intentscope::cli::AddTrainCommand(app);
+  intentscope::cli::AddPredictCommand(app);
+  intentscope::cli::AddEvaluateCommand(app);
 
   try {
     app.parse(argc, argv);
