@@ -1,0 +1,79 @@
+#pragma once
+
+// Shared set-up of the widget benchmarks: a QApplication on the real (Xvfb)
+// display, the demo study (generated on first use, not timed) and a shown
+// main window with it open. Run under xvfb-run (see `make bench`).
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QWindow>
+#include <benchmark/benchmark.h>
+
+#include "engine/sim/demo_study.h"
+#include "widgets/mainwindow/main_window.h"
+#include "widgets/sceneview/scene_view.h"
+
+namespace intentscope::bench {
+
+inline QString DemoStudyDir() {
+  static const QString dir = QString::fromStdString(sim::EnsureDemoStudy().string());
+  return dir;
+}
+
+/// Processes events for `ms` milliseconds (QTest is not linked here).
+inline void ProcessEventsFor(int ms) {
+  QElapsedTimer timer;
+  timer.start();
+  while (timer.elapsed() < ms) QApplication::processEvents(QEventLoop::AllEvents, 5);
+}
+
+/// Shows `window` and waits (at most 5 s) until it is exposed.
+inline void ShowAndWait(QWidget& window) {
+  window.show();
+  QElapsedTimer timer;
+  timer.start();
+  while (timer.elapsed() < 5000 &&
+         (window.windowHandle() == nullptr || !window.windowHandle()->isExposed()))
+    QApplication::processEvents(QEventLoop::AllEvents, 5);
+  ProcessEventsFor(50);
+}
+
+/// A shown 1600×1000 window with the demo study open (no settings touched).
+inline std::unique_ptr<widgets::MainWindow> OpenDemoWindow() {
+  widgets::MainWindow::Options options;
+  options.restoreSession = false;
+  options.errorDialogs = false;
+  auto window = std::make_unique<widgets::MainWindow>(options);
+  window->resize(1600, 1000);
+  ShowAndWait(*window);
+  if (!window->openStudyNow(DemoStudyDir())) return nullptr;
+  ProcessEventsFor(100);
+  return window;
+}
+
+/// The q-quantile (0..1) of `values` (nearest rank).
+inline double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
+  return values[std::min(rank, values.size() - 1)];
+}
+
+/// main() for a widget benchmark: QApplication first, then Google Benchmark.
+inline int RunBenchmarks(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("IntentscopeBench");
+  QApplication::setApplicationName("intentscope-bench");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
+
+}  // namespace intentscope::bench
