@@ -19,6 +19,9 @@
 // then a quarter of the mass goes to each corner's owner. Then
 //
 //   mass(o)           ≈ ∫ over the visible part of o of the gaze density,
+//   P(AOI = o | g, e) = mass(o) / Σ_k mass(k),   or 0 for all o when no ray
+//                                                  hits an AOI.
+//
 // The AOI set, in this order (the order of every AOI vector): the scene's
 // pickables, then its placeables (each in scene order), then the left
 // gripper, then the right gripper (those the scene has). Occluders block but

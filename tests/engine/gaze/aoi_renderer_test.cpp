@@ -150,7 +150,7 @@ TEST(AoiRendererTest, ExactCylinderSilhouetteIsAStraightEdge) {
 
 // Masses always; normalized values where at least 10 % of the gaze mass lies on
 // AOIs — below that, P = mass / Σ mass magnifies any change by 1 / Σ mass
-// (docs/AOI.md, "Accuracy": the worst such frame changes by 1.6e-3 at Σ = 0.05).
+// (docs/AOI.md, "Accuracy": the worst such frame changes by 1.56e-3 at Σ = 0.05).
 TEST(AoiRendererTest, DoublingTheRayCountChangesNoValueByMoreThan1e3) {
   const scene::Scene scene = DemoScene();
   AoiOptions options;
