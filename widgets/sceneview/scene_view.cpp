@@ -102,7 +102,9 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
   format.setDepthBufferSize(24);
-  format.setSamples(4);
+  // No multisampling: on software rasterizers (llvmpipe under Xvfb) 4× MSAA
+  // costs most of the frame time; the replay must hold 30 fps there.
+  format.setSamples(0);
   setFormat(format);
   setMinimumSize(320, 240);
   setFocusPolicy(Qt::ClickFocus);
