@@ -36,21 +36,12 @@ std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, stu
   const std::vector<const study::Trial*> trials = features::TrialsInOrder(study);
   data.trials.resize(trials.size());
   for (std::size_t i = 0; i < trials.size(); ++i) data.trials[i].trial = trials[i];
-  const std::size_t total = 2 * trials.size();
-  for (Hand hand : kBothHands) {
-    const std::size_t offset = hand == Hand::kLeft ? 0 : trials.size();
-    const auto choice = hand == Hand::kLeft ? features::HandChoice::kLeft : features::HandChoice::kRight;
-    features::StudyFeatures computed = features::ComputeStudyFeatures(
-        study, choice, &data.labels, options,
-        [&](std::size_t done, std::size_t) {
-          if (progress) progress(offset + done, total);
-        },
-        cancel);
-    if (computed.cancelled) return std::nullopt;
-    for (std::size_t i = 0; i < trials.size(); ++i) {
-      if (data.columns.empty()) data.columns = computed.tables[i].columns;
-      data.trials[i].features[Index(hand)] = std::move(computed.tables[i].values);
-    }
+  features::BothHandsFeatures computed =
+      features::ComputeStudyFeaturesBothHands(study, options, progress, cancel);
+  if (computed.cancelled) return std::nullopt;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    if (data.columns.empty()) data.columns = computed.tables[i][0].columns;
+    for (Hand hand : kBothHands) data.trials[i].features[Index(hand)] = std::move(computed.tables[i][Index(hand)].values);
   }
   data.ResolveSegments();
   return std::optional<EvaluationData>(std::move(data));

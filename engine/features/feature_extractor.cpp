@@ -48,127 +48,70 @@ double ActingSwitchTime(const study::Trial& trial, const study::Labels* labels) 
 }
 
 FeatureExtractor::FeatureExtractor(const scene::Scene& scene, const FeatureOptions& options)
-    : scene_(&scene),
-      options_(options),
-      columns_(scene, options.with_tpa),
-      renderer_(scene, options.aoi),
-      tracker_(&renderer_, options.invalid_gaze_hold),
-      poses_(scene) {
-  if (!options.with_tpa) return;
-  for (Hand h : kBothHands) {
-    tpa_[Index(h)] = std::make_unique<motion::TpaExtractor>(scene, h, options.tpa);
-    for (const std::string& id : tpa_[Index(h)]->target_ids()) {
-      const auto column = columns_.Find("tpa_" + id);
-      // Every TPA target is a pickable, placeable or gripper, hence a column.
-      tpa_column_[Index(h)].push_back(column ? *column : -1);
-    }
-  }
+    : options_(options), frame_(scene, options) {}
+
+namespace {
+
+FeatureTable EmptyTable(const study::Trial& trial, HandChoice choice, const FeatureColumns& columns) {
+  FeatureTable table;
+  table.trial = trial.info.id;
+  table.choice = choice;
+  table.columns = columns.names();
+  table.values = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(trial.FrameCount()), columns.size());
+  table.hand.resize(trial.FrameCount());
+  return table;
 }
+
+FrameInput InputAt(const study::Trial& trial, std::size_t f) {
+  const std::size_t movable = trial.object_ids.size();
+  FrameInput in;
+  in.time = trial.time[f];
+  in.gaze = trial.gaze[f];
+  in.hands = {trial.hand(Hand::kLeft, f), trial.hand(Hand::kRight, f)};
+  in.object_poses = std::span<const scene::Pose>(trial.object_poses.data() + f * movable, movable);
+  return in;
+}
+
+}  // namespace
 
 FeatureTable FeatureExtractor::Compute(const study::Trial& trial, HandChoice choice,
                                        const study::Labels* labels) {
   CheckStreams(trial);
-  const std::size_t frames = trial.FrameCount();
-  const std::size_t movable = trial.object_ids.size();
-  FeatureTable table;
-  table.trial = trial.info.id;
-  table.choice = choice;
-  table.columns = columns_.names();
-  table.values = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(frames), columns_.size());
-  table.hand.resize(frames);
-
+  FeatureTable table = EmptyTable(trial, choice, frame_.columns());
   const double switch_time =
       choice == HandChoice::kActing ? ActingSwitchTime(trial, labels) : 0.0;
   const Hand picking = study::PickingHand(trial.info.block);
   const Hand placing = study::PlacingHand(trial.info.block);
-
-  // Scene index of each recorded movable column (for the held object).
-  std::vector<std::optional<std::size_t>> scene_of_column(movable);
-  for (std::size_t k = 0; k < movable; ++k) scene_of_column[k] = scene_->IndexOf(trial.object_ids[k]);
-
-  poses_.Bind(trial, &renderer_);
-  tracker_.Reset();
-  std::array<int, 2> held = {-1, -1};
-  std::array<bool, 2> pressed = {false, false};
   // Hands whose TPA rows are needed; the other's extractor is not run.
   std::array<bool, 2> needed = {choice != HandChoice::kRight, choice != HandChoice::kLeft};
   if (choice == HandChoice::kActing) {
     needed = {false, false};
     needed[Index(picking)] = needed[Index(placing)] = true;
   }
-  if (options_.with_tpa) {
-    for (Hand h : kBothHands) {
-      if (needed[Index(h)]) tpa_[Index(h)]->Reset(trial.object_ids);
-    }
-  }
-
-  for (std::size_t f = 0; f < frames; ++f) {
-    const auto row = static_cast<Eigen::Index>(f);
-    const double time = trial.time[f];
-    Hand hand = Hand::kRight;
-    switch (choice) {
-      case HandChoice::kLeft:
-        hand = Hand::kLeft;
-        break;
-      case HandChoice::kRight:
-        hand = Hand::kRight;
-        break;
-      case HandChoice::kActing:
-        hand = time < switch_time ? picking : placing;
-        break;
-    }
+  frame_.Reset(trial.object_ids, needed);
+  for (std::size_t f = 0; f < trial.FrameCount(); ++f) {
+    Hand hand = choice == HandChoice::kLeft ? Hand::kLeft : Hand::kRight;
+    if (choice == HandChoice::kActing) hand = trial.time[f] < switch_time ? picking : placing;
     table.hand[f] = hand;
-    table.values(row, FeatureColumns::kTimeColumn) = time;
-    table.values(row, FeatureColumns::kGsColumn) = trial.hand(hand, f).trigger ? 1.0 : 0.0;
-
-    poses_.Apply(f, &renderer_);
-    const std::span<const double> aoi = tracker_.Update(time, trial.gaze[f]);
-    for (int k = 0; k < columns_.aoi_count(); ++k) {
-      table.values(row, columns_.aoi_begin() + k) = aoi[static_cast<std::size_t>(k)];
-    }
-    if (!options_.with_tpa) continue;
-
-    const std::span<const scene::Pose> object_poses(
-        trial.object_poses.data() + f * movable, movable);
-    for (Hand h : kBothHands) {
-      const study::HandSample& sample = trial.hand(h, f);
-      // Grasp: a press takes the nearest movable object within reach.
-      if (sample.trigger && !pressed[Index(h)]) {
-        double best = kGraspRadius;
-        held[Index(h)] = -1;
-        for (std::size_t k = 0; k < movable; ++k) {
-          const double d = (object_poses[k].position - sample.pose.position).norm();
-          if (d < best) {
-            best = d;
-            held[Index(h)] = static_cast<int>(k);
-          }
-        }
-      } else if (!sample.trigger) {
-        held[Index(h)] = -1;
-      }
-      pressed[Index(h)] = sample.trigger;
-    }
-    for (Hand h : kBothHands) {
-      if (!needed[Index(h)]) continue;
-      const study::HandSample& sample = trial.hand(h, f);
-      const study::HandSample& other = trial.hand(Other(h), f);
-      motion::TpaFrame in;
-      in.time = time;
-      in.hand_position = sample.pose.position;
-      in.hand_valid = sample.valid;
-      in.object_poses = object_poses;
-      in.other_hand_position = other.pose.position;
-      in.other_hand_valid = other.valid;
-      if (held[Index(h)] >= 0) in.held_object = scene_of_column[static_cast<std::size_t>(held[Index(h)])];
-      const std::span<const double> tpa = tpa_[Index(h)]->Update(in);
-      if (h != hand) continue;
-      const std::vector<int>& cols = tpa_column_[Index(h)];
-      for (std::size_t k = 0; k < cols.size(); ++k) {
-        if (cols[k] >= 0) table.values(row, cols[k]) = tpa[k];
-      }
-    }
+    frame_.Update(InputAt(trial, f));
+    table.values.row(static_cast<Eigen::Index>(f)) = frame_.row(hand);
   }
   return table;
+}
+
+std::array<FeatureTable, 2> FeatureExtractor::ComputeBothHands(const study::Trial& trial) {
+  CheckStreams(trial);
+  std::array<FeatureTable, 2> tables = {EmptyTable(trial, HandChoice::kLeft, frame_.columns()),
+                                        EmptyTable(trial, HandChoice::kRight, frame_.columns())};
+  frame_.Reset(trial.object_ids, {true, true});
+  for (std::size_t f = 0; f < trial.FrameCount(); ++f) {
+    frame_.Update(InputAt(trial, f));
+    for (Hand h : kBothHands) {
+      tables[Index(h)].hand[f] = h;
+      tables[Index(h)].values.row(static_cast<Eigen::Index>(f)) = frame_.row(h);
+    }
+  }
+  return tables;
 }
 
 }  // namespace intentscope::features

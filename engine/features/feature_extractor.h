@@ -30,6 +30,7 @@
 #include <optional>
 
 #include "engine/features/feature_table.h"
+#include "engine/features/frame_features.h"
 #include "engine/gaze/aoi_renderer.h"
 #include "engine/gaze/aoi_tracker.h"
 #include "engine/gaze/trial_poses.h"
@@ -40,22 +41,13 @@
 
 namespace intentscope::features {
 
-inline constexpr double kGraspRadius = 0.15;  ///< m, gripper to object centre at a press
-
-struct FeatureOptions {
-  gaze::AoiOptions aoi;
-  double invalid_gaze_hold = gaze::AoiTracker::kDefaultHold;  ///< s
-  bool with_tpa = true;
-  motion::TpaParams tpa;
-};
-
 class FeatureExtractor {
  public:
   /// `scene` must outlive the extractor. Throws intentscope::InputError for
   /// invalid options (AOI, hold or TPA parameters, field named).
   explicit FeatureExtractor(const scene::Scene& scene, const FeatureOptions& options = {});
 
-  const FeatureColumns& columns() const { return columns_; }
+  const FeatureColumns& columns() const { return frame_.columns(); }
   const FeatureOptions& options() const { return options_; }
 
   /// The table of `trial` for `choice`. `labels` (may be null) only matters
@@ -65,16 +57,13 @@ class FeatureExtractor {
   FeatureTable Compute(const study::Trial& trial, HandChoice choice,
                        const study::Labels* labels = nullptr);
 
+  /// Both hands' tables of `trial` at once (AOI computed once for both):
+  /// [Index(Hand::kLeft)] and [Index(Hand::kRight)].
+  std::array<FeatureTable, 2> ComputeBothHands(const study::Trial& trial);
+
  private:
-  const scene::Scene* scene_;
   FeatureOptions options_;
-  FeatureColumns columns_;
-  gaze::AoiRenderer renderer_;
-  gaze::AoiTracker tracker_;
-  gaze::TrialPoses poses_;
-  std::array<std::unique_ptr<motion::TpaExtractor>, 2> tpa_;  ///< per hand, when enabled
-  /// Per hand: table column of each of its TPA targets.
-  std::array<std::vector<int>, 2> tpa_column_;
+  FrameFeatures frame_;
 };
 
 /// Trial time at which an "acting" table switches from the picking to the

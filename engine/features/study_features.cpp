@@ -17,11 +17,13 @@ std::vector<const study::Trial*> TrialsInOrder(const study::Study& study) {
   return trials;
 }
 
-StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice,
-                                   const study::Labels* labels,
-                                   const StudyFeaturesOptions& options,
-                                   const ProgressCallback& progress,
-                                   const std::atomic<bool>* cancel) {
+namespace {
+
+// Runs compute(extractor, trial) → tables[i] over every trial in parallel, with
+// progress and cancel; on cancel the result is empty (never partial).
+template <typename Table, typename Compute>
+bool ForEachTrial(const study::Study& study, const StudyFeaturesOptions& options, const ProgressCallback& progress,
+                  const std::atomic<bool>* cancel, std::vector<Table>& tables, Compute&& compute) {
   const std::vector<const study::Trial*> trials = TrialsInOrder(study);
   const unsigned threads = options.threads == 0 ? DefaultThreadCount() : options.threads;
   const std::size_t workers = std::min<std::size_t>(threads, std::max<std::size_t>(trials.size(), 1));
@@ -30,8 +32,7 @@ StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice,
   for (std::size_t w = 0; w < workers; ++w) {
     extractors.push_back(std::make_unique<FeatureExtractor>(study.scene, options.features));
   }
-  StudyFeatures result;
-  result.tables.resize(trials.size());
+  tables.resize(trials.size());
   std::mutex progress_mutex;
   std::size_t done = 0;
   std::atomic<bool> stopped{false};
@@ -40,16 +41,35 @@ StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice,
       stopped = true;
       return;
     }
-    result.tables[i] = extractors[worker]->Compute(*trials[i], choice, labels);
+    tables[i] = compute(*extractors[worker], *trials[i]);
     if (progress) {
       std::lock_guard lock(progress_mutex);
       progress(++done, trials.size());
     }
   });
-  if (stopped) {
-    result.tables.clear();
-    result.cancelled = true;
-  }
+  if (stopped) tables.clear();
+  return !stopped;
+}
+
+}  // namespace
+
+StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice,
+                                   const study::Labels* labels,
+                                   const StudyFeaturesOptions& options,
+                                   const ProgressCallback& progress,
+                                   const std::atomic<bool>* cancel) {
+  StudyFeatures result;
+  result.cancelled = !ForEachTrial(study, options, progress, cancel, result.tables,
+                                   [&](FeatureExtractor& e, const study::Trial& t) { return e.Compute(t, choice, labels); });
+  return result;
+}
+
+BothHandsFeatures ComputeStudyFeaturesBothHands(const study::Study& study, const StudyFeaturesOptions& options,
+                                                const ProgressCallback& progress,
+                                                const std::atomic<bool>* cancel) {
+  BothHandsFeatures result;
+  result.cancelled = !ForEachTrial(study, options, progress, cancel, result.tables,
+                                   [](FeatureExtractor& e, const study::Trial& t) { return e.ComputeBothHands(t); });
   return result;
 }
 

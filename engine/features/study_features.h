@@ -4,6 +4,7 @@
 // FeatureExtractor per worker). Meant to run off the GUI thread: it reports
 // progress and can be cancelled.
 
+#include <array>
 #include <atomic>
 #include <cstddef>
 #include <functional>
@@ -42,6 +43,16 @@ StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice,
                                    const StudyFeaturesOptions& options = {},
                                    const ProgressCallback& progress = {},
                                    const std::atomic<bool>* cancel = nullptr);
+
+/// Both hands' tables of every trial (tables[i][Index(hand)]), the AOI of
+/// each frame computed once for both: what the evaluation needs.
+struct BothHandsFeatures {
+  std::vector<std::array<FeatureTable, 2>> tables;
+  bool cancelled = false;
+};
+BothHandsFeatures ComputeStudyFeaturesBothHands(const study::Study& study, const StudyFeaturesOptions& options = {},
+                                                const ProgressCallback& progress = {},
+                                                const std::atomic<bool>* cancel = nullptr);
 
 /// The study's trials in study order (what tables[i] refers to).
 std::vector<const study::Trial*> TrialsInOrder(const study::Study& study);

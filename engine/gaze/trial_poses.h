@@ -14,6 +14,8 @@
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -34,6 +36,13 @@ class TrialPoses {
 
   /// Sets every movable object's pose at `frame` (< trial.FrameCount()).
   void Apply(std::size_t frame, AoiRenderer* renderer) const;
+
+  /// The online form: maps movable-object columns `object_ids` (allocates)
+  /// and resets `renderer`; then ApplyFrame per frame with that frame's
+  /// object poses (in column order) and hand samples (no allocation).
+  void BindColumns(std::span<const std::string> object_ids, AoiRenderer* renderer);
+  void ApplyFrame(std::span<const scene::Pose> object_poses, const std::array<study::HandSample, 2>& hands,
+                  AoiRenderer* renderer) const;
 
  private:
   const scene::Scene* scene_;
