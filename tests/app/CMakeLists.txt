@@ -24,3 +24,8 @@ intentscope_add_test(cli_features_test
   LIBS intentscope_test_support)
 target_compile_definitions(cli_features_test PRIVATE INTENTSCOPE_CLI="$<TARGET_FILE:intentscope-cli>")
 add_dependencies(cli_features_test intentscope-cli)
+intentscope_add_test(cli_intent_test
+  SOURCES cli_intent_test.cpp
+  LIBS intentscope_test_support nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_intent_test PRIVATE INTENTSCOPE_CLI="$<TARGET_FILE:intentscope-cli>")
+add_dependencies(cli_intent_test intentscope-cli)

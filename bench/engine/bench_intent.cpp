@@ -1,0 +1,71 @@
+// Issue 7's speed targets, on the simulated study:
+//   BM_StreamingPredictorFrame — median cost per frame of the streaming
+//     predictor for both hands, features (AOI + TPA) included (≤ 250 µs);
+//   BM_EvaluateDemoStudy — the whole `evaluate` on the demo-size study
+//     (10 participants, 1440 trials), features included (≤ 60 s on 2 cores).
+
+#include <benchmark/benchmark.h>
+
+#include "engine/eval/dataset.h"
+#include "engine/eval/evaluation.h"
+#include "engine/intent/streaming_predictor.h"
+#include "engine/intent/training.h"
+#include "engine/sim/simulate.h"
+#include "engine/study/labels.h"
+
+namespace {
+
+using namespace intentscope;
+
+study::Study Simulate(int participants, int trials_per_block) {
+  sim::SimulationOptions o;
+  o.scene = sim::LoadDefaultScene(std::filesystem::path(INTENTSCOPE_SOURCE_DIR) / "resources/scenes/pick-place-12.json");
+  o.participants = participants;
+  o.trials_per_block = trials_per_block;
+  return sim::SimulateStudy(o);
+}
+
+void BM_StreamingPredictorFrame(benchmark::State& state) {
+  const study::Study study = Simulate(2, 6);
+  const auto data = eval::BuildEvaluationData(study, study::DefaultLabels(study));
+  std::vector<Eigen::MatrixXd> sequences[2];
+  for (const eval::SegmentFrames& s : data->segments) {
+    const auto layout = intent::CandidateLayout::Create(study.scene, s.segment->hand, data->columns, true);
+    sequences[s.segment->phase == study::Phase::kPick ? 0 : 1].push_back(intent::RearrangedSequence(
+        layout, data->trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)], s.first, s.end,
+        *layout.Find(s.segment->target, s.segment->phase), intent::FeatureSet::kAll));
+  }
+  const intent::IntentionModel model = intent::TrainIntentionModel(sequences[0], sequences[1], {}, {});
+  intent::StreamingPredictor predictor(model, study.scene, study.frame_rate);
+  const study::Trial& trial = study.participants[0].blocks[2].trials[0];  // a hand-over trial
+  predictor.Reset(trial.object_ids);
+  std::size_t f = 0;
+  for (auto _ : state) {
+    if (f == trial.FrameCount()) {
+      state.PauseTiming();
+      predictor.Reset(trial.object_ids);
+      f = 0;
+      state.ResumeTiming();
+    }
+    features::FrameInput in;
+    in.time = trial.time[f];
+    in.gaze = trial.gaze[f];
+    in.hands = {trial.hand(Hand::kLeft, f), trial.hand(Hand::kRight, f)};
+    in.object_poses = {trial.object_poses.data() + f * trial.object_ids.size(), trial.object_ids.size()};
+    benchmark::DoNotOptimize(predictor.Push(in));
+    ++f;
+  }
+}
+BENCHMARK(BM_StreamingPredictorFrame)->Unit(benchmark::kMicrosecond);
+
+void BM_EvaluateDemoStudy(benchmark::State& state) {
+  const study::Study study = Simulate(10, 0);
+  for (auto _ : state) {
+    const auto data = eval::BuildEvaluationData(study, study::DefaultLabels(study));
+    const eval::Report report = eval::Evaluate(*data, {});
+    benchmark::DoNotOptimize(report.ablation.data());
+  }
+}
+BENCHMARK(BM_EvaluateDemoStudy)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
+
+}  // namespace

@@ -1,0 +1,111 @@
+// End-to-end: simulate a small 5-participant study, then train, predict and
+// evaluate with intentscope-cli as a researcher would.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "tests/support/run_command.h"
+
+namespace intentscope {
+namespace {
+
+using ::testing::HasSubstr;
+using testing::RunCommand;
+
+const std::string kCli = INTENTSCOPE_CLI;
+
+class CliIntentTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::filesystem::temp_directory_path() / ("intentscope-cli-intent-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir_);
+    const auto r = RunCommand(kCli + " simulate --out " + Study() + " --participants 5 --trials-per-block 3 --seed 5");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
+  static std::string Study() { return (dir_ / "study").string(); }
+  static std::filesystem::path dir_;
+};
+
+std::filesystem::path CliIntentTest::dir_;
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST_F(CliIntentTest, TrainWritesAModelWithProvenanceAndPredictScoresEveryFrame) {
+  const auto model = dir_ / "model.json";
+  auto r = RunCommand(kCli + " train " + Study() + " --features aoi+gs --window 0.3 --out " + model.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json m = nlohmann::json::parse(Slurp(model));
+  EXPECT_EQ(m["feature_set"], "aoi+gs");
+  EXPECT_DOUBLE_EQ(m["window_s"].get<double>(), 0.3);
+  EXPECT_EQ(m["pick"]["n_features"], 5);
+  EXPECT_EQ(m["provenance"]["participants"].size(), 5u);
+
+  const auto pred = dir_ / "pred.csv";
+  r = RunCommand(kCli + " predict " + Study() + " --model " + model.string() + " --out " + pred.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(pred);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_THAT(header, HasSubstr("trial,time,hand,score_a0"));
+  EXPECT_THAT(header, HasSubstr("score_other_hand,prediction,phase,bimanual"));
+  int rows = 0, predicted = 0;
+  for (std::string line; std::getline(in, line); ++rows)
+    if (line.find(",pick,") != std::string::npos || line.find(",place,") != std::string::npos) ++predicted;
+  EXPECT_GT(rows, 1000);
+  EXPECT_GT(predicted, 0);
+}
+
+TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
+  const auto out = dir_ / "report";
+  const auto r = RunCommand(kCli + " evaluate " + Study() + " --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("[100%]")) << "no progress line";
+  const nlohmann::json report = nlohmann::json::parse(Slurp(out / "report.json"));
+  ASSERT_EQ(report["ablation"].size(), 8u);
+  for (const auto& row : report["ablation"]) {
+    EXPECT_THAT((std::vector<std::string>{"all", "aoi+gs", "tpa+gs", "aoi+tpa"}),
+                ::testing::Contains(row["features"].get<std::string>()));
+    EXPECT_THAT((std::vector<std::string>{"users", "hands"}), ::testing::Contains(row["validation"].get<std::string>()));
+    for (const char* key : {"f1", "predictability"}) {
+      EXPECT_GE(row[key].get<double>(), 0.0);
+      EXPECT_LE(row[key].get<double>(), 1.0);
+    }
+    EXPECT_GE(row["pick_place_confusions"].get<int>(), 0);
+  }
+  EXPECT_TRUE(report["baseline"].contains("f1"));
+  EXPECT_TRUE(report["baseline"].contains("predictability"));
+  EXPECT_EQ(report["window_sweep"].size(), 8u);
+  EXPECT_EQ(report["earliness"]["pick"].size(), 10u);
+  for (const char* f : {"report.md", "confusion_matrix.svg", "window_size.svg", "earliness_pick.svg",
+                        "earliness_place.svg", "per_class_f1.svg", "ablation_f1.svg"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  EXPECT_THAT(Slurp(out / "report.md"), HasSubstr("| aoi+tpa | hands |"));
+}
+
+TEST_F(CliIntentTest, BadInputFailsWithTheFieldOrFileNamed) {
+  auto r = RunCommand(kCli + " predict " + Study() + " --model /nonexistent/model.json --out " + (dir_ / "x.csv").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("/nonexistent/model.json"));
+  r = RunCommand(kCli + " train " + Study() + " --features gaze --out " + (dir_ / "m.json").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("--features"));
+  r = RunCommand(kCli + " train " + Study() + " --participants P99 --out " + (dir_ / "m.json").string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("P99"));
+}
+
+}  // namespace
+}  // namespace intentscope
