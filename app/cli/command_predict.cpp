@@ -16,7 +16,7 @@
 #include "engine/common/parallel_for.h"
 #include "engine/eval/dataset.h"
 #include "engine/intent/bimanual.h"
-#include "engine/intent/held_object.h"
+#include "engine/features/held_object.h"
 #include "engine/intent/window_classifier.h"
 #include "engine/study/study_io.h"
 
@@ -66,7 +66,7 @@ void Predict(const PredictArgs& a) {
     const study::Trial& trial = *tf.trial;
     std::array<Eigen::MatrixXd, 2> scores;
     for (Hand h : kBothHands) scores[Index(h)] = classifiers[Index(h)].ScoreAll(tf.features[Index(h)]);
-    const auto held = intent::HeldObjects(trial);
+    const auto held = features::HeldObjects(trial);
     std::string& out = chunks[i];
     for (std::size_t t = 0; t < trial.FrameCount(); ++t) {
       std::array<intent::HandIntention, 2> intentions;

@@ -15,7 +15,7 @@
 #include "engine/eval/metrics.h"
 #include "engine/intent/bimanual.h"
 #include "engine/intent/fixation_baseline.h"
-#include "engine/intent/held_object.h"
+#include "engine/features/held_object.h"
 #include "engine/intent/window_classifier.h"
 
 namespace intentscope::eval {
@@ -228,7 +228,7 @@ HandoverDetection Evaluation::DetectHandovers(const std::vector<IntentionModel>&
       classifiers[Index(h)].emplace(*jobs[j].model, layouts_[Index(h)], frame_rate_);
       scores[Index(h)] = classifiers[Index(h)]->ScoreAll(tf.features[Index(h)]);
     }
-    const auto held = intent::HeldObjects(trial);
+    const auto held = features::HeldObjects(trial);
     // The transfer: the giver's release after the receiver has grasped.
     std::optional<std::size_t> transfer;
     for (std::size_t t = 1; t < trial.FrameCount(); ++t)

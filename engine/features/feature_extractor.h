@@ -12,7 +12,7 @@
 //     without restarting a filter). The object a hand holds — the nearest
 //     recorded movable object within kGraspRadius of the gripper when its
 //     trigger goes down, until the trigger goes up (the rule of
-//     intent::HeldObjects) — is passed as TpaFrame::held_object;
+//     features::HeldObjects, held_object.h) — is passed as TpaFrame::held_object;
 //  4. the row: time, the row hand's trigger (gs), AOI values, TPA values of
 //     the row hand (its own gripper's column 0).
 //

@@ -27,7 +27,7 @@ void FrameFeatures::Reset(std::span<const std::string> object_ids, std::array<bo
   poses_.BindColumns(object_ids, &renderer_);
   tracker_.Reset();
   held_ = {-1, -1};
-  pressed_ = {false, false};
+  for (GraspTracker& g : grasp_) g.Reset();
   active_ = hands;
   for (Hand h : kBothHands) {
     rows_[Index(h)].setZero();
@@ -44,23 +44,13 @@ void FrameFeatures::Update(const FrameInput& frame) {
     row[FeatureColumns::kGsColumn] = frame.hands[Index(h)].trigger ? 1.0 : 0.0;
     for (int k = 0; k < columns_.aoi_count(); ++k) row[columns_.aoi_begin() + k] = aoi[static_cast<std::size_t>(k)];
   }
-  // Grasp: a press takes the nearest movable object within reach.
   for (Hand h : kBothHands) {
     const study::HandSample& sample = frame.hands[Index(h)];
-    if (sample.trigger && !pressed_[Index(h)]) {
-      double best = kGraspRadius;
-      held_[Index(h)] = -1;
-      for (std::size_t k = 0; k < frame.object_poses.size(); ++k) {
-        const double d = (frame.object_poses[k].position - sample.pose.position).norm();
-        if (d < best) {
-          best = d;
-          held_[Index(h)] = static_cast<int>(k);
-        }
-      }
-    } else if (!sample.trigger) {
-      held_[Index(h)] = -1;
-    }
-    pressed_[Index(h)] = sample.trigger;
+    held_[Index(h)] = grasp_[Index(h)].Update(sample.trigger, sample.pose.position,
+                                              static_cast<int>(frame.object_poses.size()),
+                                              [&](int k) -> const Eigen::Vector3d& {
+                                                return frame.object_poses[static_cast<std::size_t>(k)].position;
+                                              });
   }
   if (!options_.with_tpa) return;
   for (Hand h : kBothHands) {

@@ -21,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "engine/features/feature_table.h"
+#include "engine/features/held_object.h"
 #include "engine/gaze/aoi_renderer.h"
 #include "engine/gaze/aoi_tracker.h"
 #include "engine/gaze/trial_poses.h"
@@ -28,8 +29,6 @@
 #include "engine/study/study.h"
 
 namespace intentscope::features {
-
-inline constexpr double kGraspRadius = 0.15;  ///< m, gripper to object centre at a press
 
 struct FeatureOptions {
   gaze::AoiOptions aoi;
@@ -79,8 +78,8 @@ class FrameFeatures {
   std::array<std::vector<int>, 2> tpa_column_;  ///< per hand: row column of each TPA target
   std::vector<std::optional<std::size_t>> scene_of_column_;
   std::array<bool, 2> active_ = {true, true};
+  std::array<GraspTracker, 2> grasp_;
   std::array<int, 2> held_ = {-1, -1};
-  std::array<bool, 2> pressed_ = {false, false};
   std::array<Eigen::RowVectorXd, 2> rows_;
 };
 

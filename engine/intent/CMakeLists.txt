@@ -1,5 +1,5 @@
 intentscope_engine_module(intent
-  SOURCES feature_set.cpp candidates.cpp bimanual.cpp fixation_baseline.cpp held_object.cpp
+  SOURCES feature_set.cpp candidates.cpp bimanual.cpp fixation_baseline.cpp
           state_emissions.cpp window_classifier.cpp training.cpp intention_model.cpp
           streaming_predictor.cpp
   DEPENDS intentscope::scene intentscope::study intentscope::hmm intentscope::features fmt::fmt)

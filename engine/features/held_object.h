@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "engine/study/study.h"
 
-namespace intentscope::intent {
+namespace intentscope::features {
 
-inline constexpr double kGraspRadius = 0.15;  ///< m, gripper position to object centre
+inline constexpr double kGraspRadius = 0.15;  ///< m, gripper position to object centre at a press
 
 /// held[frame][Index(hand)]: column in trial.object_ids, or −1 when empty-handed.
 std::vector<std::array<int, 2>> HeldObjects(const study::Trial& trial);
@@ -49,4 +51,4 @@ class GraspTracker {
   bool pressed_ = false;
 };
 
-}  // namespace intentscope::intent
+}  // namespace intentscope::features

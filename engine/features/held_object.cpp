@@ -1,6 +1,6 @@
-#include "engine/intent/held_object.h"
+#include "engine/features/held_object.h"
 
-namespace intentscope::intent {
+namespace intentscope::features {
 
 std::vector<std::array<int, 2>> HeldObjects(const study::Trial& trial) {
   std::vector<std::array<int, 2>> held(trial.FrameCount(), {-1, -1});
@@ -17,4 +17,4 @@ std::vector<std::array<int, 2>> HeldObjects(const study::Trial& trial) {
   return held;
 }
 
-}  // namespace intentscope::intent
+}  // namespace intentscope::features
