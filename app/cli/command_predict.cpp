@@ -84,7 +84,10 @@ void Predict(const PredictArgs& a) {
       for (Hand h : kBothHands) {
         out += fmt::format("{},{:.6f},{}", trial.info.id, trial.time[t], ToString(h));
         const auto row = scores[Index(h)].row(static_cast<Eigen::Index>(t));
-        for (Eigen::Index c = 0; c < row.size(); ++c) out += "," + Score(row[c]);
+        for (Eigen::Index c = 0; c < row.size(); ++c) {
+          out += ',';
+          out += Score(row[c]);
+        }
         const intent::HandIntention& hi = intentions[Index(h)];
         out += fmt::format(",{},{},{}\n", hi.target, hi.has_prediction() ? study::ToString(hi.phase) : "", bimanual);
       }
