@@ -16,13 +16,20 @@ int WindowFrames(double window_s, double frame_rate) {
 int Predict(const Eigen::Ref<const Eigen::VectorXd>& scores, double threshold) {
   int best = kNoCandidate;
   double best_score = -std::numeric_limits<double>::infinity();
+  double second = -std::numeric_limits<double>::infinity();
   for (Eigen::Index c = 0; c < scores.size(); ++c) {
     if (scores[c] > best_score) {
+      second = best_score;
       best_score = scores[c];
       best = static_cast<int>(c);
+    } else if (scores[c] > second) {
+      second = scores[c];
     }
   }
-  return (best != kNoCandidate && best_score > threshold) ? best : kNoCandidate;
+  // Candidates whose windows score the same are indistinguishable (e.g. the
+  // gaze on no AOI and no TPA yet): that is no evidence for either.
+  const bool tie = best_score - second <= kTieTolerance * std::max(1.0, std::abs(best_score));
+  return (best != kNoCandidate && best_score > threshold && !tie) ? best : kNoCandidate;
 }
 
 StateEmissions::Sample ReducedSample(const CandidateLayout& layout, int c, FeatureSet set,

@@ -23,8 +23,12 @@ inline constexpr int kNoCandidate = -1;
 /// Window length in frames for a window of `window_s` seconds at `frame_rate` Hz (≥ 1).
 int WindowFrames(double window_s, double frame_rate);
 
-/// Index of the best candidate in `scores` if it exceeds `threshold`, else
-/// kNoCandidate. Ties go to the lower index; −inf never wins.
+/// Relative score difference below which two candidates count as tied.
+inline constexpr double kTieTolerance = 1e-9;
+
+/// Index of the best candidate in `scores` if it exceeds `threshold` and no
+/// other candidate ties with it (within kTieTolerance, relative), else
+/// kNoCandidate; −inf never wins.
 int Predict(const Eigen::Ref<const Eigen::VectorXd>& scores, double threshold);
 
 class WindowClassifier {

@@ -72,3 +72,24 @@ TEST(WindowForwardTest, ImpossibleWindowsScoreMinusInfinityNotNaN) {
 
 }  // namespace
 }  // namespace intentscope::intent
+
+#include "engine/intent/window_classifier.h"
+
+namespace intentscope::intent {
+namespace {
+
+TEST(PredictTest, BestAboveThresholdWinsTiesAndNegativesGiveNothing) {
+  Eigen::VectorXd s(4);
+  s << 3.0, 7.5, -2.0, 7.0;
+  EXPECT_EQ(Predict(s, 0.0), 1);
+  EXPECT_EQ(Predict(s, 8.0), kNoCandidate) << "below the threshold";
+  s << 7.5, 7.5, -2.0, 1.0;
+  EXPECT_EQ(Predict(s, 0.0), kNoCandidate) << "two candidates cannot be told apart";
+  s << -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 1.0, 0.5;
+  EXPECT_EQ(Predict(s, 0.0), 2);
+  s.setConstant(-std::numeric_limits<double>::infinity());
+  EXPECT_EQ(Predict(s, -1e300), kNoCandidate);
+}
+
+}  // namespace
+}  // namespace intentscope::intent
