@@ -25,6 +25,15 @@ std::optional<Phase> ParsePhase(std::string_view text) {
   return std::nullopt;
 }
 
+bool IsValidTarget(const scene::Scene& scene, std::string_view target, Hand hand, Phase phase) {
+  const auto index = scene.IndexOf(target);
+  if (!index) return false;
+  const scene::SceneObject& object = scene.object(*index);
+  if (phase == Phase::kPick) return object.kind == scene::ObjectKind::kPickable;
+  return object.kind == scene::ObjectKind::kPlaceable ||
+         (object.kind == scene::ObjectKind::kHand && object.hand == Other(hand));
+}
+
 Labels DefaultLabels(const Trial& trial) {
   Labels labels;
   if (trial.FrameCount() < 2) return labels;

@@ -32,6 +32,11 @@ struct Segment {
 
 using Labels = std::vector<Segment>;
 
+/// Whether `target` may be the target of `hand`'s `phase` segment: a pickable
+/// object for a pick; a placeable object, or the other hand's gripper (a
+/// hand-over, SPEC §10), for a place.
+bool IsValidTarget(const scene::Scene& scene, std::string_view target, Hand hand, Phase phase);
+
 /// The default labels of SPEC §2, derived from the trigger: pick = trial start
 /// → first press of the picking hand; place = that press → release of the
 /// placing hand (in handover trials: the receiving hand's press → its

@@ -752,12 +752,11 @@ Labels LoadLabels(const fs::path& path, const Study& study) {
       (k == 3 ? s.start : s.end) = v;
     }
     s.target = std::string(cell(5));
-    const auto target = study.scene.IndexOf(s.target);
-    const auto wanted = s.phase == Phase::kPick ? scene::ObjectKind::kPickable
-                                                : scene::ObjectKind::kPlaceable;
-    if (!target || study.scene.object(*target).kind != wanted)
-      fail(5, fmt::format("unknown target '{}' (expected a {} object of the scene)", s.target,
-                          scene::ToString(wanted)));
+    if (!IsValidTarget(study.scene, s.target, s.hand, s.phase))
+      fail(5, fmt::format("unknown target '{}' (expected {})", s.target,
+                          s.phase == Phase::kPick
+                              ? "a pickable object of the scene"
+                              : "a placeable object of the scene or the other hand's gripper"));
     constexpr double kTolerance = 1e-6;  // s: the printed precision
     if (s.start < trial.time.front() - kTolerance)
       fail(3, fmt::format("start {} is before the trial's first frame at {} s", s.start,

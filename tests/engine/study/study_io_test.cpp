@@ -713,6 +713,33 @@ TEST_F(LabelsIoTest, RejectsUnknownTarget) {
   ExpectLoadError(file_, 3, 6, {"unknown target 'a3'", "placeable"});
 }
 
+TEST_F(LabelsIoTest, AcceptsTheOtherHandsGripperAsPlaceTarget) {
+  // A hand-over relabeled as the giver placing into the receiver (SPEC §10).
+  WriteLabel(kTrial + ",right,place,0.1,0.2,hand_left");
+  const LoadedStudy loaded = LoadStudy(dir_, {1});
+  ASSERT_EQ(loaded.labels.size(), 2u);
+  EXPECT_EQ(loaded.labels[1].target, "hand_left");
+  EXPECT_EQ(loaded.labels[1].phase, Phase::kPlace);
+}
+
+TEST_F(LabelsIoTest, RejectsOwnGripperAndGripperAsPickTarget) {
+  WriteLabel(kTrial + ",right,place,0.1,0.2,hand_right");  // a hand does not place into itself
+  ExpectLoadError(file_, 3, 6, {"unknown target 'hand_right'", "other hand's gripper"});
+  WriteLabel(kTrial + ",right,pick,0.1,0.2,hand_left");
+  ExpectLoadError(file_, 3, 6, {"unknown target 'hand_left'", "pickable"});
+}
+
+TEST(LabelTargets, FollowTheKindAndTheHand) {
+  const scene::Scene scene = PaperScene();
+  EXPECT_TRUE(IsValidTarget(scene, "a0", Hand::kLeft, Phase::kPick));
+  EXPECT_FALSE(IsValidTarget(scene, "b0", Hand::kLeft, Phase::kPick));
+  EXPECT_TRUE(IsValidTarget(scene, "b0", Hand::kLeft, Phase::kPlace));
+  EXPECT_TRUE(IsValidTarget(scene, "hand_right", Hand::kLeft, Phase::kPlace));
+  EXPECT_FALSE(IsValidTarget(scene, "hand_left", Hand::kLeft, Phase::kPlace));
+  EXPECT_FALSE(IsValidTarget(scene, "table", Hand::kLeft, Phase::kPlace));
+  EXPECT_FALSE(IsValidTarget(scene, "nothing", Hand::kRight, Phase::kPick));
+}
+
 TEST_F(LabelsIoTest, RejectsUnknownHand) {
   WriteLabel(kTrial + ",both,pick,0,0.1,a2");
   ExpectLoadError(file_, 3, 2, {"unknown hand 'both'"});
