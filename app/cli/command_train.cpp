@@ -14,6 +14,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/study_argument.h"
 #include "engine/eval/dataset.h"
+#include "engine/eval/segment_training.h"
 #include "engine/intent/training.h"
 #include "engine/study/study_io.h"
 
@@ -48,33 +49,19 @@ void Train(const TrainArgs& a) {
                                    [&](const study::Participant& q) { return q.id == p; });
     if (!known) throw std::invalid_argument(fmt::format("--participants: no participant '{}' in {}", p, dir.string()));
   }
-  std::array<intent::CandidateLayout, 2> layouts;
-  for (Hand h : kBothHands) layouts[Index(h)] = intent::CandidateLayout::Create(loaded.study.scene, h, data->columns, true);
-  std::vector<Eigen::MatrixXd> sequences[2];
-  std::set<std::string> used;
-  for (const eval::SegmentFrames& s : data->segments) {
-    const study::Trial& trial = *data->trials[static_cast<std::size_t>(s.trial)].trial;
-    if (!chosen.empty() && !chosen.count(trial.info.participant)) continue;
-    if (a.hands != "both" && ToString(s.segment->hand) != a.hands) continue;
-    const intent::CandidateLayout& layout = layouts[Index(s.segment->hand)];
-    const auto c = layout.Find(s.segment->target, s.segment->phase);
-    if (!c) continue;
-    sequences[s.segment->phase == study::Phase::kPick ? 0 : 1].push_back(intent::RearrangedSequence(
-        layout, data->trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)], s.first, s.end, *c,
-        *set));
-    used.insert(trial.info.participant);
-  }
   intent::TrainingOptions options;
   options.feature_set = *set;
   options.window_s = a.window;
   options.threshold = a.threshold;
   options.fit.threads = a.threads;
   intent::Provenance provenance;
-  provenance.study = loaded.study.name;
-  provenance.participants.assign(used.begin(), used.end());
   provenance.hands = a.hands;
-  std::cerr << fmt::format("training on {} pick and {} place segments…\n", sequences[0].size(), sequences[1].size());
-  const intent::IntentionModel model = intent::TrainIntentionModel(sequences[0], sequences[1], options, provenance);
+  const eval::SegmentFilter keep = [&](const eval::EvaluationData& d, const eval::SegmentFrames& s) {
+    return (chosen.empty() || chosen.count(eval::ParticipantOf(d, s))) &&
+           (a.hands == "both" || ToString(s.segment->hand) == a.hands);
+  };
+  std::cerr << "training the pick and place models…\n";
+  const intent::IntentionModel model = eval::TrainOnSegments(*data, options, keep, std::move(provenance));
   intent::SaveIntentionModel(model, a.out);
   std::cout << fmt::format("wrote {} ({} / {} features, window {:.2f} s; pick: {} iterations{}, place: {} iterations{})\n",
                            a.out, intent::ToString(model.feature_set), Dims(model.feature_set).size(), model.window_s,

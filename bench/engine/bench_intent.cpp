@@ -8,6 +8,7 @@
 
 #include "engine/eval/dataset.h"
 #include "engine/eval/evaluation.h"
+#include "engine/eval/segment_training.h"
 #include "engine/intent/streaming_predictor.h"
 #include "engine/intent/training.h"
 #include "engine/sim/simulate.h"
@@ -28,14 +29,7 @@ study::Study Simulate(int participants, int trials_per_block) {
 void BM_StreamingPredictorFrame(benchmark::State& state) {
   const study::Study study = Simulate(2, 6);
   const auto data = eval::BuildEvaluationData(study, study::DefaultLabels(study));
-  std::vector<Eigen::MatrixXd> sequences[2];
-  for (const eval::SegmentFrames& s : data->segments) {
-    const auto layout = intent::CandidateLayout::Create(study.scene, s.segment->hand, data->columns, true);
-    sequences[s.segment->phase == study::Phase::kPick ? 0 : 1].push_back(intent::RearrangedSequence(
-        layout, data->trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)], s.first, s.end,
-        *layout.Find(s.segment->target, s.segment->phase), intent::FeatureSet::kAll));
-  }
-  const intent::IntentionModel model = intent::TrainIntentionModel(sequences[0], sequences[1], {}, {});
+  const intent::IntentionModel model = eval::TrainOnSegments(*data, {});
   intent::StreamingPredictor predictor(model, study.scene, study.frame_rate);
   const study::Trial& trial = study.participants[0].blocks[2].trials[0];  // a hand-over trial
   predictor.Reset(trial.object_ids);

@@ -13,6 +13,7 @@
 #include "engine/common/parallel_for.h"
 #include "engine/eval/folds.h"
 #include "engine/eval/metrics.h"
+#include "engine/eval/segment_training.h"
 #include "engine/intent/bimanual.h"
 #include "engine/intent/fixation_baseline.h"
 #include "engine/features/held_object.h"
@@ -73,9 +74,7 @@ class Evaluation {
     ++done_;
     if (options_.progress) options_.progress(std::min(1.0, done_ / total_), stage);
   }
-  const std::string& ParticipantOf(const SegmentFrames& s) const {
-    return data_.trials[static_cast<std::size_t>(s.trial)].trial->info.participant;
-  }
+  const std::string& ParticipantOf(const SegmentFrames& s) const { return eval::ParticipantOf(data_, s); }
   const Eigen::MatrixXd& FeaturesOf(const SegmentFrames& s) const {
     return data_.trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)];
   }
@@ -99,29 +98,21 @@ class Evaluation {
 };
 
 IntentionModel Evaluation::Train(FeatureSet set, const Fold& fold) {
-  std::vector<const SegmentFrames*> chosen[2];
-  for (const SegmentFrames& s : data_.segments)
-    if (fold.Trains(ParticipantOf(s), s.segment->hand) && TruthOf(s))
-      chosen[s.segment->phase == Phase::kPick ? 0 : 1].push_back(&s);
-  std::vector<Eigen::MatrixXd> sequences[2];
-  for (int p = 0; p < 2; ++p) {
-    sequences[p].resize(chosen[p].size());
-    ParallelFor(chosen[p].size(), options_.threads, [&](std::size_t i, unsigned) {
-      const SegmentFrames& s = *chosen[p][i];
-      sequences[p][i] = intent::RearrangedSequence(layouts_[Index(s.segment->hand)], FeaturesOf(s), s.first, s.end,
-                                                   *TruthOf(s), set);
-    });
-  }
-  if (sequences[0].empty() || sequences[1].empty())
-    throw std::invalid_argument(fmt::format("fold {} has no pick or no place segment to train on", fold.name));
   intent::TrainingOptions training = options_.training;
   training.feature_set = set;
   training.fit.threads = options_.threads;
   intent::Provenance provenance;
-  provenance.study = data_.study->name;
-  provenance.participants = fold.train_participants;
   if (fold.train_hand) provenance.hands = std::string(ToString(*fold.train_hand));
-  return intent::TrainIntentionModel(sequences[0], sequences[1], training, std::move(provenance));
+  try {
+    return TrainOnSegments(
+        data_, training,
+        [&](const EvaluationData& data, const SegmentFrames& s) {
+          return fold.Trains(eval::ParticipantOf(data, s), s.segment->hand);
+        },
+        std::move(provenance));
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format("fold {}: {}", fold.name, e.what()));
+  }
 }
 
 TestResult Evaluation::Test(const IntentionModel& model, const Fold& fold, int window_frames, int stride,

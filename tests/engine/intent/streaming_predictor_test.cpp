@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/eval/dataset.h"
+#include "engine/eval/segment_training.h"
 #include "engine/intent/training.h"
 #include "engine/intent/window_classifier.h"
 #include "engine/sim/simulate.h"
@@ -24,16 +25,9 @@ class StreamingPredictorTest : public ::testing::Test {
     options.seed = 17;
     study_ = new study::Study(sim::SimulateStudy(options));
     data_ = new eval::EvaluationData(std::move(*eval::BuildEvaluationData(*study_, study::DefaultLabels(*study_))));
-    std::vector<Eigen::MatrixXd> sequences[2];
-    for (const eval::SegmentFrames& s : data_->segments) {
-      const auto layout = CandidateLayout::Create(study_->scene, s.segment->hand, data_->columns, true);
-      sequences[s.segment->phase == study::Phase::kPick ? 0 : 1].push_back(RearrangedSequence(
-          layout, data_->trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)], s.first, s.end,
-          *layout.Find(s.segment->target, s.segment->phase), FeatureSet::kAll));
-    }
     TrainingOptions training;
     training.fit.n_iter = 5;
-    model_ = new IntentionModel(TrainIntentionModel(sequences[0], sequences[1], training, {}));
+    model_ = new IntentionModel(eval::TrainOnSegments(*data_, training));
   }
   static void TearDownTestSuite() {
     delete model_;
