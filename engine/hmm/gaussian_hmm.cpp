@@ -944,7 +944,23 @@ struct FitDriver {
   }
 
   // hmmlearn's _do_mstep with default priors (SPEC §7), made robust.
-  static void MStep(GaussianHmm& m, const Accum& a, const FitOptions& o, FitResult& r) {
+  // Per-dimension variance of all samples (two-pass; the floors of MStep).
+  static Eigen::VectorXd DataVariance(const std::vector<SeqView>& seqs, int D) {
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(D), sq = Eigen::VectorXd::Zero(D);
+    double n = 0;
+    for (const SeqView& q : seqs)
+      for (Index t = 0; t < q.rows; ++t)
+        for (int d = 0; d < D; ++d) sum[d] += q.data[t + d * q.ld];
+    for (const SeqView& q : seqs) n += static_cast<double>(q.rows);
+    const Eigen::VectorXd mean = sum / std::max(n, 1.0);
+    for (const SeqView& q : seqs)
+      for (Index t = 0; t < q.rows; ++t)
+        for (int d = 0; d < D; ++d) sq[d] += std::pow(q.data[t + d * q.ld] - mean[d], 2);
+    return sq / std::max(n, 1.0);
+  }
+
+  static void MStep(GaussianHmm& m, const Accum& a, const FitOptions& o, const Eigen::VectorXd& floor,
+                    FitResult& r) {
     const int K = m.n_components_, D = m.n_features_;
     if (Has(o.params, 's') && a.n_sequences > 0) {
       // Structural zeros stay zero.
@@ -976,11 +992,18 @@ struct FitDriver {
         if (m.type_ == CovarianceType::kDiag) {
           const Eigen::ArrayXd cn =
               (a.s2[k].diagonal().array() - post * d.array().square()).cwiseMax(0.0);
-          m.covars_[k] = ((0.01 + cn) / std::max(post, 1e-5)).matrix().asDiagonal();
+          m.covars_[k] = ((0.01 + cn) / std::max(post, 1e-5)).cwiseMax(floor.array()).matrix().asDiagonal();
         } else {
           Eigen::MatrixXd s = a.s2[k] - post * d * d.transpose();
           s = 0.5 * (s + s.transpose());
           Eigen::MatrixXd cov = (s.array() + 0.01).matrix() / post;
+          if (o.variance_floor > 0.0) {
+            // A ridge first: features that sum to 1 (AOI, TPA) make the moments
+            // singular along their sum, and a diagonal floor on some entries
+            // alone leaves a Cholesky pivot of ~1e−18 there.
+            cov.diagonal().array() += o.min_covar;
+            for (int i = 0; i < D; ++i) cov(i, i) = std::max(cov(i, i), floor[i]);
+          }
           Eigen::MatrixXd L;
           if (!Factor(cov, L)) {
             ++r.regularized_covariances;
@@ -1000,15 +1023,25 @@ struct FitDriver {
     CheckLetters(o.init_params, "init_params");
     if (o.n_iter < 0) Invalid(fmt::format("FitOptions.n_iter must be >= 0, got {}", o.n_iter));
     if (std::isnan(o.tol)) Invalid("FitOptions.tol is NaN");
+    if (!(o.variance_floor >= 0.0 && std::isfinite(o.variance_floor)))
+      Invalid(fmt::format("FitOptions.variance_floor must be finite and >= 0, got {}", o.variance_floor));
     if (seqs.empty()) Invalid("Fit: no sequences");
     Initialise(m, seqs, o);
     std::vector<Scratch> scratch = MakeScratch(seqs, o.threads, m.n_components_, m.n_features_);
+    // With a floor, min_covar bounds every variance too (hmmlearn documents
+    // min_covar as a diagonal floor): a dimension constant in the data (GS
+    // within a phase) then has the same variance in every state, instead of
+    // 0.01/post_k, which would make the state's size, not the data, decide.
+    const Eigen::VectorXd floor =
+        o.variance_floor > 0.0
+            ? Eigen::VectorXd((o.variance_floor * DataVariance(seqs, m.n_features_)).cwiseMax(o.min_covar))
+            : Eigen::VectorXd::Zero(m.n_features_);
     FitResult r;
     r.log_likelihood = -kInf;
     for (int it = 0; it < o.n_iter; ++it) {
       const Accum a = EStep(m, seqs, o.implementation, scratch);
       r.skipped_sequences += a.skipped;
-      MStep(m, a, o, r);
+      MStep(m, a, o, floor, r);
       r.history.push_back(a.log_likelihood);
       r.iterations = it + 1;
       r.log_likelihood = a.log_likelihood;

@@ -59,6 +59,12 @@ struct FitOptions {
   /// the model's current parameters (what the CLI's `hmm fit --init` does).
   std::string init_params = "stmc";
   double min_covar = 1e-3;
+  /// Variance floor as a fraction of the training data's variance per
+  /// dimension: after every M-step no state's variance (diagonal entry) may
+  /// fall below variance_floor × var(x_d) (HTK's variance floor, HCompV -f).
+  /// When on, every M-step covariance also gets min_covar·I added first (so no
+  /// direction has less variance than min_covar). 0 (hmmlearn) = off.
+  double variance_floor = 0.0;
   std::uint64_t seed = 0;   ///< k-means++ RNG (std::mt19937_64)
   int kmeans_n_init = 10;   ///< k-means restarts; the lowest inertia wins
   unsigned threads = 0;     ///< E-step workers; 0 = all cores. Results do not depend on it.

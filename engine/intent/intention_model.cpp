@@ -62,6 +62,21 @@ class Reader {
     s.log_likelihood = ll.is_number() ? ll.get<double>() : -std::numeric_limits<double>::infinity();
     return s;
   }
+  // A probability vector of `states` entries in [0, 1] summing to 1 within 1e-8.
+  Eigen::VectorXd Distribution(const json& obj, const std::string& field, const char* key, int states) const {
+    const json& v = Get(obj, "window_start", key);
+    if (!v.is_array() || static_cast<int>(v.size()) != states)
+      Fail(field, fmt::format("expected a list of {} probabilities", states));
+    Eigen::VectorXd p(states);
+    for (int k = 0; k < states; ++k) {
+      const json& x = v[static_cast<std::size_t>(k)];
+      if (!x.is_number() || !(x.get<double>() >= 0.0 && x.get<double>() <= 1.0))
+        Fail(fmt::format("{}[{}]", field, k), fmt::format("expected a probability in [0, 1], got {}", x.dump()));
+      p[k] = x.get<double>();
+    }
+    if (std::abs(p.sum() - 1.0) > 1e-8) Fail(field, fmt::format("probabilities sum to {}, not 1", p.sum()));
+    return p;
+  }
   const std::string& source() const { return source_; }
 
  private:
@@ -72,7 +87,7 @@ class Reader {
 
 void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& file) {
   const Provenance& p = m.provenance;
-  const json j = {
+  json j = {
       {"format", kFormat},
       {"schema_version", kModelSchemaVersion},
       {"feature_set", std::string(ToString(m.feature_set))},
@@ -89,6 +104,13 @@ void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& fi
         {"engine_version", p.engine_version},
         {"pick", SummaryToJson(p.pick)},
         {"place", SummaryToJson(p.place)}}}};
+  // An empty window start means startprob; written out, so the file says so.
+  const auto start_of = [](const Eigen::VectorXd& window_start, const hmm::GaussianHmm& hmm) {
+    const Eigen::VectorXd& p = window_start.size() > 0 ? window_start : hmm.startprob();
+    return std::vector<double>(p.begin(), p.end());
+  };
+  j["window_start"] = {{"pick", start_of(m.pick_window_start, m.pick)},
+                       {"place", start_of(m.place_window_start, m.place)}};
   WriteFileAtomically(file, j.dump(1) + "\n");
 }
 
@@ -98,9 +120,9 @@ IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
   if (r.String(j, "", "format") != kFormat)
     r.Fail("format", fmt::format("expected \"{}\" (is this an intention model file?)", kFormat));
   const json& version = r.Get(j, "", "schema_version");
-  if (!version.is_number_integer() || version.get<int>() != kModelSchemaVersion)
-    r.Fail("schema_version", fmt::format("unsupported model schema version {} (this build reads {})", version.dump(),
-                                         kModelSchemaVersion));
+  if (!version.is_number_integer() || version.get<int>() < 1 || version.get<int>() > kModelSchemaVersion)
+    r.Fail("schema_version", fmt::format("unsupported model schema version {} (this build reads 1 to {})",
+                                         version.dump(), kModelSchemaVersion));
   IntentionModel m;
   const std::string set = r.String(j, "", "feature_set");
   const auto parsed = ParseFeatureSet(set);
@@ -121,6 +143,11 @@ IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
   if (m.place.n_features() != dims)
     r.Fail("place.n_features", fmt::format("feature set '{}' needs {} features, the model has {}", set, dims,
                                            m.place.n_features()));
+  if (version.get<int>() >= 2) {
+    const json& ws = r.Get(j, "", "window_start");
+    m.pick_window_start = r.Distribution(ws, "window_start.pick", "pick", m.pick.n_components());
+    m.place_window_start = r.Distribution(ws, "window_start.place", "place", m.place.n_components());
+  }
   const json& prov = r.Get(j, "", "provenance");
   Provenance& p = m.provenance;
   p.study = r.String(prov, "provenance", "study");

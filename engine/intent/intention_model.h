@@ -14,7 +14,8 @@
 
 namespace intentscope::intent {
 
-inline constexpr int kModelSchemaVersion = 1;
+/// 2 added `window_start`; version 1 files still load (window_start empty).
+inline constexpr int kModelSchemaVersion = 2;
 
 struct FitSummary {
   int sequences = 0;
@@ -42,6 +43,13 @@ struct IntentionModel {
   bool other_hand_as_place_target = true;
   hmm::GaussianHmm pick{4, 8};
   hmm::GaussianHmm place{4, 8};
+  /// The state distribution a window starts from when it begins inside a
+  /// segment rather than at the trial's first frame: each model's state
+  /// occupancy over its training frames (mean posterior), since a window
+  /// starts at an arbitrary frame of the action, not at its beginning
+  /// (docs/INTENT.md, "Where a window starts"). Empty = startprob (the paper's
+  /// hmmlearn `score` of the window, and what version-1 files get).
+  Eigen::VectorXd pick_window_start, place_window_start;
   Provenance provenance;
 };
 

@@ -19,13 +19,18 @@ class StateEmissions {
  public:
   using Sample = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kFullDims, 1>;
 
-  /// Throws std::invalid_argument if the model has more than kMaxStates
-  /// states or kFullDims features.
-  explicit StateEmissions(const hmm::GaussianHmm& model);
+  /// `window_start`: the start distribution of windows that begin after the
+  /// trial's first frame (IntentionModel::pick_window_start); empty means
+  /// startprob. Throws std::invalid_argument if the model has more than
+  /// kMaxStates states or kFullDims features, or window_start has the wrong size.
+  explicit StateEmissions(const hmm::GaussianHmm& model, const Eigen::VectorXd& window_start = {});
 
   int n_states() const { return n_states_; }
   int n_features() const { return n_features_; }
   const Eigen::VectorXd& startprob() const { return startprob_; }
+  /// Where a window of frames [first, …] starts from: startprob if it begins
+  /// at the trial's first frame, else the window start distribution.
+  const Eigen::VectorXd& StartFor(int first_frame) const { return first_frame == 0 ? startprob_ : window_start_; }
   const Eigen::MatrixXd& transmat() const { return transmat_; }
 
   /// Scaled emissions of one sample x (n_features values) into `out`.
@@ -36,6 +41,7 @@ class StateEmissions {
   int n_states_ = 0;
   int n_features_ = 0;
   Eigen::VectorXd startprob_;
+  Eigen::VectorXd window_start_;
   Eigen::MatrixXd transmat_;
   Sample means_[kMaxStates];
   Matrix chol_[kMaxStates];  // lower-triangular L_k

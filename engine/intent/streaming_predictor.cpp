@@ -11,8 +11,8 @@ StreamingPredictor::StreamingPredictor(const IntentionModel& model, const scene:
     : features_(scene, options),
       feature_set_(model.feature_set),
       threshold_(model.threshold),
-      pick_(model.pick),
-      place_(model.place),
+      pick_(model.pick, model.pick_window_start),
+      place_(model.place, model.place_window_start),
       window_frames_(WindowFrames(model.window_s, frame_rate)) {
   for (Hand h : kBothHands) {
     layouts_[Index(h)] =
@@ -53,7 +53,7 @@ const StreamingOutput& StreamingPredictor::Push(const features::FrameInput& fram
       ScaledEmission* base = ring.data() + static_cast<std::ptrdiff_t>(c) * window;
       model.Emit(ReducedSample(layout, c, feature_set_, row, sums), base[slot]);
       scores[static_cast<std::size_t>(c)] = ForwardWindow(
-          model.startprob(), model.transmat(), n,
+          model.StartFor(static_cast<int>(frame_ - n + 1)), model.transmat(), n,
           [&](int u) -> const ScaledEmission& { return base[(oldest + u) % window]; });
     }
     HandPrediction& out = output_.hands[Index(h)];

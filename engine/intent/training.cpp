@@ -1,5 +1,6 @@
 #include "engine/intent/training.h"
 
+#include <cmath>
 #include <ctime>
 #include <stdexcept>
 
@@ -21,6 +22,20 @@ hmm::GaussianHmm Fit(std::span<const Eigen::MatrixXd> sequences, const TrainingO
   summary.converged = result.converged;
   summary.log_likelihood = result.log_likelihood;
   return model;
+}
+
+// Mean posterior state probability over every training frame.
+Eigen::VectorXd StateOccupancy(const hmm::GaussianHmm& model, std::span<const Eigen::MatrixXd> sequences) {
+  Eigen::VectorXd occupancy = Eigen::VectorXd::Zero(model.n_components());
+  double frames = 0;
+  for (const Eigen::MatrixXd& x : sequences) {
+    const hmm::Posteriors p = model.ScoreSamples(x);
+    if (!std::isfinite(p.log_likelihood)) continue;  // no posterior to count
+    occupancy += p.posteriors.colwise().sum().transpose();
+    frames += static_cast<double>(x.rows());
+  }
+  if (!(frames > 0)) return model.startprob();
+  return occupancy / occupancy.sum();
 }
 
 std::string NowUtcIso8601() {
@@ -58,6 +73,10 @@ IntentionModel TrainIntentionModel(std::span<const Eigen::MatrixXd> pick_sequenc
   if (model.provenance.created.empty()) model.provenance.created = NowUtcIso8601();
   model.pick = Fit(pick_sequences, options, dims, "pick", model.provenance.pick);
   model.place = Fit(place_sequences, options, dims, "place", model.provenance.place);
+  if (options.window_start_from_occupancy) {
+    model.pick_window_start = StateOccupancy(model.pick, pick_sequences);
+    model.place_window_start = StateOccupancy(model.place, place_sequences);
+  }
   return model;
 }
 

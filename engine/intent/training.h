@@ -4,6 +4,7 @@
 // segment rearranged for its true target, the place HMM likewise on place
 // segments (paper §IV). Sequences are whole segments, frames [start, end).
 
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct TrainingOptions {
   double threshold = 0.0;
   bool other_hand_as_place_target = true;
   int n_states = 4;  ///< paper §IV
+  /// Score windows that start inside a segment from the state occupancy
+  /// instead of startprob (IntentionModel::pick_window_start).
+  bool window_start_from_occupancy = true;
   /// hmmlearn's defaults (full covariances, k-means init, tol 1e-2) with
   /// more iterations than its 10, a fixed seed, and min_covar 1e-5 instead of
   /// 1e-3: the rearranged AOI dims (and the TPA dims) sum to 1 by
@@ -32,6 +36,8 @@ struct TrainingOptions {
     o.n_iter = 20;
     o.seed = 2022;
     o.min_covar = 1e-5;
+    o.variance_floor = 0.01;
+    o.tol = -std::numeric_limits<double>::infinity();
     return o;
   }();
 };

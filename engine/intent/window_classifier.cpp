@@ -44,8 +44,8 @@ StateEmissions::Sample ReducedSample(const CandidateLayout& layout, int c, Featu
 WindowClassifier::WindowClassifier(const IntentionModel& model, CandidateLayout layout, double frame_rate)
     : layout_(std::move(layout)),
       feature_set_(model.feature_set),
-      pick_(model.pick),
-      place_(model.place),
+      pick_(model.pick, model.pick_window_start),
+      place_(model.place, model.place_window_start),
       window_frames_(WindowFrames(model.window_s, frame_rate)),
       threshold_(model.threshold) {
   const int dims = static_cast<int>(Dims(feature_set_).size());
@@ -81,7 +81,7 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
       const int n = std::min(window_frames_, t + 1);
       const int start = t - n + 1 - first;
       scores(static_cast<Eigen::Index>(i), c) =
-          ForwardWindow(model.startprob(), model.transmat(), n,
+          ForwardWindow(model.StartFor(t - n + 1), model.transmat(), n,
                         [&](int u) -> const ScaledEmission& { return emissions[start + u]; });
     }
   }

@@ -10,12 +10,17 @@
 //   log P(x_s..x_t) = Σ_u (m_u + log c_u).
 // This equals hmmlearn's log-space forward `score` to rounding (≈1e-12
 // relative), and the window restarts from π as hmmlearn's score of the
-// window alone would. Frames whose emissions are all −inf, or windows the
-// transition structure cannot produce, score −inf (never NaN).
+// window alone would. When the scaled recursion underflows (every path's
+// weight below e^−745 relative to the frame's best state, e.g. a window whose
+// first frame only an improbable start state explains) the window is redone
+// in log space, so a possible window gets its finite score. Frames whose
+// emissions are all −inf, or windows the transition structure cannot
+// produce, score −inf (never NaN).
 //
 // Batch and streaming callers share ForwardWindow so that a streaming
 // predictor's output equals the batch classifier's bit for bit.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -28,12 +33,14 @@ inline constexpr int kMaxStates = 8;
 /// A frame's scaled emissions: K values in [0, 1] (max 1) and the shift m_t.
 struct ScaledEmission {
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1> b;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1> log_b;  ///< unscaled, for the log-space fallback
   double shift = -std::numeric_limits<double>::infinity();
 };
 
 /// Fills `out` from one frame's log emissions (K ≤ kMaxStates values).
 inline void ScaleEmission(const Eigen::Ref<const Eigen::VectorXd>& log_b, ScaledEmission& out) {
   out.shift = log_b.maxCoeff();
+  out.log_b = log_b;
   out.b.resize(log_b.size());
   if (!std::isfinite(out.shift)) {
     out.b.setZero();
@@ -42,6 +49,33 @@ inline void ScaleEmission(const Eigen::Ref<const Eigen::VectorXd>& log_b, Scaled
   // std::exp, not Eigen's vectorized exp: that one clamps −inf to ≈ 5e−309
   // instead of 0, and a structural zero must stay exactly zero.
   for (Eigen::Index k = 0; k < log_b.size(); ++k) out.b[k] = std::exp(log_b[k] - out.shift);
+}
+
+/// The log-space forward recursion over the same window (the fallback).
+template <typename EmissionAt>
+double ForwardWindowLogSpace(const Eigen::Ref<const Eigen::VectorXd>& pi,
+                             const Eigen::Ref<const Eigen::MatrixXd>& transmat, int n, EmissionAt&& emission) {
+  constexpr double kNegInf = -std::numeric_limits<double>::infinity();
+  const int k_states = static_cast<int>(pi.size());
+  auto log_sum_exp = [&](const double* v) {
+    double m = kNegInf;
+    for (int k = 0; k < k_states; ++k) m = std::max(m, v[k]);
+    if (m == kNegInf) return kNegInf;
+    double s = 0;
+    for (int k = 0; k < k_states; ++k) s += std::exp(v[k] - m);
+    return m + std::log(s);
+  };
+  double alpha[kMaxStates], next[kMaxStates], terms[kMaxStates];
+  for (int k = 0; k < k_states; ++k) alpha[k] = std::log(pi[k]) + emission(0).log_b[k];
+  for (int u = 1; u < n; ++u) {
+    const ScaledEmission& e = emission(u);
+    for (int j = 0; j < k_states; ++j) {
+      for (int i = 0; i < k_states; ++i) terms[i] = alpha[i] + std::log(transmat(i, j));
+      next[j] = log_sum_exp(terms) + e.log_b[j];
+    }
+    for (int k = 0; k < k_states; ++k) alpha[k] = next[k];
+  }
+  return log_sum_exp(alpha);
 }
 
 /// log P(window) for the frames emission(0..n−1) (oldest first), given the
@@ -59,7 +93,7 @@ double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::R
   if (!std::isfinite(first.shift)) return kNegInf;
   double c = 0;
   for (int k = 0; k < k_states; ++k) c += (alpha[k] = pi[k] * first.b[k]);
-  if (!(c > 0)) return kNegInf;
+  if (!(c > 0)) return ForwardWindowLogSpace(pi, transmat, n, emission);
   double log_likelihood = first.shift + std::log(c);
   for (int u = 1; u < n; ++u) {
     const ScaledEmission& e = emission(u);
@@ -72,7 +106,7 @@ double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::R
       sum += (next[j] = acc * inv * e.b[j]);
     }
     c = sum;
-    if (!(c > 0)) return kNegInf;
+    if (!(c > 0)) return ForwardWindowLogSpace(pi, transmat, n, emission);
     for (int k = 0; k < k_states; ++k) alpha[k] = next[k];
     log_likelihood += e.shift + std::log(c);
   }

@@ -134,6 +134,49 @@ TEST_F(IntentionModelTest, LoadingNamesTheWrongField) {
   ExpectRejected([](auto& j) { j["other_hand_as_place_target"] = 1; }, *model_, "other_hand_as_place_target", "true or false");
 }
 
+TEST_F(IntentionModelTest, WindowStartIsTheStateOccupancyAndRoundTrips) {
+  for (const Eigen::VectorXd* p : {&model_->pick_window_start, &model_->place_window_start}) {
+    ASSERT_EQ(p->size(), 4);
+    EXPECT_NEAR(p->sum(), 1.0, 1e-12);
+    EXPECT_GE(p->minCoeff(), 0.0);
+  }
+  const fs::path file = fs::temp_directory_path() / "intentscope-model-window-start.json";
+  SaveIntentionModel(*model_, file);
+  const IntentionModel back = LoadIntentionModel(file);
+  EXPECT_TRUE(back.pick_window_start.isApprox(model_->pick_window_start, 1e-15));
+  EXPECT_TRUE(back.place_window_start.isApprox(model_->place_window_start, 1e-15));
+  fs::remove(file);
+  ExpectRejected([](auto& j) { j["window_start"]["pick"][0] = 1.5; }, *model_, "window_start.pick[0]", "probability");
+  ExpectRejected([](auto& j) { j["window_start"]["place"] = {0.5, 0.5}; }, *model_, "window_start.place", "4 probabilities");
+  ExpectRejected([](auto& j) { j.erase("window_start"); }, *model_, "window_start", "missing");
+}
+
+TEST_F(IntentionModelTest, VersionOneFilesLoadAndScoreWindowsFromStartprob) {
+  const fs::path file = fs::temp_directory_path() / "intentscope-model-v1.json";
+  SaveIntentionModel(*model_, file);
+  nlohmann::json j;
+  std::ifstream(file) >> j;
+  j["schema_version"] = 1;
+  j.erase("window_start");
+  std::ofstream(file) << j.dump();
+  const IntentionModel v1 = LoadIntentionModel(file);
+  fs::remove(file);
+  EXPECT_EQ(v1.pick_window_start.size(), 0);
+  // Same as a model whose window start is startprob; windows that begin at
+  // the trial's first frame score the same either way.
+  IntentionModel explicit_start = *model_;
+  explicit_start.pick_window_start = model_->pick.startprob();
+  explicit_start.place_window_start = model_->place.startprob();
+  std::mt19937_64 rng(8);
+  const auto trial = testing::MakeSyntheticTrial(*scene_, *columns_, 1, 4, rng);
+  const auto layout = CandidateLayout::Create(*scene_, Hand::kRight, *columns_, true);
+  const Eigen::MatrixXd a = WindowClassifier(v1, layout, 120).ScoreAll(trial.features);
+  const Eigen::MatrixXd b = WindowClassifier(explicit_start, layout, 120).ScoreAll(trial.features);
+  const Eigen::MatrixXd c = WindowClassifier(*model_, layout, 120).ScoreAll(trial.features);
+  EXPECT_TRUE(a.isApprox(b, 1e-12));
+  EXPECT_TRUE(a.topRows(1).isApprox(c.topRows(1), 1e-12));
+}
+
 TEST_F(IntentionModelTest, FailedSaveLeavesThePreviousFile) {
   const fs::path dir = fs::temp_directory_path() / "intentscope-no-such-dir" / "x";
   EXPECT_THROW(SaveIntentionModel(*model_, dir / "m.json"), std::runtime_error);

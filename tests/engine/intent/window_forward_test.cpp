@@ -1,6 +1,7 @@
 #include "engine/intent/window_forward.h"
 
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -89,6 +90,36 @@ TEST(PredictTest, BestAboveThresholdWinsTiesAndNegativesGiveNothing) {
   EXPECT_EQ(Predict(s, 0.0), 2);
   s.setConstant(-std::numeric_limits<double>::infinity());
   EXPECT_EQ(Predict(s, -1e300), kNoCandidate);
+}
+
+TEST(WindowForwardTest, UnderflowFallsBackToLogSpaceAndStaysFinite) {
+  // Only state 0 may start, and the first frame is e^−2000 less likely in it
+  // than in state 1: the scaled recursion's first step is exactly 0.
+  Eigen::VectorXd pi(2);
+  pi << 1.0, 0.0;
+  Eigen::MatrixXd A(2, 2);
+  A << 0.5, 0.5, 0.0, 1.0;
+  Eigen::MatrixXd log_b(3, 2);
+  log_b << -2000, 0, -1, -3, -2, -1;
+  std::vector<ScaledEmission> e(3);
+  for (int t = 0; t < 3; ++t) ScaleEmission(log_b.row(t).transpose(), e[t]);
+  const double fw = ForwardWindow(pi, A, 3, [&](int u) -> const ScaledEmission& { return e[u]; });
+  ASSERT_TRUE(std::isfinite(fw));
+  // The paths 0→0→0, 0→0→1, 0→1→1 by hand (state 1 is absorbing).
+  const double by_hand = -2000 + std::log(0.5 * std::exp(-1) * 0.5 * std::exp(-2) + 0.5 * std::exp(-1) * 0.5 * std::exp(-1) +
+                                          0.5 * std::exp(-3) * 1.0 * std::exp(-1));
+  EXPECT_NEAR(fw, by_hand, 1e-9);
+  EXPECT_NEAR(fw, ForwardWindowLogSpace(pi, A, 3, [&](int u) -> const ScaledEmission& { return e[u]; }), 1e-9);
+  // A window the structure cannot produce is still −inf: state 0 must move
+  // to state 1, but the second frame is impossible in state 1.
+  Eigen::MatrixXd to_one(2, 2);
+  to_one << 0.0, 1.0, 0.0, 1.0;
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd log_c(2, 2);
+  log_c << 0, -inf, 0, -inf;
+  std::vector<ScaledEmission> f(2);
+  for (int t = 0; t < 2; ++t) ScaleEmission(log_c.row(t).transpose(), f[t]);
+  EXPECT_EQ(ForwardWindow(pi, to_one, 2, [&](int u) -> const ScaledEmission& { return f[u]; }), -inf);
 }
 
 }  // namespace
