@@ -14,6 +14,8 @@
 #include "app/cli/study_argument.h"
 #include "app/cli/svg_raster.h"
 #include "engine/eval/dataset.h"
+#include "engine/eval/evaluation.h"
+#include "engine/eval/folds.h"
 #include "engine/eval/report.h"
 #include "engine/study/study_io.h"
 
@@ -36,13 +38,17 @@ void Evaluate(const EvaluateArgs& a) {
   const auto started = std::chrono::steady_clock::now();
   const auto dir = ResolveStudy(a.study);
   const study::LoadedStudy loaded = study::LoadStudy(dir, {a.threads});
+  eval::EvaluationOptions options;
+  // Fail before the minutes of feature computation, not after.
+  std::vector<std::string> participants;
+  for (const study::Participant& p : loaded.study.participants) participants.push_back(p.id);
+  eval::UserFolds(participants, options.user_folds, a.seed);
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
   // Features take about a third of the run; report them as the first third.
   auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, [](std::size_t done, std::size_t total) {
     ProgressLine(0.3 * static_cast<double>(done) / static_cast<double>(total), "features");
   });
-  eval::EvaluationOptions options;
   options.seed = a.seed;
   options.threads = a.threads;
   options.training.fit.threads = a.threads;
