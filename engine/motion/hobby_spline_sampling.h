@@ -15,11 +15,20 @@ double SampleByArcLength(const CubicBezier3d& segment, std::array<Eigen::Vector3
   constexpr int kChords = 32;
   std::array<double, kChords + 1> cumulative;
   cumulative[0] = 0.0;
-  Eigen::Vector3d previous = segment.p0;
+  // The chords' vectors by forward differences of the cubic in power form,
+  // B(u) = a u³ + b u² + c u + p0: three vector additions per chord instead of
+  // a Bernstein evaluation (rounding drift over 32 steps ≈ 1e−15 m).
+  constexpr double h = 1.0 / kChords;
+  const Eigen::Vector3d c = 3.0 * (segment.c0 - segment.p0);
+  const Eigen::Vector3d b = 3.0 * (segment.c1 - 2.0 * segment.c0 + segment.p0);
+  const Eigen::Vector3d a = segment.p1 - 3.0 * segment.c1 + 3.0 * segment.c0 - segment.p0;
+  Eigen::Vector3d d1 = a * (h * h * h) + b * (h * h) + c * h;  // B(h) − B(0)
+  Eigen::Vector3d d2 = a * (6.0 * h * h * h) + b * (2.0 * h * h);
+  const Eigen::Vector3d d3 = a * (6.0 * h * h * h);
   for (int i = 1; i <= kChords; ++i) {
-    const Eigen::Vector3d current = segment.Evaluate(static_cast<double>(i) / kChords);
-    cumulative[i] = cumulative[i - 1] + (current - previous).norm();
-    previous = current;
+    cumulative[i] = cumulative[i - 1] + d1.norm();
+    d1 += d2;
+    d2 += d3;
   }
   const double length = cumulative[kChords];
   int chord = 0;
