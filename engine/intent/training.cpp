@@ -52,9 +52,11 @@ std::string NowUtcIso8601() {
 Eigen::MatrixXd RearrangedSequence(const CandidateLayout& layout, const Eigen::Ref<const Eigen::MatrixXd>& features,
                                    int first, int end, int candidate, FeatureSet set) {
   Eigen::MatrixXd x(end - first, static_cast<Eigen::Index>(Dims(set).size()));
+  Eigen::RowVectorXd row(features.cols());  // contiguous: a column-major row would be copied per call
   for (int t = first; t < end; ++t) {
-    const FrameSums sums = ComputeFrameSums(layout, features.row(t));
-    x.row(t - first) = ReducedSample(layout, candidate, set, features.row(t), sums).transpose();
+    row = features.row(t);
+    const FrameSums sums = ComputeFrameSums(layout, row);
+    x.row(t - first) = ReducedSample(layout, candidate, set, row, sums).transpose();
   }
   return x;
 }

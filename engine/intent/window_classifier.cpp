@@ -69,13 +69,16 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
   const int first = std::max(0, frames.front() - window_frames_ + 1);
   const int last = frames.back();
   const int span = last - first + 1;
+  // Row-major once: a row of the column-major table passed as a
+  // Ref<const RowVectorXd> would be copied into a temporary at every call.
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = features.middleRows(first, span);
   std::vector<FrameSums> sums(static_cast<std::size_t>(span));
-  for (int t = first; t <= last; ++t) sums[t - first] = ComputeFrameSums(layout_, features.row(t));
+  for (int t = 0; t < span; ++t) sums[t] = ComputeFrameSums(layout_, rows.row(t));
   std::vector<ScaledEmission> emissions(static_cast<std::size_t>(span));
   for (int c = 0; c < n_cands; ++c) {
     const StateEmissions& model = ModelFor(c);
-    for (int t = first; t <= last; ++t)
-      model.Emit(ReducedSample(layout_, c, feature_set_, features.row(t), sums[t - first]), emissions[t - first]);
+    for (int t = 0; t < span; ++t)
+      model.Emit(ReducedSample(layout_, c, feature_set_, rows.row(t), sums[t]), emissions[t]);
     for (std::size_t i = 0; i < frames.size(); ++i) {
       const int t = frames[i];
       const int n = std::min(window_frames_, t + 1);

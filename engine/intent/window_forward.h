@@ -7,7 +7,7 @@
 // with m_t = max_k log b_t(k). A window [s, t] then costs only the scaled
 // forward recursion (no exp per window):
 //   α_s = π ∘ b̃_s,  α_u = (α_{u−1}ᵀ A) ∘ b̃_u,  each step normalized by c_u = Σ α_u,
-//   log P(x_s..x_t) = Σ_u (m_u + log c_u).
+//   log P(x_s..x_t) = Σ_u m_u + log Π_u c_u.
 // This equals hmmlearn's log-space forward `score` to rounding (≈1e-12
 // relative), and the window restarts from π as hmmlearn's score of the
 // window alone would. When the scaled recursion underflows (every path's
@@ -94,7 +94,10 @@ double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::R
   double c = 0;
   for (int k = 0; k < k_states; ++k) c += (alpha[k] = pi[k] * first.b[k]);
   if (!(c > 0)) return ForwardWindowLogSpace(pi, transmat, n, emission);
-  double log_likelihood = first.shift + std::log(c);
+  // Σ log c_u as the log of running products, flushed before they could
+  // underflow: one log per ~hundred frames instead of one per frame.
+  double log_likelihood = first.shift;
+  double scale_product = c;
   for (int u = 1; u < n; ++u) {
     const ScaledEmission& e = emission(u);
     if (!std::isfinite(e.shift)) return kNegInf;
@@ -108,9 +111,14 @@ double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::R
     c = sum;
     if (!(c > 0)) return ForwardWindowLogSpace(pi, transmat, n, emission);
     for (int k = 0; k < k_states; ++k) alpha[k] = next[k];
-    log_likelihood += e.shift + std::log(c);
+    log_likelihood += e.shift;
+    if (scale_product < 1e-150 || c < 1e-150) {  // the product of two such could underflow
+      log_likelihood += std::log(scale_product);
+      scale_product = 1.0;
+    }
+    scale_product *= c;
   }
-  return log_likelihood;
+  return log_likelihood + std::log(scale_product);
 }
 
 }  // namespace intentscope::intent
