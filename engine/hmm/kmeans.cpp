@@ -56,55 +56,73 @@ Eigen::MatrixXd SeedPlusPlus(const Eigen::Ref<const Eigen::MatrixXd>& X, int k,
   return centers;
 }
 
-// Lloyd iterations from `centers`; returns the result of this restart.
-KMeansResult Lloyd(const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::MatrixXd centers,
-                   int max_iter, double shift_tol) {
-  const Index n = X.rows();
+// Squared distance from point p (column of XT) to each centre (column of CT);
+// returns the nearest centre (lowest index on ties) and its distance.
+Index Nearest(const Eigen::MatrixXd& XT, Index p, const Eigen::MatrixXd& CT, double& distance) {
+  const Index D = XT.rows(), k = CT.cols();
+  const double* x = XT.col(p).data();
+  Index best = 0;
+  distance = std::numeric_limits<double>::infinity();
+  for (Index c = 0; c < k; ++c) {
+    const double* centre = CT.col(c).data();
+    double d = 0.0;
+    for (Index j = 0; j < D; ++j) d += (centre[j] - x[j]) * (centre[j] - x[j]);
+    if (d < distance) {
+      distance = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+// Lloyd iterations from `centers`; returns the result of this restart. Works
+// on transposed copies (one point, one centre per contiguous column): the
+// per-point loops over a column-major N × D matrix were strided and cost
+// most of an HMM fit's initialisation.
+KMeansResult Lloyd(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& centers, int max_iter, double shift_tol) {
+  const Index n = XT.cols(), D = XT.rows();
   const Index k = centers.rows();
   KMeansResult r;
   r.labels = Eigen::VectorXi::Constant(n, -1);
+  Eigen::MatrixXd CT = centers.transpose();
   Eigen::VectorXd dist(n);
   for (int it = 1; it <= max_iter; ++it) {
     bool changed = false;
     for (Index p = 0; p < n; ++p) {
-      Index best;
-      dist[p] = (centers.rowwise() - X.row(p)).rowwise().squaredNorm().minCoeff(&best);
+      const Index best = Nearest(XT, p, CT, dist[p]);
       if (r.labels[p] != best) changed = true;
       r.labels[p] = static_cast<int>(best);
     }
     r.iterations = it;
     if (!changed) break;
-    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(k, X.cols());
+    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(D, k);
     Eigen::VectorXd counts = Eigen::VectorXd::Zero(k);
     for (Index p = 0; p < n; ++p) {
-      sums.row(r.labels[p]) += X.row(p);
+      sums.col(r.labels[p]) += XT.col(p);
       counts[r.labels[p]] += 1.0;
     }
-    Eigen::MatrixXd next = centers;
+    Eigen::MatrixXd next = CT;
     for (Index c = 0; c < k; ++c) {
       if (counts[c] > 0.0) {
-        next.row(c) = sums.row(c) / counts[c];
+        next.col(c) = sums.col(c) / counts[c];
       } else {
         Index far;
         dist.maxCoeff(&far);
-        next.row(c) = X.row(far);
+        next.col(c) = XT.col(far);
         dist[far] = 0.0;
       }
     }
-    const double shift = (next - centers).squaredNorm();
-    centers = std::move(next);
+    const double shift = (next - CT).squaredNorm();
+    CT = std::move(next);
     if (shift <= shift_tol) {
-      for (Index p = 0; p < n; ++p) {
-        Index best;
-        (centers.rowwise() - X.row(p)).rowwise().squaredNorm().minCoeff(&best);
-        r.labels[p] = static_cast<int>(best);
-      }
+      double unused;
+      for (Index p = 0; p < n; ++p) r.labels[p] = static_cast<int>(Nearest(XT, p, CT, unused));
       break;
     }
   }
   r.inertia = 0.0;
-  for (Index p = 0; p < n; ++p) r.inertia += (X.row(p) - centers.row(r.labels[p])).squaredNorm();
-  r.centers = std::move(centers);
+  for (Index p = 0; p < n; ++p) r.inertia += (XT.col(p) - CT.col(r.labels[p])).squaredNorm();
+  r.centers = CT.transpose();
   return r;
 }
 
@@ -121,11 +139,12 @@ KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint
   const Eigen::RowVectorXd mean = X.colwise().mean();
   const double mean_var = (X.rowwise() - mean).colwise().squaredNorm().mean() /
                           static_cast<double>(X.rows());
+  const Eigen::MatrixXd XT = X.transpose();
   std::mt19937_64 rng(seed);
   KMeansResult best;
   best.inertia = std::numeric_limits<double>::infinity();
   for (int run = 0; run < n_init; ++run) {
-    KMeansResult r = Lloyd(X, SeedPlusPlus(X, k, rng), max_iter, tol * mean_var);
+    KMeansResult r = Lloyd(XT, SeedPlusPlus(X, k, rng), max_iter, tol * mean_var);
     if (r.inertia < best.inertia) best = std::move(r);
   }
   return best;
