@@ -28,6 +28,8 @@ using intent::IntentionModel;
 using intent::WindowClassifier;
 using study::Phase;
 
+using ScoreRows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 constexpr int kEarlinessSteps = 10;  // −900 ms … 0 ms in 100 ms steps
 
 struct EarlinessCounts {
@@ -145,7 +147,8 @@ TestResult Evaluation::Test(const IntentionModel& model, const Fold& fold, int w
         early_frames.push_back(f >= s.first ? f : -1);
       }
     }
-    const Eigen::MatrixXd scores = classifier.Score(FeaturesOf(s), frames);
+    // Row-major, so each frame's scores bind to Predict's Ref without a copy.
+    const ScoreRows scores = classifier.Score(FeaturesOf(s), frames);
     TestResult& out = partial[worker];
     for (std::size_t r = 0; r < frames.size(); ++r) {
       const int predicted = intent::Predict(scores.row(static_cast<Eigen::Index>(r)).transpose(), classifier.threshold());
@@ -213,7 +216,7 @@ HandoverDetection Evaluation::DetectHandovers(const std::vector<IntentionModel>&
     const study::Trial& trial = *tf.trial;
     const Hand giver = study::PickingHand(trial.info.block);
     const Hand receiver = Other(giver);
-    std::array<Eigen::MatrixXd, 2> scores;
+    std::array<ScoreRows, 2> scores;
     std::array<std::optional<WindowClassifier>, 2> classifiers;
     for (Hand h : kBothHands) {
       classifiers[Index(h)].emplace(*jobs[j].model, layouts_[Index(h)], frame_rate_);

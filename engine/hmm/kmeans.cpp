@@ -26,15 +26,26 @@ Index Draw(const Eigen::VectorXd& cumulative, std::mt19937_64& rng) {
   return std::min<Index>(it - begin, cumulative.size() - 1);
 }
 
-Eigen::MatrixXd SeedPlusPlus(const Eigen::Ref<const Eigen::MatrixXd>& X, int k,
-                             std::mt19937_64& rng) {
-  const Index n = X.rows();
+// Squared distances of every point (column of XT) to point `from`, capped at `cap`.
+void DistancesTo(const Eigen::MatrixXd& XT, Index from, const Eigen::VectorXd* cap, Eigen::VectorXd& out) {
+  const Index n = XT.cols(), D = XT.rows();
+  const double* c = XT.col(from).data();
+  for (Index p = 0; p < n; ++p) {
+    const double* x = XT.col(p).data();
+    double d = 0.0;
+    for (Index j = 0; j < D; ++j) d += (x[j] - c[j]) * (x[j] - c[j]);
+    out[p] = cap ? std::min(d, (*cap)[p]) : d;
+  }
+}
+
+Eigen::MatrixXd SeedPlusPlus(const Eigen::MatrixXd& XT, int k, std::mt19937_64& rng) {
+  const Index n = XT.cols();
   const int trials = 2 + static_cast<int>(std::log(static_cast<double>(k)));
-  Eigen::MatrixXd centers(k, X.cols());
+  Eigen::MatrixXd centers(k, XT.rows());
   const Index first = std::min<Index>(static_cast<Index>(Uniform(rng) * static_cast<double>(n)), n - 1);
-  centers.row(0) = X.row(first);
-  Eigen::VectorXd closest = (X.rowwise() - centers.row(0)).rowwise().squaredNorm();
-  Eigen::VectorXd cumulative(n), candidate_d(n), best_d(n);
+  centers.row(0) = XT.col(first).transpose();
+  Eigen::VectorXd closest(n), cumulative(n), candidate_d(n), best_d(n);
+  DistancesTo(XT, first, nullptr, closest);
   for (int c = 1; c < k; ++c) {
     std::partial_sum(closest.data(), closest.data() + n, cumulative.data());
     double best_pot = std::numeric_limits<double>::infinity();
@@ -42,7 +53,7 @@ Eigen::MatrixXd SeedPlusPlus(const Eigen::Ref<const Eigen::MatrixXd>& X, int k,
     for (int trial = 0; trial < trials; ++trial) {
       // All points coincide with chosen centres: any point will do.
       const Index cand = cumulative[n - 1] > 0.0 ? Draw(cumulative, rng) : static_cast<Index>(trial % n);
-      candidate_d = (X.rowwise() - X.row(cand)).rowwise().squaredNorm().cwiseMin(closest);
+      DistancesTo(XT, cand, &closest, candidate_d);
       const double pot = candidate_d.sum();
       if (pot < best_pot) {
         best_pot = pot;
@@ -50,7 +61,7 @@ Eigen::MatrixXd SeedPlusPlus(const Eigen::Ref<const Eigen::MatrixXd>& X, int k,
         best_d = candidate_d;
       }
     }
-    centers.row(c) = X.row(best);
+    centers.row(c) = XT.col(best).transpose();
     closest = best_d;
   }
   return centers;
@@ -144,7 +155,7 @@ KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint
   KMeansResult best;
   best.inertia = std::numeric_limits<double>::infinity();
   for (int run = 0; run < n_init; ++run) {
-    KMeansResult r = Lloyd(XT, SeedPlusPlus(X, k, rng), max_iter, tol * mean_var);
+    KMeansResult r = Lloyd(XT, SeedPlusPlus(XT, k, rng), max_iter, tol * mean_var);
     if (r.inertia < best.inertia) best = std::move(r);
   }
   return best;

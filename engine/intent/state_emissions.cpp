@@ -28,16 +28,27 @@ StateEmissions::StateEmissions(const hmm::GaussianHmm& model, const Eigen::Vecto
     if (llt.info() != Eigen::Success)
       throw std::invalid_argument(fmt::format("covars[{}] is not positive definite", k));
     chol_[k] = llt.matrixL();
+    inv_diag_[k] = chol_[k].diagonal().cwiseInverse();
     log_norm_[k] = -0.5 * n_features_ * log_2pi - chol_[k].diagonal().array().log().sum();
   }
 }
 
 void StateEmissions::Emit(const Sample& x, ScaledEmission& out) const {
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1> log_b(n_states_);
+  const int d = n_features_;
   for (int k = 0; k < n_states_; ++k) {
-    Sample y = x - means_[k];
-    chol_[k].triangularView<Eigen::Lower>().solveInPlace(y);
-    log_b[k] = log_norm_[k] - 0.5 * y.squaredNorm();
+    // Forward substitution y = L⁻¹(x − μ) by hand: D ≤ 8, and Eigen's
+    // triangular solver for dynamic sizes is an out-of-line generic kernel.
+    double y[kFullDims];
+    double norm = 0.0;
+    const Matrix& L = chol_[k];
+    for (int i = 0; i < d; ++i) {
+      double v = x[i] - means_[k][i];
+      for (int j = 0; j < i; ++j) v -= L(i, j) * y[j];
+      y[i] = v * inv_diag_[k][i];
+      norm += y[i] * y[i];
+    }
+    log_b[k] = log_norm_[k] - 0.5 * norm;
   }
   ScaleEmission(log_b, out);
 }

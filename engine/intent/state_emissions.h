@@ -45,6 +45,7 @@ class StateEmissions {
   Eigen::MatrixXd transmat_;
   Sample means_[kMaxStates];
   Matrix chol_[kMaxStates];  // lower-triangular L_k
+  Sample inv_diag_[kMaxStates];  // 1 / L_k(i, i)
   double log_norm_[kMaxStates] = {};
 };
 
