@@ -78,15 +78,19 @@ double ForwardWindowLogSpace(const Eigen::Ref<const Eigen::VectorXd>& pi,
   return log_sum_exp(alpha);
 }
 
-/// log P(window) for the frames emission(0..n−1) (oldest first), given the
-/// start distribution `pi` (K) and `transmat` (K×K, row = from-state:
-/// transmat(i, j) = P(j at t+1 | i at t)). `emission(u)` returns a
-/// `const ScaledEmission&`. No allocation.
-template <typename EmissionAt>
-double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::Ref<const Eigen::MatrixXd>& transmat,
-                     int n, EmissionAt&& emission) {
+namespace detail {
+
+// The scaled recursion for K states; K > 0 fixes the count at compile time
+// (the classifier's 4) so the K × K step unrolls into registers; K = 0 reads
+// it from pi. Same operations in the same order either way.
+template <int K, typename EmissionAt>
+double ForwardWindowScaled(const Eigen::Ref<const Eigen::VectorXd>& pi,
+                           const Eigen::Ref<const Eigen::MatrixXd>& transmat, int n, EmissionAt&& emission) {
   constexpr double kNegInf = -std::numeric_limits<double>::infinity();
-  const int k_states = static_cast<int>(pi.size());
+  const int k_states = K > 0 ? K : static_cast<int>(pi.size());
+  double a[kMaxStates][kMaxStates];
+  for (int i = 0; i < k_states; ++i)
+    for (int j = 0; j < k_states; ++j) a[i][j] = transmat(i, j);
   double alpha[kMaxStates];
   double next[kMaxStates];
   const ScaledEmission& first = emission(0);
@@ -105,7 +109,7 @@ double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::R
     double sum = 0;
     for (int j = 0; j < k_states; ++j) {
       double acc = 0;
-      for (int i = 0; i < k_states; ++i) acc += alpha[i] * transmat(i, j);
+      for (int i = 0; i < k_states; ++i) acc += alpha[i] * a[i][j];
       sum += (next[j] = acc * inv * e.b[j]);
     }
     c = sum;
@@ -119,6 +123,19 @@ double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::R
     scale_product *= c;
   }
   return log_likelihood + std::log(scale_product);
+}
+
+}  // namespace detail
+
+/// log P(window) for the frames emission(0..n−1) (oldest first), given the
+/// start distribution `pi` (K) and `transmat` (K×K, row = from-state:
+/// transmat(i, j) = P(j at t+1 | i at t)). `emission(u)` returns a
+/// `const ScaledEmission&`. No allocation.
+template <typename EmissionAt>
+double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::Ref<const Eigen::MatrixXd>& transmat,
+                     int n, EmissionAt&& emission) {
+  if (pi.size() == 4) return detail::ForwardWindowScaled<4>(pi, transmat, n, emission);
+  return detail::ForwardWindowScaled<0>(pi, transmat, n, emission);
 }
 
 }  // namespace intentscope::intent
