@@ -7,6 +7,8 @@
 //     (tol = −inf); the counter is seconds per EM iteration.
 //   BM_ScoreWindow: 1440 windows of 54 samples (the first 54 of each
 //     sequence, each a contiguous matrix), one core; counter = s per window.
+//   The *Generic variants run the same on the baseline SSE2 kernels; the
+//   others on the CPU's best (AVX2 + FMA where available, kernel_dispatch.h).
 // Run: bench_hmm --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 
 #include <random>
@@ -16,6 +18,7 @@
 #include <benchmark/benchmark.h>
 
 #include "engine/hmm/gaussian_hmm.h"
+#include "engine/hmm/kernel_dispatch.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -30,7 +33,7 @@ struct Workload {
 };
 
 const Workload& GetWorkload() {
-  static const Workload w = [] {
+  static const Workload workload = [] {
     Workload w;
     std::mt19937_64 rng(20261214);
     std::normal_distribution<double> normal(0.0, 1.0);
@@ -77,8 +80,20 @@ const Workload& GetWorkload() {
     w.initial.SetTransmat(init_trans);
     return w;
   }();
-  return w;
+  return workload;
 }
+
+// Switches to the generic kernels for one benchmark run.
+class GenericKernels {
+ public:
+  GenericKernels() : previous_(ActiveKernel()) { SelectKernel(Kernel::kGeneric); }
+  ~GenericKernels() { SelectKernel(previous_); }
+  GenericKernels(const GenericKernels&) = delete;
+  GenericKernels& operator=(const GenericKernels&) = delete;
+
+ private:
+  Kernel previous_;
+};
 
 void BM_EmIteration(benchmark::State& state) {
   const Workload& w = GetWorkload();
@@ -99,6 +114,12 @@ void BM_EmIteration(benchmark::State& state) {
 }
 BENCHMARK(BM_EmIteration)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+void BM_EmIterationGeneric(benchmark::State& state) {
+  const GenericKernels generic;
+  BM_EmIteration(state);
+}
+BENCHMARK(BM_EmIterationGeneric)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
 void BM_ScoreWindow(benchmark::State& state) {
   const Workload& w = GetWorkload();
   ScoreWorkspace ws(kWindow, kStates, kFeatures);
@@ -116,6 +137,12 @@ void BM_ScoreWindow(benchmark::State& state) {
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ScoreWindow)->Unit(benchmark::kMillisecond);
+
+void BM_ScoreWindowGeneric(benchmark::State& state) {
+  const GenericKernels generic;
+  BM_ScoreWindow(state);
+}
+BENCHMARK(BM_ScoreWindowGeneric)->Unit(benchmark::kMillisecond);
 
 // For comparison: the same E-step work in hmmlearn's log-space recursion.
 void BM_EmIterationLogSpace(benchmark::State& state) {

@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 
 #include "engine/common/parallel_for.h"
+#include "engine/hmm/avx2_kernels.h"
+#include "engine/hmm/kernel_dispatch.h"
 #include "engine/hmm/kmeans.h"
 #include "engine/hmm/vector_exp.h"
 
@@ -161,6 +163,15 @@ struct Accum {
 
 // Access to the model's cache for the kernels below.
 struct HmmInternals {
+  static bool UseAvx2(const GaussianHmm& m) {
+    return m.n_features_ <= avx2::kMaxFeatures && ActiveKernel() == Kernel::kAvx2Fma;
+  }
+
+  static avx2::EmissionParams Avx2Params(const GaussianHmm& m) {
+    return {m.n_components_, m.n_features_, m.unit_chol_.data(), m.inv_diag_.data(),
+            m.means_.data(), m.log_norm_.data()};
+  }
+
   // log N(x_t | k) for t in [t0, t0 + B) into out(t, k) (out column stride ldo).
   // Forward substitution y = L⁻¹(x − μ), vectorised across samples: every
   // inner loop runs over t with unit stride and no reduction, which GCC
@@ -241,6 +252,9 @@ struct HmmInternals {
 
   static void Emissions(const GaussianHmm& m, const SeqView& s, double* y, double* out, Index ldo) {
     const bool full = m.type_ == CovarianceType::kFull;
+    // Not for diag: its zero L_ij times a y_j that overflowed to ±inf would
+    // give NaN where the diag kernel gives −inf.
+    if (full && UseAvx2(m)) return avx2::Emissions(Avx2Params(m), s.data, s.ld, s.rows, out, ldo);
     for (Index t0 = 0; t0 < s.rows; t0 += kBlock) {
       const Index B = std::min(kBlock, s.rows - t0);
       const double* x = s.data + t0;
@@ -257,6 +271,7 @@ struct HmmInternals {
   // e(t, k) = exp(log_b(t, k) − max_k log_b(t, ·)). False if a row is all −inf.
   static bool ScaleEmissions(int K, Index T, const double* log_b, Index ld, double* e,
                              double* max) {
+    const bool avx2 = ActiveKernel() == Kernel::kAvx2Fma;
     for (Index t = 0; t < T; ++t) max[t] = log_b[t];
     for (int k = 1; k < K; ++k) {
       const double* lb = log_b + k * ld;
@@ -266,7 +281,11 @@ struct HmmInternals {
     for (Index t = 0; t < T; ++t) finite &= (max[t] > -kInf);
     if (!finite) return false;
     for (int k = 0; k < K; ++k) {
-      ExpOfDifference(log_b + k * ld, max, e + k * ld, T);
+      if (avx2) {
+        avx2::ExpOfDifference(log_b + k * ld, max, e + k * ld, T);
+      } else {
+        ExpOfDifference(log_b + k * ld, max, e + k * ld, T);
+      }
     }
     return true;
   }
@@ -637,6 +656,7 @@ void GaussianHmm::RefreshCache() {
   transmat_t_ = transmat_.transpose();
   chol_.resize(D, static_cast<Index>(K) * D);
   inv_diag_.resize(D, K);
+  unit_chol_.resize(D, static_cast<Index>(K) * D);
   log_norm_.resize(K);
   for (int k = 0; k < K; ++k) {
     Eigen::LLT<Eigen::MatrixXd> llt(covars_[k]);
@@ -647,8 +667,27 @@ void GaussianHmm::RefreshCache() {
     const Eigen::MatrixXd L = llt.matrixL();
     chol_.middleCols(static_cast<Index>(k) * D, D) = L;
     inv_diag_.col(k) = L.diagonal().cwiseInverse();
+    unit_chol_.middleCols(static_cast<Index>(k) * D, D) = inv_diag_.col(k).asDiagonal() * L;
     const double log_det = 2.0 * L.diagonal().array().log().sum();
     log_norm_[k] = -0.5 * (D * kLog2Pi + log_det);
+  }
+  window_lanes_.resize(0);
+  if (K <= 4 && D <= avx2::kMaxFeatures) {
+    std::vector<double> lanes;  // the layout documented in avx2_kernels.h
+    auto put = [&](auto lane, double pad) {
+      for (int k = 0; k < 4; ++k) lanes.push_back(k < K ? lane(k) : pad);
+    };
+    put([&](int k) { return startprob_[k]; }, 0.0);
+    for (int i = 0; i < 4; ++i) put([&](int j) { return i < K ? transmat_(i, j) : 0.0; }, 0.0);
+    put([&](int k) { return log_norm_[k]; }, -kInf);
+    for (int i = 0; i < D; ++i) {
+      put([&](int k) { return means_(k, i); }, 0.0);
+      put([&](int k) { return inv_diag_(i, k); }, 1.0);
+      for (int j = 0; j < i; ++j)
+        put([&](int k) { return unit_chol_(i, static_cast<Index>(k) * D + j); }, 0.0);
+    }
+    window_lanes_ =
+        Eigen::Map<const Eigen::VectorXd>(lanes.data(), static_cast<Index>(lanes.size()));
   }
 }
 
@@ -707,6 +746,12 @@ double GaussianHmm::ScoreWindow(const SequenceRef& window, ScoreWorkspace& ws) c
     Invalid(fmt::format("ScoreWindow: expected {} feature columns, got {}", n_features_,
                         window.cols()));
   if (T == 0) return 0.0;
+  // The AVX2 kernel returns NaN on non-finite data, so it runs before the check.
+  if (window_lanes_.size() > 0 && ActiveKernel() == Kernel::kAvx2Fma) {
+    const double ll = avx2::ScoreWindow4(window_lanes_.data(), n_features_, window.data(),
+                                         window.outerStride(), T, kMinScale);
+    if (!std::isnan(ll)) return ll;
+  }
   // x·0 is 0 for finite x and NaN otherwise; the sum is a vectorised
   // reduction, unlike allFinite()'s early-exit loop.
   if (std::isnan((window.array() * 0.0).sum())) Invalid("ScoreWindow: data has non-finite entries");

@@ -24,7 +24,8 @@
 // backward runs scaled (Rabiner) by default, which is exactly the log-space
 // recursion up to rounding; a sequence whose scaling underflows is redone in
 // log space (Implementation::kLog forces log space throughout). Viterbi is
-// always in log space with hmmlearn's tie rules. No result is ever NaN.
+// always in log space with hmmlearn's tie rules. No result is ever NaN. The
+// hot loops run AVX2 + FMA code where the CPU has it (kernel_dispatch.h).
 //
 // Errors: bad shapes, non-stochastic probabilities, non-SPD covariances or
 // non-finite data throw std::invalid_argument with the offending field (JSON
@@ -234,6 +235,8 @@ class GaussianHmm {
   Eigen::MatrixXd transmat_t_;       // transmatᵀ, for contiguous column access
   Eigen::MatrixXd chol_;             // D × (K·D): L_k in columns [kD, kD + D)
   Eigen::MatrixXd inv_diag_;         // D × K: 1 / L_k(i, i)
+  Eigen::MatrixXd unit_chol_;        // D × (K·D): L_k(i, j) / L_k(i, i) (the AVX2 kernel's)
+  Eigen::VectorXd window_lanes_;     // K ≤ 4, D ≤ 8: AVX2 ScoreWindow's (avx2_kernels.h), else empty
   Eigen::VectorXd log_norm_;         // K: −½(D log 2π + log det Σ_k)
 };
 

@@ -1,0 +1,299 @@
+// Compiled with -mavx2 -mfma (CMakeLists.txt). Everything here but the three
+// entry points has internal linkage, and nothing from the standard library or
+// Eigen is included: an out-of-line copy of a shared inline function built
+// with AVX could otherwise be picked by the linker for generic code. No
+// namespace-scope object needs a constructor, so no AVX code runs at startup.
+//
+// Two layouts. Emissions (any K, used by EM, Score, Decode): a sequence is
+// column-major, so four consecutive samples of one feature are contiguous and
+// a register holds feature i of four samples; constants are broadcast.
+// ScoreWindow4 (K ≤ 4): a register holds the four states of one sample, so
+// each constant is a plain memory operand, the max over states and the exp
+// take one register per sample, and the result is already the forward
+// recursion's vector; no transposition, no masked tail.
+
+#include "engine/hmm/avx2_kernels.h"
+
+#if defined(INTENTSCOPE_HMM_AVX2)
+
+#include <immintrin.h>
+
+namespace intentscope::hmm::avx2 {
+namespace {
+
+using V = __m256d;
+using Index = std::ptrdiff_t;
+
+inline V Set(double v) { return _mm256_set1_pd(v); }
+inline V Bcast(const double* p) { return _mm256_broadcast_sd(p); }
+
+// Lanes [0, n) of four, for maskload/maskstore.
+inline __m256i LaneMask(Index n) {
+  return _mm256_cmpgt_epi64(_mm256_set1_epi64x(n), _mm256_setr_epi64x(0, 1, 2, 3));
+}
+
+template <bool kTail>
+inline V Load(const double* p, __m256i mask) {
+  if constexpr (kTail) {
+    return _mm256_maskload_pd(p, mask);  // masked lanes read nothing (may be past the end)
+  } else {
+    return _mm256_loadu_pd(p);
+  }
+}
+
+// log N(x_t | μ_k, Σ_k) for the four samples starting at x. The generic
+// kernel divides by L_ii after the substitution, y_i = (x_i − μ_i −
+// Σ_{j<i} L_ij y_j) / L_ii; here the division is moved onto the terms,
+// y_i = (x_i − μ_i)/L_ii − Σ_{j<i} (L_ij/L_ii) y_j, so that the chain from
+// y_{i−1} to y_i is one FMA instead of an FMA and a multiply (these kernels
+// are bound by latency as much as by throughput). x − μ is still formed
+// first, so features with a large offset lose no more digits than before.
+template <int D, bool kTail>
+inline V LogDensity(const EmissionParams& p, int k, const double* x, Index ld, __m256i mask) {
+  const double* U = p.unit_chol + static_cast<Index>(k) * D * D;
+  const double* inv = p.inv_diag + static_cast<Index>(k) * D;
+  V y[D];
+  V sum = _mm256_setzero_pd();
+#pragma GCC unroll 8
+  for (int i = 0; i < D; ++i) {
+    const V d = _mm256_sub_pd(Load<kTail>(x + i * ld, mask), Bcast(p.means + k + i * p.K));
+    V v = _mm256_mul_pd(d, Bcast(inv + i));
+#pragma GCC unroll 8
+    for (int j = 0; j < i; ++j) v = _mm256_fnmadd_pd(Bcast(U + i + j * D), y[j], v);
+    y[i] = v;
+    sum = _mm256_fmadd_pd(v, v, sum);
+  }
+  return _mm256_fnmadd_pd(Set(0.5), sum, Bcast(p.log_norm + k));
+}
+
+template <int D>
+void EmissionsD(const EmissionParams& p, const double* x, Index ld, Index T, double* out,
+                Index ldo) {
+  const __m256i all = _mm256_set1_epi64x(-1);
+  for (int k = 0; k < p.K; ++k) {
+    double* o = out + k * ldo;
+    Index t = 0;
+    for (; t + 4 <= T; t += 4) _mm256_storeu_pd(o + t, LogDensity<D, false>(p, k, x + t, ld, all));
+    if (t < T) {
+      const __m256i mask = LaneMask(T - t);
+      _mm256_maskstore_pd(o + t, mask, LogDensity<D, true>(p, k, x + t, ld, mask));
+    }
+  }
+}
+
+// exp(x) for x ≤ 0: vector_exp.h's algorithm lane for lane (x ≤ −708, −inf
+// and NaN give 0), with FMA.
+inline V ExpNonPositive(V x0) {
+  const V ok = _mm256_cmp_pd(x0, Set(-708.0), _CMP_GT_OQ);
+  const V x = _mm256_blendv_pd(Set(-708.0), x0, ok);
+  const V shifter = Set(0x1.8p52);
+  const V t = _mm256_fmadd_pd(x, Set(1.4426950408889634073599), shifter);
+  const V n = _mm256_sub_pd(t, shifter);
+  V r = _mm256_fnmadd_pd(n, Set(6.93147180369123816490e-01), x);
+  r = _mm256_fnmadd_pd(n, Set(1.90821492927058770002e-10), r);
+  // Σ r^i / i! for i ≤ 13 by Estrin's scheme: the generic polynomial with a
+  // dependency chain of 4 FMAs instead of 13 (5 % faster window scores; the
+  // extra roundings leave ≤ 5e-16 relative error instead of 3e-16).
+  const V r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2), r8 = _mm256_mul_pd(r4, r4);
+  const V q0 = _mm256_fmadd_pd(r, Set(1.0), Set(1.0));
+  const V q1 = _mm256_fmadd_pd(r, Set(1.0 / 6.0), Set(0.5));
+  const V q2 = _mm256_fmadd_pd(r, Set(1.0 / 120.0), Set(1.0 / 24.0));
+  const V q3 = _mm256_fmadd_pd(r, Set(1.0 / 5040.0), Set(1.0 / 720.0));
+  const V q4 = _mm256_fmadd_pd(r, Set(1.0 / 362880.0), Set(1.0 / 40320.0));
+  const V q5 = _mm256_fmadd_pd(r, Set(1.0 / 39916800.0), Set(1.0 / 3628800.0));
+  const V q6 = _mm256_fmadd_pd(r, Set(1.0 / 6227020800.0), Set(1.0 / 479001600.0));
+  const V s0 = _mm256_fmadd_pd(q1, r2, q0), s1 = _mm256_fmadd_pd(q3, r2, q2);
+  const V s2 = _mm256_fmadd_pd(q5, r2, q4);
+  const V u0 = _mm256_fmadd_pd(s1, r4, s0), u1 = _mm256_fmadd_pd(q6, r4, s2);
+  const V q = _mm256_fmadd_pd(u1, r8, u0);
+  const __m256i k = _mm256_sub_epi64(_mm256_castpd_si256(t), _mm256_castpd_si256(shifter));
+  const __m256i biased = _mm256_add_epi64(k, _mm256_set1_epi64x(1023));
+  const V scale = _mm256_castsi256_pd(_mm256_slli_epi64(biased, 52));
+  return _mm256_and_pd(_mm256_mul_pd(q, scale), ok);
+}
+
+inline double HorizontalSum(V v) {
+  __m128d s = _mm_add_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+  return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
+}
+
+// Offset of feature i's constants in the window lanes (avx2_kernels.h).
+constexpr Index RowOffset(int i) { return 24 + 4 * (2 * i + i * (i - 1) / 2); }
+
+// The K ≤ 4 log densities of sample x (features at stride ld), state k in
+// lane k: the formula of LogDensity above with the states across the lanes,
+// so every constant is a full-register memory operand instead of a broadcast.
+// `bad` gets every lane set if |L⁻¹(x − μ)|² is not finite in some lane:
+// a non-finite x (NaN and ±inf propagate into every lane's sum) or an
+// overflow, i.e. all emissions −inf. With it the caller need not check the
+// data before calling.
+template <int D>
+inline V LogDensities(const double* lanes, const double* x, Index ld, V& bad) {
+  // Hide the pointer's value, or GCC hoists the 44 loop-invariant loads out
+  // of the sample loop and, with 16 registers, spills them: every use would
+  // become a reload plus an operation instead of one operation with a
+  // memory operand.
+  __asm__("" : "+r"(lanes));
+  V y[D];
+  V sum = _mm256_setzero_pd();
+#pragma GCC unroll 8
+  for (int i = 0; i < D; ++i) {
+    const double* c = lanes + RowOffset(i);
+    const V d = _mm256_sub_pd(Bcast(x + i * ld), _mm256_loadu_pd(c));
+    V v = _mm256_mul_pd(d, _mm256_loadu_pd(c + 4));
+#pragma GCC unroll 8
+    for (int j = 0; j < i; ++j) v = _mm256_fnmadd_pd(_mm256_loadu_pd(c + 8 + 4 * j), y[j], v);
+    y[i] = v;
+    sum = _mm256_fmadd_pd(v, v, sum);
+  }
+  bad = _mm256_or_pd(bad, _mm256_cmp_pd(sum, Set(__builtin_inf()), _CMP_NLT_UQ));
+  return _mm256_fnmadd_pd(Set(0.5), sum, _mm256_loadu_pd(lanes + 20));
+}
+
+struct Forward {
+  V a[4];          // row i of A
+  V alpha;         // α̂, unnormalised within a block of four samples
+  V max_sum = _mm256_setzero_pd();  // Σ_t max_k log b_k(t), in every lane
+  V bad = _mm256_setzero_pd();      // LogDensities' flag
+  double log_lik = 0.0, product = 1.0;
+  bool started = false;
+
+  // exp(log b(t) − max_k log b_k(t)) of one sample; the max in every lane.
+  // Unless `bad`, the real states' log b are finite, so is the max.
+  template <int D>
+  V Scaled(const double* lanes, const double* x, Index ld) {
+    const V lb = LogDensities<D>(lanes, x, ld, bad);
+    V mx = _mm256_max_pd(lb, _mm256_permute_pd(lb, 0x5));
+    mx = _mm256_max_pd(mx, _mm256_permute2f128_pd(mx, mx, 0x01));
+    max_sum = _mm256_add_pd(max_sum, mx);
+    return ExpNonPositive(_mm256_sub_pd(lb, mx));
+  }
+
+  // α ← (αA) ∘ e; A ∘ e is formed first so only four products and three sums
+  // sit on the recursion's dependency chain.
+  void Step(V e) {
+    if (!started) {
+      alpha = _mm256_mul_pd(alpha, e);
+      started = true;
+      return;
+    }
+    const V ae0 = _mm256_mul_pd(a[0], e), ae1 = _mm256_mul_pd(a[1], e);
+    const V ae2 = _mm256_mul_pd(a[2], e), ae3 = _mm256_mul_pd(a[3], e);
+    const V s01 = _mm256_fmadd_pd(_mm256_permute4x64_pd(alpha, 0x55), ae1,
+                                  _mm256_mul_pd(_mm256_permute4x64_pd(alpha, 0x00), ae0));
+    const V s23 = _mm256_fmadd_pd(_mm256_permute4x64_pd(alpha, 0xFF), ae3,
+                                  _mm256_mul_pd(_mm256_permute4x64_pd(alpha, 0xAA), ae2));
+    alpha = _mm256_add_pd(s01, s23);
+  }
+
+  // Renormalise; false if the block's scale fell below min_scale. Within a
+  // block Σα cannot grow (e ≤ 1, rows of A sum to 1), so no intermediate sum
+  // was smaller than this one.
+  bool Normalise(double min_scale) {
+    const double c = HorizontalSum(alpha);
+    if (!(c >= min_scale)) return false;
+    alpha = _mm256_mul_pd(alpha, Set(1.0 / c));
+    // Σ log c with few logs: multiply while the product stays normal.
+    if (c < 1e-100) {
+      log_lik += __builtin_log(c);
+    } else {
+      product *= c;
+      if (product < 1e-200) {
+        log_lik += __builtin_log(product);
+        product = 1.0;
+      }
+    }
+    return true;
+  }
+};
+
+template <int D>
+double ScoreWindow4D(const double* lanes, const double* x, Index ld, Index T, double min_scale) {
+  Forward f;
+  f.alpha = _mm256_loadu_pd(lanes);
+  for (int i = 0; i < 4; ++i) f.a[i] = _mm256_loadu_pd(lanes + 4 + 4 * i);
+  // Software-pipelined: block b + 1's emissions come before block b's
+  // recursion in program order, so the out-of-order core overlaps the
+  // recursion's dependency chain with independent arithmetic.
+  V cur[4] = {}, next[4] = {};
+  for (Index s = 0; s < 4 && s < T; ++s) cur[s] = f.Scaled<D>(lanes, x + s, ld);
+  for (Index t0 = 0; t0 < T; t0 += 4) {
+    const Index t1 = t0 + 4;
+    if (t1 + 4 <= T) {
+      for (int s = 0; s < 4; ++s) next[s] = f.Scaled<D>(lanes, x + t1 + s, ld);
+    } else {
+      for (Index s = 0; t1 + s < T; ++s) next[s] = f.Scaled<D>(lanes, x + t1 + s, ld);
+    }
+    if (t0 + 4 <= T) {
+      for (int s = 0; s < 4; ++s) f.Step(cur[s]);
+    } else {
+      for (Index s = 0; t0 + s < T; ++s) f.Step(cur[s]);
+    }
+    if (!f.Normalise(min_scale)) return __builtin_nan("");
+    for (int s = 0; s < 4; ++s) cur[s] = next[s];
+  }
+  if (_mm256_movemask_pd(f.bad) != 0) return __builtin_nan("");
+  return f.log_lik + __builtin_log(f.product) + _mm256_cvtsd_f64(f.max_sum);
+}
+
+}  // namespace
+
+void Emissions(const EmissionParams& p, const double* x, Index ld, Index T, double* out,
+               Index ldo) {
+  switch (p.D) {
+    case 1: return EmissionsD<1>(p, x, ld, T, out, ldo);
+    case 2: return EmissionsD<2>(p, x, ld, T, out, ldo);
+    case 3: return EmissionsD<3>(p, x, ld, T, out, ldo);
+    case 4: return EmissionsD<4>(p, x, ld, T, out, ldo);
+    case 5: return EmissionsD<5>(p, x, ld, T, out, ldo);
+    case 6: return EmissionsD<6>(p, x, ld, T, out, ldo);
+    case 7: return EmissionsD<7>(p, x, ld, T, out, ldo);
+    case 8: return EmissionsD<8>(p, x, ld, T, out, ldo);
+    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
+  }
+}
+
+void ExpOfDifference(const double* a, const double* b, double* out, Index n) {
+  Index i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const V d = _mm256_sub_pd(_mm256_loadu_pd(a + i), _mm256_loadu_pd(b + i));
+    _mm256_storeu_pd(out + i, ExpNonPositive(d));
+  }
+  if (i < n) {
+    const __m256i mask = LaneMask(n - i);
+    const V d = _mm256_sub_pd(_mm256_maskload_pd(a + i, mask), _mm256_maskload_pd(b + i, mask));
+    _mm256_maskstore_pd(out + i, mask, ExpNonPositive(d));
+  }
+}
+
+double ScoreWindow4(const double* lanes, int D, const double* x, Index ld, Index T,
+                    double min_scale) {
+  switch (D) {
+    case 1: return ScoreWindow4D<1>(lanes, x, ld, T, min_scale);
+    case 2: return ScoreWindow4D<2>(lanes, x, ld, T, min_scale);
+    case 3: return ScoreWindow4D<3>(lanes, x, ld, T, min_scale);
+    case 4: return ScoreWindow4D<4>(lanes, x, ld, T, min_scale);
+    case 5: return ScoreWindow4D<5>(lanes, x, ld, T, min_scale);
+    case 6: return ScoreWindow4D<6>(lanes, x, ld, T, min_scale);
+    case 7: return ScoreWindow4D<7>(lanes, x, ld, T, min_scale);
+    case 8: return ScoreWindow4D<8>(lanes, x, ld, T, min_scale);
+    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
+  }
+}
+
+}  // namespace intentscope::hmm::avx2
+
+#else  // not built for AVX2: kernel_dispatch.cpp never selects these
+
+namespace intentscope::hmm::avx2 {
+void Emissions(const EmissionParams&, const double*, std::ptrdiff_t, std::ptrdiff_t, double*,
+               std::ptrdiff_t) {
+  __builtin_trap();
+}
+void ExpOfDifference(const double*, const double*, double*, std::ptrdiff_t) { __builtin_trap(); }
+double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double) {
+  __builtin_trap();
+}
+}  // namespace intentscope::hmm::avx2
+
+#endif

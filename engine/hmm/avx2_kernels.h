@@ -1,0 +1,52 @@
+#pragma once
+
+// GaussianHmm's hot loops for AVX2 + FMA (avx2_kernels.cpp, the only file
+// compiled with -mavx2 -mfma). Internal to engine/hmm; call only when
+// ActiveKernel() (kernel_dispatch.h) is kAvx2Fma. This header is part of that
+// translation unit too, so it holds plain data and declarations only: an
+// inline function defined here would be compiled with AVX there, and the
+// linker could hand that copy to generic callers.
+
+#include <cstddef>
+
+namespace intentscope::hmm::avx2 {
+
+/// The model's cached emission constants (GaussianHmm::unit_chol_ etc.).
+struct EmissionParams {
+  int K = 0, D = 0;
+  const double* unit_chol = nullptr;  // D × (K·D) col-major: L_k(i, j) / L_k(i, i) in column kD + j
+  const double* inv_diag = nullptr;   // D × K: 1 / L_k(i, i)
+  const double* means = nullptr;      // K × D column-major
+  const double* log_norm = nullptr;   // K: −½(D log 2π + log det Σ_k)
+};
+
+/// Largest D the kernels take (the emission kernel keeps y in registers).
+inline constexpr int kMaxFeatures = 8;
+
+/// out[t + k·ldo] = log N(x_t | μ_k, Σ_k) for t < T, x (T × D, column
+/// stride ld). 1 ≤ D ≤ kMaxFeatures.
+void Emissions(const EmissionParams& p, const double* x, std::ptrdiff_t ld, std::ptrdiff_t T,
+               double* out, std::ptrdiff_t ldo);
+
+/// vector_exp.h's ExpOfDifference (same reduction and polynomial, same
+/// preconditions and flushes), four lanes at a time with FMA; the polynomial
+/// by Estrin's scheme, ≤ 5e-16 relative error.
+void ExpOfDifference(const double* a, const double* b, double* out, std::ptrdiff_t n);
+
+/// ScoreWindow's constants for K ≤ 4, states across the four lanes of a
+/// register (state k in lane k), as GaussianHmm::RefreshCache packs them:
+///   [0, 4) startprob; [4, 20) A, row i at 4 + 4i; [20, 24) log_norm; then
+///   for each feature i: μ_i, 1/L_ii, and L_ij/L_ii for j < i, four each.
+/// Lanes k ≥ K are an impossible state: startprob, A, μ and L_ij 0, 1/L_ii 1,
+/// log_norm −inf. 24 + 4(2D + D(D − 1)/2) doubles in all.
+
+/// ScoreWindow for K ≤ 4, D ≤ kMaxFeatures in one pass: per sample the K
+/// log densities in one register, exp(log b − max), and the scaled forward
+/// recursion (α renormalised every four samples). x is T × D, column stride
+/// ld. Returns log p(x), or NaN when the generic path must decide: x is not
+/// finite, some sample has every emission −inf, or α's sum fell below
+/// min_scale (the log-space fallback). The data need not be checked first.
+double ScoreWindow4(const double* lanes, int D, const double* x, std::ptrdiff_t ld,
+                    std::ptrdiff_t T, double min_scale);
+
+}  // namespace intentscope::hmm::avx2
