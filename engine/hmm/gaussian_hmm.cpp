@@ -972,7 +972,7 @@ struct FitDriver {
       if (Has(o.init_params, 'm')) {
         if (X.rows() < K)
           Invalid(fmt::format("Fit: {} samples cannot initialise {} states by k-means", X.rows(), K));
-        m.means_ = KMeans(X, K, o.seed, o.kmeans_n_init).centers;
+        m.means_ = KMeans(X, K, o.seed, o.kmeans_n_init, 300, 1e-4, o.threads).centers;
       }
       if (Has(o.init_params, 'c')) {
         // np.cov(X.T) (N − 1 in the denominator; a single sample gives 0) + min_covar·I.

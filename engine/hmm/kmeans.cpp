@@ -6,8 +6,11 @@
 #include <numeric>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
+
+#include "engine/common/parallel_for.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -140,7 +143,7 @@ KMeansResult Lloyd(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& centers, in
 }  // namespace
 
 KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint64_t seed,
-                    int n_init, int max_iter, double tol) {
+                    int n_init, int max_iter, double tol, unsigned threads) {
   if (k < 1) throw std::invalid_argument(fmt::format("KMeans: k must be >= 1, got {}", k));
   if (X.rows() < k)
     throw std::invalid_argument(
@@ -154,10 +157,16 @@ KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint
   std::mt19937_64 rng(seed);
   KMeansResult best;
   best.inertia = std::numeric_limits<double>::infinity();
-  for (int run = 0; run < n_init; ++run) {
-    KMeansResult r = Lloyd(XT, SeedPlusPlus(XT, k, rng), max_iter, tol * mean_var);
+  // Seeds in order from the one RNG, then the restarts' Lloyd iterations in
+  // parallel: the result does not depend on the thread count.
+  std::vector<Eigen::MatrixXd> seeds;
+  for (int run = 0; run < n_init; ++run) seeds.push_back(SeedPlusPlus(XT, k, rng));
+  std::vector<KMeansResult> runs(static_cast<std::size_t>(n_init));
+  ParallelFor(runs.size(), threads, [&](std::size_t run, unsigned) {
+    runs[run] = Lloyd(XT, seeds[run], max_iter, tol * mean_var);
+  });
+  for (KMeansResult& r : runs)
     if (r.inertia < best.inertia) best = std::move(r);
-  }
   return best;
 }
 

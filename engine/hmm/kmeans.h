@@ -25,7 +25,9 @@ struct KMeansResult {
 /// empty is moved to the point farthest from its centre. Deterministic for a
 /// given seed (std::mt19937_64). Throws std::invalid_argument if k < 1,
 /// N < k, n_init < 1, or X has non-finite entries.
+/// The restarts run on `threads` workers (0 = all cores); the result does not
+/// depend on it.
 KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint64_t seed,
-                    int n_init = 10, int max_iter = 300, double tol = 1e-4);
+                    int n_init = 10, int max_iter = 300, double tol = 1e-4, unsigned threads = 1);
 
 }  // namespace intentscope::hmm

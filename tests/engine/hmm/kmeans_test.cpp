@@ -40,6 +40,17 @@ TEST(KMeansTest, IsDeterministicForASeed) {
   EXPECT_EQ(a.labels, b.labels);
 }
 
+TEST(KMeansTest, ParallelRestartsGiveTheSequentialResult) {
+  std::mt19937_64 rng(9);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::MatrixXd X(600, 3);
+  for (Eigen::Index i = 0; i < X.size(); ++i) X(i) = n(rng) + (i % 600 < 300 ? 0.0 : 2.0);
+  const KMeansResult one = KMeans(X, 4, 5, 10, 300, 1e-4, 1), two = KMeans(X, 4, 5, 10, 300, 1e-4, 2);
+  EXPECT_EQ(one.centers, two.centers);
+  EXPECT_EQ(one.labels, two.labels);
+  EXPECT_EQ(one.inertia, two.inertia);
+}
+
 TEST(KMeansTest, DuplicatePointsAndBadArguments) {
   const Eigen::MatrixXd same = Eigen::MatrixXd::Constant(5, 2, 1.5);
   const KMeansResult r = KMeans(same, 3, 1);
