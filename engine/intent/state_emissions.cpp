@@ -34,8 +34,10 @@ StateEmissions::StateEmissions(const hmm::GaussianHmm& model, const Eigen::Vecto
 }
 
 void StateEmissions::Emit(const Sample& x, ScaledEmission& out) const {
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStates, 1> log_b(n_states_);
+  // Written in place: copying a fixed-capacity Eigen vector is a memmove call,
+  // and this runs for every frame, candidate and state.
   const int d = n_features_;
+  out.log_b.resize(n_states_);
   for (int k = 0; k < n_states_; ++k) {
     // Forward substitution y = L⁻¹(x − μ) by hand: D ≤ 8, and Eigen's
     // triangular solver for dynamic sizes is an out-of-line generic kernel.
@@ -48,9 +50,9 @@ void StateEmissions::Emit(const Sample& x, ScaledEmission& out) const {
       y[i] = v * inv_diag_[k][i];
       norm += y[i] * y[i];
     }
-    log_b[k] = log_norm_[k] - 0.5 * norm;
+    out.log_b[k] = log_norm_[k] - 0.5 * norm;
   }
-  ScaleEmission(log_b, out);
+  ScaleLogEmissionInPlace(out);
 }
 
 }  // namespace intentscope::intent

@@ -37,18 +37,24 @@ struct ScaledEmission {
   double shift = -std::numeric_limits<double>::infinity();
 };
 
-/// Fills `out` from one frame's log emissions (K ≤ kMaxStates values).
-inline void ScaleEmission(const Eigen::Ref<const Eigen::VectorXd>& log_b, ScaledEmission& out) {
-  out.shift = log_b.maxCoeff();
-  out.log_b = log_b;
-  out.b.resize(log_b.size());
+/// Fills out.b and out.shift from out.log_b (already set, K ≤ kMaxStates values).
+inline void ScaleLogEmissionInPlace(ScaledEmission& out) {
+  const Eigen::Index k_states = out.log_b.size();
+  out.shift = out.log_b.maxCoeff();
+  out.b.resize(k_states);
   if (!std::isfinite(out.shift)) {
     out.b.setZero();
     return;
   }
   // std::exp, not Eigen's vectorized exp: that one clamps −inf to ≈ 5e−309
   // instead of 0, and a structural zero must stay exactly zero.
-  for (Eigen::Index k = 0; k < log_b.size(); ++k) out.b[k] = std::exp(log_b[k] - out.shift);
+  for (Eigen::Index k = 0; k < k_states; ++k) out.b[k] = std::exp(out.log_b[k] - out.shift);
+}
+
+/// Fills `out` from one frame's log emissions (K ≤ kMaxStates values).
+inline void ScaleEmission(const Eigen::Ref<const Eigen::VectorXd>& log_b, ScaledEmission& out) {
+  out.log_b = log_b;
+  ScaleLogEmissionInPlace(out);
 }
 
 /// The log-space forward recursion over the same window (the fallback).
