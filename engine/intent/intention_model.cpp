@@ -106,8 +106,8 @@ void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& fi
         {"place", SummaryToJson(p.place)}}}};
   // An empty window start means startprob; written out, so the file says so.
   const auto start_of = [](const Eigen::VectorXd& window_start, const hmm::GaussianHmm& hmm) {
-    const Eigen::VectorXd& p = window_start.size() > 0 ? window_start : hmm.startprob();
-    return std::vector<double>(p.begin(), p.end());
+    const Eigen::VectorXd& start = window_start.size() > 0 ? window_start : hmm.startprob();
+    return std::vector<double>(start.begin(), start.end());
   };
   j["window_start"] = {{"pick", start_of(m.pick_window_start, m.pick)},
                        {"place", start_of(m.place_window_start, m.place)}};
