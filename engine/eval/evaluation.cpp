@@ -148,7 +148,7 @@ TestResult Evaluation::Test(const IntentionModel& model, const Fold& fold, int w
       }
     }
     // Row-major, so each frame's scores bind to Predict's Ref without a copy.
-    const ScoreRows scores = classifier.Score(FeaturesOf(s), frames);
+    const ScoreRows scores = classifier.Score(FeaturesOf(s), frames, classifier.threshold());
     TestResult& out = partial[worker];
     for (std::size_t r = 0; r < frames.size(); ++r) {
       const int predicted = intent::Predict(scores.row(static_cast<Eigen::Index>(r)).transpose(), classifier.threshold());

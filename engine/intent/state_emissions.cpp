@@ -1,5 +1,6 @@
 #include "engine/intent/state_emissions.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -30,6 +31,7 @@ StateEmissions::StateEmissions(const hmm::GaussianHmm& model, const Eigen::Vecto
     chol_[k] = llt.matrixL();
     inv_diag_[k] = chol_[k].diagonal().cwiseInverse();
     log_norm_[k] = -0.5 * n_features_ * log_2pi - chol_[k].diagonal().array().log().sum();
+    max_log_norm_ = std::max(max_log_norm_, log_norm_[k]);
   }
 }
 

@@ -7,6 +7,8 @@
 //   log b_k(x) = −½ (|L_k⁻¹ (x − μ_k)|² + D log 2π) − Σ_i log L_k(i, i),
 // with Σ_k = L_k L_kᵀ (Cholesky, computed once from the model).
 
+#include <limits>
+
 #include <Eigen/Core>
 
 #include "engine/hmm/gaussian_hmm.h"
@@ -32,6 +34,9 @@ class StateEmissions {
   /// at the trial's first frame, else the window start distribution.
   const Eigen::VectorXd& StartFor(int first_frame) const { return first_frame == 0 ? startprob_ : window_start_; }
   const Eigen::MatrixXd& transmat() const { return transmat_; }
+  /// max_k of the states' peak log-density: no frame adds more to a window's
+  /// log-likelihood (the bound that lets a hopeless window be abandoned).
+  double max_log_density() const { return max_log_norm_; }
 
   /// Scaled emissions of one sample x (n_features values) into `out`.
   void Emit(const Sample& x, ScaledEmission& out) const;
@@ -47,6 +52,7 @@ class StateEmissions {
   Matrix chol_[kMaxStates];  // lower-triangular L_k
   Sample inv_diag_[kMaxStates];  // 1 / L_k(i, i)
   double log_norm_[kMaxStates] = {};
+  double max_log_norm_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace intentscope::intent

@@ -61,7 +61,7 @@ const StateEmissions& WindowClassifier::ModelFor(int candidate) const {
 }
 
 Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>& features,
-                                        const std::vector<int>& frames) const {
+                                        const std::vector<int>& frames, double floor) const {
   const int n_cands = static_cast<int>(layout_.candidates().size());
   Eigen::MatrixXd scores(static_cast<Eigen::Index>(frames.size()), n_cands);
   if (frames.empty()) return scores;
@@ -85,7 +85,8 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
       const int start = t - n + 1 - first;
       scores(static_cast<Eigen::Index>(i), c) =
           ForwardWindow(model.StartFor(t - n + 1), model.transmat(), n,
-                        [&](int u) -> const ScaledEmission& { return emissions[start + u]; });
+                        [&](int u) -> const ScaledEmission& { return emissions[start + u]; },
+                        {floor, model.max_log_density()});
     }
   }
   return scores;

@@ -8,6 +8,7 @@
 // best-scoring candidate if its score exceeds the threshold, else none.
 // StreamingPredictor gives the same numbers frame by frame.
 
+#include <limits>
 #include <vector>
 
 #include <Eigen/Core>
@@ -45,8 +46,13 @@ class WindowClassifier {
 
   /// Scores every candidate at each frame in `frames` (ascending frame
   /// indices into `features`, a frames × columns raw feature table of one
-  /// trial and hand). Returns a frames.size() × candidates matrix.
-  Eigen::MatrixXd Score(const Eigen::Ref<const Eigen::MatrixXd>& features, const std::vector<int>& frames) const;
+  /// trial and hand). Returns a frames.size() × candidates matrix. With a
+  /// finite `floor`, a window is abandoned as soon as it provably cannot score
+  /// above it and is reported as −inf: for predictions with floor =
+  /// threshold() this changes nothing (Predict never picks a score below the
+  /// threshold) and skips most windows of the wrong phase.
+  Eigen::MatrixXd Score(const Eigen::Ref<const Eigen::MatrixXd>& features, const std::vector<int>& frames,
+                        double floor = -std::numeric_limits<double>::infinity()) const;
 
   /// Score() at every frame of the trial.
   Eigen::MatrixXd ScoreAll(const Eigen::Ref<const Eigen::MatrixXd>& features) const;

@@ -177,6 +177,32 @@ TEST_F(IntentionModelTest, VersionOneFilesLoadAndScoreWindowsFromStartprob) {
   EXPECT_TRUE(a.topRows(1).isApprox(c.topRows(1), 1e-12));
 }
 
+TEST_F(IntentionModelTest, AbandoningHopelessWindowsChangesNoPrediction) {
+  std::mt19937_64 rng(21);
+  const auto trial = testing::MakeSyntheticTrial(*scene_, *columns_, 4, 1, rng);
+  const auto layout = CandidateLayout::Create(*scene_, Hand::kRight, *columns_, true);
+  const WindowClassifier classifier(*model_, layout, 120);
+  std::vector<int> frames(static_cast<std::size_t>(trial.features.rows()));
+  for (std::size_t i = 0; i < frames.size(); ++i) frames[i] = static_cast<int>(i);
+  const Eigen::MatrixXd full = classifier.Score(trial.features, frames);
+  const Eigen::MatrixXd pruned = classifier.Score(trial.features, frames, classifier.threshold());
+  int abandoned = 0;
+  for (Eigen::Index r = 0; r < full.rows(); ++r) {
+    EXPECT_EQ(Predict(full.row(r).transpose(), classifier.threshold()),
+              Predict(pruned.row(r).transpose(), classifier.threshold()))
+        << "frame " << r;
+    for (Eigen::Index c = 0; c < full.cols(); ++c) {
+      if (pruned(r, c) == -std::numeric_limits<double>::infinity() && full(r, c) > -std::numeric_limits<double>::infinity()) {
+        ++abandoned;
+        EXPECT_LE(full(r, c), classifier.threshold()) << "frame " << r << " candidate " << c;
+      } else {
+        EXPECT_EQ(pruned(r, c), full(r, c)) << "frame " << r << " candidate " << c;
+      }
+    }
+  }
+  EXPECT_GT(abandoned, full.size() / 4) << "the wrong phase's windows should mostly be abandoned";
+}
+
 TEST_F(IntentionModelTest, FailedSaveLeavesThePreviousFile) {
   const fs::path dir = fs::temp_directory_path() / "intentscope-no-such-dir" / "x";
   EXPECT_THROW(SaveIntentionModel(*model_, dir / "m.json"), std::runtime_error);
