@@ -1,7 +1,7 @@
 // Raw features (GS, AOI, TPA; acting hand) of the whole simulated demo study
 // (10 participants × 4 blocks × 36 trials), in parallel over trials on 2
 // threads. Target (issue 4): ≤ 30 s on 2 cores. The study is simulated once,
-// outside the timed loop.
+// outside the timed loop; the median is over 3 repetitions of one pass each.
 
 #include <benchmark/benchmark.h>
 
@@ -40,6 +40,11 @@ void BM_StudyFeatures(benchmark::State& state) {
   state.counters["trials"] = static_cast<double>(study.TrialCount());
   state.counters["frames"] = static_cast<double>(frames);
 }
-BENCHMARK(BM_StudyFeatures)->Arg(2)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_StudyFeatures)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <limits>
-#include <string>
+#include <numbers>
 
 #include "engine/common/input_error.h"
 
@@ -12,45 +11,23 @@ namespace intentscope::gaze {
 
 namespace {
 
-constexpr float kInfinity = std::numeric_limits<float>::infinity();
-// Direction components smaller than this are replaced by it in the slab test,
-// so that 1/d stays finite and (h − o)/d never becomes 0·∞ = NaN.
-constexpr float kTinyComponent = 1e-20f;
-// Mixed cells with more than one straight boundary are subdivided this often.
-constexpr int kMaxSubdivision = 3;
+// Exact-shape cylinders are prisms of this many sides, their corners at a
+// radius that puts the true rim halfway between corners and edge midpoints.
+constexpr int kPrismSides = 128;
+// Safety net: a strip whose boundaries cross inside is split at the crossing,
+// this often at most.
+constexpr int kMaxDepth = 8;
+// Scratch is sized for this many interpenetrating pairs (each gripper with
+// the object it holds); more cost an allocation, not a wrong answer.
+constexpr std::size_t kReservedCreasePairs = 2;
 
-inline float Guard(float d) { return std::copysign(std::max(std::abs(d), kTinyComponent), d); }
-
-// Entry distance t > 0 of the ray o + t d into the local box [−h, h]³ (slab
-// test), or +∞ when it misses or starts inside.
-inline float BoxEntry(float ox, float oy, float oz, float dx, float dy, float dz, float hx,
-                      float hy, float hz) {
-  const float ix = 1.0f / Guard(dx), iy = 1.0f / Guard(dy), iz = 1.0f / Guard(dz);
-  const float tx1 = (-hx - ox) * ix, tx2 = (hx - ox) * ix;
-  const float ty1 = (-hy - oy) * iy, ty2 = (hy - oy) * iy;
-  const float tz1 = (-hz - oz) * iz, tz2 = (hz - oz) * iz;
-  const float near = std::max(std::max(std::min(tx1, tx2), std::min(ty1, ty2)), std::min(tz1, tz2));
-  const float far = std::min(std::min(std::max(tx1, tx2), std::max(ty1, ty2)), std::max(tz1, tz2));
-  const bool hit = (near <= far) & (near > 0.0f);  // no short-circuit: keeps the loop vectorizable
-  return hit ? near : kInfinity;
-}
-
-// Entry distance into the local cylinder x² + y² ≤ r², |z| ≤ h: the z slab
-// intersected with the interval inside the infinite cylinder, where
-// |o + t d|² = r² in x, y reads a t² + 2 b t + c = 0 (c = ox² + oy² − r²).
-inline float CylinderEntry(float ox, float oy, float oz, float c, float dx, float dy, float dz,
-                           float hz) {
-  const float iz = 1.0f / Guard(dz);
-  const float tz1 = (-hz - oz) * iz, tz2 = (hz - oz) * iz;
-  const float a = std::max(dx * dx + dy * dy, 1e-30f);
-  const float b = ox * dx + oy * dy;
-  const float disc = b * b - a * c;
-  const float root = std::sqrt(std::max(disc, 0.0f));
-  const float t1 = (-b - root) / a, t2 = (-b + root) / a;
-  const float near = std::max(std::min(tz1, tz2), t1);
-  const float far = std::min(std::max(tz1, tz2), t2);
-  const bool hit = (disc >= 0.0f) & (near <= far) & (near > 0.0f);
-  return hit ? near : kInfinity;
+std::size_t MaxFaces(const scene::Scene& scene, AoiShapes shapes) {
+  for (const scene::SceneObject& o : scene.objects()) {
+    if (shapes == AoiShapes::kExact && o.shape.type == scene::ShapeType::kCylinder) {
+      return kPrismSides + 2;
+    }
+  }
+  return 6;
 }
 
 // A tangent frame (u, v, g) with u × v = g, continuous in g except near ±z.
@@ -65,33 +42,46 @@ Eigen::Matrix3d TangentFrame(const Eigen::Vector3d& g) {
   return frame;
 }
 
-}  // namespace
-
-// Within one cell only density ratios matter; the planar Gaussian in the
-// tangent plane matches p(θ) J to 1e-3 relative within 3σ = 3° and costs one exp.
-double AoiRenderer::RelativeDensity(const Eigen::Vector2d& p) const {
-  return std::exp(-p.squaredNorm() * inv_two_sigma2_);
+inline double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
 }
 
+inline bool Overlap(const Outline& p, const Outline& q) {
+  return p.max_x() > q.min_x() && q.max_x() > p.min_x() && p.max_y() > q.min_y() &&
+         q.max_y() > p.min_y();
+}
+
+}  // namespace
+
 AoiRenderer::AoiRenderer(const scene::Scene& scene, AoiOptions options)
-    : options_(options), pattern_(options.sigma, options.grid_cells) {
-  if (options.refinement_steps < 0 || options.refinement_steps > 20) {
-    throw InputError("<aoi options>", 0, 0, "refinement_steps",
-                     "expected 0 to 20 bisection steps, got " +
-                         std::to_string(options.refinement_steps));
-  }
-  inv_two_sigma2_ = 1.0 / (2.0 * options.sigma * options.sigma);
+    : options_(options),
+      cap_(options.sigma, options.quadrature_steps),
+      order_(scene.size()),
+      scanline_(scene.size(), kReservedCreasePairs * 6 * MaxFaces(scene, options.shapes)) {
   const std::size_t n = scene.size();
   objects_.resize(n);
   initial_poses_.resize(n);
+  std::size_t max_vertices = 0, max_edges = 0, max_faces = 0, max_face = 0;
   for (std::size_t j = 0; j < n; ++j) {
     const scene::SceneObject& o = scene.object(j);
     Object& obj = objects_[j];
-    obj.half_extents = o.shape.HalfExtents().cast<float>();
-    obj.bounding_radius = o.shape.HalfExtents().norm();
-    obj.exact_cylinder =
-        options_.shapes == AoiShapes::kExact && o.shape.type == scene::ShapeType::kCylinder;
-    obj.radius = static_cast<float>(o.shape.radius());
+    const Eigen::Vector3d h = o.shape.HalfExtents();
+    if (options_.shapes == AoiShapes::kExact && o.shape.type == scene::ShapeType::kCylinder) {
+      const double corner =
+          o.shape.radius() * 2.0 / (1.0 + std::cos(std::numbers::pi / kPrismSides));
+      obj.shape = ConvexShape::Prism(corner, h.z(), kPrismSides);
+      obj.box_half_extents = Eigen::Vector3d(corner, corner, h.z());
+    } else {
+      obj.shape = ConvexShape::Box(h);
+      obj.box_half_extents = h;
+    }
+    for (const Eigen::Vector3d& v : obj.shape.vertices()) {
+      obj.bounding_radius = std::max(obj.bounding_radius, v.norm());
+    }
+    max_vertices = std::max(max_vertices, obj.shape.vertices().size());
+    max_edges = std::max(max_edges, obj.shape.edges().size());
+    max_faces = std::max(max_faces, obj.shape.face_count());
+    max_face = std::max(max_face, obj.shape.max_face_size());
     initial_poses_[j] = o.pose;
   }
   auto add_aoi = [&](std::size_t j) {
@@ -105,11 +95,27 @@ AoiRenderer::AoiRenderer(const scene::Scene& scene, AoiOptions options)
     if (auto j = scene.HandIndex(h)) add_aoi(*j);
   }
   ResetPoses();
-  depth_.resize(pattern_.size());
-  owner_.resize(pattern_.size());
-  candidates_.reserve(n);
+  viewed_.resize(n);
+  for (ViewedObject& v : viewed_) v.outline = Outline(max_vertices, max_edges);
+  tangent_vertices_.resize(max_vertices);
+  // A box clipped by a convex shape gains at most one crease per face of it.
+  const std::size_t creases = kReservedCreasePairs * 6 * max_faces;
+  creases_.reserve(creases);
+  clip_planes_.resize(max_faces);
+  clip_points_.resize(2 * (max_face + max_faces));
+  clip_marks_.resize(2 * (max_face + max_faces));
+  // Events: segment ends and two rim crossings per segment; crossings of
+  // two convex outlines, at most two per edge of one; a few per crease.
+  const std::size_t outline = max_vertices + max_edges;
+  const std::size_t segments = n * outline + creases;
+  segments_.reserve(segments);
+  events_.reserve(3 * segments + n * n * outline + 8 * creases);
+  const std::size_t runs = 2 * n + creases + 1;
+  for (std::vector<double>* v : {&x0_, &x1_, &below_.x, &above_.x}) v->reserve(runs);
+  below_.owner.reserve(runs);
+  above_.owner.reserve(runs);
+  mass_by_viewed_.resize(n + 1);
   object_mass_.resize(n);
-  crossing_.resize(static_cast<std::size_t>(2 * pattern_.cells() * (pattern_.cells() + 1)));
   mass_.resize(aoi_ids_.size());
   probability_.resize(aoi_ids_.size());
 }
@@ -132,6 +138,11 @@ void AoiRenderer::ResetPoses() {
   for (std::size_t j = 0; j < objects_.size(); ++j) SetPose(j, initial_poses_[j]);
 }
 
+double AoiRenderer::HalfChord(double y) const {
+  const double l = cap_.half_width();
+  return std::sqrt(std::max(0.0, l * l - y * y));
+}
+
 AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& gaze) {
   const double length = gaze.norm();
   if (!eye.allFinite()) {
@@ -141,101 +152,27 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
     throw InputError("<gaze>", 0, 0, "direction", "expected a finite, non-zero gaze direction");
   }
   const Eigen::Vector3d g = gaze / length;
-  const Eigen::Matrix3d frame = TangentFrame(g);
-  std::fill(depth_.begin(), depth_.end(), kInfinity);
-  std::fill(owner_.begin(), owner_.end(), -1);
-  const double reach = pattern_.theta().back();  // the grid's outermost ray
-
-  // Candidates: objects whose bounding sphere meets the 3σ cone.
-  candidates_.clear();
-  for (std::size_t j = 0; j < objects_.size(); ++j) {
-    const Object& obj = objects_[j];
-    const Eigen::Vector3d to_centre = obj.position - eye;
-    const double distance = to_centre.norm();
-    if (distance > obj.bounding_radius) {
-      // Rays that can touch the bounding sphere lie within β of its centre's
-      // direction, i.e. at angles [α − β, α + β] from the gaze.
-      const double alpha = std::atan2(g.cross(to_centre).norm(), g.dot(to_centre));
-      const double beta = std::asin(obj.bounding_radius / distance);
-      if (alpha - beta > reach) continue;
-    }
-    Candidate c;
-    c.object = static_cast<std::int32_t>(j);
-    // The projection of the box lies in the rectangle of its 8 corners'
-    // projections (when all are in front of the eye); else use the whole grid.
-    const double big = 2.0 * pattern_.half_width();
-    c.x0 = c.y0 = big;
-    c.x1 = c.y1 = -big;
-    bool in_front = true;
-    for (int k = 0; k < 8 && in_front; ++k) {
-      const Eigen::Vector3d local((k & 1 ? 1.0 : -1.0) * obj.half_extents.x(),
-                                  (k & 2 ? 1.0 : -1.0) * obj.half_extents.y(),
-                                  (k & 4 ? 1.0 : -1.0) * obj.half_extents.z());
-      const Eigen::Vector3d q =
-          frame.transpose() * (to_centre + obj.world_from_object_rotation * local);
-      if (q.z() <= 1e-9) {
-        in_front = false;
-        break;
-      }
-      c.x0 = std::min(c.x0, q.x() / q.z());
-      c.x1 = std::max(c.x1, q.x() / q.z());
-      c.y0 = std::min(c.y0, q.y() / q.z());
-      c.y1 = std::max(c.y1, q.y() / q.z());
-    }
-    if (!in_front) {
-      c.x0 = c.y0 = -big;
-      c.x1 = c.y1 = big;
-    }
-    constexpr double kMargin = 1e-6;
-    c.x0 -= kMargin;
-    c.y0 -= kMargin;
-    c.x1 += kMargin;
-    c.y1 += kMargin;
-    const double lo = -pattern_.half_width();
-    const double h = pattern_.cell_size();
-    const int cells = pattern_.cells();
-    c.c0 = std::max(0, static_cast<int>(std::ceil((c.x0 - lo) / h)));
-    c.c1 = std::min(cells, static_cast<int>(std::floor((std::min(c.x1, big) - lo) / h)));
-    c.r0 = std::max(0, static_cast<int>(std::ceil((c.y0 - lo) / h)));
-    c.r1 = std::min(cells, static_cast<int>(std::floor((std::min(c.y1, big) - lo) / h)));
-    if (c.x1 < lo || c.y1 < lo || c.x0 > -lo || c.y0 > -lo) continue;
-    const Eigen::Matrix3d rt = obj.world_from_object_rotation.transpose();
-    c.origin = (rt * (eye - obj.position)).cast<float>();
-    c.basis = (rt * frame).cast<float>();
-    candidates_.push_back(c);
+  View(eye, g, TangentFrame(g));
+  FindCreases();
+  CollectEvents();
+  std::fill(mass_by_viewed_.begin(), mass_by_viewed_.end(), 0.0);
+  const double l = cap_.half_width();
+  below_.x.clear();
+  below_.owner.assign(1, -1);
+  double y = -l;
+  for (double e : events_) {
+    if (e <= y || e >= l) continue;
+    Strip(y, e, 0);
+    y = e;
   }
-  const std::size_t stride = static_cast<std::size_t>(pattern_.cells() + 1);
-  for (const Candidate& c : candidates_) {
-    if (c.c0 > c.c1) continue;
-    for (int r = c.r0; r <= c.r1; ++r) {
-      const std::size_t row = static_cast<std::size_t>(r) * stride;
-      Cast(c, row + static_cast<std::size_t>(c.c0), row + static_cast<std::size_t>(c.c1) + 1);
-    }
-  }
+  Strip(y, l, 0);
 
   std::fill(object_mass_.begin(), object_mass_.end(), 0.0);
-  std::fill(crossing_.begin(), crossing_.end(), -1.0f);
-  miss_ = 0.0;
-  const int cells = pattern_.cells();
-  for (int r = 0; r < cells; ++r) {
-    for (int c = 0; c < cells; ++c) {
-      const double mass = pattern_.CellMass(r, c);
-      if (mass == 0.0) continue;
-      // Corners counter-clockwise from (r, c).
-      const std::int32_t owner[4] = {owner_[pattern_.Slot(r, c)], owner_[pattern_.Slot(r, c + 1)],
-                                     owner_[pattern_.Slot(r + 1, c + 1)],
-                                     owner_[pattern_.Slot(r + 1, c)]};
-      if (owner[0] == owner[1] && owner[1] == owner[2] && owner[2] == owner[3]) {
-        AddMass(owner[0], mass);
-      } else {
-        SplitCell(r, c, owner, mass);
-      }
-    }
+  for (std::size_t i = 0; i < viewed_count_; ++i) {
+    object_mass_[static_cast<std::size_t>(viewed_[i].object)] =
+        std::max(0.0, mass_by_viewed_[i + 1]);
   }
-  const double miss = miss_;
-
-  double total = 0.0;
-  double occluded = 0.0;
+  double total = 0.0, occluded = 0.0;
   for (std::size_t j = 0; j < objects_.size(); ++j) {
     if (objects_[j].aoi >= 0) {
       mass_[static_cast<std::size_t>(objects_[j].aoi)] = object_mass_[j];
@@ -247,216 +184,214 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
   for (std::size_t k = 0; k < mass_.size(); ++k) {
     probability_[k] = total > 0.0 ? mass_[k] / total : 0.0;
   }
-  return AoiFrame{probability_, mass_, occluded, miss};
+  return AoiFrame{probability_, mass_, occluded, std::max(0.0, mass_by_viewed_[0])};
 }
 
-void AoiRenderer::Cast(const Candidate& candidate, std::size_t first, std::size_t last) {
-  const Object& object = objects_[static_cast<std::size_t>(candidate.object)];
-  const float* __restrict px = pattern_.x().data();
-  const float* __restrict py = pattern_.y().data();
-  const float* __restrict pz = pattern_.z().data();
-  float* __restrict depth = depth_.data();
-  std::int32_t* __restrict owner = owner_.data();
-  const std::int32_t id = candidate.object;
-  const float ox = candidate.origin.x(), oy = candidate.origin.y(), oz = candidate.origin.z();
-  const float hx = object.half_extents.x(), hy = object.half_extents.y(),
-              hz = object.half_extents.z();
-  const Eigen::Matrix3f& b = candidate.basis;
-  const float b00 = b(0, 0), b01 = b(0, 1), b02 = b(0, 2);
-  const float b10 = b(1, 0), b11 = b(1, 1), b12 = b(1, 2);
-  const float b20 = b(2, 0), b21 = b(2, 1), b22 = b(2, 2);
-  if (object.exact_cylinder) {
-    const float c = ox * ox + oy * oy - object.radius * object.radius;
-    for (std::size_t i = first; i < last; ++i) {
-      const float t = CylinderEntry(ox, oy, oz, c, b00 * px[i] + b01 * py[i] + b02 * pz[i],
-                                    b10 * px[i] + b11 * py[i] + b12 * pz[i],
-                                    b20 * px[i] + b21 * py[i] + b22 * pz[i], hz);
-      const bool hit = t < depth[i];
-      owner[i] = hit ? id : owner[i];
-      depth[i] = std::min(t, depth[i]);
+// The objects that can be hit within the cap, with their outlines: those
+// whose bounding sphere meets the cap's cone, in scene order (ties go to the
+// earlier object).
+void AoiRenderer::View(const Eigen::Vector3d& eye, const Eigen::Vector3d& g,
+                       const Eigen::Matrix3d& frame) {
+  const double reach = cap_.cap_angle() * (1.0 + 1e-9);
+  const double cos_reach = std::cos(reach), sin_reach = std::sin(reach);
+  const double l = cap_.half_width();
+  viewed_count_ = 0;
+  for (std::size_t j = 0; j < objects_.size(); ++j) {
+    const Object& obj = objects_[j];
+    const Eigen::Vector3d to_centre = obj.position - eye;
+    const double distance = to_centre.norm();
+    if (distance > obj.bounding_radius) {
+      // Rays that can touch the bounding sphere lie within β of its centre's
+      // direction; skip it when the gaze is more than 3σ + β from that.
+      const double sin_beta = obj.bounding_radius / distance;
+      const double cos_beta = std::sqrt(1.0 - sin_beta * sin_beta);
+      if (g.dot(to_centre) < distance * (cos_reach * cos_beta - sin_reach * sin_beta)) continue;
     }
-  } else {
-    for (std::size_t i = first; i < last; ++i) {
-      const float t = BoxEntry(ox, oy, oz, b00 * px[i] + b01 * py[i] + b02 * pz[i],
-                               b10 * px[i] + b11 * py[i] + b12 * pz[i],
-                               b20 * px[i] + b21 * py[i] + b22 * pz[i], hx, hy, hz);
-      const bool hit = t < depth[i];
-      owner[i] = hit ? id : owner[i];
-      depth[i] = std::min(t, depth[i]);
+    const Eigen::Matrix3d& r = obj.world_from_object_rotation;
+    ViewedObject& v = viewed_[viewed_count_];
+    v.origin = r.transpose() * (eye - obj.position);
+    if (obj.shape.Contains(v.origin)) continue;  // an object around the eye is not seen
+    v.object = static_cast<std::int32_t>(j);
+    v.shape = &obj.shape;
+    v.box_half_extents = obj.box_half_extents;
+    v.basis = r.transpose() * frame;
+    v.centre = frame.transpose() * to_centre;
+    const std::span<const Eigen::Vector3d> local = obj.shape.vertices();
+    for (std::size_t k = 0; k < local.size(); ++k) {
+      tangent_vertices_[k] = v.basis.transpose() * local[k] + v.centre;
     }
+    v.outline.Build(std::span(tangent_vertices_.data(), local.size()), obj.shape.edges());
+    const Outline& out = v.outline;
+    if (out.empty() || out.min_x() >= l || out.max_x() <= -l || out.min_y() >= l ||
+        out.max_y() <= -l) {
+      continue;
+    }
+    ++viewed_count_;
   }
+  order_.Reset(std::span<const ViewedObject>(viewed_.data(), viewed_count_));
 }
 
-void AoiRenderer::AddMass(std::int32_t owner, double mass) {
-  if (owner < 0) {
-    miss_ += mass;
-  } else {
-    object_mass_[static_cast<std::size_t>(owner)] += mass;
-  }
-}
-
-std::int32_t AoiRenderer::CastOne(const Eigen::Vector2d& p) const {
-  const Eigen::Vector3f dir = Eigen::Vector3d(p.x(), p.y(), 1.0).normalized().cast<float>();
-  float best = kInfinity;
-  std::int32_t owner = -1;
-  for (const Candidate& c : candidates_) {
-    if (p.x() < c.x0 || p.x() > c.x1 || p.y() < c.y0 || p.y() > c.y1) continue;
-    const Object& object = objects_[static_cast<std::size_t>(c.object)];
-    const Eigen::Vector3f d = c.basis * dir;
-    const float t =
-        object.exact_cylinder
-            ? CylinderEntry(c.origin.x(), c.origin.y(), c.origin.z(),
-                            c.origin.x() * c.origin.x() + c.origin.y() * c.origin.y() -
-                                object.radius * object.radius,
-                            d.x(), d.y(), d.z(), object.half_extents.z())
-            : BoxEntry(c.origin.x(), c.origin.y(), c.origin.z(), d.x(), d.y(), d.z(),
-                       object.half_extents.x(), object.half_extents.y(), object.half_extents.z());
-    if (t < best) {
-      best = t;
-      owner = c.object;
+// Interpenetrating pairs (a held object and its gripper): which is in front
+// changes along the creases where their surfaces meet.
+void AoiRenderer::FindCreases() {
+  creases_.clear();
+  for (std::size_t i = 0; i < viewed_count_; ++i) {
+    for (std::size_t j = i + 1; j < viewed_count_; ++j) {
+      if (!Overlap(viewed_[i].outline, viewed_[j].outline)) continue;
+      if (!BoundingBoxesOverlap(viewed_[i], viewed_[j])) continue;
+      // Surfaces that do not meet (bounding boxes overlap, shapes not; or one
+      // inside the other) keep one depth order, like disjoint objects.
+      const std::size_t before = creases_.size();
+      AppendCreases(viewed_[i], viewed_[j], &creases_, &clip_planes_, &clip_points_, &clip_marks_);
+      if (creases_.size() > before) order_.MarkMixed(static_cast<int>(i), static_cast<int>(j));
     }
   }
-  return owner;
 }
 
-double AoiRenderer::Crossing(int r0, int c0, int r1, int c1) {
-  const int cells = pattern_.cells();
-  // Horizontal edges first ((G+1) rows × G), then vertical ones (G rows × (G+1)).
-  const std::size_t edge = r1 == r0 ? static_cast<std::size_t>(r0 * cells + c0)
-                                    : static_cast<std::size_t>((cells + 1) * cells +
-                                                               r0 * (cells + 1) + c0);
-  if (crossing_[edge] >= 0.0f) return crossing_[edge];
-  const double t = Bisect(pattern_.Corner(r0, c0), pattern_.Corner(r1, c1),
-                         owner_[pattern_.Slot(r0, c0)]);
-  crossing_[edge] = static_cast<float>(t);
-  return t;
-}
-
-double AoiRenderer::Bisect(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1,
-                          std::int32_t base_owner) const {
-  double low = 0.0, high = 1.0;
-  for (int step = 0; step < options_.refinement_steps; ++step) {
-    const double mid = 0.5 * (low + high);
-    if (CastOne(p0 + mid * (p1 - p0)) == base_owner) {
-      low = mid;
-    } else {
-      high = mid;
+// Heights where the owner pattern along a horizontal line can change inside
+// the cap: corners of outlines and creases, their crossings with the cap's
+// rim and with each other. Between two such heights every owner's region is
+// bounded by straight lines running from the bottom to the top.
+void AoiRenderer::CollectEvents() {
+  events_.clear();
+  segments_.clear();
+  const double l = cap_.half_width();
+  auto add = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, int group) {
+    const Eigen::Vector2d lo = a.cwiseMin(b), hi = a.cwiseMax(b);
+    if (hi.x() <= -l || lo.x() >= l || hi.y() <= -l || lo.y() >= l) return;
+    segments_.push_back({a, b, lo, hi, group});
+  };
+  for (std::size_t k = 0; k < viewed_count_; ++k) {
+    const Outline& out = viewed_[k].outline;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      add(out.vertex(i), out.vertex(i + 1 == out.size() ? 0 : i + 1), static_cast<int>(k));
     }
   }
-  return 0.5 * (low + high);
-}
-
-// Marching squares on one grid cell with corners P0 = (r, c), P1 = (r, c+1),
-// P2 = (r+1, c+1), P3 = (r+1, c), counter-clockwise.
-void AoiRenderer::SplitCell(int row, int col, const std::int32_t (&owner)[4], double mass) {
-  const int rr[4] = {row, row, row + 1, row + 1};
-  const int cc[4] = {col, col + 1, col + 1, col};
-  Eigen::Vector2d corner[4];
-  for (int k = 0; k < 4; ++k) corner[k] = pattern_.Corner(rr[k], cc[k]);
-  SplitQuad(corner, owner, mass, 0, row, col);
-}
-
-// The boundary point on side k (corner k → k+1) of a quad. On grid cells
-// (row ≥ 0) crossings are shared with the neighbour cell and cached.
-Eigen::Vector2d AoiRenderer::SideCrossing(const Eigen::Vector2d (&corner)[4],
-                                          const std::int32_t (&owner)[4], int k, int row,
-                                          int col) {
-  const int k1 = (k + 1) % 4;
-  if (row < 0) return corner[k] + Bisect(corner[k], corner[k1], owner[k]) * (corner[k1] - corner[k]);
-  const int rr[4] = {row, row, row + 1, row + 1};
-  const int cc[4] = {col, col + 1, col + 1, col};
-  const int from = k < 2 ? k : k1;  // grid edges run right or up
-  const int to = k < 2 ? k1 : k;
-  const double t = Crossing(rr[from], cc[from], rr[to], cc[to]);
-  return corner[from] + t * (corner[to] - corner[from]);
-}
-
-void AoiRenderer::SplitQuad(const Eigen::Vector2d (&corner)[4], const std::int32_t (&owner)[4],
-                            double mass, int depth, int row, int col) {
-  if (owner[0] == owner[1] && owner[1] == owner[2] && owner[2] == owner[3]) {
-    AddMass(owner[0], mass);
-    return;
+  // Creases are tested against everything: those of two pairs may cross.
+  for (const Crease& c : creases_) add(c.a, c.b, -1);
+  for (const Segment& s : segments_) AddEvents(s.a, s.b);
+  for (std::size_t i = 0; i < segments_.size(); ++i) {
+    const Segment& s = segments_[i];
+    for (std::size_t j = i + 1; j < segments_.size(); ++j) {
+      const Segment& t = segments_[j];
+      // Edges of one convex outline meet only at its corners.
+      if ((s.group == t.group && s.group >= 0) || s.hi.x() < t.lo.x() || t.hi.x() < s.lo.x() ||
+          s.hi.y() < t.lo.y() || t.hi.y() < s.lo.y()) {
+        continue;
+      }
+      AddCrossing(s.a, s.b, t.a, t.b);
+    }
   }
-  int changes = 0;
-  for (int k = 0; k < 4; ++k) changes += owner[k] != owner[(k + 1) % 4];
-  const std::int32_t a = owner[0];
-  std::int32_t b = a;
-  bool two_owners = true;
-  for (int k = 1; k < 4; ++k) {
-    if (owner[k] == a) continue;
-    if (b == a) b = owner[k];
-    two_owners = two_owners && owner[k] == b;
+  std::sort(events_.begin(), events_.end());
+}
+
+// The segment's ends inside the cap and its crossings with the rim (an
+// outline corner comes twice, as the end of two edges; repeats are skipped).
+void AoiRenderer::AddEvents(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const double l = cap_.half_width(), l2 = l * l;
+  if (a.squaredNorm() < l2) events_.push_back(a.y());
+  if (b.squaredNorm() < l2) events_.push_back(b.y());
+  const Eigen::Vector2d d = b - a;
+  const double qa = d.squaredNorm(), qb = a.dot(d), qc = a.squaredNorm() - l2;
+  const double disc = qb * qb - qa * qc;
+  if (!(disc > 0.0)) return;
+  for (double sign : {-1.0, 1.0}) {
+    const double t = (-qb + sign * std::sqrt(disc)) / qa;
+    if (t > 0.0 && t < 1.0) events_.push_back(a.y() + t * d.y());
   }
-  if (!two_owners || changes != 2) {
-    if (depth >= kMaxSubdivision) {
-      for (int k = 0; k < 4; ++k) AddMass(owner[k], 0.25 * mass);
+}
+
+void AoiRenderer::AddCrossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                              const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+  const double l = cap_.half_width();
+  const double denom = Cross(b - a, d - c);
+  if (denom == 0.0) return;
+  const double t = Cross(c - a, d - c) / denom;
+  const double u = Cross(c - a, b - a) / denom;
+  if (!(t >= 0.0 && t <= 1.0 && u >= 0.0 && u <= 1.0)) return;
+  const Eigen::Vector2d x = a + t * (b - a);
+  if (x.squaredNorm() < l * l) events_.push_back(x.y());
+}
+
+void AoiRenderer::Strip(double y0, double y1, int depth) {
+  if (!(y1 - y0 > 1e-13 * cap_.half_width())) return;
+  const double ym = 0.5 * (y0 + y1);
+  scanline_.Trace(ym, HalfChord(ym), std::span<const ViewedObject>(viewed_.data(), viewed_count_),
+                  creases_, &order_);
+  const std::size_t m = scanline_.run_count() - 1;
+  const double c0 = HalfChord(y0), c1 = HalfChord(y1);
+  x0_.resize(m);
+  x1_.resize(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const Eigen::Vector3d& w = scanline_.boundary(k);
+    x0_[k] = std::clamp(LineX(w, y0), -c0, c0);
+    x1_[k] = std::clamp(LineX(w, y1), -c1, c1);
+  }
+  if (depth < kMaxDepth) {
+    if (const auto y = Crossing(y0, y1)) {
+      Strip(y0, *y, depth + 1);
+      Strip(*y, y1, depth + 1);
       return;
     }
-    // Subdivide into 2 × 2 with five more rays; sub-cell masses ∝ area × density.
-    const Eigen::Vector2d mid[4] = {0.5 * (corner[0] + corner[1]), 0.5 * (corner[1] + corner[2]),
-                                    0.5 * (corner[2] + corner[3]), 0.5 * (corner[3] + corner[0])};
-    const Eigen::Vector2d centre = 0.25 * (corner[0] + corner[1] + corner[2] + corner[3]);
-    std::int32_t mid_owner[4];
-    for (int k = 0; k < 4; ++k) mid_owner[k] = CastOne(mid[k]);
-    const std::int32_t centre_owner = CastOne(centre);
-    Eigen::Vector2d sub[4][4];
-    std::int32_t sub_owner[4][4];
-    double weight[4];
-    double total = 0.0;
-    for (int k = 0; k < 4; ++k) {
-      // Sub-cell k holds corner k, counter-clockwise.
-      const int prev = (k + 3) % 4;
-      const Eigen::Vector2d pts[4] = {corner[k], mid[k], centre, mid[prev]};
-      const std::int32_t own[4] = {owner[k], mid_owner[k], centre_owner, mid_owner[prev]};
-      for (int q = 0; q < 4; ++q) {
-        sub[k][(q + k) % 4] = pts[q];
-        sub_owner[k][(q + k) % 4] = own[q];
-      }
-      const Eigen::Vector2d c = 0.5 * (corner[k] + centre);
-      weight[k] = RelativeDensity(c);
-      total += weight[k];
-    }
-    for (int k = 0; k < 4; ++k) {
-      const double sub_mass = total > 0.0 ? mass * weight[k] / total : 0.25 * mass;
-      SplitQuad(sub[k], sub_owner[k], sub_mass, depth + 1, -1, -1);
-    }
-    return;
   }
-  // Two owners, each on a contiguous run of corners: one straight boundary.
-  // Area × density at the centroid of the part owned by `who` (≤ 6 vertices).
-  auto part_weight = [&](std::int32_t who, double* area_out) {
-    Eigen::Vector2d poly[8];
-    int n = 0;
-    for (int k = 0; k < 4; ++k) {
-      if (owner[k] == who) poly[n++] = corner[k];
-      if (owner[k] != owner[(k + 1) % 4]) poly[n++] = SideCrossing(corner, owner, k, row, col);
+  Accumulate(y0, y1);
+}
+
+std::optional<double> AoiRenderer::Crossing(double y0, double y1) const {
+  const std::size_t m = scanline_.run_count() - 1;
+  const double tol = 1e-12 * cap_.half_width();
+  for (std::size_t k = 0; k + 1 < m; ++k) {
+    if (x0_[k] <= x0_[k + 1] + tol && x1_[k] <= x1_[k + 1] + tol) continue;
+    const Eigen::Vector3d p = scanline_.boundary(k).cross(scanline_.boundary(k + 1));
+    if (p.z() != 0.0) {
+      const double y = p.y() / p.z();
+      if (y > y0 + tol && y < y1 - tol) return y;
     }
-    double area2 = 0.0;
-    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d& p = poly[i];
-      const Eigen::Vector2d& q = poly[(i + 1) % n];
-      const double cross = p.x() * q.y() - q.x() * p.y();
-      area2 += cross;
-      centroid += cross * (p + q);
-    }
-    const double area = std::abs(0.5 * area2);
-    *area_out = area;
-    if (area <= 0.0) return 0.0;
-    centroid /= 3.0 * area2;
-    return area * RelativeDensity(centroid);
-  };
-  double area_a = 0.0, area_b = 0.0;
-  const double wa = part_weight(a, &area_a);
-  const double wb = part_weight(b, &area_b);
-  double fraction = 0.5;
-  if (wa + wb > 0.0) {
-    fraction = wa / (wa + wb);
-  } else if (area_a + area_b > 0.0) {
-    fraction = area_a / (area_a + area_b);
+    return 0.5 * (y0 + y1);
   }
-  AddMass(a, fraction * mass);
-  AddMass(b, (1.0 - fraction) * mass);
+  return std::nullopt;
+}
+
+// Green's theorem over the strip: each boundary is the right side of the run
+// on its left and the left side of the run on its right; the outermost runs
+// own the cap's rim; horizontal pieces cancel between strips except where the
+// owners above and below a height differ (Mismatch).
+void AoiRenderer::Accumulate(double y0, double y1) {
+  const std::size_t m = scanline_.run_count() - 1;
+  const double c0 = HalfChord(y0), c1 = HalfChord(y1);
+  for (std::size_t k = 0; k < m; ++k) {
+    const double mass = cap_.SegmentMass({x0_[k], y0}, {x1_[k], y1});
+    AddMass(scanline_.owner(k), mass);
+    AddMass(scanline_.owner(k + 1), -mass);
+  }
+  AddMass(scanline_.owner(0), cap_.ArcMass({-c1, y1}, {-c0, y0}));
+  AddMass(scanline_.owner(m), cap_.ArcMass({c0, y0}, {c1, y1}));
+  above_.x.assign(x0_.begin(), x0_.end());
+  above_.owner.clear();
+  for (std::size_t k = 0; k <= m; ++k) above_.owner.push_back(scanline_.owner(k));
+  Mismatch(below_, above_, y0);
+  below_.x.assign(x1_.begin(), x1_.end());
+  below_.owner.assign(above_.owner.begin(), above_.owner.end());
+}
+
+void AoiRenderer::Mismatch(const Partition& below, const Partition& above, double y) {
+  const double c = HalfChord(y);
+  double x = -c;
+  std::size_t i = 0, j = 0;
+  while (i < below.owner.size() && j < above.owner.size()) {
+    const double next_below = i < below.x.size() ? below.x[i] : c;
+    const double next_above = j < above.x.size() ? above.x[j] : c;
+    const double next = std::min(std::min(next_below, next_above), c);
+    if (next > x && below.owner[i] != above.owner[j]) {
+      const double mass = cap_.SegmentMass({x, y}, {next, y});
+      AddMass(above.owner[j], mass);
+      AddMass(below.owner[i], -mass);
+    }
+    x = std::max(x, next);
+    if (next_below <= next) ++i;
+    if (next_above <= next) ++j;
+    if (next >= c) break;
+  }
 }
 
 }  // namespace intentscope::gaze

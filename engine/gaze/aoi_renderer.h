@@ -3,40 +3,47 @@
 // Gaze Areas-Of-Interest with occlusion (SPEC §4, paper §III-B,
 // docs/AOI.md).
 //
-// For a gaze ray from the eye e along unit direction g, the gaze is an
-// isotropic Gaussian over directions (σ = 1° by default, gaze_ray_pattern.h).
-// The renderer casts one ray through every corner of the pattern's grid of
-// G × G cells in the gaze's tangent plane (within 3σ); a ray's first hit among
-// ALL scene objects (AOIs and occluders such as the table) owns that corner —
-// a depth buffer. A cell whose four corners have one owner gives it its whole
-// mass (density × solid angle, precomputed). A cell with two owners is split
-// along the boundary: the crossing on each mixed cell side is located by
-// bisection (refinement_steps more rays), the boundary between the crossings
-// is taken straight (silhouette edges are straight in the gnomonic plane), and
-// the mass is shared by the two parts' area × density at their centroids. A
-// cell with three or more owners, or a checkerboard of two, is cut into 2 × 2
-// sub-cells (five more rays) and each treated the same way, three times at most;
-// then a quarter of the mass goes to each corner's owner. Then
+// For a gaze from the eye e along unit direction g, the gaze is an isotropic
+// Gaussian over directions (σ = 1° by default) restricted to the cap θ ≤ 3σ
+// (gaussian_cap.h). Every ray of the cap belongs to the first surface it
+// hits among ALL scene objects (AOIs and occluders such as the table) — a
+// depth buffer — and
 //
-//   mass(o)           ≈ ∫ over the visible part of o of the gaze density,
+//   mass(o)           = ∫ over the rays whose first hit is o of the density,
 //   P(AOI = o | g, e) = mass(o) / Σ_k mass(k),   or 0 for all o when no ray
 //                                                  hits an AOI.
+//
+// The integral is exact rather than sampled (docs/AOI.md "Integration"). On
+// the gaze's gnomonic tangent plane every object covers a convex outline
+// (outline.h); where two objects interpenetrate (a held cylinder and its
+// gripper) the front one changes along creases, straight too
+// (viewed_object.h). Between the heights where the pattern of owners along
+// a horizontal line can change — corners and crossings of outline edges and
+// creases, and their crossings with the cap's rim — each owner's region is
+// bounded by straight lines from bottom to top, and the owners along the
+// middle line are the first hits of one ray per overlap (scanline.h). By
+// Green's theorem each owner's mass is then a sum of edge integrals
+// (GaussianCap::SegmentMass, ArcMass). Nothing depends on a ray count:
+// `quadrature_steps` only sets the Gauss–Legendre step of the edge
+// integrals (error ≈ 1e-9 at the default).
 //
 // The AOI set, in this order (the order of every AOI vector): the scene's
 // pickables, then its placeables (each in scene order), then the left
 // gripper, then the right gripper (those the scene has). Occluders block but
 // are never AOIs. Geometry: each object's oriented bounding box (half extents
 // scene::Shape::HalfExtents() about its pose) by default; with
-// AoiShapes::kExact, cylinders (and discs) are intersected exactly.
+// AoiShapes::kExact, cylinders (and discs) are 128-sided prisms, whose
+// outline is within 1.5e-4 of the radius of the true cylinder's.
 // An object containing the eye is invisible (as with back-face culling).
 //
 // Poses are per frame: SetPose before Render for every object that moved
 // (the held cylinder, the grippers); trial_poses.h does that from a recording.
 //
-// Cost: no allocation in SetPose/Render (all scratch is sized in the
-// constructor). An object is tested only against the rays inside the
-// rectangle that bounds its box's projection on the tangent plane. One
-// renderer is not thread-safe; use one per worker thread.
+// Cost: ≈ 4 µs per frame for the paper's scene (docs/PERFORMANCE.md, "AOI");
+// exact shapes ≈ 35 × that. No allocation in SetPose/Render (scratch is
+// sized in the constructor for up to kReservedCreaseShapes pairs of
+// interpenetrating objects). One renderer is not thread-safe; use one per
+// worker thread.
 
 #include <cstddef>
 #include <cstdint>
@@ -49,20 +56,22 @@
 
 #include <Eigen/Geometry>
 
-#include "engine/gaze/gaze_ray_pattern.h"
+#include "engine/gaze/convex_shape.h"
+#include "engine/gaze/gaussian_cap.h"
+#include "engine/gaze/scanline.h"
+#include "engine/gaze/viewed_object.h"
 #include "engine/scene/scene.h"
 
 namespace intentscope::gaze {
 
 enum class AoiShapes {
   kBoundingBoxes,  ///< every object is its oriented bounding box (the paper's choice)
-  kExact,          ///< cylinders/discs as true cylinders, boxes as boxes
+  kExact,          ///< cylinders/discs as 128-sided prisms, boxes as boxes
 };
 
 struct AoiOptions {
   double sigma = std::numbers::pi / 180.0;  ///< gaze Gaussian σ, rad (1°)
-  int grid_cells = 45;       ///< G: grid cells per side, (G+1)² rays (docs/AOI.md, accuracy)
-  int refinement_steps = 6;  ///< bisection steps per mixed cell side (0: midpoints)
+  int quadrature_steps = 12;  ///< Gauss–Legendre steps per cap diameter (docs/AOI.md, accuracy)
   AoiShapes shapes = AoiShapes::kBoundingBoxes;
 };
 
@@ -77,12 +86,11 @@ struct AoiFrame {
 
 class AoiRenderer {
  public:
-  /// Throws intentscope::InputError for invalid options (see GaussianRayPattern;
-  /// refinement_steps in [0, 20]).
+  /// Throws intentscope::InputError for invalid options (see GaussianCap).
   explicit AoiRenderer(const scene::Scene& scene, AoiOptions options = {});
 
   const AoiOptions& options() const { return options_; }
-  const GaussianRayPattern& pattern() const { return pattern_; }
+  const GaussianCap& cap() const { return cap_; }
   std::size_t aoi_count() const { return aoi_ids_.size(); }
   /// Scene ids of the AOIs, in AOI order (see above).
   const std::vector<std::string>& aoi_ids() const { return aoi_ids_; }
@@ -105,58 +113,65 @@ class AoiRenderer {
 
  private:
   struct Object {
-    bool exact_cylinder = false;
-    Eigen::Vector3f half_extents = Eigen::Vector3f::Zero();  ///< local bounding box
-    float radius = 0.0f;                                     ///< exact cylinder radius
-    double bounding_radius = 0.0;                            ///< of the bounding box, m
-    int aoi = -1;                                            ///< AOI index or −1
+    ConvexShape shape;
+    Eigen::Vector3d box_half_extents = Eigen::Vector3d::Zero();  ///< of `shape`
+    double bounding_radius = 0.0;                                ///< of `shape`, m
+    int aoi = -1;                                                ///< AOI index or −1
     Eigen::Matrix3d world_from_object_rotation = Eigen::Matrix3d::Identity();
     Eigen::Vector3d position = Eigen::Vector3d::Zero();
   };
-  /// An object that may be hit this frame, in its local frame.
-  struct Candidate {
-    std::int32_t object = 0;
-    Eigen::Vector3f origin;  ///< eye, object-local
-    Eigen::Matrix3f basis;   ///< object_from_tangent-frame rotation
-    /// Grid corners [r0, r1] × [c0, c1] inside the projected bounding box
-    /// (tangent-plane rectangle [x0, x1] × [y0, y1]); empty when r0 > r1.
-    int r0 = 0, r1 = -1, c0 = 0, c1 = -1;
-    double x0 = 0.0, x1 = 0.0, y0 = 0.0, y1 = 0.0;
+  /// Owners along one height: positions of the owner changes and the owners
+  /// (viewed index or −1) of the runs between them.
+  struct Partition {
+    std::vector<double> x;
+    std::vector<int> owner;
+  };
+  /// Outline edges and creases near the cap; `group` is the viewed object
+  /// (−1: a crease).
+  struct Segment {
+    Eigen::Vector2d a, b, lo, hi;
+    int group;
   };
 
-  void Cast(const Candidate& candidate, std::size_t first, std::size_t last);
-  /// Scene index of the first object hit through tangent-plane point p, or −1.
-  std::int32_t CastOne(const Eigen::Vector2d& p) const;
-  /// Boundary on the grid edge from corner (r0, c0) to (r1, c1) (one step
-  /// right or up) as a fraction of the way, cached per frame.
-  double Crossing(int r0, int c0, int r1, int c1);
-  /// Fraction along p0 → p1 of the boundary of `base_owner` (owner at p0).
-  double Bisect(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, std::int32_t base_owner) const;
-  void SplitCell(int row, int col, const std::int32_t (&owner)[4], double mass);
-  /// Splits a quad's mass among its owners; (row, col) is its grid cell at
-  /// depth 0, (−1, −1) for sub-cells.
-  void SplitQuad(const Eigen::Vector2d (&corner)[4], const std::int32_t (&owner)[4], double mass,
-                 int depth, int row, int col);
-  Eigen::Vector2d SideCrossing(const Eigen::Vector2d (&corner)[4], const std::int32_t (&owner)[4],
-                               int k, int row, int col);
-  void AddMass(std::int32_t owner, double mass);
-  /// Density ratio weight for splitting a cell (planar Gaussian, exact to ~1e-3 within 3σ).
-  double RelativeDensity(const Eigen::Vector2d& p) const;
+  void View(const Eigen::Vector3d& eye, const Eigen::Vector3d& g, const Eigen::Matrix3d& frame);
+  void FindCreases();
+  void CollectEvents();
+  void AddEvents(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+  void AddCrossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                   const Eigen::Vector2d& d);
+  void Strip(double y0, double y1, int depth);
+  /// A height strictly inside (y0, y1) where two of the strip's boundaries
+  /// cross, which the events should have excluded (a safety net).
+  std::optional<double> Crossing(double y0, double y1) const;
+  void Accumulate(double y0, double y1);
+  void Mismatch(const Partition& below, const Partition& above, double y);
+  double HalfChord(double y) const;
+  void AddMass(int owner, double mass) {
+    mass_by_viewed_[static_cast<std::size_t>(owner + 1)] += mass;
+  }
 
   AoiOptions options_;
-  GaussianRayPattern pattern_;
+  GaussianCap cap_;
   std::vector<scene::Pose> initial_poses_;
   std::vector<Object> objects_;
   std::vector<std::string> aoi_ids_;
   std::vector<std::size_t> aoi_scene_index_;
   // Per-frame scratch, sized once.
-  std::vector<float> depth_;          ///< per ray: distance to the nearest hit so far, m
-  std::vector<std::int32_t> owner_;   ///< per ray: scene index of that hit, or −1
-  std::vector<Candidate> candidates_;
-  std::vector<double> object_mass_;  ///< per object
-  double miss_ = 0.0;
-  double inv_two_sigma2_ = 0.0;
-  std::vector<float> crossing_;      ///< per grid edge: cached crossing, or −1
+  std::vector<ViewedObject> viewed_;
+  std::size_t viewed_count_ = 0;
+  std::vector<Eigen::Vector3d> tangent_vertices_;
+  std::vector<Crease> creases_;
+  std::vector<Eigen::Vector4d> clip_planes_;
+  std::vector<Eigen::Vector3d> clip_points_;
+  std::vector<int> clip_marks_;
+  PairOrder order_;
+  Scanline scanline_;
+  std::vector<Segment> segments_;
+  std::vector<double> events_;
+  std::vector<double> x0_, x1_;  ///< the current strip's boundaries at its bottom and top
+  Partition below_, above_;
+  std::vector<double> mass_by_viewed_;  ///< [0]: nothing hit, [1 + i]: viewed object i
+  std::vector<double> object_mass_;
   std::vector<double> mass_;
   std::vector<double> probability_;
 };

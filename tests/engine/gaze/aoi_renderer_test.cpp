@@ -8,7 +8,10 @@
 #include <gtest/gtest.h>
 
 #include "engine/common/input_error.h"
+#include "engine/gaze/trial_poses.h"
 #include "engine/scene/scene_json.h"
+#include "engine/sim/simulate.h"
+#include "tests/engine/gaze/brute_force_aoi.h"
 #include "tests/engine/gaze/gaze_test_scenes.h"
 #include "tests/support/shared_data.h"
 
@@ -34,6 +37,36 @@ scene::Scene DemoScene() {
   return scene::LoadScene(intentscope::testing::ResourceDir() / "scenes" / "pick-place-12.json");
 }
 
+// One participant of the simulated demo study (144 trials), simulated once.
+const study::Study& DemoParticipant() {
+  static const study::Study study = [] {
+    sim::SimulationOptions options;
+    options.scene = DemoScene();
+    options.participants = 1;
+    options.threads = 2;
+    return sim::SimulateStudy(options);
+  }();
+  return study;
+}
+
+// Real frames: every `stride`-th frame with valid gaze of every trial of
+// DemoParticipant(), each with the poses of that frame.
+struct RecordedFrame {
+  const study::Trial* trial;
+  std::size_t index;
+};
+std::vector<RecordedFrame> RecordedFrames(std::size_t stride) {
+  std::vector<RecordedFrame> frames;
+  for (const auto& block : DemoParticipant().participants.at(0).blocks) {
+    for (const study::Trial& t : block.trials) {
+      for (std::size_t i = 0; i < t.FrameCount(); i += stride) {
+        if (t.gaze[i].valid) frames.push_back({&t, i});
+      }
+    }
+  }
+  return frames;
+}
+
 TEST(AoiRendererTest, AoiOrderIsPickablesPlaceablesThenGrippers) {
   const AoiRenderer renderer(DemoScene());
   EXPECT_THAT(renderer.aoi_ids(),
@@ -49,9 +82,9 @@ TEST(AoiRendererTest, LoneBoxStraightAheadGetsAllTheMass) {
   AoiRenderer renderer(MakeScene({Box("a", ObjectKind::kPickable, {0, 1, 0}, {0.2, 0.2, 0.2})}));
   const AoiFrame f = renderer.Render(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
   ASSERT_EQ(f.probability.size(), 1u);
-  EXPECT_NEAR(renderer.pattern().cap_mass(), 1.0 - std::exp(-4.5), 1e-3);
+  EXPECT_NEAR(renderer.cap().cap_mass(), 1.0 - std::exp(-4.5), 1e-3);
   EXPECT_DOUBLE_EQ(f.probability[0], 1.0);
-  EXPECT_NEAR(f.mass[0], renderer.pattern().cap_mass(), 1e-12);
+  EXPECT_NEAR(f.mass[0], renderer.cap().cap_mass(), 1e-12);
   EXPECT_DOUBLE_EQ(f.miss_mass, 0.0);
 }
 
@@ -78,7 +111,7 @@ TEST(AoiRendererTest, OccluderInFrontHidesEverythingAndLeavesAllZeros) {
                                   Box("wall", ObjectKind::kOccluder, {0, 1, 0}, {1, 0.1, 1})}));
   const AoiFrame f = renderer.Render(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
   EXPECT_EQ(f.probability[0], 0.0);
-  EXPECT_NEAR(f.occluder_mass, renderer.pattern().cap_mass(), 1e-12);
+  EXPECT_NEAR(f.occluder_mass, renderer.cap().cap_mass(), 1e-12);
 }
 
 TEST(AoiRendererTest, GazeIntoEmptySpaceGivesAllZeros) {
@@ -86,7 +119,7 @@ TEST(AoiRendererTest, GazeIntoEmptySpaceGivesAllZeros) {
   const AoiFrame f = renderer.Render({0, -0.25, 0.45}, {0, 0.2, 1});  // up, past the table
   EXPECT_EQ(Sum(f.probability), 0.0);
   EXPECT_EQ(Sum(f.mass), 0.0);
-  EXPECT_NEAR(f.miss_mass, renderer.pattern().cap_mass(), 1e-12);
+  EXPECT_NEAR(f.miss_mass, renderer.cap().cap_mass(), 1e-12);
 }
 
 TEST(AoiRendererTest, ObjectContainingTheEyeIsInvisible) {
@@ -148,44 +181,167 @@ TEST(AoiRendererTest, ExactCylinderSilhouetteIsAStraightEdge) {
   }
 }
 
-// Masses always; normalized values where at least 10 % of the gaze mass lies on
-// AOIs — below that, P = mass / Σ mass magnifies any change by 1 / Σ mass
-// (docs/AOI.md, "Accuracy": the worst such frame changes by 1.56e-3 at Σ = 0.05).
+// Every value of every frame: masses, normalized values (also where little
+// of the gaze lies on AOIs), occluder and miss mass. The integration is exact
+// but for the Gauss–Legendre edge integrals, so "doubling the ray count" is
+// doubling their nodes; measured ≤ 1e-8 (docs/AOI.md, "Accuracy").
 TEST(AoiRendererTest, DoublingTheRayCountChangesNoValueByMoreThan1e3) {
   const scene::Scene scene = DemoScene();
   AoiOptions options;
   AoiRenderer base(scene, options);
-  // (G+1)² rays: G = 45 → 2116, G = 64 → 4225.
-  ASSERT_EQ(options.grid_cells, 45);
-  options.grid_cells = 64;
+  options.quadrature_steps *= 2;
   AoiRenderer doubled(scene, options);
-  // Gaze at random points around every AOI from a seated eye.
+  double worst = 0.0;
+  std::size_t small_sums = 0;
+  // Renders with both; the first frame's spans are copied before the second Render.
+  auto compare = [&](const Eigen::Vector3d& eye, const Eigen::Vector3d& gaze) {
+    const AoiFrame a = base.Render(eye, gaze);
+    const std::vector<double> p(a.probability.begin(), a.probability.end());
+    const std::vector<double> m(a.mass.begin(), a.mass.end());
+    const double occluder = a.occluder_mass, miss = a.miss_mass;
+    const AoiFrame b = doubled.Render(eye, gaze);
+    for (std::size_t o = 0; o < base.aoi_count(); ++o) {
+      worst = std::max({worst, std::abs(m[o] - b.mass[o]), std::abs(p[o] - b.probability[o])});
+    }
+    worst = std::max({worst, std::abs(occluder - b.occluder_mass), std::abs(miss - b.miss_mass)});
+    const double sum = Sum(m);
+    small_sums += sum > 0.0 && sum < 0.1;
+  };
+  // The scene's fixed cases: random points around every AOI from a seated eye.
   std::mt19937_64 rng(20240601);
   std::normal_distribution<double> jitter(0.0, 0.03);
   const Eigen::Vector3d eye(0.02, -0.25, 0.45);
-  double worst_mass = 0.0, worst_probability = 0.0;
-  int conditioned = 0;
   for (int rep = 0; rep < 15; ++rep) {
     for (std::size_t k = 0; k < base.aoi_count(); ++k) {
       const Eigen::Vector3d target = scene.object(base.aoi_scene_index(k)).pose.position +
                                      Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
-      const AoiFrame a = base.Render(eye, target - eye);
-      const std::vector<double> pa(a.probability.begin(), a.probability.end());
-      const std::vector<double> ma(a.mass.begin(), a.mass.end());
-      const AoiFrame b = doubled.Render(eye, target - eye);
-      const bool well_conditioned = Sum(ma) >= 0.1;
-      conditioned += well_conditioned;
-      for (std::size_t o = 0; o < base.aoi_count(); ++o) {
-        worst_mass = std::max(worst_mass, std::abs(ma[o] - b.mass[o]));
-        if (well_conditioned) {
-          worst_probability = std::max(worst_probability, std::abs(pa[o] - b.probability[o]));
-        }
-      }
+      compare(eye, target - eye);
     }
   }
-  EXPECT_GT(conditioned, 150);
-  EXPECT_LE(worst_mass, 1e-3);
-  EXPECT_LE(worst_probability, 1e-3);
+  // Real frames of the simulated study: moving hands, held cylinders.
+  TrialPoses poses_a(scene), poses_b(scene);
+  const study::Trial* bound = nullptr;
+  std::size_t frames = 0;
+  for (const RecordedFrame& f : RecordedFrames(25)) {
+    if (f.trial != bound) {
+      poses_a.Bind(*f.trial, &base);
+      poses_b.Bind(*f.trial, &doubled);
+      bound = f.trial;
+    }
+    poses_a.Apply(f.index, &base);
+    poses_b.Apply(f.index, &doubled);
+    compare(f.trial->gaze[f.index].origin, f.trial->gaze[f.index].direction);
+    ++frames;
+  }
+  EXPECT_GT(frames, 2500u);
+  EXPECT_GT(small_sums, 5u);  // frames where normalization magnifies errors are included
+  EXPECT_LE(worst, 1e-3);
+  EXPECT_LE(worst, 1e-6);  // what the quadrature actually achieves, with margin
+}
+
+// The renderer's exact integral against SPEC §4 taken literally (a dense
+// grid of weighted rays, brute_force_aoi.h), on real frames of the simulated
+// study and on a box interpenetrating a gripper.
+void ExpectMatchesBruteForce(const scene::Scene& scene, AoiRenderer* renderer,
+                             const std::vector<scene::Pose>& poses, const Eigen::Vector3d& eye,
+                             const Eigen::Vector3d& gaze, const std::string& what) {
+  for (std::size_t j = 0; j < poses.size(); ++j) renderer->SetPose(j, poses[j]);
+  const AoiFrame f = renderer->Render(eye, gaze);
+  const std::vector<double> brute =
+      testing::BruteForceMasses(scene, poses, renderer->cap(), eye, gaze, 800, 7);
+  EXPECT_NEAR(f.miss_mass, brute[0], 1e-3) << what;
+  double occluded = 0.0;
+  for (std::size_t j = 0; j < scene.size(); ++j) {
+    if (const auto k = renderer->AoiIndexOf(scene.object(j).id)) {
+      EXPECT_NEAR(f.mass[*k], brute[j + 1], 1e-3) << what << " " << scene.object(j).id;
+    } else {
+      occluded += brute[j + 1];
+    }
+  }
+  EXPECT_NEAR(f.occluder_mass, occluded, 1e-3) << what;
+}
+
+TEST(AoiRendererTest, AgreesWithBruteForceRayCasting) {
+  const scene::Scene scene = DemoScene();
+  AoiRenderer renderer(scene);
+  TrialPoses poses(scene);
+  const std::vector<RecordedFrame> frames = RecordedFrames(1);
+  for (std::size_t n = 0; n < 12; ++n) {
+    const RecordedFrame& f = frames[(n * 7919) % frames.size()];
+    std::vector<scene::Pose> at(scene.size());
+    for (std::size_t j = 0; j < scene.size(); ++j) at[j] = scene.object(j).pose;
+    for (std::size_t c = 0; c < f.trial->object_ids.size(); ++c) {
+      if (auto j = scene.IndexOf(f.trial->object_ids[c])) at[*j] = f.trial->ObjectPose(f.index, c);
+    }
+    for (Hand h : kBothHands) {
+      if (f.trial->hand(h, f.index).valid) at[*scene.HandIndex(h)] = f.trial->hand(h, f.index).pose;
+    }
+    const study::GazeSample& g = f.trial->gaze[f.index];
+    ExpectMatchesBruteForce(scene, &renderer, at, g.origin, g.direction,
+                            f.trial->info.id + " frame " + std::to_string(f.index));
+  }
+}
+
+TEST(AoiRendererTest, InterpenetratingObjectsMatchBruteForce) {
+  // A tilted cylinder box through a gripper box, in front of a wall.
+  scene::SceneObject gripper =
+      Box("gripper", ObjectKind::kHand, {0.03, 1.0, 0.05}, {0.08, 0.08, 0.14});
+  gripper.hand = Hand::kRight;
+  const scene::Scene scene =
+      MakeScene({Box("wall", ObjectKind::kOccluder, {0, 1.5, 0}, {3, 0.1, 3}),
+                 Box("held", ObjectKind::kPickable, {0, 1, 0}, {0.1, 0.1, 0.2}), gripper});
+  AoiRenderer renderer(scene);
+  std::vector<scene::Pose> poses(3);
+  for (std::size_t j = 0; j < 3; ++j) poses[j] = scene.object(j).pose;
+  // Axis-aligned first (parallel edges: a degenerate case of the overlap
+  // test), then both turned.
+  for (bool turned : {false, true}) {
+    if (turned) {
+      poses[1].orientation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 0.3, 0.2).normalized());
+      poses[2].orientation = Eigen::AngleAxisd(-0.3, Eigen::Vector3d(0.2, 1, 0.5).normalized());
+    }
+    for (const Eigen::Vector3d& target :
+         {Eigen::Vector3d(0.03, 0.98, 0.05), Eigen::Vector3d(0.0, 1.0, 0.1),
+          Eigen::Vector3d(0.06, 0.98, 0.0), Eigen::Vector3d(-0.04, 1.0, 0.09)}) {
+      const Eigen::Vector3d eye(0.1, 0, 0.3);
+      ExpectMatchesBruteForce(scene, &renderer, poses, eye, target - eye,
+                              std::string(turned ? "turned" : "aligned") + ", gaze at " +
+                                  std::to_string(target.x()) + ", " + std::to_string(target.z()));
+    }
+  }
+}
+
+// A gap of 0.05σ between two front boxes, 0.4σ from the gaze, shows the box
+// behind with the Gaussian mass of that strip of the cap — far thinner than
+// the 0.13σ cells a sampled grid of 2116 rays would need to see it.
+TEST(AoiRendererTest, SliverNarrowerThanASampleSpacingGetsItsMass) {
+  const double sigma = kDeg;
+  const double a = 0.4 * sigma, w = 0.05 * sigma;  // m at 1 m
+  AoiRenderer renderer(MakeScene(
+      {Box("left", ObjectKind::kOccluder, {a - 1.0, 1.0, 0}, {2.0, 0.002, 2.0}),
+       Box("right", ObjectKind::kOccluder, {a + w + 1.0, 1.0, 0}, {2.0, 0.002, 2.0}),
+       Box("behind", ObjectKind::kPickable, {0, 2.0, 0}, {4.0, 0.1, 4.0})}));
+  const AoiFrame f = renderer.Render(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
+  // The gap on the tangent plane: from the left box's front corner to the
+  // right box's back corner; its mass by area quadrature over the cap.
+  const GaussianCap& cap = renderer.cap();
+  const double x0 = a / 0.999, x1 = (a + w) / 1.001, l = cap.half_width();
+  double expected = 0.0;
+  constexpr int kSteps = 400;
+  for (int i = 0; i < kSteps; ++i) {
+    const double x = x0 + (i + 0.5) * (x1 - x0) / kSteps;
+    const double c = std::sqrt(l * l - x * x);
+    for (int j = 0; j < kSteps; ++j) {
+      const double t = (j + 0.5) / kSteps;  // y = −c cos(πt): dense near the rim
+      const double y = -c * std::cos(std::numbers::pi * t);
+      expected += cap.Density(x, y) * c * std::numbers::pi * std::sin(std::numbers::pi * t) /
+                  kSteps * (x1 - x0) / kSteps;
+    }
+  }
+  EXPECT_GT(expected, 0.015);
+  EXPECT_NEAR(f.mass[0], expected, 1e-6);
+  EXPECT_DOUBLE_EQ(f.probability[0], 1.0);
+  EXPECT_NEAR(f.mass[0] + f.occluder_mass, cap.cap_mass(), 1e-12);
 }
 
 TEST(AoiRendererTest, FarRowCylinderIsPartlyHiddenByTheNearRow) {
