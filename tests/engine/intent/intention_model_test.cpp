@@ -1,5 +1,7 @@
 #include "engine/intent/intention_model.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
@@ -19,6 +21,14 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+
+// ctest runs each test in a process of its own, two at a time: a fixed name
+// in the temporary directory would be shared between concurrent tests.
+fs::path TempFile(const std::string& stem) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return fs::temp_directory_path() /
+         (stem + "-" + info->name() + "-" + std::to_string(::getpid()) + ".json");
+}
 
 class IntentionModelTest : public ::testing::Test {
  protected:
@@ -85,7 +95,7 @@ TEST_F(IntentionModelTest, PredictsTheTrueTargetLateInEachPhaseAndNeverConfusesP
 }
 
 TEST_F(IntentionModelTest, SaveLoadRoundTripKeepsScoresAndProvenance) {
-  const fs::path file = fs::temp_directory_path() / "intentscope-model-roundtrip.json";
+  const fs::path file = TempFile("intentscope-model-roundtrip");
   SaveIntentionModel(*model_, file);
   const IntentionModel back = LoadIntentionModel(file);
   EXPECT_EQ(back.feature_set, FeatureSet::kAll);
@@ -105,7 +115,7 @@ TEST_F(IntentionModelTest, SaveLoadRoundTripKeepsScoresAndProvenance) {
 
 void ExpectRejected(const std::function<void(nlohmann::json&)>& edit, const IntentionModel& model,
                     const std::string& field, const std::string& words) {
-  const fs::path file = fs::temp_directory_path() / "intentscope-model-bad.json";
+  const fs::path file = TempFile("intentscope-model-bad");
   SaveIntentionModel(model, file);
   nlohmann::json j;
   std::ifstream(file) >> j;
@@ -140,7 +150,7 @@ TEST_F(IntentionModelTest, WindowStartIsTheStateOccupancyAndRoundTrips) {
     EXPECT_NEAR(p->sum(), 1.0, 1e-12);
     EXPECT_GE(p->minCoeff(), 0.0);
   }
-  const fs::path file = fs::temp_directory_path() / "intentscope-model-window-start.json";
+  const fs::path file = TempFile("intentscope-model-window-start");
   SaveIntentionModel(*model_, file);
   const IntentionModel back = LoadIntentionModel(file);
   EXPECT_TRUE(back.pick_window_start.isApprox(model_->pick_window_start, 1e-15));
@@ -152,7 +162,7 @@ TEST_F(IntentionModelTest, WindowStartIsTheStateOccupancyAndRoundTrips) {
 }
 
 TEST_F(IntentionModelTest, VersionOneFilesLoadAndScoreWindowsFromStartprob) {
-  const fs::path file = fs::temp_directory_path() / "intentscope-model-v1.json";
+  const fs::path file = TempFile("intentscope-model-v1");
   SaveIntentionModel(*model_, file);
   nlohmann::json j;
   std::ifstream(file) >> j;
