@@ -1,12 +1,14 @@
 // intentscope: the desktop tool. Composition only; see widgets/.
 //
-//   intentscope [--open DIR] [--trial ID] [--time S] [--gripper-mesh FILE]
-//               [--eye-view] [--screenshot FILE.png]
+//   intentscope [--open DIR] [--trial ID] [--time S] [--model FILE]
+//               [--hand acting|left|right] [--gripper-mesh FILE] [--eye-view]
+//               [--screenshot FILE.png]
 //
 // With --screenshot the window is rendered in the requested state into the
 // PNG and the program exits: 0 on success; on any error (unreadable study,
-// unknown trial, missing mesh, no OpenGL 3.3) the problem goes to stderr and
-// the exit code is 1 — no dialog waits for a click.
+// unknown trial, missing mesh, bad model file, no OpenGL 3.3) the problem goes
+// to stderr and the exit code is 1 — no dialog waits for a click. The
+// screenshot waits until the trial's features (and scores) are computed.
 
 #include <cstdio>
 
@@ -18,19 +20,24 @@
 
 #include "engine/common/version.h"
 #include "widgets/mainwindow/main_window.h"
+#include "widgets/replay/replay_session.h"
 #include "widgets/sceneview/scene_view.h"
 
 namespace {
 
 using intentscope::widgets::MainWindow;
 
-/// Processes events until the 3D view has a context (or failed to), at most
-/// `timeoutMs`, then lets pending repaints run.
+/// Processes events until the 3D view has a context (or failed to) and the
+/// trial's features are computed, at most `timeoutMs`, then lets pending
+/// repaints run.
 void settle(MainWindow& window, int timeoutMs) {
   QElapsedTimer timer;
   timer.start();
-  while (timer.elapsed() < timeoutMs && !window.sceneView()->glReady() &&
-         window.sceneView()->glError().isEmpty()) {
+  const auto waiting = [&] {
+    return (!window.sceneView()->glReady() && window.sceneView()->glError().isEmpty()) ||
+           window.session()->isAnalysisPending();
+  };
+  while (timer.elapsed() < timeoutMs && waiting()) {
     QApplication::processEvents(QEventLoop::AllEvents, 20);
     QThread::msleep(5);
   }
@@ -53,12 +60,17 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption open("open", QApplication::translate("main", "Open the study in <dir>."), "dir");
   const QCommandLineOption trial("trial", QApplication::translate("main", "Select trial <id>."), "id");
   const QCommandLineOption time("time", QApplication::translate("main", "Seek to <seconds> of the trial."), "seconds");
+  const QCommandLineOption model(
+      "model", QApplication::translate("main", "Score with the intention model <file> (from intentscope-cli train)."),
+      "file");
+  const QCommandLineOption hand(
+      "hand", QApplication::translate("main", "Show the <hand> in the timelines: acting, left or right."), "hand");
   const QCommandLineOption mesh("gripper-mesh",
                                 QApplication::translate("main", "Draw the grippers with mesh <file>."), "file");
   const QCommandLineOption eye("eye-view", QApplication::translate("main", "Start in the participant's-eye view."));
   const QCommandLineOption screenshot(
       "screenshot", QApplication::translate("main", "Render the window into <png> and exit."), "png");
-  parser.addOptions({open, trial, time, mesh, eye, screenshot});
+  parser.addOptions({open, trial, time, model, hand, mesh, eye, screenshot});
   parser.process(app);
 
   const bool batch = parser.isSet(screenshot);
@@ -66,13 +78,25 @@ int main(int argc, char* argv[]) {
   options.restoreSession = !batch;
   options.reopenLastStudy = !parser.isSet(open);
   options.errorDialogs = !batch;
+  options.trainDemoModel = !batch;
   MainWindow window(options);
   if (batch) window.resize(1600, 1000);
   window.show();
   if (batch) settle(window, 5000);
 
   bool ok = true;
+  if (parser.isSet(hand)) {
+    const auto selection = intentscope::widgets::parseHandSelection(parser.value(hand));
+    if (!selection) {
+      std::fprintf(stderr, "intentscope: --hand expects acting, left or right, got \"%s\"\n",
+                   qPrintable(parser.value(hand)));
+      ok = false;
+    } else {
+      window.setHandSelection(*selection);
+    }
+  }
   if (parser.isSet(mesh)) ok = window.loadGripperMesh(parser.value(mesh)) && ok;
+  if (ok && parser.isSet(model)) ok = window.loadModel(parser.value(model));
   if (parser.isSet(open)) ok = ok && window.openStudyNow(parser.value(open));
   if (ok && parser.isSet(trial)) ok = window.selectTrial(parser.value(trial));
   if (ok && parser.isSet(time)) {
@@ -91,7 +115,7 @@ int main(int argc, char* argv[]) {
   }
   if (!batch) return QApplication::exec();
 
-  settle(window, 5000);
+  settle(window, 60000);
   if (!window.sceneView()->glReady()) ok = false;  // the error was printed when it happened
   if (ok) ok = window.saveScreenshot(parser.value(screenshot));
   return ok ? 0 : 1;

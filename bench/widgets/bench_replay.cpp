@@ -1,7 +1,8 @@
 // Replay at 1×: frame times of the 3D view (intervals between its frame
 // swaps) while the playback clock runs on wall-clock time, the timelines'
-// cursors following. Target (issue 8): ≥ 30 fps under Xvfb with llvmpipe,
-// reported as the median and 95th percentile frame time.
+// cursors following, on the demo study's first trial with its features (and
+// the cached demo model's scores) shown. Target (issue 8): ≥ 30 fps under
+// Xvfb with llvmpipe, reported as the median and 95th percentile frame time.
 
 #include "bench/widgets/bench_support.h"
 #include "engine/study/study.h"
@@ -23,7 +24,7 @@ void BM_ReplayAtRealTime(benchmark::State& state) {
   for (auto _ : state) {
     QElapsedTimer frameTimer, wallTimer;
     bool first = true;
-    auto connection = QObject::connect(view, &QOpenGLWidget::frameSwapped, [&] {
+    auto connection = QObject::connect(view, &intentscope::widgets::SceneView::frameSwapped, [&] {
       if (!first) intervals.push_back(static_cast<double>(frameTimer.nsecsElapsed()) * 1e-6);
       first = false;
       frameTimer.restart();

@@ -1,6 +1,13 @@
-// Seeking: the time from a seek request to every view showing the new frame
-// (3D view rendered and finished on the GPU, all timelines repainted).
-// Target (issue 8): ≤ 50 ms to any frame.
+// Seeking (target, issue 8: ≤ 50 ms to any frame), on the demo study's first
+// trial with its features (and the cached demo model's scores) shown.
+//
+// BM_SeekAndShow: from a seek request until the window has shown the new
+// frame the way the GUI does it — the views schedule their updates, the 3D
+// view's frame reaches the screen (its frameSwapped), glFinish.
+// BM_SeekRepaintingEverything: the same with a synchronous repaint of every
+// widget (the whole window, not only what changed) — the upper bound.
+// BM_SwitchTrial: selecting another trial until its features are shown
+// (not cached: 20 different trials).
 
 #include <random>
 
@@ -9,13 +16,25 @@
 
 #include "bench/widgets/bench_support.h"
 #include "engine/study/study.h"
-#include "widgets/replay/replay_session.h"
 
 namespace {
 
 using intentscope::bench::OpenDemoWindow;
+using intentscope::bench::Quantile;
 
-void BM_SeekToRandomFrame(benchmark::State& state) {
+void Finish(intentscope::widgets::MainWindow& window) {
+  window.sceneView()->makeCurrent();
+  QOpenGLContext::currentContext()->functions()->glFinish();
+  window.sceneView()->doneCurrent();
+}
+
+void Report(benchmark::State& state, const std::vector<double>& millis) {
+  state.counters["median_ms"] = Quantile(millis, 0.5);
+  state.counters["p95_ms"] = Quantile(millis, 0.95);
+  state.counters["max_ms"] = Quantile(millis, 1.0);
+}
+
+void BM_SeekAndShow(benchmark::State& state) {
   auto window = OpenDemoWindow();
   if (!window) {
     state.SkipWithError("cannot open the demo study");
@@ -24,22 +43,51 @@ void BM_SeekToRandomFrame(benchmark::State& state) {
   const intentscope::study::Trial* trial = window->session()->trial();
   std::mt19937_64 random(20231214);
   std::uniform_int_distribution<std::size_t> frame(0, trial->FrameCount() - 1);
+  bool swapped = false;
+  QObject::connect(window->sceneView(), &intentscope::widgets::SceneView::frameSwapped, [&] { swapped = true; });
   std::vector<double> millis;
   for (auto _ : state) {
     QElapsedTimer timer;
     timer.start();
+    swapped = false;
     window->seek(trial->time[frame(random)]);
-    window->repaint();  // synchronous paint of every widget, the 3D view included
-    window->sceneView()->makeCurrent();
-    QOpenGLContext::currentContext()->functions()->glFinish();
-    window->sceneView()->doneCurrent();
+    while (!swapped && timer.elapsed() < 2000) QApplication::processEvents(QEventLoop::AllEvents, 1);
+    Finish(*window);
     millis.push_back(static_cast<double>(timer.nsecsElapsed()) * 1e-6);
+    state.SetIterationTime(millis.back() * 1e-3);
+    intentscope::bench::ProcessEventsFor(5);  // no leftover work in the next timing
   }
-  state.counters["median_ms"] = intentscope::bench::Quantile(millis, 0.5);
-  state.counters["p95_ms"] = intentscope::bench::Quantile(millis, 0.95);
-  state.counters["max_ms"] = intentscope::bench::Quantile(millis, 1.0);
+  Report(state, millis);
 }
-BENCHMARK(BM_SeekToRandomFrame)->Unit(benchmark::kMillisecond)->Iterations(60);
+BENCHMARK(BM_SeekAndShow)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(60);
+
+void BM_SeekRepaintingEverything(benchmark::State& state) {
+  auto window = OpenDemoWindow();
+  if (!window) {
+    state.SkipWithError("cannot open the demo study");
+    return;
+  }
+  const intentscope::study::Trial* trial = window->session()->trial();
+  std::mt19937_64 random(20231214);
+  std::uniform_int_distribution<std::size_t> frame(0, trial->FrameCount() - 1);
+  bool swapped = false;
+  QObject::connect(window->sceneView(), &intentscope::widgets::SceneView::frameSwapped, [&] { swapped = true; });
+  std::vector<double> millis;
+  for (auto _ : state) {
+    QElapsedTimer timer;
+    timer.start();
+    swapped = false;
+    window->seek(trial->time[frame(random)]);
+    window->repaint();  // every widget, synchronously (the GL window paints on its own)
+    while (!swapped && timer.elapsed() < 2000) QApplication::processEvents(QEventLoop::AllEvents, 1);
+    Finish(*window);
+    millis.push_back(static_cast<double>(timer.nsecsElapsed()) * 1e-6);
+    state.SetIterationTime(millis.back() * 1e-3);
+    intentscope::bench::ProcessEventsFor(5);
+  }
+  Report(state, millis);
+}
+BENCHMARK(BM_SeekRepaintingEverything)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(60);
 
 void BM_SwitchTrial(benchmark::State& state) {
   auto window = OpenDemoWindow();
@@ -48,15 +96,23 @@ void BM_SwitchTrial(benchmark::State& state) {
     return;
   }
   const auto& blocks = window->session()->study()->participants.front().blocks;
-  std::size_t i = 0;
+  std::size_t i = 1;
+  std::vector<double> millis;
   for (auto _ : state) {
     const auto& block = blocks[i % blocks.size()];
+    QElapsedTimer timer;
+    timer.start();
     window->selectTrial(QString::fromStdString(block.trials[(i / blocks.size()) % block.trials.size()].info.id));
+    intentscope::bench::WaitForAnalysis(*window);
     window->repaint();
+    Finish(*window);
+    millis.push_back(static_cast<double>(timer.nsecsElapsed()) * 1e-6);
+    state.SetIterationTime(millis.back() * 1e-3);
     ++i;
   }
+  Report(state, millis);
 }
-BENCHMARK(BM_SwitchTrial)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_SwitchTrial)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(20);
 
 }  // namespace
 

@@ -11,11 +11,13 @@
 
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QStandardPaths>
 #include <QWindow>
 #include <benchmark/benchmark.h>
 
 #include "engine/sim/demo_study.h"
 #include "widgets/mainwindow/main_window.h"
+#include "widgets/replay/replay_session.h"
 #include "widgets/sceneview/scene_view.h"
 
 namespace intentscope::bench {
@@ -43,15 +45,40 @@ inline void ShowAndWait(QWidget& window) {
   ProcessEventsFor(50);
 }
 
-/// A shown 1600×1000 window with the demo study open (no settings touched).
-inline std::unique_ptr<widgets::MainWindow> OpenDemoWindow() {
+/// Processes events until the current trial's features (and scores) are
+/// shown, at most `ms`; false on time-out.
+inline bool WaitForAnalysis(const widgets::MainWindow& window, int ms = 30000) {
+  QElapsedTimer timer;
+  timer.start();
+  while (window.session()->isAnalysisPending()) {
+    if (timer.elapsed() > ms) return false;
+    QApplication::processEvents(QEventLoop::AllEvents, 5);
+  }
+  return true;
+}
+
+/// Options of every benchmark window: no settings touched, no dialogs, and
+/// no background training — the demo model is the one `intentscope` caches
+/// (run it once on the demo study to train it, docs/PERFORMANCE.md).
+inline widgets::MainWindow::Options BenchOptions() {
   widgets::MainWindow::Options options;
   options.restoreSession = false;
   options.errorDialogs = false;
-  auto window = std::make_unique<widgets::MainWindow>(options);
+  options.trainDemoModel = false;
+  options.modelDirectory = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) +
+                           QStringLiteral("/Intentscope/intentscope/models");
+  return options;
+}
+
+/// A shown 1600×1000 window with the demo study open on its first trial,
+/// features computed.
+inline std::unique_ptr<widgets::MainWindow> OpenDemoWindow() {
+  auto window = std::make_unique<widgets::MainWindow>(BenchOptions());
   window->resize(1600, 1000);
   ShowAndWait(*window);
-  if (!window->openStudyNow(DemoStudyDir())) return nullptr;
+  if (!window->openStudyNow(DemoStudyDir()) || !WaitForAnalysis(*window)) return nullptr;
+  if (window->session()->model() == nullptr)
+    std::fprintf(stderr, "note: no cached demo model; the log-likelihood plot is empty\n");
   ProcessEventsFor(100);
   return window;
 }

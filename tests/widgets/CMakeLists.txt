@@ -16,15 +16,16 @@ function(intentscope_add_gui_test name)
 endfunction()
 
 # The closed-form test study every widget test replays (test_study.h).
-add_library(intentscope_widgets_test_study STATIC test_study.cpp)
-target_link_libraries(intentscope_widgets_test_study PUBLIC intentscope::engine intentscope_test_support)
+add_library(intentscope_widgets_test_study STATIC test_study.cpp simulated_study.cpp)
+target_link_libraries(intentscope_widgets_test_study PUBLIC intentscope::engine intentscope_test_support GTest::gtest)
 target_compile_definitions(intentscope_widgets_test_study PRIVATE
   INTENTSCOPE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" INTENTSCOPE_SHARED_DIR="${INTENTSCOPE_SHARED_DIR}")
 intentscope_set_warnings(intentscope_widgets_test_study)
 
 intentscope_add_gui_test(widgets_test
   main_window_test.cpp study_tree_model_test.cpp playback_clock_test.cpp mesh_test.cpp
-  command_line_test.cpp)
+  command_line_test.cpp trial_features_test.cpp intention_timeline_test.cpp hand_selection_test.cpp
+  scene_view_test.cpp)
 target_link_libraries(widgets_test PRIVATE intentscope_widgets_test_study)
 # The command-line test runs the real program.
 add_dependencies(widgets_test intentscope)

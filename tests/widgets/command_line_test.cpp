@@ -9,6 +9,7 @@
 #include "tests/support/gui_test.h"
 #include "tests/support/run_command.h"
 #include "tests/widgets/gui_test_support.h"
+#include "tests/widgets/simulated_study.h"
 #include "tests/widgets/test_study.h"
 
 namespace intentscope::widgets {
@@ -69,6 +70,27 @@ TEST_F(CommandLineTest, AMissingGripperMeshFailsNamingTheFile) {
       Run("--open " + dir_->string() + " --gripper-mesh /nonexistent/hand.dae --screenshot /tmp/intentscope-never-written.png");
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_NE(result.output.find("/nonexistent/hand.dae"), std::string::npos) << result.output;
+}
+
+TEST_F(CommandLineTest, ScoresWithTheModelGivenAndRefusesABadOne) {
+  INTENTSCOPE_REQUIRE_GL();
+  const testing::SimulatedStudy& sim = testing::TinySimulatedStudy();
+  const fs::path png = fs::temp_directory_path() / ("intentscope-cli-model-" + std::to_string(::getpid()) + ".png");
+  testing::CommandResult result = Run("--open " + sim.directory.string() + " --model " + sim.modelFile.string() +
+                                      " --hand left --time 1.0 --screenshot " + png.string());
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_TRUE(fs::exists(png));
+  fs::remove(png);
+
+  result = Run("--open " + dir_->string() + " --model /nonexistent/model.json --screenshot " + png.string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("/nonexistent/model.json"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(png));
+
+  result = Run("--open " + dir_->string() + " --hand both --screenshot " + png.string());
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("--hand"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(png));
 }
 
 }  // namespace

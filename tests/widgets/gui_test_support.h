@@ -11,7 +11,10 @@
 #include <QImage>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTest>
 #include <gtest/gtest.h>
+
+#include "widgets/replay/replay_session.h"
 
 namespace intentscope::testing {
 
@@ -30,6 +33,12 @@ inline double GreyVariance(const QImage& image, const QRect& region) {
   if (n == 0) return 0.0;
   const double mean = sum / static_cast<double>(n);
   return sum2 / static_cast<double>(n) - mean * mean;
+}
+
+/// Processes events until the session's current trial has its features (and
+/// scores, with a model) or failed, at most `ms`; false on time-out.
+inline bool WaitForAnalysis(const widgets::ReplaySession& session, int ms = 30000) {
+  return QTest::qWaitFor([&] { return !session.isAnalysisPending(); }, ms);
 }
 
 /// Installs a temporary settings directory for the whole test binary.

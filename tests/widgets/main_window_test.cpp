@@ -22,11 +22,15 @@
 #include "tests/support/shared_data.h"
 #include "tests/widgets/gui_test_support.h"
 #include "tests/widgets/test_study.h"
+#include "widgets/intent/model_files.h"
+#include "widgets/intent/model_trainer.h"
+#include "widgets/mainwindow/model_controller.h"
 #include "widgets/playback/playback_bar.h"
 #include "widgets/playback/playback_clock.h"
 #include "widgets/replay/replay_session.h"
 #include "widgets/sceneview/scene_view.h"
 #include "widgets/study/study_browser.h"
+#include "widgets/timeline/likelihood_model.h"
 #include "widgets/timeline/segment_model.h"
 #include "widgets/timeline/timeline_panel.h"
 
@@ -58,6 +62,7 @@ class MainWindowTest : public ::testing::Test {
     window->show();
     EXPECT_TRUE(QTest::qWaitForWindowExposed(window.get()));
     EXPECT_TRUE(window->openStudyNow(studyDir())) << window->lastError().toStdString();
+    EXPECT_TRUE(testing::WaitForAnalysis(*window->session()));
     window->activateWindow();
     (void)QTest::qWaitForWindowActive(window.get(), 2000);
     window->setFocus();
@@ -83,7 +88,7 @@ TEST_F(MainWindowTest, HasMenusDocksA3dViewTimelinesAndAPlaybackBar) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   QStringList menus;
   for (QAction* a : window.menuBar()->actions()) menus << a->text().remove('&');
-  EXPECT_EQ(menus, QStringList({"File", "View", "Playback", "Help"}));
+  EXPECT_EQ(menus, QStringList({"File", "View", "Model", "Playback", "Help"}));
   EXPECT_TRUE(window.sceneView()->isVisible());
   EXPECT_TRUE(window.timelines()->isVisible());
   EXPECT_TRUE(window.studyBrowser()->isVisible());
@@ -315,12 +320,14 @@ TEST_F(MainWindowTest, RestoresTheLastStudyTrialAndLayoutFromSettings) {
 namespace intentscope::widgets {
 namespace {
 
-TEST(MainWindowDemoTest, OpensTheSimulatedDemoStudyOnFirstLaunch) {
+TEST(MainWindowDemoTest, OpensTheSimulatedDemoStudyOnFirstLaunchAndTrainsItsModelOnce) {
   QSettings().clear();  // first launch: no last study, no recent studies
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("intentscope-demo-" + std::to_string(::getpid()));
+  const std::string tag = std::to_string(::getpid());
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("intentscope-demo-" + tag);
+  const std::filesystem::path models = std::filesystem::temp_directory_path() / ("intentscope-demo-models-" + tag);
   MainWindow::Options options;
   options.restoreSession = true;
+  options.modelDirectory = QString::fromStdString(models.string());
   // The real generator and demo-study cache, only smaller than the default for speed.
   options.demoStudy = [dir] {
     sim::SimulationOptions small;
@@ -329,6 +336,7 @@ TEST(MainWindowDemoTest, OpensTheSimulatedDemoStudyOnFirstLaunch) {
     small.trials_per_block = 2;
     return sim::EnsureDemoStudy(dir, small);
   };
+  const QString cached = demoModelFile(options.modelDirectory);
   {
     MainWindow window(options);
     QSignalSpy opened(&window, &MainWindow::studyOpened);
@@ -338,14 +346,33 @@ TEST(MainWindowDemoTest, OpensTheSimulatedDemoStudyOnFirstLaunch) {
     EXPECT_EQ(window.session()->study()->TrialCount(), 8u);  // 4 blocks × 2
     ASSERT_NE(window.session()->trial(), nullptr);
     EXPECT_FALSE(window.session()->labels().empty());
-    // A simulated trial has a real TPA run and AOI values to show.
-    EXPECT_FALSE(window.session()->motion().empty());
-    EXPECT_FALSE(window.session()->aoi().empty());
+    // A simulated trial has real AOI and TPA values to show.
+    ASSERT_TRUE(testing::WaitForAnalysis(*window.session()));
+    ASSERT_NE(window.session()->features(), nullptr);
     EXPECT_FALSE(window.timelines()->plot(TimelinePanel::kAoi)->lineSeries().isEmpty());
+    // No model chosen: the demo study's model is trained in the background and cached.
+    EXPECT_TRUE(window.session()->likelihoods()->status().contains("training"))
+        << window.session()->likelihoods()->status().toStdString();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return window.session()->model() != nullptr; }, 60000))
+        << window.lastError().toStdString();
+    EXPECT_EQ(window.session()->modelSource(), cached);
+    EXPECT_TRUE(QFileInfo::exists(cached));
+    EXPECT_TRUE(window.models()->chosenFile().isEmpty());  // automatic, not the researcher's choice
+    window.close();
+  }
+  {
+    // The next launch reuses the cached model without training.
+    MainWindow window(options);
+    QSignalSpy opened(&window, &MainWindow::studyOpened);
+    window.show();
+    ASSERT_TRUE(opened.wait(60000)) << window.lastError().toStdString();
+    EXPECT_NE(window.session()->model(), nullptr);
+    EXPECT_FALSE(window.models()->trainer()->isBusy());
     window.close();
   }
   QSettings().clear();
   std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(models);
 }
 
 }  // namespace

@@ -11,6 +11,8 @@ constexpr auto kLastTrial = "study/lastTrial";
 constexpr auto kRecentStudies = "study/recent";
 constexpr auto kPlaybackSpeed = "playback/speed";
 constexpr auto kGripperMesh = "scene/gripperMesh";
+constexpr auto kModelFile = "model/file";
+constexpr auto kTimelineHand = "timelines/hand";
 }  // namespace
 
 AppSettings AppSettings::load() {
@@ -23,6 +25,8 @@ AppSettings AppSettings::load() {
   s.recentStudies = settings.value(kRecentStudies).toStringList().mid(0, kMaxRecentStudies);
   s.playbackSpeed = settings.value(kPlaybackSpeed, 1.0).toDouble();
   s.gripperMesh = settings.value(kGripperMesh).toString();
+  s.modelFile = settings.value(kModelFile).toString();
+  s.timelineHand = settings.value(kTimelineHand, s.timelineHand).toString();
   return s;
 }
 
@@ -35,6 +39,8 @@ void AppSettings::save() const {
   settings.setValue(kRecentStudies, recentStudies);
   settings.setValue(kPlaybackSpeed, playbackSpeed);
   settings.setValue(kGripperMesh, gripperMesh);
+  settings.setValue(kModelFile, modelFile);
+  settings.setValue(kTimelineHand, timelineHand);
 }
 
 void AppSettings::addRecentStudy(const QString& dir) {

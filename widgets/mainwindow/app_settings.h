@@ -20,6 +20,8 @@ struct AppSettings {
   QStringList recentStudies;  ///< most recent first, at most kMaxRecentStudies
   double playbackSpeed = 1.0;
   QString gripperMesh;      ///< user-chosen gripper mesh file; empty = built-in
+  QString modelFile;        ///< the intention model the researcher chose; empty = none (demo: automatic)
+  QString timelineHand = QStringLiteral("acting");  ///< HandSelection: acting, left, right
 
   static AppSettings load();
   void save() const;

@@ -1,35 +1,49 @@
 #include "widgets/mainwindow/main_window.h"
 
 #include <cstdio>
+#include <utility>
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QProgressDialog>
 #include <QStatusBar>
 #include <QVBoxLayout>
 
 #include "engine/common/version.h"
 #include "engine/sim/demo_study.h"
+#include "widgets/mainwindow/model_controller.h"
 #include "widgets/playback/playback_bar.h"
 #include "widgets/playback/playback_clock.h"
 #include "widgets/replay/feature_series.h"
 #include "widgets/replay/replay_session.h"
+#include "widgets/replay/trial_features.h"
 #include "widgets/sceneview/mesh.h"
 #include "widgets/sceneview/scene_view.h"
 #include "widgets/study/study_browser.h"
 #include "widgets/study/study_loader.h"
 #include "widgets/study/study_tree_model.h"
+#include "widgets/timeline/hand_selector.h"
 #include "widgets/timeline/timeline_panel.h"
 
 namespace intentscope::widgets {
 namespace {
 // The largest extent of a user-chosen gripper mesh: the gripper box of SPEC §1.
 constexpr float kGripperLength = 0.14f;
+
+QString demoStudyDirectory() {
+  try {
+    return QFileInfo(QString::fromStdString(sim::DemoStudyDir().string())).absoluteFilePath();
+  } catch (const std::exception&) {
+    return {};  // no usable home directory: nothing is the demo study
+  }
+}
 }  // namespace
 
 MainWindow::MainWindow(Options options, QWidget* parent)
@@ -61,22 +75,43 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   m_browserDock->setWidget(m_browser);
   addDockWidget(Qt::LeftDockWidgetArea, m_browserDock);
 
-  m_timelines = new TimelinePanel(m_session->segments(), m_session->likelihoods(), this);
+  auto* timelineBox = new QWidget(this);
+  auto* timelineLayout = new QVBoxLayout(timelineBox);
+  timelineLayout->setContentsMargins(0, 0, 0, 0);
+  timelineLayout->setSpacing(0);
+  m_handSelector = new HandSelector(timelineBox);
+  m_handSelector->setObjectName("handSelector");
+  m_timelines = new TimelinePanel(m_session->segments(), m_session->likelihoods(), timelineBox);
   m_timelines->setObjectName("timelines");
+  timelineLayout->addWidget(m_handSelector);
+  timelineLayout->addWidget(m_timelines, 1);
   m_timelineDock = new QDockWidget(tr("Timelines"), this);
   m_timelineDock->setObjectName("timelineDock");
-  m_timelineDock->setWidget(m_timelines);
+  m_timelineDock->setWidget(timelineBox);
   addDockWidget(Qt::RightDockWidgetArea, m_timelineDock);
 
   connect(m_sceneView, &SceneView::glFailed, this,
           [this](const QString& message) { reportError(tr("3D view unavailable"), message); });
   connect(m_browser, &StudyBrowser::trialSelected, this,
           [this](const QString& id) { m_session->selectTrial(id); });
+  ModelController::Options modelOptions;
+  modelOptions.directory = m_options.modelDirectory;
+  modelOptions.trainDemoModel = m_options.trainDemoModel;
+  modelOptions.progressDialogs = m_options.errorDialogs;
+  m_models = new ModelController(m_session, this, modelOptions);
+  connect(m_models, &ModelController::errorOccurred, this, &MainWindow::reportError);
+  connect(m_models, &ModelController::statusMessage, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+
   connect(m_session, &ReplaySession::trialChanged, this, &MainWindow::showTrial);
+  connect(m_session, &ReplaySession::analysisChanged, this, [this] { showFeatures(false); });
+  connect(m_session, &ReplaySession::shownHandChanged, this, [this] { showFeatures(true); });
+  connect(m_handSelector, &HandSelector::selectionChanged, this, &MainWindow::setHandSelection);
   connect(m_session->clock(), &PlaybackClock::timeChanged, this, &MainWindow::showTime);
   connect(m_timelines, &TimelinePanel::seekRequested, m_session->clock(), &PlaybackClock::seek);
   connect(m_loader, &StudyLoader::loaded, this, &MainWindow::adoptStudy);
   connect(m_loader, &StudyLoader::failed, this, [this](const QString&, const QString& message) {
+    m_openingDemo = false;
     reportError(tr("Cannot open study"), message);
   });
 
@@ -93,6 +128,8 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     restoreState(m_settings.windowState);
     m_session->clock()->setSpeed(m_settings.playbackSpeed);
     if (!m_settings.gripperMesh.isEmpty()) loadGripperMesh(m_settings.gripperMesh);
+    setHandSelection(parseHandSelection(m_settings.timelineHand).value_or(HandSelection::kActing));
+    if (!m_settings.modelFile.isEmpty()) loadModel(m_settings.modelFile);
     if (m_options.reopenLastStudy && !m_settings.lastStudy.isEmpty()) {
       m_trialToRestore = m_settings.lastTrial;
       openStudy(m_settings.lastStudy);
@@ -145,10 +182,11 @@ void MainWindow::createMenus() {
                                   : SceneView::CameraMode::kOrbit);
   });
   addAction(eye);
-  view->addAction(tr("&Reset Camera"), this, [this] {
-    m_sceneView->camera().reset();
-    m_sceneView->update();
-  });
+  view->addAction(tr("&Reset Camera"), m_sceneView, &SceneView::resetCamera);
+
+  QMenu* model = menuBar()->addMenu(tr("&Model"));
+  model->setObjectName("modelMenu");
+  m_models->populateMenu(model);
 
   QMenu* playback = menuBar()->addMenu(tr("&Playback"));
   playback->setObjectName("playbackMenu");
@@ -214,6 +252,7 @@ void MainWindow::chooseGripperMesh() {
 }
 
 void MainWindow::openStudy(const QString& dir) {
+  m_openingDemo = false;
   openPrepared([dir] { return std::filesystem::path(dir.toStdString()); }, dir);
 }
 
@@ -221,6 +260,7 @@ void MainWindow::openDemoStudy() {
   std::function<std::filesystem::path()> prepare = m_options.demoStudy;
   if (!prepare) prepare = [] { return sim::EnsureDemoStudy(); };
   openPrepared(std::move(prepare), tr("the demo study"));
+  m_openingDemo = true;
 }
 
 void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, const QString& what) {
@@ -236,6 +276,7 @@ void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, co
 }
 
 bool MainWindow::openStudyNow(const QString& dir) {
+  m_openingDemo = false;
   try {
     adoptStudy(dir, StudyLoader::loadNow(dir));
     return true;
@@ -253,6 +294,11 @@ void MainWindow::adoptStudy(const QString& dir, std::shared_ptr<study::LoadedStu
   m_settings.lastStudy = absolute;
   m_settings.addRecentStudy(absolute);
   setWindowTitle(tr("%1 — Intentscope").arg(QString::fromStdString(m_session->study()->name)));
+  // The demo study opened from its menu entry, or reopened from its directory
+  // (sim::EnsureDemoStudy marks it with .intentscope-demo, demo_study.h).
+  const bool isDemo = std::exchange(m_openingDemo, false) || absolute == demoStudyDirectory() ||
+                      QFileInfo::exists(QDir(absolute).filePath(QStringLiteral(".intentscope-demo")));
+  m_models->studyOpened(isDemo);  // before the first trial, so it is scored at once
   statusBar()->showMessage(tr("Opened %1 (%2 trials)").arg(absolute).arg(m_session->study()->TrialCount()));
   // Restore the last trial once, else start on the first one.
   QString trial = m_trialToRestore;
@@ -289,8 +335,24 @@ bool MainWindow::loadGripperMesh(const QString& file) {
   }
 }
 
+bool MainWindow::loadModel(const QString& file) { return m_models->loadModel(file); }
+
+void MainWindow::setHandSelection(HandSelection selection) {
+  m_handSelector->setSelection(selection);
+  m_session->setHandSelection(selection);
+  m_settings.timelineHand = toString(selection);
+}
+
 bool MainWindow::saveScreenshot(const QString& file) {
-  const QPixmap pixmap = grab();
+  QPixmap pixmap = grab();
+  // grab() renders widgets only; the 3D view is a native GL window: paste its frame.
+  if (!pixmap.isNull() && m_sceneView->isVisible()) {
+    const QImage scene = m_sceneView->grabFramebuffer();
+    if (!scene.isNull()) {
+      QPainter painter(&pixmap);
+      painter.drawImage(m_sceneView->mapTo(this, QPoint(0, 0)), scene);
+    }
+  }
   if (pixmap.isNull() || !pixmap.save(file, "PNG")) {
     reportError(tr("Cannot save screenshot"), tr("Cannot write the image %1").arg(file));
     return false;
@@ -301,26 +363,52 @@ bool MainWindow::saveScreenshot(const QString& file) {
 void MainWindow::showTrial(const study::Trial* trial) {
   m_sceneView->setTrial(trial);
   m_timelines->setTrial(trial);
-  if (trial != nullptr) {
-    const scene::Scene& scene = m_session->study()->scene;
-    m_timelines->setFeatureSeries(TimelinePanel::kTpa, tpaSeries(m_session->motion(), *trial, scene),
-                                  m_session->motionError());
-    m_timelines->setFeatureSeries(TimelinePanel::kGs, gsSeries(*trial, m_session->actingHand()));
-    m_timelines->setFeatureSeries(TimelinePanel::kAoi, aoiSeries(m_session->aoi(), *trial, scene),
-                                  m_session->aoiError());
-  } else {
-    for (auto plot : {TimelinePanel::kAoi, TimelinePanel::kTpa, TimelinePanel::kGs})
-      m_timelines->setFeatureSeries(plot, {});
-  }
+  showFeatures(false);
   if (trial != nullptr) m_settings.lastTrial = QString::fromStdString(trial->info.id);
   showTime(m_session->clock()->time());
 }
 
+void MainWindow::showFeatures(bool handPlotsOnly) {
+  const study::Trial* trial = m_session->trial();
+  const TrialFeatures* features = m_session->features();
+  const Hand hand = m_session->shownHand();
+  m_handSelector->setShownHand(hand);
+  m_timelines->setShownHand(hand);
+  if (trial != nullptr && features != nullptr) {
+    const scene::Scene& scene = m_session->study()->scene;
+    if (!handPlotsOnly) m_timelines->setFeatureSeries(TimelinePanel::kAoi, aoiSeries(*features, *trial, scene));
+    m_timelines->setFeatureSeries(TimelinePanel::kTpa, tpaSeries(*features, hand, *trial, scene));
+    m_timelines->setFeatureSeries(TimelinePanel::kGs, gsSeries(*features, hand, *trial));
+  } else if (!handPlotsOnly) {
+    QString why;
+    if (m_session->isAnalysisPending())
+      why = tr("computing features of %1…").arg(QString::fromStdString(trial->info.id));
+    else if (trial != nullptr) why = m_session->analysisError();
+    for (auto plot : {TimelinePanel::kAoi, TimelinePanel::kTpa, TimelinePanel::kGs})
+      m_timelines->setFeatureSeries(plot, {}, why);
+    if (m_session->isAnalysisPending()) statusBar()->showMessage(why);
+  }
+  if (!m_session->isAnalysisPending() && statusBar()->currentMessage().startsWith(tr("computing features")))
+    statusBar()->clearMessage();
+  showOverlays();
+}
+
 void MainWindow::showTime(double seconds) {
   m_sceneView->setTime(seconds);
-  m_sceneView->setMotionOverlay(m_session->motion().overlayAt(m_sceneView->frame()));
-  m_sceneView->setAoiHighlight(m_session->aoi().winnerAt(m_sceneView->frame()));
+  showOverlays();
   m_timelines->setCursorTime(seconds);
+}
+
+void MainWindow::showOverlays() {
+  const TrialFeatures* features = m_session->features();
+  if (features == nullptr) {
+    m_sceneView->setMotionOverlay({});
+    m_sceneView->setAoiHighlight(std::nullopt);
+    return;
+  }
+  const std::size_t frame = m_sceneView->frame();
+  m_sceneView->setMotionOverlay(features->overlayAt(m_session->shownHand(), frame));
+  m_sceneView->setAoiHighlight(features->aoiWinnerAt(frame));
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {
@@ -341,6 +429,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     m_settings.windowGeometry = saveGeometry();
     m_settings.windowState = saveState();
     m_settings.playbackSpeed = m_session->clock()->speed();
+    m_settings.modelFile = m_models->chosenFile();
     m_settings.save();
   }
   QMainWindow::closeEvent(event);

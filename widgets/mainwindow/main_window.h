@@ -7,6 +7,7 @@
 #include <QMainWindow>
 
 #include "widgets/mainwindow/app_settings.h"
+#include "widgets/replay/hand_selection.h"
 
 class QDockWidget;
 class QMenu;
@@ -18,6 +19,8 @@ struct Trial;
 
 namespace intentscope::widgets {
 
+class HandSelector;
+class ModelController;
 class PlaybackBar;
 class ReplaySession;
 class SceneView;
@@ -46,6 +49,12 @@ class MainWindow : public QMainWindow {
     /// Produces the demo study's directory (runs off the GUI thread); empty
     /// means sim::EnsureDemoStudy(), the full simulated study.
     std::function<std::filesystem::path()> demoStudy;
+    /// Where trained intention models are saved and the demo study's model
+    /// is cached; empty = the app's data location (docs/GUI.md).
+    QString modelDirectory;
+    /// Train the demo study's model in the background when it is not cached
+    /// (off for --screenshot runs, which never wait for a training).
+    bool trainDemoModel = true;
   };
 
   MainWindow() : MainWindow(Options{}) {}
@@ -70,6 +79,12 @@ class MainWindow : public QMainWindow {
   bool loadGripperMesh(const QString& file);
   /// Renders the whole window into a PNG; reports and returns false on error.
   bool saveScreenshot(const QString& file);
+  /// Loads an intention model file (`intentscope-cli train` output) for the
+  /// likelihood timeline; reports (file and field named) and keeps the
+  /// previous model on error.
+  bool loadModel(const QString& file);
+  /// Left, right or acting hand for the timelines and the motion overlay.
+  void setHandSelection(HandSelection selection);
 
   ReplaySession* session() const { return m_session; }
   SceneView* sceneView() const { return m_sceneView; }
@@ -77,6 +92,8 @@ class MainWindow : public QMainWindow {
   PlaybackBar* playbackBar() const { return m_playbackBar; }
   StudyBrowser* studyBrowser() const { return m_browser; }
   StudyLoader* loader() const { return m_loader; }
+  ModelController* models() const { return m_models; }
+  HandSelector* handSelector() const { return m_handSelector; }
   QString lastError() const { return m_lastError; }
 
  signals:
@@ -95,7 +112,10 @@ class MainWindow : public QMainWindow {
   void chooseGripperMesh();
   void adoptStudy(const QString& dir, std::shared_ptr<study::LoadedStudy> loaded);
   void showTrial(const study::Trial* trial);
+  /// Feature curves of the shown hand (all plots, or only the hand's).
+  void showFeatures(bool handPlotsOnly);
   void showTime(double seconds);
+  void showOverlays();
   void reportError(const QString& title, const QString& message);
 
   Options m_options;
@@ -111,7 +131,10 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_browserDock = nullptr;
   QDockWidget* m_timelineDock = nullptr;
   QMenu* m_recentMenu = nullptr;
+  ModelController* m_models = nullptr;
+  HandSelector* m_handSelector = nullptr;
   QString m_trialToRestore;
+  bool m_openingDemo = false;  ///< the pending load is the demo study
 };
 
 }  // namespace intentscope::widgets

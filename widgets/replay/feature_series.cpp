@@ -1,6 +1,18 @@
 #include "widgets/replay/feature_series.h"
 
 namespace intentscope::widgets {
+namespace {
+
+QList<QPointF> column(const TrialFeatures& features, Hand hand, int col, const study::Trial& trial) {
+  const Eigen::MatrixXd& rows = features.rows(hand);
+  QList<QPointF> points;
+  points.reserve(static_cast<qsizetype>(rows.rows()));
+  for (Eigen::Index f = 0; f < rows.rows() && static_cast<std::size_t>(f) < trial.time.size(); ++f)
+    points.append(QPointF(trial.time[static_cast<std::size_t>(f)], rows(f, col)));
+  return points;
+}
+
+}  // namespace
 
 TimelineSeries styledSeries(const scene::Scene& scene, const std::string& id) {
   TimelineSeries series;
@@ -16,40 +28,38 @@ TimelineSeries styledSeries(const scene::Scene& scene, const std::string& id) {
   return series;
 }
 
-QList<TimelineSeries> tpaSeries(const TrialMotion& motion, const study::Trial& trial,
+QList<TimelineSeries> aoiSeries(const TrialFeatures& features, const study::Trial& trial,
                                 const scene::Scene& scene) {
   QList<TimelineSeries> result;
-  if (motion.empty()) return result;
-  for (std::size_t k = 0; k < motion.targetIds().size(); ++k) {
-    TimelineSeries series = styledSeries(scene, motion.targetIds()[k]);
-    series.points.reserve(static_cast<qsizetype>(trial.FrameCount()));
-    for (std::size_t f = 0; f < trial.FrameCount(); ++f)
-      series.points.append(QPointF(trial.time[f], motion.tpa(k, f)));
+  const features::FeatureColumns& columns = features.columns();
+  for (int k = 0; k < columns.aoi_count(); ++k) {
+    TimelineSeries series = styledSeries(scene, columns.aoi_ids()[static_cast<std::size_t>(k)]);
+    series.points = column(features, Hand::kLeft, columns.aoi_begin() + k, trial);
     result.append(series);
   }
   return result;
 }
 
-QList<TimelineSeries> aoiSeries(const TrialAoi& aoi, const study::Trial& trial,
+QList<TimelineSeries> tpaSeries(const TrialFeatures& features, Hand hand, const study::Trial& trial,
                                 const scene::Scene& scene) {
   QList<TimelineSeries> result;
-  if (aoi.empty()) return result;
-  for (std::size_t k = 0; k < aoi.aoiIds().size(); ++k) {
-    TimelineSeries series = styledSeries(scene, aoi.aoiIds()[k]);
-    series.points.reserve(static_cast<qsizetype>(trial.FrameCount()));
-    for (std::size_t f = 0; f < trial.FrameCount(); ++f)
-      series.points.append(QPointF(trial.time[f], aoi.probability(k, f)));
+  const features::FeatureColumns& columns = features.columns();
+  const auto own = scene.HandIndex(hand);
+  for (int k = 0; k < columns.tpa_count(); ++k) {
+    const std::string& id = columns.tpa_ids()[static_cast<std::size_t>(k)];
+    if (own && scene.object(*own).id == id) continue;
+    TimelineSeries series = styledSeries(scene, id);
+    series.points = column(features, hand, columns.tpa_begin() + k, trial);
     result.append(series);
   }
   return result;
 }
 
-QList<TimelineSeries> gsSeries(const study::Trial& trial, Hand hand) {
+QList<TimelineSeries> gsSeries(const TrialFeatures& features, Hand hand, const study::Trial& trial) {
   TimelineSeries series;
   series.name = QStringLiteral("GS %1").arg(QString::fromUtf8(ToString(hand).data()));
   series.color = QColor(40, 40, 40);
-  for (std::size_t f = 0; f < trial.FrameCount(); ++f)
-    series.points.append(QPointF(trial.time[f], trial.hand(hand, f).trigger ? 1.0 : 0.0));
+  series.points = column(features, hand, features::FeatureColumns::kGsColumn, trial);
   return {series};
 }
 

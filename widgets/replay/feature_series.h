@@ -3,23 +3,23 @@
 #include <QList>
 
 #include "engine/study/study.h"
-#include "widgets/replay/trial_aoi.h"
-#include "widgets/replay/trial_motion.h"
+#include "widgets/replay/trial_features.h"
 #include "widgets/timeline/timeline_plot.h"
 
 namespace intentscope::widgets {
 
-/// Timeline curves of one trial's features, coloured like the scene objects
-/// (pickables solid, placeables dashed, grippers grey). Conversions only.
+/// Timeline curves of one trial's feature rows (TrialFeatures), coloured like
+/// the scene objects (pickables solid, placeables dashed, grippers dotted).
+/// Conversions only: every point is a cell of the engine's feature table.
 
-/// TPA(o) per target of `motion` over `trial`'s frames.
-QList<TimelineSeries> tpaSeries(const TrialMotion& motion, const study::Trial& trial,
+/// P(AOI = o) for every AOI column (the same for both hands).
+QList<TimelineSeries> aoiSeries(const TrialFeatures& features, const study::Trial& trial,
                                 const scene::Scene& scene);
-/// P(AOI = o) per AOI of `aoi` over `trial`'s frames.
-QList<TimelineSeries> aoiSeries(const TrialAoi& aoi, const study::Trial& trial,
+/// TPA(o) of `hand` for every target (its own gripper, never a target, left out).
+QList<TimelineSeries> tpaSeries(const TrialFeatures& features, Hand hand, const study::Trial& trial,
                                 const scene::Scene& scene);
-/// GS of `hand`: its grasp trigger, 0/1 (the "gs" feature column).
-QList<TimelineSeries> gsSeries(const study::Trial& trial, Hand hand);
+/// GS of `hand`: the "gs" column, 0/1.
+QList<TimelineSeries> gsSeries(const TrialFeatures& features, Hand hand, const study::Trial& trial);
 /// Display style of scene object `id` in the timelines.
 TimelineSeries styledSeries(const scene::Scene& scene, const std::string& id);
 

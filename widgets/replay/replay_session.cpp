@@ -1,6 +1,8 @@
 #include "widgets/replay/replay_session.h"
 
 #include "widgets/playback/playback_clock.h"
+#include "widgets/replay/trial_features.h"
+#include "widgets/replay/trial_scores.h"
 #include "widgets/timeline/likelihood_model.h"
 #include "widgets/timeline/segment_model.h"
 
@@ -10,21 +12,36 @@ ReplaySession::ReplaySession(QObject* parent)
     : QObject(parent),
       m_clock(new PlaybackClock(this)),
       m_segments(new SegmentModel(this)),
-      m_likelihoods(new LikelihoodModel(this)) {}
+      m_likelihoods(new LikelihoodModel(this)),
+      m_cache(new TrialAnalysisCache(this)) {
+  connect(m_cache, &TrialAnalysisCache::ready, this, &ReplaySession::adoptAnalysis);
+  connect(m_cache, &TrialAnalysisCache::failed, this, [this](const study::Trial* trial, const QString& message) {
+    if (trial != m_trial) return;
+    m_state = AnalysisState::kFailed;
+    m_analysisError = message;
+    refreshLikelihoods();
+    emit analysisChanged();
+  });
+  // Connected before any view, so the views see the hand of the new time.
+  connect(m_clock, &PlaybackClock::timeChanged, this, &ReplaySession::updateShownHand);
+  refreshLikelihoods();
+}
 
 ReplaySession::~ReplaySession() = default;
 
 void ReplaySession::setStudy(const QString& dir, std::shared_ptr<study::LoadedStudy> loaded) {
   m_trial = nullptr;
-  m_motion = {};
-  m_motionError.clear();
+  m_state = AnalysisState::kNone;
+  m_analysis = {};
+  m_analysisError.clear();
   m_clock->setTrial(nullptr);
   m_segments->clear();
-  m_likelihoods->clear();
   m_directory = dir;
   m_labels = std::move(loaded->labels);
-  // The study is shared with the views (which keep it alive); it stays immutable.
+  // The study is shared with the views and workers (which keep it alive); it stays immutable.
   m_study = std::shared_ptr<const study::Study>(loaded, &loaded->study);
+  m_cache->setStudy(m_study);
+  refreshLikelihoods();
   emit studyChanged();
   emit trialChanged(nullptr);
 }
@@ -35,29 +52,81 @@ bool ReplaySession::selectTrial(const QString& id) {
   if (trial == nullptr) return false;
   if (trial == m_trial) return true;
   m_trial = trial;
-  m_motionError.clear();
-  try {
-    m_motion = TrialMotion::compute(m_study->scene, *trial, actingHand());
-  } catch (const std::exception& e) {
-    m_motion = {};
-    m_motionError = tr("TPA features unavailable for %1: %2").arg(id, QString::fromUtf8(e.what()));
-  }
-  m_aoiError.clear();
-  try {
-    m_aoi = TrialAoi::compute(m_study->scene, *trial);
-  } catch (const std::exception& e) {
-    m_aoi = {};
-    m_aoiError = tr("AOI features unavailable for %1: %2").arg(id, QString::fromUtf8(e.what()));
-  }
   m_segments->setTrial(m_labels, id);
-  m_likelihoods->clear();  // scores come with a trained model (engine/intent)
   m_clock->setTrial(trial);
+  m_shownHand = widgets::shownHand(m_handSelection, m_trial, *m_segments, m_clock->time());
+  requestAnalysis();
   emit trialChanged(trial);
   return true;
 }
 
-Hand ReplaySession::actingHand() const {
-  return m_trial != nullptr ? study::PickingHand(m_trial->info.block) : Hand::kRight;
+void ReplaySession::requestAnalysis() {
+  m_analysisError.clear();
+  if (std::optional<TrialAnalysis> cached = m_cache->request(m_trial)) {
+    adoptAnalysis(m_trial, *cached);
+    return;
+  }
+  // Features cached for another model stay on screen while only the scores are computed.
+  m_analysis = {m_cache->cachedFeatures(m_trial), nullptr, {}};
+  m_state = m_trial != nullptr ? AnalysisState::kComputing : AnalysisState::kNone;
+  refreshLikelihoods();
+  emit analysisChanged();
+}
+
+void ReplaySession::adoptAnalysis(const study::Trial* trial, const TrialAnalysis& analysis) {
+  if (trial != m_trial) return;
+  m_analysis = analysis;
+  m_state = AnalysisState::kReady;
+  m_analysisError = analysis.scoreError;
+  refreshLikelihoods();
+  emit analysisChanged();
+}
+
+void ReplaySession::setHandSelection(HandSelection selection) {
+  m_handSelection = selection;
+  updateShownHand();
+}
+
+void ReplaySession::updateShownHand() {
+  const Hand hand = widgets::shownHand(m_handSelection, m_trial, *m_segments, m_clock->time());
+  if (hand == m_shownHand) return;
+  m_shownHand = hand;
+  refreshLikelihoods();
+  emit shownHandChanged(hand);
+}
+
+void ReplaySession::setModel(std::shared_ptr<const intent::IntentionModel> model, const QString& source) {
+  m_model = std::move(model);
+  m_modelSource = m_model ? source : QString();
+  m_cache->setModel(m_model);
+  emit modelChanged();
+  if (m_trial != nullptr) requestAnalysis();
+  else refreshLikelihoods();
+}
+
+void ReplaySession::setModelStatus(const QString& text) {
+  m_modelStatus = text;
+  refreshLikelihoods();
+}
+
+void ReplaySession::refreshLikelihoods() {
+  if (m_analysis.scores && m_trial != nullptr) {
+    const TrialScores::HandScores& hand = m_analysis.scores->hand(m_shownHand);
+    std::vector<std::vector<double>> curves(static_cast<std::size_t>(hand.scores.cols()));
+    for (Eigen::Index c = 0; c < hand.scores.cols(); ++c)
+      curves[static_cast<std::size_t>(c)].assign(hand.scores.col(c).begin(), hand.scores.col(c).end());
+    m_likelihoods->setThreshold(m_analysis.scores->threshold());
+    m_likelihoods->setScores(hand.candidates, m_trial->time, std::move(curves), hand.predicted);
+    return;
+  }
+  QString why;
+  if (m_trial == nullptr) why = tr("no trial selected");
+  else if (m_state == AnalysisState::kComputing && m_analysis.features) why = tr("scoring %1…").arg(QString::fromStdString(m_trial->info.id));
+  else if (m_state == AnalysisState::kComputing) why = tr("computing features of %1…").arg(QString::fromStdString(m_trial->info.id));
+  else if (!m_analysisError.isEmpty()) why = m_analysisError;
+  else if (!m_model) why = m_modelStatus.isEmpty() ? tr("no intention model: Model → Load Model… or Train on This Study") : m_modelStatus;
+  m_likelihoods->setThreshold(m_model ? m_model->threshold : 0.0);
+  m_likelihoods->clear(why);
 }
 
 }  // namespace intentscope::widgets

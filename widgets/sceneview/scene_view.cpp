@@ -5,13 +5,15 @@
 #include <numbers>
 
 #include <QColor>
+#include <QCoreApplication>
+#include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLShaderProgram>
-#include <QPainter>
-#include <QResizeEvent>
+#include <QOpenGLWindow>
 #include <QSurfaceFormat>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include "widgets/playback/trial_time.h"
@@ -26,7 +28,12 @@ constexpr int kGazeTargetSize = 128;       // texels across the eye's 4° field
 constexpr float kGazeFieldDegrees = 4.0f;
 constexpr float kMissDistance = 1.5f;      // drawn length of a gaze that hits nothing, m
 const QColor kBackground(41, 44, 52);
-const QColor kGazeColor(255, 214, 10);
+// Gaze colours are outside the scene's palette (tab10 objects, brown table,
+// grey grippers), so the ray and its footprint stay visible on every object.
+const QColor kGazeColor(255, 255, 255);
+const QColor kInvalidGazeColor(150, 150, 150);
+constexpr float kInvalidGazeLength = 0.5f;  // m, drawn along the held direction
+constexpr float kInvalidGazeDash = 0.015f;  // m, dash and gap
 const QColor kAoiColor(46, 204, 64);
 const QColor kTargetPathColor(214, 51, 198);
 const QColor kPredictedHandColor(0, 200, 255);
@@ -78,26 +85,38 @@ Mesh cubeEdges() {
 
 }  // namespace
 
-/// A transparent raster child of the GL view that draws its text labels.
-class SceneLabelOverlay : public QWidget {
+/// The native OpenGL window inside the view. A QOpenGLWidget would render
+/// into a texture that Qt composes with the whole main window on every frame
+/// (a full-window clear and blend, which on a software rasterizer costs more
+/// than the scene; docs/PERFORMANCE.md, GUI); a native child window presents
+/// only its own pixels. It forwards everything to the view.
+class SceneWindow : public QOpenGLWindow {
  public:
-  explicit SceneLabelOverlay(SceneView* view) : QWidget(view), m_view(view) {
-    setAttribute(Qt::WA_TransparentForMouseEvents);
-    setAttribute(Qt::WA_NoSystemBackground);
-    setAttribute(Qt::WA_TranslucentBackground);
-  }
+  explicit SceneWindow(SceneView* view) : m_view(view) {}
+  void detach() { m_view = nullptr; }
 
  protected:
-  void paintEvent(QPaintEvent*) override {
-    QPainter painter(this);
-    m_view->paintLabels(painter);
+  void initializeGL() override {
+    if (m_view != nullptr) m_view->initializeGl();
+  }
+  void paintGL() override {
+    if (m_view != nullptr) m_view->paintGl();
+  }
+  void mousePressEvent(QMouseEvent* event) override {
+    if (m_view != nullptr) m_view->pressed(event);
+  }
+  void mouseMoveEvent(QMouseEvent* event) override {
+    if (m_view != nullptr) m_view->dragged(event);
+  }
+  void wheelEvent(QWheelEvent* event) override {
+    if (m_view != nullptr) m_view->wheeled(event);
   }
 
  private:
   SceneView* m_view;
 };
 
-SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
+SceneView::SceneView(QWidget* parent) : QWidget(parent) {
   QSurfaceFormat format;
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
@@ -105,10 +124,16 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
   // No multisampling: on software rasterizers (llvmpipe under Xvfb) 4× MSAA
   // costs most of the frame time; the replay must hold 30 fps there.
   format.setSamples(0);
-  setFormat(format);
+  m_window = new SceneWindow(this);
+  m_window->setFormat(format);
+  connect(m_window, &QOpenGLWindow::frameSwapped, this, &SceneView::frameSwapped);
+  m_container = QWidget::createWindowContainer(m_window, this);
+  m_container->setObjectName("sceneWindowContainer");
+  m_container->setFocusPolicy(Qt::ClickFocus);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(m_container);
   setMinimumSize(320, 240);
-  setFocusPolicy(Qt::ClickFocus);
-  m_labelOverlay = new SceneLabelOverlay(this);
   try {
     m_gripperMesh = builtinGripperMesh();
   } catch (const MeshError&) {
@@ -118,15 +143,19 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
 }
 
 SceneView::~SceneView() {
-  if (context() != nullptr) {
-    // QOpenGLWidget's destructor destroys the context after this one has run:
-    // release now, and do not let aboutToBeDestroyed reach a half-destroyed view.
-    disconnect(context(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
-    makeCurrent();
+  // The window (a child of the container) outlives this destructor: release
+  // now, and let neither it nor aboutToBeDestroyed reach a half-destroyed view.
+  static_cast<SceneWindow*>(m_window)->detach();
+  if (m_window->context() != nullptr) {
+    disconnect(m_window->context(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
+    m_window->makeCurrent();
     releaseGl();
-    doneCurrent();
+    m_window->doneCurrent();
   }
 }
+
+void SceneView::makeCurrent() { m_window->makeCurrent(); }
+void SceneView::doneCurrent() { m_window->doneCurrent(); }
 
 void SceneView::setStudy(std::shared_ptr<const study::Study> study) {
   m_study = std::move(study);
@@ -136,7 +165,7 @@ void SceneView::setStudy(std::shared_ptr<const study::Study> study) {
   m_aoi.reset();
   m_motion = {};
   m_sceneDirty = true;
-  update();
+  refresh();
 }
 
 void SceneView::setTrial(const study::Trial* trial) {
@@ -149,28 +178,35 @@ void SceneView::setTrial(const study::Trial* trial) {
 void SceneView::setTime(double seconds) {
   m_time = seconds;
   m_frame = m_trial != nullptr ? frameAtTime(*m_trial, seconds) : 0;
-  update();
+  refresh();
 }
 
 void SceneView::setGripperMesh(Mesh mesh) {
   m_gripperMesh = std::move(mesh);
   m_gripperDirty = true;
-  update();
+  refresh();
 }
 
 void SceneView::setAoiHighlight(std::optional<AoiHighlight> highlight) {
   m_aoi = highlight;
-  update();
+  refresh();
 }
 
 void SceneView::setMotionOverlay(MotionOverlay overlay) {
   m_motion = std::move(overlay);
-  update();
+  refresh();
 }
 
 void SceneView::setCameraMode(CameraMode mode) {
   m_cameraMode = mode;
-  update();
+  refresh();
+}
+
+void SceneView::refresh() { m_window->update(); }
+
+void SceneView::resetCamera() {
+  m_camera.reset();
+  refresh();
 }
 
 void SceneView::fail(const QString& message) {
@@ -181,8 +217,8 @@ void SceneView::fail(const QString& message) {
   emit glFailed(message);
 }
 
-void SceneView::initializeGL() {
-  const QSurfaceFormat actual = context()->format();
+void SceneView::initializeGl() {
+  const QSurfaceFormat actual = m_window->context()->format();
   const bool core33 = actual.version() >= qMakePair(3, 3) && initializeOpenGLFunctions();
   if (!core33) {
     fail(tr("OpenGL 3.3 core is not available (got %1.%2)")
@@ -190,10 +226,10 @@ void SceneView::initializeGL() {
              .arg(actual.minorVersion()));
     return;
   }
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-    makeCurrent();
+  connect(m_window->context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    m_window->makeCurrent();
     releaseGl();
-    doneCurrent();
+    m_window->doneCurrent();
   });
   if (!buildPrograms()) return;
   QOpenGLFramebufferObjectFormat gazeFormat;
@@ -208,6 +244,7 @@ void SceneView::initializeGL() {
   m_overlay = std::make_unique<GpuMesh>();
   m_boxEdges = std::make_unique<GpuMesh>();
   m_boxEdges->upload(*this, cubeEdges());
+  m_labels.create(*this);
   m_sceneDirty = true;
   m_gripperDirty = true;
   m_glReady = true;
@@ -238,6 +275,7 @@ void SceneView::releaseGl() {
   m_overlay.reset();
   m_boxEdges.reset();
   m_gazeTarget.reset();
+  m_labels.destroy(*this);
   m_sceneProgram.reset();
   m_gazeDepthProgram.reset();
   m_glReady = false;
@@ -254,6 +292,11 @@ void SceneView::rebuildSceneMeshes() {
       d.mesh->upload(*this, shapeMesh(scene.object(i).shape));
       m_objects.push_back(std::move(d));
     }
+    // Occluders (the table) last: the objects standing on them fill the depth
+    // buffer first, so the table's hidden fragments are never shaded.
+    std::stable_partition(m_objects.begin(), m_objects.end(), [&](const Drawable& d) {
+      return scene.object(d.sceneIndex).kind != scene::ObjectKind::kOccluder;
+    });
   }
   m_sceneDirty = false;
 }
@@ -278,10 +321,23 @@ QMatrix4x4 SceneView::objectTransform(std::size_t index, bool* tracked) const {
   return toMatrix(object.pose);
 }
 
-const study::GazeSample* SceneView::currentGaze() const {
+const study::GazeSample* SceneView::gazeSample() const {
   if (m_trial == nullptr || m_frame >= m_trial->gaze.size()) return nullptr;
-  const study::GazeSample& gaze = m_trial->gaze[m_frame];
-  return gaze.valid ? &gaze : nullptr;
+  return &m_trial->gaze[m_frame];
+}
+
+const study::GazeSample* SceneView::currentGaze() const {
+  const study::GazeSample* gaze = gazeSample();
+  return gaze != nullptr && gaze->valid ? gaze : nullptr;
+}
+
+std::optional<QPointF> SceneView::project(const QVector3D& world) const {
+  QVector3D cameraPosition;
+  const QVector4D clip = projection() * viewMatrix(&cameraPosition) * QVector4D(world, 1.0f);
+  if (clip.w() <= 1e-4f) return std::nullopt;
+  const QVector3D ndc = clip.toVector3DAffine();
+  if (std::abs(ndc.x()) > 1.2f || std::abs(ndc.y()) > 1.2f) return std::nullopt;
+  return QPointF((ndc.x() * 0.5 + 0.5) * width(), (0.5 - ndc.y() * 0.5) * height());
 }
 
 QMatrix4x4 SceneView::viewMatrix(QVector3D* cameraPosition) const {
@@ -310,8 +366,6 @@ QMatrix4x4 SceneView::projection() const {
   return projection;
 }
 
-void SceneView::resizeGL(int, int) {}
-
 float SceneView::renderGazeDistance() {
   const study::GazeSample* gaze = currentGaze();
   if (gaze == nullptr) return 0.0f;
@@ -336,13 +390,16 @@ float SceneView::renderGazeDistance() {
   // The texel on the gaze axis holds the distance to the first surface hit.
   GLfloat centre = 100.0f;
   glReadPixels(kGazeTargetSize / 2, kGazeTargetSize / 2, 1, 1, GL_RED, GL_FLOAT, &centre);
-  m_gazeTarget->bindDefault();
-  glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+  glBindFramebuffer(GL_FRAMEBUFFER, m_target);
   return centre < 99.0f ? centre : kMissDistance;
 }
 
 void SceneView::drawSolids(QOpenGLShaderProgram& program, bool transparentPass) {
   const scene::Scene& scene = m_study->scene;
+  // The primitives are closed and wound outwards: culling their back faces
+  // halves the fragments a software rasterizer shades. User meshes are not
+  // trusted to be wound consistently.
+  glEnable(GL_CULL_FACE);
   for (const Drawable& d : m_objects) {
     if (transparentPass) continue;
     const QMatrix4x4 model = objectTransform(d.sceneIndex, nullptr);
@@ -351,6 +408,7 @@ void SceneView::drawSolids(QOpenGLShaderProgram& program, bool transparentPass) 
     program.setUniformValue("uColor", rgba(objectColor(scene.object(d.sceneIndex))));
     d.mesh->draw(*this);
   }
+  glDisable(GL_CULL_FACE);
   for (Hand hand : kBothHands) {
     const auto index = scene.HandIndex(hand);
     if (!index || !m_gripper) continue;
@@ -365,16 +423,40 @@ void SceneView::drawSolids(QOpenGLShaderProgram& program, bool transparentPass) 
   }
 }
 
-void SceneView::paintGL() {
+void SceneView::paintGl() {
   if (!m_glReady) return;
+  const qreal dpr = m_window->devicePixelRatio();
+  renderFrame(m_window->defaultFramebufferObject(), (QSizeF(size()) * dpr).toSize());
+}
+
+QImage SceneView::grabFramebuffer() {
+  // The first frame may still be on its way (the window initializes when exposed).
+  QElapsedTimer timer;
+  timer.start();
+  while (!m_glReady && !m_glFailed && isVisible() && timer.elapsed() < 5000)
+    QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+  if (!m_glReady) return {};
+  m_window->makeCurrent();
+  const qreal dpr = m_window->devicePixelRatio();
+  const QSize pixels = (QSizeF(size()) * dpr).toSize();
+  QOpenGLFramebufferObject target(pixels, QOpenGLFramebufferObject::CombinedDepthStencil);
+  renderFrame(target.handle(), pixels);
+  QImage image = target.toImage();
+  image.setDevicePixelRatio(dpr);
+  m_window->doneCurrent();
+  return image;
+}
+
+void SceneView::renderFrame(GLuint target, const QSize& pixels) {
+  m_target = target;
   if (m_sceneDirty) rebuildSceneMeshes();
   if (m_gripperDirty) uploadGripper();
 
   float gazeDistance = 0.0f;
   if (m_study) gazeDistance = renderGazeDistance();
 
-  const qreal dpr = devicePixelRatioF();
-  glViewport(0, 0, static_cast<GLsizei>(width() * dpr), static_cast<GLsizei>(height() * dpr));
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
+  glViewport(0, 0, pixels.width(), pixels.height());
   glClearColor(static_cast<float>(kBackground.redF()), static_cast<float>(kBackground.greenF()),
                static_cast<float>(kBackground.blueF()), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -406,17 +488,17 @@ void SceneView::paintGL() {
   glDisable(GL_BLEND);
   drawSolids(program, false);
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  // Colour blends with alpha; the framebuffer's alpha stays 1. Images of the
+  // frame are premultiplied RGBA (grabFramebuffer's; the former QOpenGLWidget
+  // was composed as one), so an overlay that lowered alpha below a channel's
+  // value (0.9 alpha over a bright surface) wrapped that channel: the yellow
+  // gaze ray turned green over orange and brown.
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   drawSolids(program, true);
   program.setUniformValue("uGazeValid", false);
   drawOverlays(viewProjection, cameraPosition, gazeDistance);
   program.release();
-  m_labelOverlay->update();
-}
-
-void SceneView::resizeEvent(QResizeEvent* event) {
-  QOpenGLWidget::resizeEvent(event);
-  m_labelOverlay->setGeometry(rect());
+  m_labels.draw(*this, labels(), size(), static_cast<qreal>(pixels.width()) / std::max(1, width()));
 }
 
 void SceneView::drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& cameraPosition,
@@ -428,22 +510,29 @@ void SceneView::drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& 
   program.setUniformValue("uNormalMatrix", QMatrix3x3());
 
   const auto drawRibbons = [&](const std::vector<std::vector<QVector3D>>& paths,
-                               const std::vector<float>& widths, const QColor& color) {
+                               const std::vector<float>& widths, const QColor& color, float alpha = 0.9f) {
     Mesh ribbons;
     for (std::size_t i = 0; i < paths.size(); ++i)
       appendRibbon(ribbons, paths[i], widths[i], cameraPosition);
     if (ribbons.empty()) return;
     m_overlay->upload(*this, ribbons, true);
-    program.setUniformValue("uColor", rgba(color, 0.9f));
+    program.setUniformValue("uColor", rgba(color, alpha));
     m_overlay->draw(*this);
   };
 
-  if (const study::GazeSample* gaze = currentGaze(); gaze != nullptr && gazeDistance > 0.0f) {
+  if (const study::GazeSample* gaze = gazeSample(); gaze != nullptr) {
     const QVector3D origin = toQt(gaze->origin);
     const QVector3D direction = toQt(gaze->direction).normalized();
     // Start a little ahead of the eye so the participant's-eye view is not filled by it.
-    drawRibbons({{origin + 0.05f * direction, origin + gazeDistance * direction}}, {0.003f},
-                kGazeColor);
+    if (gaze->valid && gazeDistance > 0.0f) {
+      drawRibbons({{origin + 0.05f * direction, origin + gazeDistance * direction}}, {0.003f}, kGazeColor, 1.0f);
+    } else if (!gaze->valid) {
+      // Invalid (blink, tracker loss): the held direction, dashed and grey, with no footprint.
+      std::vector<std::vector<QVector3D>> dashes;
+      for (float from = 0.05f; from < kInvalidGazeLength; from += 2.0f * kInvalidGazeDash)
+        dashes.push_back({origin + from * direction, origin + (from + kInvalidGazeDash) * direction});
+      drawRibbons(dashes, std::vector<float>(dashes.size(), 0.003f), kInvalidGazeColor, 1.0f);
+    }
   }
   if (!m_motion.targets.empty()) {
     std::vector<std::vector<QVector3D>> paths;
@@ -471,61 +560,43 @@ void SceneView::drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& 
   }
 }
 
-void SceneView::paintLabels(QPainter& painter) const {
-  if (!m_study || !m_glReady) return;
-  QVector3D cameraPosition;
-  const QMatrix4x4 viewProjection = projection() * viewMatrix(&cameraPosition);
-  painter.setRenderHint(QPainter::TextAntialiasing);
-  const auto toScreen = [&](const QVector3D& world, QPointF* screen) {
-    const QVector4D clip = viewProjection * QVector4D(world, 1.0f);
-    if (clip.w() <= 1e-4f) return false;
-    const QVector3D ndc = clip.toVector3DAffine();
-    *screen = QPointF((ndc.x() * 0.5 + 0.5) * width(), (0.5 - ndc.y() * 0.5) * height());
-    return std::abs(ndc.x()) <= 1.2f && std::abs(ndc.y()) <= 1.2f;
-  };
+std::vector<SceneLabel> SceneView::labels() const {
+  std::vector<SceneLabel> result;
+  if (!m_study) return result;
   const scene::Scene& scene = m_study->scene;
-  QFont font = painter.font();
-  font.setPointSizeF(9.0);
-  painter.setFont(font);
+  const auto above = [&](std::size_t index, float margin) {
+    const float half = 0.5f * static_cast<float>(scene.object(index).shape.height());
+    return project(objectTransform(index, nullptr).map(QVector3D(0, 0, half + margin)));
+  };
   for (std::size_t i = 0; i < scene.size(); ++i) {
     const scene::SceneObject& object = scene.object(i);
-    if (object.kind != scene::ObjectKind::kPickable && object.kind != scene::ObjectKind::kPlaceable)
-      continue;
-    const QVector3D top = objectTransform(i, nullptr)
-                              .map(QVector3D(0, 0, 0.5f * static_cast<float>(object.shape.height()) + 0.02f));
-    QPointF at;
-    if (!toScreen(top, &at)) continue;
-    painter.setPen(Qt::white);
-    painter.drawText(at + QPointF(-6, 0), QString::fromStdString(object.id));
+    if (object.kind != scene::ObjectKind::kPickable && object.kind != scene::ObjectKind::kPlaceable) continue;
+    if (const auto at = above(i, 0.02f))
+      result.push_back({QString::fromStdString(object.id), *at + QPointF(-6, 0), Qt::white});
   }
   if (m_aoi && m_aoi->sceneIndex < scene.size()) {
-    const scene::SceneObject& object = scene.object(m_aoi->sceneIndex);
-    const QVector3D top =
-        objectTransform(m_aoi->sceneIndex, nullptr)
-            .map(QVector3D(0, 0, 0.5f * static_cast<float>(object.shape.height()) + 0.05f));
-    QPointF at;
-    if (toScreen(top, &at)) {
-      font.setBold(true);
-      painter.setFont(font);
-      painter.setPen(kAoiColor);
-      painter.drawText(at + QPointF(-14, 0), QStringLiteral("AOI %1").arg(m_aoi->probability, 0, 'f', 2));
-    }
+    if (const auto at = above(m_aoi->sceneIndex, 0.05f))
+      result.push_back({tr("AOI %1 %2")
+                            .arg(QString::fromStdString(scene.object(m_aoi->sceneIndex).id))
+                            .arg(m_aoi->probability, 0, 'f', 2),
+                        *at + QPointF(-24, 0), kAoiColor, true});
   }
   if (m_trial != nullptr) {
-    painter.setPen(QColor(220, 220, 220));
-    painter.drawText(QPointF(10, 20), tr("%1   t = %2 s   frame %3%4")
-                                          .arg(QString::fromStdString(m_trial->info.id))
-                                          .arg(m_time, 0, 'f', 3)
-                                          .arg(m_frame)
-                                          .arg(m_cameraMode == CameraMode::kParticipantEye
-                                                   ? tr("   (participant's eye)")
-                                                   : QString()));
+    const study::GazeSample* gaze = gazeSample();
+    result.push_back({tr("%1   t = %2 s   frame %3%4%5")
+                          .arg(QString::fromStdString(m_trial->info.id))
+                          .arg(m_time, 0, 'f', 3)
+                          .arg(m_frame)
+                          .arg(gaze != nullptr && !gaze->valid ? tr("   gaze invalid") : QString())
+                          .arg(m_cameraMode == CameraMode::kParticipantEye ? tr("   (participant's eye)") : QString()),
+                      QPointF(10, 20), QColor(220, 220, 220)});
   }
+  return result;
 }
 
-void SceneView::mousePressEvent(QMouseEvent* event) { m_lastMouse = event->position().toPoint(); }
+void SceneView::pressed(QMouseEvent* event) { m_lastMouse = event->position().toPoint(); }
 
-void SceneView::mouseMoveEvent(QMouseEvent* event) {
+void SceneView::dragged(QMouseEvent* event) {
   const QPoint now = event->position().toPoint();
   const QPoint delta = now - m_lastMouse;
   m_lastMouse = now;
@@ -540,13 +611,13 @@ void SceneView::mouseMoveEvent(QMouseEvent* event) {
   } else {
     return;
   }
-  update();
+  refresh();
 }
 
-void SceneView::wheelEvent(QWheelEvent* event) {
+void SceneView::wheeled(QWheelEvent* event) {
   if (m_cameraMode != CameraMode::kOrbit) return;
   m_camera.zoom(static_cast<float>(event->angleDelta().y()));
-  update();
+  refresh();
 }
 
 }  // namespace intentscope::widgets

@@ -5,33 +5,46 @@
 #include <vector>
 
 #include <QMatrix4x4>
+#include <QImage>
 #include <QOpenGLFunctions_3_3_Core>
-#include <QOpenGLWidget>
 #include <QPoint>
+#include <QPointF>
+#include <QWidget>
 
 #include "engine/study/study.h"
+#include "widgets/sceneview/label_layer.h"
 #include "widgets/sceneview/mesh.h"
 #include "widgets/sceneview/orbit_camera.h"
 #include "widgets/sceneview/scene_overlay.h"
 
+class QMouseEvent;
 class QOpenGLFramebufferObject;
 class QOpenGLShaderProgram;
-class QPainter;
+class QOpenGLWindow;
+class QWheelEvent;
 
 namespace intentscope::widgets {
 
 class GpuMesh;
+class SceneWindow;
 
-/// The 3D replay view (SPEC §11): an OpenGL 3.3 core widget drawing the
+/// The 3D replay view (SPEC §11): an OpenGL 3.3 core view drawing the
 /// study's scene at one frame of one trial — table, cylinders and coasters in
 /// their colours, both grippers as meshes, the gaze ray with its 1° footprint
-/// on the first surface it meets, the winning AOI's bounding box with its
-/// value, and the motion overlay (predicted hand path, splines ∝ TPA).
+/// on the first surface it meets (white; an invalid sample's held direction
+/// dashed grey, without footprint), the winning AOI's bounding box with its
+/// id and value, and the motion overlay (predicted hand path, splines ∝ TPA).
 ///
-/// Mouse: left drag orbits, right or middle drag pans, wheel zooms. GL
-/// resources are created in initializeGL() and released when the context is
-/// about to be destroyed; meshes stay in CPU memory (Mesh) across contexts.
-class SceneView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
+/// Mouse: left drag orbits, right or middle drag pans, wheel zooms.
+///
+/// The drawing happens in a native OpenGL window (QOpenGLWindow) embedded
+/// with QWidget::createWindowContainer, so a frame costs only the view's own
+/// pixels; a QOpenGLWidget made Qt recompose the whole main window every
+/// frame (docs/GUI.md, "3D view"). The labels are blitted over the GL image
+/// (LabelLayer). GL resources are created when the window first initializes
+/// and released when its context is about to be destroyed; meshes stay in
+/// CPU memory (Mesh) across contexts.
+class SceneView : public QWidget, protected QOpenGLFunctions_3_3_Core {
   Q_OBJECT
 
  public:
@@ -40,8 +53,8 @@ class SceneView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   explicit SceneView(QWidget* parent = nullptr);
   ~SceneView() override;
 
-  /// Whether initializeGL() obtained a 3.3 core context; false until the
-  /// widget is first shown, and false for good when the driver refused.
+  /// Whether the window obtained a 3.3 core context; false until the view is
+  /// first shown, and false for good when the driver refused.
   bool glReady() const { return m_glReady; }
   QString glError() const { return m_glError; }
 
@@ -61,32 +74,47 @@ class SceneView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   void setGripperMesh(Mesh mesh);
   const Mesh& gripperMesh() const { return m_gripperMesh; }
   void setAoiHighlight(std::optional<AoiHighlight> highlight);
+  std::optional<AoiHighlight> aoiHighlight() const { return m_aoi; }
   void setMotionOverlay(MotionOverlay overlay);
+  const MotionOverlay& motionOverlay() const { return m_motion; }
 
   void setCameraMode(CameraMode mode);
   CameraMode cameraMode() const { return m_cameraMode; }
   OrbitCamera& camera() { return m_camera; }
+  void resetCamera();
+
+  /// Widget coordinates of a world point in the current camera, or nothing
+  /// when it is behind the camera or well outside the view.
+  std::optional<QPointF> project(const QVector3D& world) const;
+
+  /// Renders the current state (labels included) off screen and returns it;
+  /// null before GL is ready. Waits up to 5 s for the first initialization.
+  QImage grabFramebuffer();
+  /// The view's GL context made current / released (e.g. to glFinish).
+  void makeCurrent();
+  void doneCurrent();
 
  signals:
   /// Emitted once if no usable OpenGL 3.3 context could be created, or a
   /// shader failed to build; the message names the problem.
   void glFailed(const QString& message);
-
- protected:
-  void initializeGL() override;
-  void resizeGL(int width, int height) override;
-  void paintGL() override;
-  void mousePressEvent(QMouseEvent* event) override;
-  void mouseMoveEvent(QMouseEvent* event) override;
-  void wheelEvent(QWheelEvent* event) override;
-  void resizeEvent(QResizeEvent* event) override;
+  /// A frame reached the screen.
+  void frameSwapped();
 
  private:
+  friend class SceneWindow;
   struct Drawable {
     std::size_t sceneIndex = 0;
     std::unique_ptr<GpuMesh> mesh;
   };
 
+  void initializeGl();
+  void paintGl();
+  /// Draws the scene into framebuffer `target` of `pixels` size.
+  void renderFrame(GLuint target, const QSize& pixels);
+  void pressed(QMouseEvent* event);
+  void dragged(QMouseEvent* event);
+  void wheeled(QWheelEvent* event);
   void fail(const QString& message);
   void releaseGl();
   void rebuildSceneMeshes();
@@ -96,16 +124,18 @@ class SceneView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   QMatrix4x4 objectTransform(std::size_t index, bool* tracked) const;
   QMatrix4x4 viewMatrix(QVector3D* cameraPosition) const;
   QMatrix4x4 projection() const;
+  /// The gaze sample at the current frame (valid or not), or null.
+  const study::GazeSample* gazeSample() const;
+  /// The same when valid, else null.
   const study::GazeSample* currentGaze() const;
+  /// update() for the GL image and the label overlay together.
+  void refresh();
   float renderGazeDistance();
   void drawSolids(QOpenGLShaderProgram& program, bool transparentPass);
   void drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& cameraPosition,
                     float gazeDistance);
-  friend class SceneLabelOverlay;
-  /// Paints object ids, the AOI value and the trial/time line; called by the
-  /// raster overlay widget (text drawn on the GL surface would leave GL glyph
-  /// caches in Qt's font engines that outlive the context).
-  void paintLabels(QPainter& painter) const;
+  /// Object ids, the AOI id and value and the trial/time line, where they go.
+  std::vector<SceneLabel> labels() const;
 
   bool m_glReady = false;
   bool m_glFailed = false;
@@ -125,7 +155,10 @@ class SceneView : public QOpenGLWidget, protected QOpenGLFunctions_3_3_Core {
   OrbitCamera m_camera;
   QPoint m_lastMouse;
 
-  QWidget* m_labelOverlay = nullptr;
+  QOpenGLWindow* m_window = nullptr;
+  QWidget* m_container = nullptr;
+  GLuint m_target = 0;  ///< framebuffer of the frame being drawn
+  LabelLayer m_labels;
   std::unique_ptr<QOpenGLShaderProgram> m_sceneProgram;
   std::unique_ptr<QOpenGLShaderProgram> m_gazeDepthProgram;
   std::unique_ptr<QOpenGLFramebufferObject> m_gazeTarget;

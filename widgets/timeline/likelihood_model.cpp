@@ -11,10 +11,13 @@ void LikelihoodModel::setScores(QStringList candidates, std::vector<double> time
   m_times = std::move(times);
   m_scores = std::move(scores);
   m_predicted = std::move(predicted);
+  m_status.clear();
   emit changed();
 }
 
-void LikelihoodModel::clear() {
+void LikelihoodModel::clear(const QString& status) {
+  if (m_candidates.isEmpty() && m_status == status) return;
+  m_status = status;
   m_candidates.clear();
   m_times.clear();
   m_scores.clear();
@@ -23,6 +26,7 @@ void LikelihoodModel::clear() {
 }
 
 void LikelihoodModel::setThreshold(double threshold) {
+  if (threshold == m_threshold) return;
   m_threshold = threshold;
   emit changed();
 }

@@ -68,6 +68,13 @@ void TimelinePanel::setFeatureSeries(Plot which, const QList<TimelineSeries>& se
   m_plots[which]->setSeries(series);
 }
 
+void TimelinePanel::setShownHand(Hand hand) {
+  const QString name = hand == Hand::kLeft ? tr("left hand") : tr("right hand");
+  m_plots[kTpa]->setTitle(tr("TPA per target — %1").arg(name));
+  m_plots[kGs]->setTitle(tr("GS (grasp state) — %1").arg(name));
+  m_plots[kLikelihood]->setTitle(tr("Log-likelihood per candidate — %1").arg(name));
+}
+
 void TimelinePanel::setCursorTime(double seconds) {
   for (TimelinePlot* plot : m_plots) plot->setCursorTime(seconds);
 }
@@ -103,10 +110,9 @@ void TimelinePanel::refreshLikelihoods() {
     series.append(curve);
   }
   plot->setValueRange(std::max(low, m_likelihoods->threshold() - 200.0), high, tr("log L"));
-  plot->setPlaceholder(m_likelihoods->isEmpty()
-                           ? tr("no intention model loaded — threshold at %1 shown")
-                                 .arg(m_likelihoods->threshold())
-                           : QString());
+  const QString status = m_likelihoods->status().isEmpty() ? tr("no intention model loaded") : m_likelihoods->status();
+  plot->setPlaceholder(m_likelihoods->isEmpty() ? tr("%1 (threshold %2 shown)").arg(status).arg(m_likelihoods->threshold())
+                                                : QString());
   plot->setSeries(series);
 
   // The predicted-label band: one stretch per run of equal predictions.

@@ -33,6 +33,8 @@ class TimelinePanel : public QWidget {
   void setFeatureSeries(Plot which, const QList<TimelineSeries>& series,
                         const QString& placeholder = {});
   void setCursorTime(double seconds);
+  /// Names the hand whose TPA, GS and log-likelihoods are shown in the titles.
+  void setShownHand(Hand hand);
 
  signals:
   void seekRequested(double seconds);

@@ -4,13 +4,16 @@
 
 #include <QBrush>
 #include <QChart>
-#include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
+#include <QGraphicsTextItem>
+#include <QTextDocument>
+#include <QTextOption>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QMouseEvent>
+#include <QPainter>
 #include <QPen>
 #include <QValueAxis>
 
@@ -42,16 +45,24 @@ TimelinePlot::TimelinePlot(const QString& title, QWidget* parent) : QChartView(p
   setMinimumHeight(110);
   setMouseTracking(false);
 
-  m_cursor = new QGraphicsLineItem(chart);
-  m_cursor->setPen(QPen(QColor(220, 30, 30), 1.5));
-  m_cursor->setZValue(kCursorZ);
-  m_placeholder = new QGraphicsSimpleTextItem(chart);
-  m_placeholder->setBrush(QColor(120, 120, 120));
+  m_placeholder = new QGraphicsTextItem(chart);
+  m_placeholder->setDefaultTextColor(QColor(110, 110, 110));
   m_placeholder->setZValue(kCursorZ);
+  QTextOption centred(Qt::AlignHCenter);
+  centred.setWrapMode(QTextOption::WordWrap);
+  m_placeholder->document()->setDefaultTextOption(centred);
   connect(chart, &QChart::plotAreaChanged, this, &TimelinePlot::layoutOverlays);
   connect(m_timeAxis, &QValueAxis::rangeChanged, this, &TimelinePlot::layoutOverlays);
   connect(m_valueAxis, &QValueAxis::rangeChanged, this, &TimelinePlot::layoutOverlays);
+  // Any change of what the chart shows (curves, bands, legend, layout) makes
+  // the cached rendering stale; the cursor is not part of the scene.
+  connect(scene(), &QGraphicsScene::changed, this, [this] {
+    m_cacheDirty = true;
+    viewport()->update();
+  });
 }
+
+void TimelinePlot::setTitle(const QString& title) { chart()->setTitle(title); }
 
 void TimelinePlot::setTimeRange(double start, double end) {
   m_timeAxis->setRange(start, end > start ? end : start + 1.0);
@@ -89,7 +100,7 @@ void TimelinePlot::setSeries(const QList<TimelineSeries>& series) {
     s->replace(series[i].points);
   }
   attachLegendToggles();
-  m_placeholder->setVisible(series.isEmpty() && !m_placeholder->text().isEmpty());
+  m_placeholder->setVisible(series.isEmpty() && !m_placeholder->toPlainText().isEmpty());
 }
 
 void TimelinePlot::attachLegendToggles() {
@@ -151,17 +162,59 @@ void TimelinePlot::setPredictionBand(const QList<TimelineBand>& band) {
 }
 
 void TimelinePlot::setPlaceholder(const QString& text) {
-  m_placeholder->setText(text);
+  m_placeholder->setPlainText(text);
   m_placeholder->setVisible(m_series.isEmpty() && !text.isEmpty());
   layoutOverlays();
 }
 
+QString TimelinePlot::placeholder() const { return m_placeholder->toPlainText(); }
+
 void TimelinePlot::setCursorTime(double seconds) {
+  const std::optional<int> before = cursorX();
   m_cursorTime = seconds;
-  const QRectF area = chart()->plotArea();
-  const qreal x = chart()->mapToPosition(QPointF(seconds, m_valueAxis->min())).x();
-  m_cursor->setLine(x, area.top(), x, area.bottom());
-  m_cursor->setVisible(seconds >= m_timeAxis->min() && seconds <= m_timeAxis->max());
+  const std::optional<int> after = cursorX();
+  if (before == after) return;
+  updateCursorStrip(before);
+  updateCursorStrip(after);
+}
+
+std::optional<int> TimelinePlot::cursorX() const {
+  if (m_cursorTime < m_timeAxis->min() || m_cursorTime > m_timeAxis->max()) return std::nullopt;
+  return positionOfTime(m_cursorTime).x();
+}
+
+void TimelinePlot::updateCursorStrip(std::optional<int> x) {
+  if (!x) return;
+  const QRect area = mapFromScene(chart()->mapToScene(chart()->plotArea())).boundingRect();
+  viewport()->update(QRect(*x - 2, area.top() - 1, 5, area.height() + 2));
+}
+
+void TimelinePlot::resizeEvent(QResizeEvent* event) {
+  m_cacheDirty = true;
+  QChartView::resizeEvent(event);
+}
+
+void TimelinePlot::paintEvent(QPaintEvent* event) {
+  const qreal dpr = viewport()->devicePixelRatioF();
+  const QSize size = viewport()->size();
+  if (m_cacheDirty || m_cache.deviceIndependentSize().toSize() != size) {
+    m_cache = QPixmap(size * dpr);
+    m_cache.setDevicePixelRatio(dpr);
+    m_cache.fill(palette().color(QPalette::Base));
+    QPainter cache(&m_cache);
+    cache.setRenderHints(renderHints());
+    render(&cache, QRectF(QPointF(0, 0), QSizeF(size)), viewport()->rect());
+    m_cacheDirty = false;
+  }
+  QPainter painter(viewport());
+  const QRect exposed = event->rect();
+  painter.drawPixmap(exposed, m_cache,
+                     QRectF(QPointF(exposed.topLeft()) * dpr, QSizeF(exposed.size()) * dpr).toRect());
+  if (const std::optional<int> x = cursorX()) {
+    const QRect area = mapFromScene(chart()->mapToScene(chart()->plotArea())).boundingRect();
+    painter.setPen(QPen(QColor(220, 30, 30), 1.5));
+    painter.drawLine(QPointF(*x + 0.5, area.top()), QPointF(*x + 0.5, area.bottom()));
+  }
 }
 
 QPoint TimelinePlot::positionOfTime(double seconds) const {
@@ -217,8 +270,8 @@ void TimelinePlot::layoutOverlays() {
     m_predictionItems[i]->setZValue(kCursorZ - 1);
     m_predictionItems[i]->setRect(left, area.top(), std::max<qreal>(right - left, 0.0), 6.0);
   }
+  m_placeholder->setTextWidth(std::max<qreal>(area.width() - 16.0, 40.0));  // wraps long reasons
   m_placeholder->setPos(area.center() - m_placeholder->boundingRect().center());
-  setCursorTime(m_cursorTime);
 }
 
 void TimelinePlot::mousePressEvent(QMouseEvent* event) {

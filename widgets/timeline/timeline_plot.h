@@ -5,11 +5,12 @@
 #include <QChartView>
 #include <QColor>
 #include <QList>
+#include <QPixmap>
 #include <QPointF>
 
-class QGraphicsLineItem;
 class QGraphicsRectItem;
 class QGraphicsSimpleTextItem;
+class QGraphicsTextItem;
 class QLineSeries;
 class QValueAxis;
 
@@ -37,12 +38,17 @@ struct TimelineBand {
 /// the top and the shared time cursor. Clicking the plot area requests a seek;
 /// clicking a legend entry shows or hides its curve. A view only: the panel
 /// feeds it from the timeline models.
+///
+/// The chart is rendered into a cached pixmap whenever its scene changes and
+/// the cursor is drawn over that pixmap, so moving the cursor (every frame
+/// of a replay) repaints two thin strips instead of every curve.
 class TimelinePlot : public QChartView {
   Q_OBJECT
 
  public:
   explicit TimelinePlot(const QString& title, QWidget* parent = nullptr);
 
+  void setTitle(const QString& title);
   void setTimeRange(double start, double end);
   void setValueRange(double low, double high, const QString& unit);
   void setSeries(const QList<TimelineSeries>& series);
@@ -56,6 +62,8 @@ class TimelinePlot : public QChartView {
   double cursorTime() const { return m_cursorTime; }
   QList<QLineSeries*> lineSeries() const { return m_series; }
   std::optional<double> threshold() const { return m_thresholdValue; }
+  /// The text shown while there are no curves (empty when none).
+  QString placeholder() const;
   int segmentCount() const { return static_cast<int>(m_segments.size()); }
   /// Widget coordinates of trial time `seconds` at mid-height of the plot area.
   QPoint positionOfTime(double seconds) const;
@@ -66,10 +74,15 @@ class TimelinePlot : public QChartView {
  protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  void paintEvent(QPaintEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
 
  private:
   void layoutOverlays();
   void attachLegendToggles();
+  /// The cursor's x in viewport pixels, or nothing when off the time axis.
+  std::optional<int> cursorX() const;
+  void updateCursorStrip(std::optional<int> x);
 
   QValueAxis* m_timeAxis;
   QValueAxis* m_valueAxis;
@@ -81,9 +94,10 @@ class TimelinePlot : public QChartView {
   QList<QGraphicsRectItem*> m_segmentItems;
   QList<QGraphicsSimpleTextItem*> m_segmentTexts;
   QList<QGraphicsRectItem*> m_predictionItems;
-  QGraphicsLineItem* m_cursor;
-  QGraphicsSimpleTextItem* m_placeholder;
+  QGraphicsTextItem* m_placeholder;
   double m_cursorTime = 0.0;
+  QPixmap m_cache;          ///< the chart without the cursor
+  bool m_cacheDirty = true;
 };
 
 }  // namespace intentscope::widgets

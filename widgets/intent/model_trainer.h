@@ -1,0 +1,60 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+
+#include <QList>
+#include <QObject>
+#include <QPointer>
+#include <QString>
+#include <QThread>
+
+#include "engine/intent/intention_model.h"
+#include "engine/intent/training.h"
+#include "engine/study/study.h"
+
+namespace intentscope::widgets {
+
+/// Trains an intention model on a study off the GUI thread, exactly as
+/// `intentscope-cli train STUDY --out FILE` does with its defaults:
+/// eval::BuildEvaluationData (both hands' features of every trial, in
+/// parallel) then eval::TrainOnSegments on every labeled segment, then
+/// intent::SaveIntentionModel (atomic) into the given file.
+///
+/// One training at a time; train() while one runs supersedes it. cancel()
+/// stops the feature pass at the next trial; the engine's model fit cannot be
+/// interrupted, so a cancel during the fit drops its result (nothing is
+/// saved) and the worker finishes in the background. The destructor waits
+/// for the worker.
+class ModelTrainer : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit ModelTrainer(QObject* parent = nullptr);
+  ~ModelTrainer() override;
+
+  /// The training options (tests use fewer EM iterations); default: the CLI's.
+  void setOptions(const intent::TrainingOptions& options) { m_options = options; }
+
+  /// Starts training on `study` with `labels`, saving to `file` (its folder
+  /// is created). `what` names the study in messages.
+  void train(std::shared_ptr<const study::Study> study, study::Labels labels, const QString& file,
+             const QString& what);
+  void cancel();
+  bool isBusy() const { return m_running >= 0; }
+
+ signals:
+  /// `done` of `total` steps; `stage` says which ("features 12/36", "fitting…").
+  void progress(int done, int total, const QString& stage);
+  void finished(const QString& file, std::shared_ptr<const intentscope::intent::IntentionModel> model);
+  void failed(const QString& message);
+
+ private:
+  intent::TrainingOptions m_options;
+  int m_generation = 0;
+  int m_running = -1;
+  std::shared_ptr<std::atomic<bool>> m_cancel;
+  QList<QPointer<QThread>> m_workers;
+};
+
+}  // namespace intentscope::widgets

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <QObject>
+#include <QPointer>
+#include <QString>
+
+class QAction;
+class QMenu;
+class QProgressDialog;
+class QWidget;
+
+namespace intentscope::widgets {
+
+class ModelTrainer;
+class ReplaySession;
+
+/// Where the replay's intention model comes from (docs/GUI.md, "Intention
+/// model") and the Model menu: a model file the researcher loads, a model
+/// trained on the open study, or — for the demo study when none was chosen —
+/// the demo study's model, cached in the model directory and trained once in
+/// the background when missing. It sets ReplaySession's model; a failed load
+/// keeps the previous one.
+class ModelController : public QObject {
+  Q_OBJECT
+
+ public:
+  struct Options {
+    QString directory;           ///< where trained models go; empty = defaultModelDirectory()
+    bool trainDemoModel = true;  ///< train the demo study's model when it is not cached
+    bool progressDialogs = true; ///< off for --screenshot runs
+  };
+
+  ModelController(ReplaySession* session, QWidget* window, Options options);
+
+  /// Adds Load Model…, Train on This Study, Cancel Training and Unload Model.
+  void populateMenu(QMenu* menu);
+
+  /// Loads a model file and makes it the session's model; on error reports
+  /// (file and field named) and keeps the previous model.
+  bool loadModel(const QString& file);
+  /// Trains on the open study off the GUI thread (progress dialog, cancel)
+  /// and adopts the result, saved in the model directory.
+  void trainOnStudy();
+  void cancelTraining();
+  void unloadModel();
+  /// The open study changed; for the demo study without a chosen model, the
+  /// demo model is used (or trained).
+  void studyOpened(bool isDemo);
+
+  /// The model file the researcher chose (loaded or trained), remembered in
+  /// the settings; empty for none or the automatic demo model.
+  QString chosenFile() const { return m_chosenFile; }
+  QString directory() const { return m_options.directory; }
+  ModelTrainer* trainer() const { return m_trainer; }
+
+ signals:
+  void errorOccurred(const QString& title, const QString& message);
+  void statusMessage(const QString& message);
+
+ private:
+  enum class Training { kNone, kStudy, kDemo };
+
+  void startTraining(Training kind, const QString& file, const QString& what);
+  void showProgress(int done, int total, const QString& stage);
+  void trainingEnded();
+  void updateActions();
+
+  ReplaySession* m_session;
+  QWidget* m_window;
+  Options m_options;
+  ModelTrainer* m_trainer;
+  QString m_chosenFile;
+  Training m_training = Training::kNone;
+  QString m_trainingWhat;
+  QPointer<QProgressDialog> m_progress;
+  QAction* m_trainAction = nullptr;
+  QAction* m_cancelAction = nullptr;
+  QAction* m_unloadAction = nullptr;
+};
+
+}  // namespace intentscope::widgets
