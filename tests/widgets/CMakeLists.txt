@@ -11,8 +11,11 @@ function(intentscope_add_gui_test name)
     INTENTSCOPE_SHARED_DIR="${INTENTSCOPE_SHARED_DIR}"
     INTENTSCOPE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   intentscope_set_warnings(${name})
+  # One GUI test at a time: `make test` runs ctest -j under a single Xvfb, and
+  # a window another test process maps takes the activation, so our window's
+  # shortcuts (Space = play/pause) stop reaching it mid-test.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gui TIMEOUT 600)
+                       DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK display)
 endfunction()
 
 # The closed-form test study every widget test replays (test_study.h).
