@@ -350,8 +350,10 @@ TEST(MainWindowDemoTest, OpensTheSimulatedDemoStudyOnFirstLaunchAndTrainsItsMode
     ASSERT_TRUE(testing::WaitForAnalysis(*window.session()));
     ASSERT_NE(window.session()->features(), nullptr);
     EXPECT_FALSE(window.timelines()->plot(TimelinePanel::kAoi)->lineSeries().isEmpty());
-    // No model chosen: the demo study's model is trained in the background and cached.
-    EXPECT_TRUE(window.session()->likelihoods()->status().contains("training"))
+    // No model chosen: the demo study's model is trained in the background and
+    // cached (on this tiny study the training may already be over).
+    EXPECT_TRUE(window.session()->likelihoods()->status().contains("training") ||
+                window.session()->model() != nullptr)
         << window.session()->likelihoods()->status().toStdString();
     ASSERT_TRUE(QTest::qWaitFor([&] { return window.session()->model() != nullptr; }, 60000))
         << window.lastError().toStdString();
