@@ -34,7 +34,10 @@ void Report(benchmark::State& state, const std::vector<double>& millis) {
   state.counters["max_ms"] = Quantile(millis, 1.0);
 }
 
-void BM_SeekAndShow(benchmark::State& state) {
+// Seeks to random frames until the 3D view has swapped; with
+// `repaint_everything` every widget is also repainted synchronously (the GL
+// window paints on its own).
+void RunSeeks(benchmark::State& state, bool repaint_everything) {
   auto window = OpenDemoWindow();
   if (!window) {
     state.SkipWithError("cannot open the demo study");
@@ -51,6 +54,7 @@ void BM_SeekAndShow(benchmark::State& state) {
     timer.start();
     swapped = false;
     window->seek(trial->time[frame(random)]);
+    if (repaint_everything) window->repaint();
     while (!swapped && timer.elapsed() < 2000) QApplication::processEvents(QEventLoop::AllEvents, 1);
     Finish(*window);
     millis.push_back(static_cast<double>(timer.nsecsElapsed()) * 1e-6);
@@ -59,34 +63,11 @@ void BM_SeekAndShow(benchmark::State& state) {
   }
   Report(state, millis);
 }
+
+void BM_SeekAndShow(benchmark::State& state) { RunSeeks(state, false); }
 BENCHMARK(BM_SeekAndShow)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(60);
 
-void BM_SeekRepaintingEverything(benchmark::State& state) {
-  auto window = OpenDemoWindow();
-  if (!window) {
-    state.SkipWithError("cannot open the demo study");
-    return;
-  }
-  const intentscope::study::Trial* trial = window->session()->trial();
-  std::mt19937_64 random(20231214);
-  std::uniform_int_distribution<std::size_t> frame(0, trial->FrameCount() - 1);
-  bool swapped = false;
-  QObject::connect(window->sceneView(), &intentscope::widgets::SceneView::frameSwapped, [&] { swapped = true; });
-  std::vector<double> millis;
-  for (auto _ : state) {
-    QElapsedTimer timer;
-    timer.start();
-    swapped = false;
-    window->seek(trial->time[frame(random)]);
-    window->repaint();  // every widget, synchronously (the GL window paints on its own)
-    while (!swapped && timer.elapsed() < 2000) QApplication::processEvents(QEventLoop::AllEvents, 1);
-    Finish(*window);
-    millis.push_back(static_cast<double>(timer.nsecsElapsed()) * 1e-6);
-    state.SetIterationTime(millis.back() * 1e-3);
-    intentscope::bench::ProcessEventsFor(5);
-  }
-  Report(state, millis);
-}
+void BM_SeekRepaintingEverything(benchmark::State& state) { RunSeeks(state, true); }
 BENCHMARK(BM_SeekRepaintingEverything)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(60);
 
 void BM_SwitchTrial(benchmark::State& state) {
