@@ -27,6 +27,7 @@ struct EvaluateArgs {
   std::string out;
   std::uint64_t seed = 2022;
   unsigned threads = 0;
+  std::string scoring = "likelihood-ratio";
   bool png = true;
 };
 
@@ -52,6 +53,7 @@ void Evaluate(const EvaluateArgs& a) {
   options.seed = a.seed;
   options.threads = a.threads;
   options.training.fit.threads = a.threads;
+  options.training.scoring = *intent::ParseScoring(a.scoring);
   options.progress = [](double f, const std::string& stage) { ProgressLine(0.3 + 0.7 * f, stage); };
   const eval::Report report = eval::Evaluate(*data, options);
   std::cerr << "\n";
@@ -78,6 +80,10 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Report directory (created if needed)")->required();
   cmd->add_option("--seed", args->seed, "Seed of the user-fold assignment");
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
+  cmd->add_option("--scoring", args->scoring,
+                  "How windows are scored: likelihood-ratio (against the not-the-target models) or likelihood "
+                  "(the paper's rule; docs/INTENT.md)")
+      ->check(CLI::IsMember({"likelihood-ratio", "likelihood"}));
   cmd->add_flag("!--no-png", args->png, "Write SVG figures only");
   cmd->callback([args] { Evaluate(*args); });
 }

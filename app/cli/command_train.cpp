@@ -30,6 +30,7 @@ struct TrainArgs {
   std::vector<std::string> participants;
   std::string hands = "both";
   unsigned threads = 0;
+  std::string scoring = "likelihood-ratio";
 };
 
 void Train(const TrainArgs& a) {
@@ -53,6 +54,7 @@ void Train(const TrainArgs& a) {
   options.feature_set = *set;
   options.window_s = a.window;
   options.threshold = a.threshold;
+  options.scoring = *intent::ParseScoring(a.scoring);
   options.fit.threads = a.threads;
   intent::Provenance provenance;
   provenance.hands = a.hands;
@@ -86,6 +88,10 @@ void AddTrainCommand(CLI::App& app) {
   cmd->add_option("--hands", args->hands, "Train only on this hand's segments: both, left, right")
       ->check(CLI::IsMember({"both", "left", "right"}));
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
+  cmd->add_option("--scoring", args->scoring,
+                  "How windows are scored: likelihood-ratio (against the not-the-target models) or likelihood "
+                  "(the paper's rule; docs/INTENT.md)")
+      ->check(CLI::IsMember({"likelihood-ratio", "likelihood"}));
   cmd->callback([args] { Train(*args); });
 }
 

@@ -35,14 +35,28 @@ intent::IntentionModel TrainOnSegments(const EvaluationData& data, const intent:
   if (chosen[0].empty() || chosen[1].empty())
     throw std::invalid_argument(fmt::format("no {} segment to train on", chosen[0].empty() ? "pick" : "place"));
 
-  std::vector<Eigen::MatrixXd> sequences[2];
+  const bool background = options.scoring == intent::Scoring::kLikelihoodRatio;
+  for (const intent::CandidateLayout& layout : layouts) {
+    const int n = static_cast<int>(layout.candidates().size());
+    if (background && (layout.pick_count() < 2 || n - layout.pick_count() < 2))
+      throw std::invalid_argument("a likelihood ratio needs at least two pick and two place candidates");
+  }
+  intent::PhaseSequences sequences[2];
   for (int p = 0; p < 2; ++p) {
-    sequences[p].resize(chosen[p].size());
-    ParallelFor(chosen[p].size(), options.fit.threads, [&](std::size_t i, unsigned) {
+    const std::size_t n = chosen[p].size();
+    sequences[p].target.resize(n);
+    if (background) sequences[p].background.resize(n);
+    ParallelFor(n, options.fit.threads, [&](std::size_t i, unsigned) {
       const SegmentFrames& s = *chosen[p][i].segment;
+      const intent::CandidateLayout& layout = layouts[Index(s.segment->hand)];
       const auto& features = data.trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)];
-      sequences[p][i] = intent::RearrangedSequence(layouts[Index(s.segment->hand)], features, s.first, s.end,
-                                                   chosen[p][i].candidate, options.feature_set);
+      const int truth = chosen[p][i].candidate;
+      sequences[p].target[i] = intent::RearrangedSequence(layout, features, s.first, s.end, truth, options.feature_set);
+      if (!background) return;
+      const int first = p == 0 ? 0 : layout.pick_count();
+      const int end = p == 0 ? layout.pick_count() : static_cast<int>(layout.candidates().size());
+      const int other = intent::BackgroundCandidate(truth, first, end, i);
+      sequences[p].background[i] = intent::RearrangedSequence(layout, features, s.first, s.end, other, options.feature_set);
     });
   }
   if (provenance.study.empty()) provenance.study = data.study->name;

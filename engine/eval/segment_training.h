@@ -16,7 +16,8 @@ namespace intentscope::eval {
 using SegmentFilter = std::function<bool(const EvaluationData& data, const SegmentFrames& segment)>;
 
 /// Rearranges every segment that `keep` accepts (all, if empty) for its true
-/// target — segments whose target is no candidate of their hand are skipped —
+/// target (and, for a likelihood ratio, each also for a non-target candidate,
+/// intent::BackgroundCandidate) — segments whose target is no candidate of their hand are skipped —
 /// and fits the pick and place models (intent::TrainIntentionModel) with
 /// `options`. `provenance.study` is filled in if empty and
 /// `provenance.participants` is set to the participants actually used.

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -63,8 +66,9 @@ class Reader {
     return s;
   }
   // A probability vector of `states` entries in [0, 1] summing to 1 within 1e-8.
-  Eigen::VectorXd Distribution(const json& obj, const std::string& field, const char* key, int states) const {
-    const json& v = Get(obj, "window_start", key);
+  Eigen::VectorXd Distribution(const json& obj, const std::string& prefix, const char* key, int states) const {
+    const std::string field = prefix + "." + key;
+    const json& v = Get(obj, prefix, key);
     if (!v.is_array() || static_cast<int>(v.size()) != states)
       Fail(field, fmt::format("expected a list of {} probabilities", states));
     Eigen::VectorXd p(states);
@@ -83,7 +87,46 @@ class Reader {
   std::string source_;
 };
 
+std::vector<double> ToVector(const Eigen::VectorXd& v) { return std::vector<double>(v.begin(), v.end()); }
+
+// An empty window start means startprob; written out, so the file says so.
+json WindowStartJson(const Eigen::VectorXd& pick_start, const hmm::GaussianHmm& pick, const Eigen::VectorXd& place_start,
+                     const hmm::GaussianHmm& place) {
+  return {{"pick", ToVector(pick_start.size() > 0 ? pick_start : pick.startprob())},
+          {"place", ToVector(place_start.size() > 0 ? place_start : place.startprob())}};
+}
+
+// Reads a pick/place HMM pair at `prefix` ("" or "background") and checks
+// that both have the feature set's dimension.
+std::pair<hmm::GaussianHmm, hmm::GaussianHmm> ReadPair(const Reader& r, const json& obj, const std::string& prefix,
+                                                       FeatureSet set) {
+  const auto field = [&](const char* key) { return prefix.empty() ? std::string(key) : prefix + "." + key; };
+  hmm::GaussianHmm pick = hmm::HmmFromJson(r.Get(obj, prefix, "pick"), r.source(), field("pick"));
+  hmm::GaussianHmm place = hmm::HmmFromJson(r.Get(obj, prefix, "place"), r.source(), field("place"));
+  const int dims = static_cast<int>(Dims(set).size());
+  for (const auto& [name, model] : {std::pair{"pick", &pick}, std::pair{"place", &place}}) {
+    if (model->n_features() != dims)
+      r.Fail(field(name) + ".n_features", fmt::format("feature set '{}' needs {} features, the model has {}",
+                                                      ToString(set), dims, model->n_features()));
+  }
+  return {std::move(pick), std::move(place)};
+}
+
 }  // namespace
+
+std::string_view ToString(Scoring scoring) {
+  return scoring == Scoring::kLikelihood ? "likelihood" : "likelihood-ratio";
+}
+
+std::optional<Scoring> ParseScoring(std::string_view text) {
+  if (text == "likelihood") return Scoring::kLikelihood;
+  if (text == "likelihood-ratio") return Scoring::kLikelihoodRatio;
+  return std::nullopt;
+}
+
+double DecisionThreshold(const IntentionModel& model) {
+  return model.scoring == Scoring::kLikelihoodRatio ? 0.0 : model.threshold;
+}
 
 void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& file) {
   const Provenance& p = m.provenance;
@@ -104,13 +147,17 @@ void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& fi
         {"engine_version", p.engine_version},
         {"pick", SummaryToJson(p.pick)},
         {"place", SummaryToJson(p.place)}}}};
-  // An empty window start means startprob; written out, so the file says so.
-  const auto start_of = [](const Eigen::VectorXd& window_start, const hmm::GaussianHmm& hmm) {
-    const Eigen::VectorXd& start = window_start.size() > 0 ? window_start : hmm.startprob();
-    return std::vector<double>(start.begin(), start.end());
-  };
-  j["window_start"] = {{"pick", start_of(m.pick_window_start, m.pick)},
-                       {"place", start_of(m.place_window_start, m.place)}};
+  j["window_start"] = WindowStartJson(m.pick_window_start, m.pick, m.place_window_start, m.place);
+  j["scoring"] = std::string(ToString(m.scoring));
+  if (m.scoring == Scoring::kLikelihoodRatio) {
+    if (!m.background) throw std::invalid_argument("a likelihood-ratio model needs its background models");
+    const BackgroundModels& b = *m.background;
+    j["background"] = {{"pick", hmm::HmmToJson(b.pick)},
+                       {"place", hmm::HmmToJson(b.place)},
+                       {"window_start", WindowStartJson(b.pick_window_start, b.pick, b.place_window_start, b.place)}};
+    j["provenance"]["background"] = {{"pick", SummaryToJson(p.background_pick)},
+                                     {"place", SummaryToJson(p.background_place)}};
+  }
   WriteFileAtomically(file, j.dump(1) + "\n");
 }
 
@@ -134,19 +181,26 @@ IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
   const json& other = r.Get(j, "", "other_hand_as_place_target");
   if (!other.is_boolean()) r.Fail("other_hand_as_place_target", "expected true or false");
   m.other_hand_as_place_target = other.get<bool>();
-  m.pick = hmm::HmmFromJson(r.Get(j, "", "pick"), r.source(), "pick");
-  m.place = hmm::HmmFromJson(r.Get(j, "", "place"), r.source(), "place");
-  const int dims = static_cast<int>(Dims(m.feature_set).size());
-  if (m.pick.n_features() != dims)
-    r.Fail("pick.n_features", fmt::format("feature set '{}' needs {} features, the model has {}", set, dims,
-                                          m.pick.n_features()));
-  if (m.place.n_features() != dims)
-    r.Fail("place.n_features", fmt::format("feature set '{}' needs {} features, the model has {}", set, dims,
-                                           m.place.n_features()));
+  std::tie(m.pick, m.place) = ReadPair(r, j, "", m.feature_set);
   if (version.get<int>() >= 2) {
     const json& ws = r.Get(j, "", "window_start");
-    m.pick_window_start = r.Distribution(ws, "window_start.pick", "pick", m.pick.n_components());
-    m.place_window_start = r.Distribution(ws, "window_start.place", "place", m.place.n_components());
+    m.pick_window_start = r.Distribution(ws, "window_start", "pick", m.pick.n_components());
+    m.place_window_start = r.Distribution(ws, "window_start", "place", m.place.n_components());
+  }
+  if (version.get<int>() >= 3) {
+    const std::string scoring = r.String(j, "", "scoring");
+    const auto parsed_scoring = ParseScoring(scoring);
+    if (!parsed_scoring) r.Fail("scoring", fmt::format("expected likelihood or likelihood-ratio, got '{}'", scoring));
+    m.scoring = *parsed_scoring;
+  }
+  if (m.scoring == Scoring::kLikelihoodRatio) {
+    const json& bg = r.Get(j, "", "background");
+    BackgroundModels b;
+    std::tie(b.pick, b.place) = ReadPair(r, bg, "background", m.feature_set);
+    const json& ws = r.Get(bg, "background", "window_start");
+    b.pick_window_start = r.Distribution(ws, "background.window_start", "pick", b.pick.n_components());
+    b.place_window_start = r.Distribution(ws, "background.window_start", "place", b.place.n_components());
+    m.background = std::move(b);
   }
   const json& prov = r.Get(j, "", "provenance");
   Provenance& p = m.provenance;
@@ -164,6 +218,11 @@ IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
   p.engine_version = r.String(prov, "provenance", "engine_version");
   p.pick = r.Summary(r.Get(prov, "provenance", "pick"), "provenance.pick");
   p.place = r.Summary(r.Get(prov, "provenance", "place"), "provenance.place");
+  if (m.scoring == Scoring::kLikelihoodRatio) {
+    const json& bg = r.Get(prov, "provenance", "background");
+    p.background_pick = r.Summary(r.Get(bg, "provenance.background", "pick"), "provenance.background.pick");
+    p.background_place = r.Summary(r.Get(bg, "provenance.background", "place"), "provenance.background.place");
+  }
   return m;
 }
 

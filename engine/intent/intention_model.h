@@ -6,6 +6,8 @@
 // file"); loading checks every field and names the wrong one.
 
 #include <filesystem>
+#include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -14,8 +16,24 @@
 
 namespace intentscope::intent {
 
-/// 2 added `window_start`; version 1 files still load (window_start empty).
-inline constexpr int kModelSchemaVersion = 2;
+/// 2 added `window_start`, 3 `scoring` and `background`; older files still
+/// load (window_start empty, scoring kLikelihood).
+inline constexpr int kModelSchemaVersion = 3;
+
+/// How a candidate's window is scored (docs/INTENT.md, "Scoring").
+enum class Scoring {
+  /// The paper's rule: log p(window | the phase's model); predicted if it
+  /// exceeds the threshold.
+  kLikelihood,
+  /// log p(window | candidate is the target) − log p(window | candidate is
+  /// not the target), both models of the candidate's phase; predicted if it
+  /// exceeds 0 and the paper's rule holds too (the log-likelihood exceeds the
+  /// threshold).
+  kLikelihoodRatio,
+};
+
+std::string_view ToString(Scoring scoring);
+std::optional<Scoring> ParseScoring(std::string_view text);
 
 struct FitSummary {
   int sequences = 0;
@@ -33,6 +51,17 @@ struct Provenance {
   std::string engine_version;
   FitSummary pick;
   FitSummary place;
+  FitSummary background_pick;   ///< kLikelihoodRatio only
+  FitSummary background_place;  ///< kLikelihoodRatio only
+};
+
+/// The "not the target" models of kLikelihoodRatio: each phase's HMM trained
+/// on that phase's segments rearranged for a candidate that is not their
+/// target (a different one per segment, cycling through all of them).
+struct BackgroundModels {
+  hmm::GaussianHmm pick{4, 8};
+  hmm::GaussianHmm place{4, 8};
+  Eigen::VectorXd pick_window_start, place_window_start;  ///< as IntentionModel's
 };
 
 struct IntentionModel {
@@ -50,8 +79,14 @@ struct IntentionModel {
   /// (docs/INTENT.md, "Where a window starts"). Empty = startprob (the paper's
   /// hmmlearn `score` of the window, and what version-1 files get).
   Eigen::VectorXd pick_window_start, place_window_start;
+  Scoring scoring = Scoring::kLikelihood;
+  std::optional<BackgroundModels> background;  ///< present iff scoring is kLikelihoodRatio
   Provenance provenance;
 };
+
+/// What a window's score (as WindowClassifier and StreamingPredictor report
+/// it) must exceed to be predicted: the model's threshold, or 0 for a ratio.
+double DecisionThreshold(const IntentionModel& model);
 
 /// Writes the model with WriteFileAtomically. Throws std::runtime_error on I/O failure.
 void SaveIntentionModel(const IntentionModel& model, const std::filesystem::path& file);

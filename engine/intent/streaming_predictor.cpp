@@ -1,8 +1,10 @@
 #include "engine/intent/streaming_predictor.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "engine/intent/window_classifier.h"
+#include "engine/intent/window_score.h"
 
 namespace intentscope::intent {
 
@@ -10,16 +12,23 @@ StreamingPredictor::StreamingPredictor(const IntentionModel& model, const scene:
                                        const features::FeatureOptions& options)
     : features_(scene, options),
       feature_set_(model.feature_set),
-      threshold_(model.threshold),
+      model_threshold_(model.threshold),
+      threshold_(DecisionThreshold(model)),
       pick_(model.pick, model.pick_window_start),
       place_(model.place, model.place_window_start),
       window_frames_(WindowFrames(model.window_s, frame_rate)) {
+  if (model.scoring == Scoring::kLikelihoodRatio) {
+    if (!model.background) throw std::invalid_argument("a likelihood-ratio model without background models");
+    pick_background_.emplace(model.background->pick, model.background->pick_window_start);
+    place_background_.emplace(model.background->place, model.background->place_window_start);
+  }
   for (Hand h : kBothHands) {
     layouts_[Index(h)] =
         CandidateLayout::Create(scene, h, features_.columns().names(), model.other_hand_as_place_target);
     const std::size_t n = layouts_[Index(h)].candidates().size();
     emissions_[Index(h)].resize(n * static_cast<std::size_t>(window_frames_));
     for (ScaledEmission& e : emissions_[Index(h)]) e.b.resize(pick_.n_states());
+    if (pick_background_) background_emissions_[Index(h)] = emissions_[Index(h)];
     scores_[Index(h)].assign(n, 0.0);
     held_ids_[Index(h)].reserve(64);
     output_.hands[Index(h)].intention.target.reserve(64);
@@ -48,13 +57,29 @@ const StreamingOutput& StreamingPredictor::Push(const features::FrameInput& fram
     const FrameSums sums = ComputeFrameSums(layout, row);
     std::vector<ScaledEmission>& ring = emissions_[Index(h)];
     std::vector<double>& scores = scores_[Index(h)];
+    const int first_frame = static_cast<int>(frame_ - n + 1);
     for (int c = 0; c < static_cast<int>(scores.size()); ++c) {
-      const StateEmissions& model = c < layout.pick_count() ? pick_ : place_;
+      const bool pick = c < layout.pick_count();
+      const StateEmissions& model = pick ? pick_ : place_;
+      const StateEmissions::Sample x = ReducedSample(layout, c, feature_set_, row, sums);
       ScaledEmission* base = ring.data() + static_cast<std::ptrdiff_t>(c) * window;
-      model.Emit(ReducedSample(layout, c, feature_set_, row, sums), base[slot]);
-      scores[static_cast<std::size_t>(c)] = ForwardWindow(
-          model.StartFor(static_cast<int>(frame_ - n + 1)), model.transmat(), n,
-          [&](int u) -> const ScaledEmission& { return base[(oldest + u) % window]; });
+      model.Emit(x, base[slot]);
+      double score = ForwardWindow(model.StartFor(first_frame), model.transmat(), n,
+                                   [&](int u) -> const ScaledEmission& { return base[(oldest + u) % window]; });
+      if (pick_background_) {
+        // Every frame is emitted (a later window may need it); the forward
+        // pass only runs where the paper's rule holds, as in WindowClassifier.
+        const StateEmissions& background = pick ? *pick_background_ : *place_background_;
+        ScaledEmission* bg = background_emissions_[Index(h)].data() + static_cast<std::ptrdiff_t>(c) * window;
+        background.Emit(x, bg[slot]);
+        const double b =
+            score > model_threshold_
+                ? ForwardWindow(background.StartFor(first_frame), background.transmat(), n,
+                                [&](int u) -> const ScaledEmission& { return bg[(oldest + u) % window]; })
+                : 0.0;
+        score = RatioScore(score, b, model_threshold_);
+      }
+      scores[static_cast<std::size_t>(c)] = score;
     }
     HandPrediction& out = output_.hands[Index(h)];
     out.scores = scores;

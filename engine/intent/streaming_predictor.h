@@ -9,6 +9,7 @@
 // construction, Reset allocates only the per-trial column map.
 
 #include <array>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -22,7 +23,7 @@
 namespace intentscope::intent {
 
 struct HandPrediction {
-  std::span<const double> scores;  ///< per candidate (layout(hand) order), log-likelihood of the window
+  std::span<const double> scores;  ///< per candidate (layout(hand) order), the window's score (WindowClassifier's)
   int candidate = -1;              ///< predicted candidate, or −1 (no prediction)
   HandIntention intention;         ///< the same as phase + target id
 };
@@ -53,15 +54,19 @@ class StreamingPredictor {
   features::FrameFeatures features_;
   std::array<CandidateLayout, 2> layouts_;
   FeatureSet feature_set_;
-  double threshold_;
+  double model_threshold_;  ///< the paper's log-likelihood threshold
+  double threshold_;        ///< DecisionThreshold
   StateEmissions pick_;
   StateEmissions place_;
+  std::optional<StateEmissions> pick_background_;
+  std::optional<StateEmissions> place_background_;
   int window_frames_;
   std::array<std::string, 2> gripper_id_;
   std::vector<std::string> object_ids_;
   long frame_ = 0;
   /// Ring buffers: emissions_[hand][candidate * window + slot].
   std::array<std::vector<ScaledEmission>, 2> emissions_;
+  std::array<std::vector<ScaledEmission>, 2> background_emissions_;  ///< same layout; empty without background
   std::array<std::vector<double>, 2> scores_;
   std::array<std::string, 2> held_ids_;
   StreamingOutput output_;

@@ -61,9 +61,15 @@ Eigen::MatrixXd RearrangedSequence(const CandidateLayout& layout, const Eigen::R
   return x;
 }
 
-IntentionModel TrainIntentionModel(std::span<const Eigen::MatrixXd> pick_sequences,
-                                   std::span<const Eigen::MatrixXd> place_sequences, const TrainingOptions& options,
-                                   Provenance provenance) {
+int BackgroundCandidate(int truth, int first, int end, std::size_t ordinal) {
+  const int n = end - first;
+  if (n < 2 || truth < first || truth >= end) return -1;
+  const int step = 1 + static_cast<int>(ordinal % static_cast<std::size_t>(n - 1));
+  return first + (truth - first + step) % n;
+}
+
+IntentionModel TrainIntentionModel(const PhaseSequences& pick, const PhaseSequences& place,
+                                   const TrainingOptions& options, Provenance provenance) {
   const int dims = static_cast<int>(Dims(options.feature_set).size());
   IntentionModel model;
   model.feature_set = options.feature_set;
@@ -73,11 +79,23 @@ IntentionModel TrainIntentionModel(std::span<const Eigen::MatrixXd> pick_sequenc
   model.provenance = std::move(provenance);
   if (model.provenance.engine_version.empty()) model.provenance.engine_version = std::string(EngineVersion());
   if (model.provenance.created.empty()) model.provenance.created = NowUtcIso8601();
-  model.pick = Fit(pick_sequences, options, dims, "pick", model.provenance.pick);
-  model.place = Fit(place_sequences, options, dims, "place", model.provenance.place);
+  model.scoring = options.scoring;
+  Provenance& p = model.provenance;
+  model.pick = Fit(pick.target, options, dims, "pick", p.pick);
+  model.place = Fit(place.target, options, dims, "place", p.place);
   if (options.window_start_from_occupancy) {
-    model.pick_window_start = StateOccupancy(model.pick, pick_sequences);
-    model.place_window_start = StateOccupancy(model.place, place_sequences);
+    model.pick_window_start = StateOccupancy(model.pick, pick.target);
+    model.place_window_start = StateOccupancy(model.place, place.target);
+  }
+  if (options.scoring == Scoring::kLikelihoodRatio) {
+    BackgroundModels b;
+    b.pick = Fit(pick.background, options, dims, "background pick", p.background_pick);
+    b.place = Fit(place.background, options, dims, "background place", p.background_place);
+    if (options.window_start_from_occupancy) {
+      b.pick_window_start = StateOccupancy(b.pick, pick.background);
+      b.place_window_start = StateOccupancy(b.place, place.background);
+    }
+    model.background = std::move(b);
   }
   return model;
 }

@@ -25,6 +25,9 @@ struct TrainingOptions {
   /// Score windows that start inside a segment from the state occupancy
   /// instead of startprob (IntentionModel::pick_window_start).
   bool window_start_from_occupancy = true;
+  /// Likelihood ratio against "not the target" models (docs/INTENT.md,
+  /// "Scoring"), or the paper's plain likelihood.
+  Scoring scoring = Scoring::kLikelihoodRatio;
   /// hmmlearn's defaults (full covariances, k-means init, tol 1e-2) with
   /// more iterations than its 10, a fixed seed, and min_covar 1e-5 instead of
   /// 1e-3: the rearranged AOI dims (and the TPA dims) sum to 1 by
@@ -47,11 +50,24 @@ struct TrainingOptions {
 Eigen::MatrixXd RearrangedSequence(const CandidateLayout& layout, const Eigen::Ref<const Eigen::MatrixXd>& features,
                                    int first, int end, int candidate, FeatureSet set);
 
-/// Fits both models. Throws std::invalid_argument if either phase has no
-/// sequence or fewer samples than states. `provenance` is stored as given,
-/// with the fit summaries filled in.
-IntentionModel TrainIntentionModel(std::span<const Eigen::MatrixXd> pick_sequences,
-                                   std::span<const Eigen::MatrixXd> place_sequences, const TrainingOptions& options,
-                                   Provenance provenance);
+/// The training sequences of one phase: each segment rearranged for its
+/// target, and (for Scoring::kLikelihoodRatio) for a candidate that is not.
+struct PhaseSequences {
+  std::vector<Eigen::MatrixXd> target;
+  std::vector<Eigen::MatrixXd> background;
+};
+
+/// Fits the models (two, or four with background models). Throws
+/// std::invalid_argument if a phase has no sequence or fewer samples than
+/// states. `provenance` is stored as given, with the fit summaries filled in.
+IntentionModel TrainIntentionModel(const PhaseSequences& pick, const PhaseSequences& place,
+                                   const TrainingOptions& options, Provenance provenance);
+
+/// The non-target candidate a segment's background sequence is rearranged
+/// for: the `ordinal`-th segment of its phase with target `truth` among the
+/// phase's candidates [first, end) gets the (ordinal mod (n − 1))-th other
+/// one after it, so every non-target is used equally often. −1 if the phase
+/// has a single candidate.
+int BackgroundCandidate(int truth, int first, int end, std::size_t ordinal);
 
 }  // namespace intentscope::intent

@@ -7,6 +7,8 @@
 
 #include <fmt/format.h>
 
+#include "engine/intent/window_score.h"
+
 namespace intentscope::intent {
 
 int WindowFrames(double window_s, double frame_rate) {
@@ -47,7 +49,13 @@ WindowClassifier::WindowClassifier(const IntentionModel& model, CandidateLayout 
       pick_(model.pick, model.pick_window_start),
       place_(model.place, model.place_window_start),
       window_frames_(WindowFrames(model.window_s, frame_rate)),
-      threshold_(model.threshold) {
+      model_threshold_(model.threshold),
+      threshold_(DecisionThreshold(model)) {
+  if (model.scoring == Scoring::kLikelihoodRatio) {
+    if (!model.background) throw std::invalid_argument("a likelihood-ratio model without background models");
+    pick_background_.emplace(model.background->pick, model.background->pick_window_start);
+    place_background_.emplace(model.background->place, model.background->place_window_start);
+  }
   const int dims = static_cast<int>(Dims(feature_set_).size());
   if (pick_.n_features() != dims || place_.n_features() != dims)
     throw std::invalid_argument(fmt::format("feature set '{}' has {} dimensions but the models have {} and {}",
@@ -58,6 +66,11 @@ void WindowClassifier::SetWindowFrames(int frames) { window_frames_ = std::max(1
 
 const StateEmissions& WindowClassifier::ModelFor(int candidate) const {
   return candidate < layout_.pick_count() ? pick_ : place_;
+}
+
+const StateEmissions* WindowClassifier::BackgroundFor(int candidate) const {
+  const auto& background = candidate < layout_.pick_count() ? pick_background_ : place_background_;
+  return background ? &*background : nullptr;
 }
 
 Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>& features,
@@ -75,18 +88,42 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
   std::vector<FrameSums> sums(static_cast<std::size_t>(span));
   for (int t = 0; t < span; ++t) sums[t] = ComputeFrameSums(layout_, rows.row(t));
   std::vector<ScaledEmission> emissions(static_cast<std::size_t>(span));
+  std::vector<ScaledEmission> background_emissions(static_cast<std::size_t>(span));
+  // A window whose log-likelihood cannot exceed the paper's threshold scores
+  // at most (log-likelihood − threshold), so it may be abandoned below that.
+  const double likelihood_floor =
+      pick_background_ ? model_threshold_ + std::min(0.0, floor) : floor;
+  std::vector<StateEmissions::Sample> samples(static_cast<std::size_t>(span));
   for (int c = 0; c < n_cands; ++c) {
     const StateEmissions& model = ModelFor(c);
-    for (int t = 0; t < span; ++t)
-      model.Emit(ReducedSample(layout_, c, feature_set_, rows.row(t), sums[t]), emissions[t]);
+    const StateEmissions* background = BackgroundFor(c);
+    for (int t = 0; t < span; ++t) {
+      samples[t] = ReducedSample(layout_, c, feature_set_, rows.row(t), sums[t]);
+      model.Emit(samples[t], emissions[t]);
+    }
+    bool background_emitted = false;
     for (std::size_t i = 0; i < frames.size(); ++i) {
       const int t = frames[i];
       const int n = std::min(window_frames_, t + 1);
       const int start = t - n + 1 - first;
-      scores(static_cast<Eigen::Index>(i), c) =
-          ForwardWindow(model.StartFor(t - n + 1), model.transmat(), n,
-                        [&](int u) -> const ScaledEmission& { return emissions[start + u]; },
-                        {floor, model.max_log_density()});
+      double score = ForwardWindow(model.StartFor(t - n + 1), model.transmat(), n,
+                                   [&](int u) -> const ScaledEmission& { return emissions[start + u]; },
+                                   {likelihood_floor, model.max_log_density()});
+      if (background) {
+        if (score > model_threshold_) {
+          // Most candidates of the other phase never get here: emit lazily.
+          if (!background_emitted) {
+            for (int u = 0; u < span; ++u) background->Emit(samples[u], background_emissions[u]);
+            background_emitted = true;
+          }
+          const double b = ForwardWindow(background->StartFor(t - n + 1), background->transmat(), n,
+                                         [&](int u) -> const ScaledEmission& { return background_emissions[start + u]; });
+          score = RatioScore(score, b, model_threshold_);
+        } else {
+          score = RatioScore(score, 0.0, model_threshold_);
+        }
+      }
+      scores(static_cast<Eigen::Index>(i), c) = score;
     }
   }
   return scores;

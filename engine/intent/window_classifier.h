@@ -5,10 +5,13 @@
 // absent, so early windows are shorter) is rearranged for every candidate
 // (candidates.h) and scored with the matching HMM — the pick model for pick
 // candidates, the place model for place candidates. The prediction is the
-// best-scoring candidate if its score exceeds the threshold, else none.
+// best-scoring candidate if its score exceeds the threshold, else none. With
+// Scoring::kLikelihoodRatio a window is also scored by the phase's background
+// model and the score is the ratio (window_score.h).
 // StreamingPredictor gives the same numbers frame by frame.
 
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -40,6 +43,7 @@ class WindowClassifier {
 
   const CandidateLayout& layout() const { return layout_; }
   int window_frames() const { return window_frames_; }
+  /// What a score must exceed to be predicted (DecisionThreshold).
   double threshold() const { return threshold_; }
   /// Replaces the window (e.g. for a window-size sweep) without retraining.
   void SetWindowFrames(int frames);
@@ -59,12 +63,16 @@ class WindowClassifier {
 
  private:
   const StateEmissions& ModelFor(int candidate) const;
+  const StateEmissions* BackgroundFor(int candidate) const;
 
   CandidateLayout layout_;
   FeatureSet feature_set_;
   StateEmissions pick_;
   StateEmissions place_;
+  std::optional<StateEmissions> pick_background_;
+  std::optional<StateEmissions> place_background_;
   int window_frames_;
+  double model_threshold_;  ///< the paper's log-likelihood threshold
   double threshold_;
 };
 

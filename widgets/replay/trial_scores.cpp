@@ -9,7 +9,7 @@ namespace intentscope::widgets {
 TrialScores TrialScores::compute(const intent::IntentionModel& model, const scene::Scene& scene,
                                  double frameRate, const TrialFeatures& features) {
   TrialScores result;
-  result.m_threshold = model.threshold;
+  result.m_threshold = intent::DecisionThreshold(model);
   for (Hand h : kBothHands) {
     const intent::CandidateLayout layout = intent::CandidateLayout::Create(
         scene, h, features.columns().names(), model.other_hand_as_place_target);
@@ -21,7 +21,7 @@ TrialScores TrialScores::compute(const intent::IntentionModel& model, const scen
     out.scores = classifier.ScoreAll(features.rows(h));
     out.predicted.resize(static_cast<std::size_t>(out.scores.rows()));
     for (Eigen::Index f = 0; f < out.scores.rows(); ++f)
-      out.predicted[static_cast<std::size_t>(f)] = intent::Predict(out.scores.row(f).transpose(), model.threshold);
+      out.predicted[static_cast<std::size_t>(f)] = intent::Predict(out.scores.row(f).transpose(), result.m_threshold);
   }
   return result;
 }

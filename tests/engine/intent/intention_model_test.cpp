@@ -12,6 +12,7 @@
 #include "engine/common/input_error.h"
 #include "engine/intent/training.h"
 #include "engine/intent/window_classifier.h"
+#include "engine/intent/window_score.h"
 #include "engine/scene/scene_json.h"
 #include "tests/engine/intent/synthetic_features.h"
 #include "tests/support/shared_data.h"
@@ -37,14 +38,19 @@ class IntentionModelTest : public ::testing::Test {
     columns_ = new std::vector<std::string>(testing::SyntheticColumns(*scene_));
     std::mt19937_64 rng(11);
     const auto layout = CandidateLayout::Create(*scene_, Hand::kRight, *columns_, true);
-    std::vector<Eigen::MatrixXd> pick, place;
+    PhaseSequences pick, place;
     for (int rep = 0; rep < 2; ++rep)
       for (int a = 0; a < 6; ++a)
         for (int b = 0; b < 6; ++b) {
           const auto trial = testing::MakeSyntheticTrial(*scene_, *columns_, a, b, rng);
-          pick.push_back(RearrangedSequence(layout, trial.features, 0, trial.press, a, FeatureSet::kAll));
-          place.push_back(RearrangedSequence(layout, trial.features, trial.press,
-                                             static_cast<int>(trial.features.rows()), 6 + b, FeatureSet::kAll));
+          const int end = static_cast<int>(trial.features.rows());
+          const std::size_t ordinal = pick.target.size();
+          pick.target.push_back(RearrangedSequence(layout, trial.features, 0, trial.press, a, FeatureSet::kAll));
+          place.target.push_back(RearrangedSequence(layout, trial.features, trial.press, end, 6 + b, FeatureSet::kAll));
+          pick.background.push_back(RearrangedSequence(layout, trial.features, 0, trial.press,
+                                                       BackgroundCandidate(a, 0, 6, ordinal), FeatureSet::kAll));
+          place.background.push_back(RearrangedSequence(layout, trial.features, trial.press, end,
+                                                        BackgroundCandidate(6 + b, 6, 13, ordinal), FeatureSet::kAll));
         }
     TrainingOptions options;
     options.fit.n_iter = 15;
@@ -172,9 +178,14 @@ TEST_F(IntentionModelTest, VersionOneFilesLoadAndScoreWindowsFromStartprob) {
   const IntentionModel v1 = LoadIntentionModel(file);
   fs::remove(file);
   EXPECT_EQ(v1.pick_window_start.size(), 0);
+  EXPECT_EQ(v1.scoring, Scoring::kLikelihood);
+  EXPECT_FALSE(v1.background);
   // Same as a model whose window start is startprob; windows that begin at
   // the trial's first frame score the same either way.
-  IntentionModel explicit_start = *model_;
+  IntentionModel plain = *model_;
+  plain.scoring = Scoring::kLikelihood;
+  plain.background.reset();
+  IntentionModel explicit_start = plain;
   explicit_start.pick_window_start = model_->pick.startprob();
   explicit_start.place_window_start = model_->place.startprob();
   std::mt19937_64 rng(8);
@@ -182,7 +193,7 @@ TEST_F(IntentionModelTest, VersionOneFilesLoadAndScoreWindowsFromStartprob) {
   const auto layout = CandidateLayout::Create(*scene_, Hand::kRight, *columns_, true);
   const Eigen::MatrixXd a = WindowClassifier(v1, layout, 120).ScoreAll(trial.features);
   const Eigen::MatrixXd b = WindowClassifier(explicit_start, layout, 120).ScoreAll(trial.features);
-  const Eigen::MatrixXd c = WindowClassifier(*model_, layout, 120).ScoreAll(trial.features);
+  const Eigen::MatrixXd c = WindowClassifier(plain, layout, 120).ScoreAll(trial.features);
   EXPECT_TRUE(a.isApprox(b, 1e-12));
   EXPECT_TRUE(a.topRows(1).isApprox(c.topRows(1), 1e-12));
 }
@@ -211,6 +222,86 @@ TEST_F(IntentionModelTest, AbandoningHopelessWindowsChangesNoPrediction) {
     }
   }
   EXPECT_GT(abandoned, full.size() / 4) << "the wrong phase's windows should mostly be abandoned";
+}
+
+TEST(BackgroundCandidateTest, CyclesThroughEveryOtherCandidateOfThePhase) {
+  std::vector<int> seen;
+  for (std::size_t ordinal = 0; ordinal < 5; ++ordinal) seen.push_back(BackgroundCandidate(7, 6, 12, ordinal));
+  EXPECT_EQ(seen, (std::vector<int>{8, 9, 10, 11, 6}));
+  EXPECT_EQ(BackgroundCandidate(3, 0, 6, 5), 4);  // wraps after n − 1 segments
+  EXPECT_EQ(BackgroundCandidate(0, 0, 1, 0), -1);
+  EXPECT_EQ(BackgroundCandidate(9, 0, 6, 0), -1);  // not a candidate of the phase
+}
+
+TEST(RatioScoreTest, PositiveOnlyWhenThePapersRuleAndTheRatioAgree) {
+  EXPECT_DOUBLE_EQ(RatioScore(120.0, 100.0, 0.0), 20.0);
+  EXPECT_DOUBLE_EQ(RatioScore(120.0, 130.0, 0.0), -10.0);
+  EXPECT_DOUBLE_EQ(RatioScore(-5.0, -50.0, 0.0), -5.0);  // below the paper's threshold: its margin, not the ratio
+  EXPECT_DOUBLE_EQ(RatioScore(8.0, 0.0, 10.0), -2.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(RatioScore(-inf, 3.0, 0.0), -inf);
+  EXPECT_DOUBLE_EQ(RatioScore(4.0, -inf, 0.0), kMaxLogRatio);
+}
+
+TEST_F(IntentionModelTest, LikelihoodRatioIsTheTargetMinusTheBackgroundScore) {
+  ASSERT_EQ(model_->scoring, Scoring::kLikelihoodRatio);
+  ASSERT_TRUE(model_->background);
+  EXPECT_EQ(model_->provenance.background_pick.sequences, 72);
+  std::mt19937_64 rng(17);
+  const auto trial = testing::MakeSyntheticTrial(*scene_, *columns_, 3, 2, rng);
+  const auto layout = CandidateLayout::Create(*scene_, Hand::kRight, *columns_, true);
+  IntentionModel target = *model_, background = *model_;
+  target.scoring = background.scoring = Scoring::kLikelihood;
+  target.background.reset();
+  background.background.reset();
+  background.pick = model_->background->pick;
+  background.place = model_->background->place;
+  background.pick_window_start = model_->background->pick_window_start;
+  background.place_window_start = model_->background->place_window_start;
+  const Eigen::MatrixXd ratio = WindowClassifier(*model_, layout, 120).ScoreAll(trial.features);
+  const Eigen::MatrixXd t = WindowClassifier(target, layout, 120).ScoreAll(trial.features);
+  const Eigen::MatrixXd b = WindowClassifier(background, layout, 120).ScoreAll(trial.features);
+  int ratios = 0;
+  for (Eigen::Index r = 0; r < ratio.rows(); ++r)
+    for (Eigen::Index c = 0; c < ratio.cols(); ++c) {
+      EXPECT_DOUBLE_EQ(ratio(r, c), RatioScore(t(r, c), b(r, c), model_->threshold)) << r << ", " << c;
+      ratios += t(r, c) > model_->threshold;
+    }
+  EXPECT_GT(ratios, 0);
+  EXPECT_EQ(WindowClassifier(*model_, layout, 120).threshold(), 0.0);
+}
+
+TEST_F(IntentionModelTest, RatioModelsRoundTripAndNameTheirWrongFields) {
+  const fs::path file = TempFile("intentscope-model-ratio");
+  SaveIntentionModel(*model_, file);
+  const IntentionModel back = LoadIntentionModel(file);
+  fs::remove(file);
+  EXPECT_EQ(back.scoring, Scoring::kLikelihoodRatio);
+  ASSERT_TRUE(back.background);
+  EXPECT_TRUE(back.background->pick_window_start.isApprox(model_->background->pick_window_start, 1e-15));
+  EXPECT_EQ(back.provenance.background_place.sequences, model_->provenance.background_place.sequences);
+  ExpectRejected([](auto& j) { j["scoring"] = "posterior"; }, *model_, "scoring", "likelihood-ratio");
+  ExpectRejected([](auto& j) { j.erase("background"); }, *model_, "background", "missing");
+  ExpectRejected([](auto& j) { j["background"]["pick"]["transmat"][0][0] = 2.0; }, *model_, "background.pick.transmat", "");
+  ExpectRejected([](auto& j) { j["background"]["window_start"]["place"][1] = -0.2; }, *model_,
+                 "background.window_start.place[1]", "probability");
+  ExpectRejected([](auto& j) { j["provenance"]["background"].erase("pick"); }, *model_, "provenance.background.pick",
+                 "missing");
+}
+
+TEST_F(IntentionModelTest, VersionTwoFilesLoadWithThePapersScoring) {
+  const fs::path file = TempFile("intentscope-model-v2");
+  SaveIntentionModel(*model_, file);
+  nlohmann::json j;
+  std::ifstream(file) >> j;
+  j["schema_version"] = 2;
+  j.erase("scoring");
+  j.erase("background");
+  std::ofstream(file) << j.dump();
+  const IntentionModel v2 = LoadIntentionModel(file);
+  fs::remove(file);
+  EXPECT_EQ(v2.scoring, Scoring::kLikelihood);
+  EXPECT_EQ(DecisionThreshold(v2), v2.threshold);
 }
 
 TEST_F(IntentionModelTest, FailedSaveLeavesThePreviousFile) {
