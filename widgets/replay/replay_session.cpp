@@ -125,7 +125,7 @@ void ReplaySession::refreshLikelihoods() {
   else if (m_state == AnalysisState::kComputing) why = tr("computing features of %1…").arg(QString::fromStdString(m_trial->info.id));
   else if (!m_analysisError.isEmpty()) why = m_analysisError;
   else if (!m_model) why = m_modelStatus.isEmpty() ? tr("no intention model: Model → Load Model… or Train on This Study") : m_modelStatus;
-  m_likelihoods->setThreshold(m_model ? m_model->threshold : 0.0);
+  m_likelihoods->setThreshold(m_model ? intent::DecisionThreshold(*m_model) : 0.0);
   m_likelihoods->clear(why);
 }
 

@@ -42,7 +42,7 @@ TimelinePanel::TimelinePanel(SegmentModel* segments, LikelihoodModel* likelihood
   m_plots[kAoi]->setValueRange(0.0, 1.0, tr("P(AOI)"));
   m_plots[kTpa]->setValueRange(0.0, 1.0, tr("TPA"));
   m_plots[kGs]->setValueRange(-0.05, 1.05, tr("GS"));
-  m_plots[kLikelihood]->setValueRange(-50.0, 10.0, tr("log L"));
+  m_plots[kLikelihood]->setValueRange(-50.0, 10.0, tr("score"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(splitter);
@@ -109,7 +109,7 @@ void TimelinePanel::refreshLikelihoods() {
     }
     series.append(curve);
   }
-  plot->setValueRange(std::max(low, m_likelihoods->threshold() - 200.0), high, tr("log L"));
+  plot->setValueRange(std::max(low, m_likelihoods->threshold() - 200.0), high, tr("score"));
   const QString status = m_likelihoods->status().isEmpty() ? tr("no intention model loaded") : m_likelihoods->status();
   plot->setPlaceholder(m_likelihoods->isEmpty() ? tr("%1 (threshold %2 shown)").arg(status).arg(m_likelihoods->threshold())
                                                 : QString());
