@@ -70,17 +70,45 @@ Eigen::MatrixXd SeedPlusPlus(const Eigen::MatrixXd& XT, int k, std::mt19937_64& 
   return centers;
 }
 
-// Squared distance from point p (column of XT) to each centre (column of CT);
-// returns the nearest centre (lowest index on ties) and its distance.
-Index Nearest(const Eigen::MatrixXd& XT, Index p, const Eigen::MatrixXd& CT, double& distance) {
-  const Index D = XT.rows(), k = CT.cols();
+// Squared distance from point p (column of XT) to each centre; returns the
+// nearest centre (lowest index on ties) and its distance. `C` is the k × D
+// centre matrix (column-major), so the k centres' j-th coordinates are
+// contiguous: for K = 4 the loop runs across centres in SIMD lanes, summing
+// each centre's terms in the same order (j ascending) as a scalar loop, so
+// the result is bit-identical to the generic path.
+template <int K>
+Index NearestFixed(const Eigen::MatrixXd& XT, Index p, const Eigen::MatrixXd& C, double& distance) {
+  const Index D = XT.rows();
+  const double* x = XT.col(p).data();
+  const double* c = C.data();
+  double d[K] = {};
+  for (Index j = 0; j < D; ++j) {
+    const double xj = x[j];
+    for (int k = 0; k < K; ++k) {
+      const double diff = c[j * K + k] - xj;
+      d[k] += diff * diff;
+    }
+  }
+  Index best = 0;
+  distance = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < K; ++k) {
+    if (d[k] < distance) {
+      distance = d[k];
+      best = k;
+    }
+  }
+  return best;
+}
+
+Index Nearest(const Eigen::MatrixXd& XT, Index p, const Eigen::MatrixXd& C, double& distance) {
+  const Index D = XT.rows(), k = C.rows();
+  if (k == 4) return NearestFixed<4>(XT, p, C, distance);
   const double* x = XT.col(p).data();
   Index best = 0;
   distance = std::numeric_limits<double>::infinity();
   for (Index c = 0; c < k; ++c) {
-    const double* centre = CT.col(c).data();
     double d = 0.0;
-    for (Index j = 0; j < D; ++j) d += (centre[j] - x[j]) * (centre[j] - x[j]);
+    for (Index j = 0; j < D; ++j) d += (C(c, j) - x[j]) * (C(c, j) - x[j]);
     if (d < distance) {
       distance = d;
       best = c;
@@ -99,11 +127,12 @@ KMeansResult Lloyd(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& centers, in
   KMeansResult r;
   r.labels = Eigen::VectorXi::Constant(n, -1);
   Eigen::MatrixXd CT = centers.transpose();
+  Eigen::MatrixXd C = centers;  // k × D: what Nearest reads
   Eigen::VectorXd dist(n);
   for (int it = 1; it <= max_iter; ++it) {
     bool changed = false;
     for (Index p = 0; p < n; ++p) {
-      const Index best = Nearest(XT, p, CT, dist[p]);
+      const Index best = Nearest(XT, p, C, dist[p]);
       if (r.labels[p] != best) changed = true;
       r.labels[p] = static_cast<int>(best);
     }
@@ -128,9 +157,10 @@ KMeansResult Lloyd(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& centers, in
     }
     const double shift = (next - CT).squaredNorm();
     CT = std::move(next);
+    C = CT.transpose();
     if (shift <= shift_tol) {
       double unused;
-      for (Index p = 0; p < n; ++p) r.labels[p] = static_cast<int>(Nearest(XT, p, CT, unused));
+      for (Index p = 0; p < n; ++p) r.labels[p] = static_cast<int>(Nearest(XT, p, C, unused));
       break;
     }
   }
