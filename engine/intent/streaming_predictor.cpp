@@ -29,6 +29,10 @@ StreamingPredictor::StreamingPredictor(const IntentionModel& model, const scene:
     emissions_[Index(h)].resize(n * static_cast<std::size_t>(window_frames_));
     for (ScaledEmission& e : emissions_[Index(h)]) e.b.resize(pick_.n_states());
     if (pick_background_) background_emissions_[Index(h)] = emissions_[Index(h)];
+    for (int m = 0; m < (pick_background_ ? 2 : 1); ++m) {
+      prefix_[m][Index(h)].resize(n);
+      suffix_[m][Index(h)].resize(2 * n * static_cast<std::size_t>(window_frames_));
+    }
     scores_[Index(h)].assign(n, 0.0);
     held_ids_[Index(h)].reserve(64);
     output_.hands[Index(h)].intention.target.reserve(64);
@@ -47,9 +51,6 @@ const StreamingOutput& StreamingPredictor::Push(const features::FrameInput& fram
   features_.Update(frame);
   const int window = window_frames_;
   const int slot = static_cast<int>(frame_ % window);
-  const int n = static_cast<int>(std::min<long>(frame_ + 1, window));
-  // The window's oldest frame sits n − 1 slots before the newest, cyclically.
-  const int oldest = (slot - n + 1 + window) % window;
   std::array<HandIntention, 2> intentions;
   for (Hand h : kBothHands) {
     const CandidateLayout& layout = layouts_[Index(h)];
@@ -57,27 +58,22 @@ const StreamingOutput& StreamingPredictor::Push(const features::FrameInput& fram
     const FrameSums sums = ComputeFrameSums(layout, row);
     std::vector<ScaledEmission>& ring = emissions_[Index(h)];
     std::vector<double>& scores = scores_[Index(h)];
-    const int first_frame = static_cast<int>(frame_ - n + 1);
     for (int c = 0; c < static_cast<int>(scores.size()); ++c) {
       const bool pick = c < layout.pick_count();
       const StateEmissions& model = pick ? pick_ : place_;
       const StateEmissions::Sample x = ReducedSample(layout, c, feature_set_, row, sums);
       ScaledEmission* base = ring.data() + static_cast<std::ptrdiff_t>(c) * window;
       model.Emit(x, base[slot]);
-      double score = ForwardWindow(model.StartFor(first_frame), model.transmat(), n,
-                                   [&](int u) -> const ScaledEmission& { return base[(oldest + u) % window]; });
+      double score = ScoreWindow(h, 0, model, c, base);
       if (pick_background_) {
-        // Every frame is emitted (a later window may need it); the forward
-        // pass only runs where the paper's rule holds, as in WindowClassifier.
+        // Every frame is emitted and multiplied in (a later window may need
+        // it); the window itself is only scored where the paper's rule
+        // holds, as in WindowClassifier.
         const StateEmissions& background = pick ? *pick_background_ : *place_background_;
         ScaledEmission* bg = background_emissions_[Index(h)].data() + static_cast<std::ptrdiff_t>(c) * window;
         background.Emit(x, bg[slot]);
-        const double b =
-            score > model_threshold_
-                ? ForwardWindow(background.StartFor(first_frame), background.transmat(), n,
-                                [&](int u) -> const ScaledEmission& { return bg[(oldest + u) % window]; })
-                : 0.0;
-        score = RatioScore(score, b, model_threshold_);
+        const double b = ScoreWindow(h, 1, background, c, bg);
+        score = RatioScore(score, score > model_threshold_ ? b : 0.0, model_threshold_);
       }
       scores[static_cast<std::size_t>(c)] = score;
     }
@@ -98,6 +94,46 @@ const StreamingOutput& StreamingPredictor::Push(const features::FrameInput& fram
   output_.bimanual = CombineHands(intentions, held_ids_, gripper_id_);
   ++frame_;
   return output_;
+}
+
+double StreamingPredictor::ScoreWindow(Hand hand, int model_index, const StateEmissions& model, int c,
+                                       const ScaledEmission* ring) {
+  const int w = window_frames_;
+  const int t = static_cast<int>(frame_);
+  const int s = t - static_cast<int>(std::min<long>(frame_ + 1, w)) + 1;
+  const auto emission_at = [&](int u) -> const ScaledEmission& { return ring[u % w]; };
+  if (model.n_states() != 4) {
+    return ForwardWindow(model.StartFor(s), model.transmat(), t - s + 1,
+                         [&](int u) -> const ScaledEmission& { return emission_at(s + u); });
+  }
+  // The block products, in WindowClassifier's order (SpanProducts).
+  const Eigen::Matrix4d a = model.transmat();
+  const std::size_t n = prefix_[model_index][Index(hand)].size();
+  BlockProduct& prefix = prefix_[model_index][Index(hand)][static_cast<std::size_t>(c)];
+  BlockProduct* suffixes = suffix_[model_index][Index(hand)].data();
+  const auto suffix_at = [&](int u) -> BlockProduct& {
+    const std::size_t parity = static_cast<std::size_t>((u < w ? 0 : u / w) & 1);
+    return suffixes[(parity * n + static_cast<std::size_t>(c)) * static_cast<std::size_t>(w) +
+                    static_cast<std::size_t>(u % w)];
+  };
+  if (t >= 1) {
+    if (t == BlockStart(t, w)) {
+      StartProduct(prefix, a, emission_at(t));
+    } else {
+      ExtendPrefix(prefix, a, emission_at(t));
+    }
+    if (t == BlockEnd(t, w)) {
+      StartProduct(suffix_at(t), a, emission_at(t));
+      for (int u = t - 1; u >= BlockStart(t, w); --u) ExtendSuffix(suffix_at(u), suffix_at(u + 1), a, emission_at(u));
+    }
+  }
+  const WindowSplit split = SplitWindow(s, t, w);
+  if (!split.valid) {
+    return ForwardWindow(model.StartFor(s), model.transmat(), t - s + 1,
+                         [&](int u) -> const ScaledEmission& { return emission_at(s + u); });
+  }
+  return WindowLogLikelihood(model.StartFor(s), model.transmat(), s, t, split.suffix ? &suffix_at(s + 1) : nullptr,
+                             split.prefix ? &prefix : nullptr, emission_at);
 }
 
 }  // namespace intentscope::intent

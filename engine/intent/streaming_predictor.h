@@ -19,6 +19,7 @@
 #include "engine/intent/candidates.h"
 #include "engine/intent/intention_model.h"
 #include "engine/intent/state_emissions.h"
+#include "engine/intent/window_products.h"
 
 namespace intentscope::intent {
 
@@ -51,6 +52,9 @@ class StreamingPredictor {
   const StreamingOutput& Push(const features::FrameInput& frame);
 
  private:
+  // Log-likelihood of candidate c's newest window under `model` (0 target, 1 background).
+  double ScoreWindow(Hand hand, int model_index, const StateEmissions& model, int c, const ScaledEmission* ring);
+
   features::FrameFeatures features_;
   std::array<CandidateLayout, 2> layouts_;
   FeatureSet feature_set_;
@@ -67,6 +71,11 @@ class StreamingPredictor {
   /// Ring buffers: emissions_[hand][candidate * window + slot].
   std::array<std::vector<ScaledEmission>, 2> emissions_;
   std::array<std::vector<ScaledEmission>, 2> background_emissions_;  ///< same layout; empty without background
+  /// Block products (window_products.h), [model][hand]: model 0 = target,
+  /// 1 = background. prefix: one per candidate (the current block's);
+  /// suffix: the last two blocks', [(block parity · candidates + c) · window + frame mod window].
+  std::array<std::array<std::vector<BlockProduct>, 2>, 2> prefix_;
+  std::array<std::array<std::vector<BlockProduct>, 2>, 2> suffix_;
   std::array<std::vector<double>, 2> scores_;
   std::array<std::string, 2> held_ids_;
   StreamingOutput output_;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "engine/intent/window_products.h"
 #include "engine/intent/window_score.h"
 
 namespace intentscope::intent {
@@ -73,13 +74,57 @@ const StateEmissions* WindowClassifier::BackgroundFor(int candidate) const {
   return background ? &*background : nullptr;
 }
 
+namespace {
+
+// The block products of one model over the frames [first, first + span) of a
+// Score call (window_products.h), built in the order StreamingPredictor
+// builds them. Prefixes whose block starts before `first` are never needed
+// (every window starts at or after it) and are not built.
+class SpanProducts {
+ public:
+  void Build(const StateEmissions& model, const std::vector<ScaledEmission>& e, int first, int span, int w) {
+    first_ = first;
+    prefix_.resize(static_cast<std::size_t>(span));
+    suffix_.resize(static_cast<std::size_t>(span));
+    const Eigen::Matrix4d a = model.transmat();
+    const int last = first + span - 1;
+    bool have_previous = false;
+    for (int u = std::max(first, 1); u <= last; ++u) {
+      BlockProduct& p = prefix_[static_cast<std::size_t>(u - first)];
+      if (u == BlockStart(u, w)) {
+        StartProduct(p, a, e[static_cast<std::size_t>(u - first)]);
+        have_previous = true;
+      } else if (have_previous) {
+        p = prefix_[static_cast<std::size_t>(u - 1 - first)];
+        ExtendPrefix(p, a, e[static_cast<std::size_t>(u - first)]);
+      }
+    }
+    for (int end = BlockEnd(std::max(first, 1), w); end <= last; end += w) {
+      const int low = std::max(first, BlockStart(end, w));
+      StartProduct(suffix_[static_cast<std::size_t>(end - first)], a, e[static_cast<std::size_t>(end - first)]);
+      for (int u = end - 1; u >= low; --u)
+        ExtendSuffix(suffix_[static_cast<std::size_t>(u - first)], suffix_[static_cast<std::size_t>(u + 1 - first)], a,
+                     e[static_cast<std::size_t>(u - first)]);
+    }
+  }
+  const BlockProduct& Prefix(int u) const { return prefix_[static_cast<std::size_t>(u - first_)]; }
+  const BlockProduct& Suffix(int u) const { return suffix_[static_cast<std::size_t>(u - first_)]; }
+
+ private:
+  int first_ = 0;
+  std::vector<BlockProduct> prefix_, suffix_;
+};
+
+}  // namespace
+
 Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>& features,
                                         const std::vector<int>& frames, double floor) const {
   const int n_cands = static_cast<int>(layout_.candidates().size());
   Eigen::MatrixXd scores(static_cast<Eigen::Index>(frames.size()), n_cands);
   if (frames.empty()) return scores;
+  const int w = window_frames_;
   // Emissions are computed once per frame and shared by every window that contains it.
-  const int first = std::max(0, frames.front() - window_frames_ + 1);
+  const int first = std::max(0, frames.front() - w + 1);
   const int last = frames.back();
   const int span = last - first + 1;
   // Row-major once: a row of the column-major table passed as a
@@ -89,39 +134,81 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
   for (int t = 0; t < span; ++t) sums[t] = ComputeFrameSums(layout_, rows.row(t));
   std::vector<ScaledEmission> emissions(static_cast<std::size_t>(span));
   std::vector<ScaledEmission> background_emissions(static_cast<std::size_t>(span));
+  std::vector<StateEmissions::Sample> samples(static_cast<std::size_t>(span));
+  // Σ of the finite shifts up to each frame, and how many were −inf: a
+  // window's log-likelihood is at most its shifts' sum (window_products.h).
+  std::vector<double> shift_sums(static_cast<std::size_t>(span) + 1);
+  std::vector<int> impossible(static_cast<std::size_t>(span) + 1);
+  SpanProducts products, background_products;
   // A window whose log-likelihood cannot exceed the paper's threshold scores
   // at most (log-likelihood − threshold), so it may be abandoned below that.
-  const double likelihood_floor =
-      pick_background_ ? model_threshold_ + std::min(0.0, floor) : floor;
-  std::vector<StateEmissions::Sample> samples(static_cast<std::size_t>(span));
+  const double likelihood_floor = pick_background_ ? model_threshold_ + std::min(0.0, floor) : floor;
+  std::vector<double> likelihood(frames.size());
   for (int c = 0; c < n_cands; ++c) {
     const StateEmissions& model = ModelFor(c);
     const StateEmissions* background = BackgroundFor(c);
-    for (int t = 0; t < span; ++t) {
-      samples[t] = ReducedSample(layout_, c, feature_set_, rows.row(t), sums[t]);
-      model.Emit(samples[t], emissions[t]);
+    const bool use_products = model.n_states() == 4 && (!background || background->n_states() == 4);
+    for (int u = 0; u < span; ++u) {
+      samples[u] = ReducedSample(layout_, c, feature_set_, rows.row(u), sums[u]);
+      model.Emit(samples[u], emissions[u]);
+      const bool finite = std::isfinite(emissions[u].shift);
+      shift_sums[u + 1] = shift_sums[u] + (finite ? emissions[u].shift : 0.0);
+      impossible[u + 1] = impossible[u] + (finite ? 0 : 1);
     }
-    bool background_emitted = false;
+    const auto emission_at = [&](int u) -> const ScaledEmission& { return emissions[static_cast<std::size_t>(u - first)]; };
+    bool built = false;
     for (std::size_t i = 0; i < frames.size(); ++i) {
       const int t = frames[i];
-      const int n = std::min(window_frames_, t + 1);
-      const int start = t - n + 1 - first;
-      double score = ForwardWindow(model.StartFor(t - n + 1), model.transmat(), n,
-                                   [&](int u) -> const ScaledEmission& { return emissions[start + u]; },
-                                   {likelihood_floor, model.max_log_density()});
+      const int s = t - std::min(w, t + 1) + 1;
+      double& ll = likelihood[i];
+      const int lo = s - first, hi = t - first + 1;
+      if (impossible[hi] - impossible[lo] > 0) {
+        ll = -std::numeric_limits<double>::infinity();
+        continue;
+      }
+      const double bound = shift_sums[hi] - shift_sums[lo];
+      if (bound + 1e-9 * (1.0 + std::abs(bound)) <= likelihood_floor) {  // cannot reach the floor
+        ll = -std::numeric_limits<double>::infinity();
+        continue;
+      }
+      const WindowSplit split = SplitWindow(s, t, w);
+      if (!use_products || !split.valid) {
+        ll = ForwardWindow(model.StartFor(s), model.transmat(), t - s + 1,
+                           [&](int u) -> const ScaledEmission& { return emission_at(s + u); });
+        continue;
+      }
+      if (!built) {
+        products.Build(model, emissions, first, span, w);
+        built = true;
+      }
+      ll = WindowLogLikelihood(model.StartFor(s), model.transmat(), s, t, split.suffix ? &products.Suffix(s + 1) : nullptr,
+                               split.prefix ? &products.Prefix(t) : nullptr, emission_at);
+    }
+    // The ratio's second pass, for the windows the paper's rule lets through.
+    bool background_ready = false;
+    const auto background_at = [&](int u) -> const ScaledEmission& {
+      return background_emissions[static_cast<std::size_t>(u - first)];
+    };
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      double score = likelihood[i];
       if (background) {
+        double b = 0.0;
         if (score > model_threshold_) {
-          // Most candidates of the other phase never get here: emit lazily.
-          if (!background_emitted) {
+          const int t = frames[i];
+          const int s = t - std::min(w, t + 1) + 1;
+          if (!background_ready) {  // most candidates of the other phase never get here
             for (int u = 0; u < span; ++u) background->Emit(samples[u], background_emissions[u]);
-            background_emitted = true;
+            if (use_products) background_products.Build(*background, background_emissions, first, span, w);
+            background_ready = true;
           }
-          const double b = ForwardWindow(background->StartFor(t - n + 1), background->transmat(), n,
-                                         [&](int u) -> const ScaledEmission& { return background_emissions[start + u]; });
-          score = RatioScore(score, b, model_threshold_);
-        } else {
-          score = RatioScore(score, 0.0, model_threshold_);
+          const WindowSplit split = SplitWindow(s, t, w);
+          b = use_products && split.valid
+                  ? WindowLogLikelihood(background->StartFor(s), background->transmat(), s, t, split.suffix ? &background_products.Suffix(s + 1) : nullptr,
+                                        split.prefix ? &background_products.Prefix(t) : nullptr, background_at)
+                  : ForwardWindow(background->StartFor(s), background->transmat(), t - s + 1,
+                                  [&](int u) -> const ScaledEmission& { return background_at(s + u); });
         }
+        score = RatioScore(score, b, model_threshold_);
       }
       scores(static_cast<Eigen::Index>(i), c) = score;
     }
