@@ -85,6 +85,7 @@ struct Report {
   std::uint64_t seed = 0;
   double window_s = 0.45;
   double threshold = 0;
+  intent::Scoring scoring = intent::Scoring::kLikelihoodRatio;
   std::vector<std::string> class_labels;
   std::vector<AblationRow> ablation;
   std::vector<ClassScores> per_class;  ///< users CV, all features

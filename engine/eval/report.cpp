@@ -99,6 +99,7 @@ json ReportToJson(const Report& r) {
           {"seed", r.seed},
           {"window_s", r.window_s},
           {"threshold", r.threshold},
+          {"scoring", std::string(intent::ToString(r.scoring))},
           {"seconds", r.seconds},
           {"classes", r.class_labels},
           {"ablation", ablation},
@@ -147,9 +148,10 @@ std::vector<Finding> CheckFindings(const Report& r) {
 std::string ReportToMarkdown(const Report& r) {
   std::string md = fmt::format(
       "# Intention estimation report: {}\n\n"
-      "{} participants, {} trials, {} labeled segments; window {:.2f} s, threshold {}; fold seed {}; "
+      "{} participants, {} trials, {} labeled segments; window {:.2f} s, threshold {}, {} scoring; fold seed {}; "
       "engine {}; computed in {:.1f} s.\n\n",
-      r.study, r.participants, r.trials, r.segments, r.window_s, r.threshold, r.seed, EngineVersion(), r.seconds);
+      r.study, r.participants, r.trials, r.segments, r.window_s, r.threshold, intent::ToString(r.scoring), r.seed,
+      EngineVersion(), r.seconds);
   md += "## Ablation (paper Table I beside this study)\n\n"
         "F1 is macro-averaged over predicted samples only; predictability is the mean over classes of the "
         "share of samples with a prediction (SPEC §9). Paper figures are from its real VR data, for "
