@@ -1,5 +1,5 @@
-// Compiled with -mavx2 -mfma (CMakeLists.txt). Everything here but the three
-// entry points has internal linkage, and nothing from the standard library or
+// Compiled with -mavx2 -mfma (CMakeLists.txt). Everything here but the entry
+// points has internal linkage, and nothing from the standard library or
 // Eigen is included: an out-of-line copy of a shared inline function built
 // with AVX could otherwise be picked by the linker for generic code. No
 // namespace-scope object needs a constructor, so no AVX code runs at startup.
@@ -281,6 +281,75 @@ double ScoreWindow4(const double* lanes, int D, const double* x, Index ld, Index
   }
 }
 
+namespace {
+
+template <bool kTail>
+inline void NearestOf4Block(const double* X, Index ld, Index p, int D, const double* C, int* labels, double* dist,
+                            __m256i mask) {
+  V acc0 = _mm256_setzero_pd(), acc1 = acc0, acc2 = acc0, acc3 = acc0;
+  for (int j = 0; j < D; ++j) {
+    const V x = Load<kTail>(X + j * ld + p, mask);
+    const double* cj = C + 4 * j;
+    const V d0 = _mm256_sub_pd(Bcast(cj), x), d1 = _mm256_sub_pd(Bcast(cj + 1), x);
+    const V d2 = _mm256_sub_pd(Bcast(cj + 2), x), d3 = _mm256_sub_pd(Bcast(cj + 3), x);
+    acc0 = _mm256_fmadd_pd(d0, d0, acc0);
+    acc1 = _mm256_fmadd_pd(d1, d1, acc1);
+    acc2 = _mm256_fmadd_pd(d2, d2, acc2);
+    acc3 = _mm256_fmadd_pd(d3, d3, acc3);
+  }
+  // Strictly smaller replaces: the lowest index wins ties.
+  V best = acc0, index = _mm256_setzero_pd();
+  const V candidates[3] = {acc1, acc2, acc3};
+  for (int c = 0; c < 3; ++c) {
+    const V less = _mm256_cmp_pd(candidates[c], best, _CMP_LT_OQ);
+    best = _mm256_blendv_pd(best, candidates[c], less);
+    index = _mm256_blendv_pd(index, Set(static_cast<double>(c + 1)), less);
+  }
+  alignas(32) double d[4], k[4];
+  _mm256_store_pd(d, best);
+  _mm256_store_pd(k, index);
+  const int lanes = kTail ? static_cast<int>(_mm256_movemask_pd(_mm256_castsi256_pd(mask))) : 0xF;
+  for (int l = 0; l < 4; ++l) {
+    if (!(lanes & (1 << l))) continue;
+    dist[p + l] = d[l];
+    labels[p + l] = static_cast<int>(k[l]);
+  }
+}
+
+template <bool kTail>
+inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, const double* c, const double* cap,
+                                  double* out, __m256i mask) {
+  V acc = _mm256_setzero_pd();
+  for (int j = 0; j < D; ++j) {
+    const V diff = _mm256_sub_pd(Load<kTail>(X + j * ld + p, mask), Bcast(c + j));
+    acc = _mm256_fmadd_pd(diff, diff, acc);
+  }
+  if (cap) acc = _mm256_min_pd(acc, Load<kTail>(cap + p, mask));
+  if constexpr (kTail) {
+    _mm256_maskstore_pd(out + p, mask, acc);
+  } else {
+    _mm256_storeu_pd(out + p, acc);
+  }
+}
+
+}  // namespace
+
+void NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
+                double* dist) {
+  const __m256i all = _mm256_set1_epi64x(-1);
+  Index p = 0;
+  for (; p + 4 <= n; p += 4) NearestOf4Block<false>(X, ld, p, D, C, labels, dist, all);
+  if (p < n) NearestOf4Block<true>(X, ld, p, D, C, labels, dist, LaneMask(n - p));
+}
+
+void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* c,
+                      const double* cap, double* out) {
+  const __m256i all = _mm256_set1_epi64x(-1);
+  Index p = 0;
+  for (; p + 4 <= n; p += 4) SquaredDistancesBlock<false>(X, ld, p, D, c, cap, out, all);
+  if (p < n) SquaredDistancesBlock<true>(X, ld, p, D, c, cap, out, LaneMask(n - p));
+}
+
 }  // namespace intentscope::hmm::avx2
 
 #else  // not built for AVX2: kernel_dispatch.cpp never selects these
@@ -292,6 +361,10 @@ void Emissions(const EmissionParams&, const double*, std::ptrdiff_t, std::ptrdif
 }
 void ExpOfDifference(const double*, const double*, double*, std::ptrdiff_t) { __builtin_trap(); }
 double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double) {
+  __builtin_trap();
+}
+void NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, int*, double*) { __builtin_trap(); }
+void SquaredDistances(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, const double*, double*) {
   __builtin_trap();
 }
 }  // namespace intentscope::hmm::avx2

@@ -49,4 +49,17 @@ void ExpOfDifference(const double* a, const double* b, double* out, std::ptrdiff
 double ScoreWindow4(const double* lanes, int D, const double* x, std::ptrdiff_t ld,
                     std::ptrdiff_t T, double min_scale);
 
+/// k-means assignment to k = 4 centres: for points p < n of X (n × D, column
+/// j at X + j·ld), labels[p] = the nearest centre (the lowest index on ties)
+/// and dist[p] its squared distance. C is 4 × D column-major (C(c, j) at
+/// C[c + 4j]). Four points per register; each point's sum runs over j in
+/// order, as the generic loop's does, with FMA.
+void NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
+                double* dist);
+
+/// k-means++ seeding distances: out[p] = |x_p − c|², or min(cap[p], that)
+/// when cap is not null; X as in NearestOf4, c the D coordinates of a point.
+void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* c,
+                      const double* cap, double* out);
+
 }  // namespace intentscope::hmm::avx2

@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 
 #include "engine/common/parallel_for.h"
+#include "engine/hmm/avx2_kernels.h"
+#include "engine/hmm/kernel_dispatch.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -29,9 +31,24 @@ Index Draw(const Eigen::VectorXd& cumulative, std::mt19937_64& rng) {
   return std::min<Index>(it - begin, cumulative.size() - 1);
 }
 
-// Squared distances of every point (column of XT) to point `from`, capped at `cap`.
-void DistancesTo(const Eigen::MatrixXd& XT, Index from, const Eigen::VectorXd* cap, Eigen::VectorXd& out) {
+// The points twice: XT (D × n, one point per column) for the generic loops,
+// and X (n × D, column j at x + j·ld) for the AVX2 kernels (k = 4 only).
+struct Points {
+  const Eigen::MatrixXd& XT;
+  const double* x;
+  Index ld;
+  bool simd;  // ActiveKernel() is AVX2 + FMA (kernel_dispatch.h: agrees to rounding)
+};
+
+// Squared distances of every point to point `from`, capped at `cap`.
+void DistancesTo(const Points& points, Index from, const Eigen::VectorXd* cap, Eigen::VectorXd& out) {
+  const Eigen::MatrixXd& XT = points.XT;
   const Index n = XT.cols(), D = XT.rows();
+  if (points.simd) {
+    avx2::SquaredDistances(points.x, points.ld, n, static_cast<int>(D), XT.col(from).data(),
+                           cap ? cap->data() : nullptr, out.data());
+    return;
+  }
   const double* c = XT.col(from).data();
   for (Index p = 0; p < n; ++p) {
     const double* x = XT.col(p).data();
@@ -41,14 +58,15 @@ void DistancesTo(const Eigen::MatrixXd& XT, Index from, const Eigen::VectorXd* c
   }
 }
 
-Eigen::MatrixXd SeedPlusPlus(const Eigen::MatrixXd& XT, int k, std::mt19937_64& rng) {
+Eigen::MatrixXd SeedPlusPlus(const Points& points, int k, std::mt19937_64& rng) {
+  const Eigen::MatrixXd& XT = points.XT;
   const Index n = XT.cols();
   const int trials = 2 + static_cast<int>(std::log(static_cast<double>(k)));
   Eigen::MatrixXd centers(k, XT.rows());
   const Index first = std::min<Index>(static_cast<Index>(Uniform(rng) * static_cast<double>(n)), n - 1);
   centers.row(0) = XT.col(first).transpose();
   Eigen::VectorXd closest(n), cumulative(n), candidate_d(n), best_d(n);
-  DistancesTo(XT, first, nullptr, closest);
+  DistancesTo(points, first, nullptr, closest);
   for (int c = 1; c < k; ++c) {
     std::partial_sum(closest.data(), closest.data() + n, cumulative.data());
     double best_pot = std::numeric_limits<double>::infinity();
@@ -56,7 +74,7 @@ Eigen::MatrixXd SeedPlusPlus(const Eigen::MatrixXd& XT, int k, std::mt19937_64& 
     for (int trial = 0; trial < trials; ++trial) {
       // All points coincide with chosen centres: any point will do.
       const Index cand = cumulative[n - 1] > 0.0 ? Draw(cumulative, rng) : static_cast<Index>(trial % n);
-      DistancesTo(XT, cand, &closest, candidate_d);
+      DistancesTo(points, cand, &closest, candidate_d);
       const double pot = candidate_d.sum();
       if (pot < best_pot) {
         best_pot = pot;
@@ -121,9 +139,12 @@ Index Nearest(const Eigen::MatrixXd& XT, Index p, const Eigen::MatrixXd& C, doub
 // on transposed copies (one point, one centre per contiguous column): the
 // per-point loops over a column-major N × D matrix were strided and cost
 // most of an HMM fit's initialisation.
-KMeansResult Lloyd(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& centers, int max_iter, double shift_tol) {
+KMeansResult Lloyd(const Points& points, const Eigen::MatrixXd& centers, int max_iter, double shift_tol) {
+  const Eigen::MatrixXd& XT = points.XT;
   const Index n = XT.cols(), D = XT.rows();
   const Index k = centers.rows();
+  const bool simd = points.simd && k == 4;
+  std::vector<int> nearest(simd ? static_cast<std::size_t>(n) : 0);
   KMeansResult r;
   r.labels = Eigen::VectorXi::Constant(n, -1);
   Eigen::MatrixXd CT = centers.transpose();
@@ -131,17 +152,27 @@ KMeansResult Lloyd(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& centers, in
   Eigen::VectorXd dist(n);
   for (int it = 1; it <= max_iter; ++it) {
     bool changed = false;
-    for (Index p = 0; p < n; ++p) {
-      const Index best = Nearest(XT, p, C, dist[p]);
-      if (r.labels[p] != best) changed = true;
-      r.labels[p] = static_cast<int>(best);
+    if (simd) {
+      avx2::NearestOf4(points.x, points.ld, n, static_cast<int>(D), C.data(), nearest.data(), dist.data());
+      for (Index p = 0; p < n; ++p) {
+        if (r.labels[p] != nearest[static_cast<std::size_t>(p)]) changed = true;
+        r.labels[p] = nearest[static_cast<std::size_t>(p)];
+      }
+    } else {
+      for (Index p = 0; p < n; ++p) {
+        const Index best = Nearest(XT, p, C, dist[p]);
+        if (r.labels[p] != best) changed = true;
+        r.labels[p] = static_cast<int>(best);
+      }
     }
     r.iterations = it;
     if (!changed) break;
     Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(D, k);
     Eigen::VectorXd counts = Eigen::VectorXd::Zero(k);
-    for (Index p = 0; p < n; ++p) {
-      sums.col(r.labels[p]) += XT.col(p);
+    for (Index p = 0; p < n; ++p) {  // raw pointers: a dynamic-size column add per point costs more than its sum
+      double* sum = sums.data() + static_cast<Index>(r.labels[p]) * D;
+      const double* x = XT.data() + p * D;
+      for (Index j = 0; j < D; ++j) sum[j] += x[j];
       counts[r.labels[p]] += 1.0;
     }
     Eigen::MatrixXd next = CT;
@@ -159,8 +190,12 @@ KMeansResult Lloyd(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& centers, in
     CT = std::move(next);
     C = CT.transpose();
     if (shift <= shift_tol) {
-      double unused;
-      for (Index p = 0; p < n; ++p) r.labels[p] = static_cast<int>(Nearest(XT, p, C, unused));
+      if (simd) {
+        avx2::NearestOf4(points.x, points.ld, n, static_cast<int>(D), C.data(), r.labels.data(), dist.data());
+      } else {
+        double unused;
+        for (Index p = 0; p < n; ++p) r.labels[p] = static_cast<int>(Nearest(XT, p, C, unused));
+      }
       break;
     }
   }
@@ -184,16 +219,18 @@ KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint
   const double mean_var = (X.rowwise() - mean).colwise().squaredNorm().mean() /
                           static_cast<double>(X.rows());
   const Eigen::MatrixXd XT = X.transpose();
+  const Points points{XT, X.data(), X.outerStride(),
+                      ActiveKernel() == Kernel::kAvx2Fma && X.cols() <= avx2::kMaxFeatures};
   std::mt19937_64 rng(seed);
   KMeansResult best;
   best.inertia = std::numeric_limits<double>::infinity();
   // Seeds in order from the one RNG, then the restarts' Lloyd iterations in
   // parallel: the result does not depend on the thread count.
   std::vector<Eigen::MatrixXd> seeds;
-  for (int run = 0; run < n_init; ++run) seeds.push_back(SeedPlusPlus(XT, k, rng));
+  for (int run = 0; run < n_init; ++run) seeds.push_back(SeedPlusPlus(points, k, rng));
   std::vector<KMeansResult> runs(static_cast<std::size_t>(n_init));
   ParallelFor(runs.size(), threads, [&](std::size_t run, unsigned) {
-    runs[run] = Lloyd(XT, seeds[run], max_iter, tol * mean_var);
+    runs[run] = Lloyd(points, seeds[run], max_iter, tol * mean_var);
   });
   for (KMeansResult& r : runs)
     if (r.inertia < best.inertia) best = std::move(r);
