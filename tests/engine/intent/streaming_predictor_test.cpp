@@ -67,7 +67,8 @@ TEST_F(StreamingPredictorTest, EqualsTheBatchClassifierFrameByFrame) {
         for (std::size_t c = 0; c < scores.size(); ++c)
           ASSERT_EQ(scores[c], batch[Index(h)](static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(c)))
               << trial.info.id << " frame " << f << " hand " << ToString(h) << " candidate " << c;
-        const int expected = Predict(batch[Index(h)].row(static_cast<Eigen::Index>(f)).transpose(), model_->threshold);
+        const int expected =
+            Predict(batch[Index(h)].row(static_cast<Eigen::Index>(f)).transpose(), DecisionThreshold(*model_));
         ASSERT_EQ(out.hands[Index(h)].candidate, expected);
         predicted_frames += expected != kNoCandidate;
       }

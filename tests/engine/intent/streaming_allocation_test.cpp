@@ -1,0 +1,69 @@
+// The streaming predictor allocates nothing per frame (issue 7): every
+// operator new in this executable is counted while a frame is pushed. Its
+// own executable, because it replaces the global allocation functions.
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "engine/eval/dataset.h"
+#include "engine/eval/segment_training.h"
+#include "engine/intent/streaming_predictor.h"
+#include "engine/sim/simulate.h"
+#include "engine/study/labels.h"
+#include "tests/support/shared_data.h"
+
+namespace {
+std::atomic<bool> counting{false};
+std::atomic<long> allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace intentscope::intent {
+namespace {
+
+TEST(StreamingAllocationTest, PushingAFrameAllocatesNothing) {
+  sim::SimulationOptions options;
+  options.scene = sim::LoadDefaultScene(intentscope::testing::ResourceDir() / "scenes" / "pick-place-12.json");
+  options.participants = 1;
+  options.trials_per_block = 2;
+  options.seed = 5;
+  const study::Study study = sim::SimulateStudy(options);
+  const auto data = eval::BuildEvaluationData(study, study::DefaultLabels(study));
+  TrainingOptions training;
+  training.fit.n_iter = 3;
+  const IntentionModel model = eval::TrainOnSegments(*data, training);
+  ASSERT_EQ(model.scoring, Scoring::kLikelihoodRatio);
+  StreamingPredictor predictor(model, study.scene, study.frame_rate);
+  const study::Trial& trial = study.participants[0].blocks[2].trials[0];  // a hand-over: both hands busy
+  ASSERT_GT(trial.FrameCount(), 4u * static_cast<std::size_t>(predictor.window_frames()));
+  predictor.Reset(trial.object_ids);
+  long pushed = 0;
+  for (std::size_t f = 0; f < trial.FrameCount(); ++f) {
+    features::FrameInput in;
+    in.time = trial.time[f];
+    in.gaze = trial.gaze[f];
+    in.hands = {trial.hand(Hand::kLeft, f), trial.hand(Hand::kRight, f)};
+    in.object_poses = {trial.object_poses.data() + f * trial.object_ids.size(), trial.object_ids.size()};
+    // The first frames may size what Reset could not know; after that, nothing.
+    const bool measured = f >= 2;
+    counting.store(measured);
+    predictor.Push(in);
+    counting.store(false);
+    pushed += measured;
+  }
+  EXPECT_GT(pushed, 3 * predictor.window_frames()) << "several block ends must be crossed";
+  EXPECT_EQ(allocations.load(), 0) << "allocations while pushing " << pushed << " frames";
+}
+
+}  // namespace
+}  // namespace intentscope::intent
