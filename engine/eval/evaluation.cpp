@@ -103,6 +103,7 @@ IntentionModel Evaluation::Train(FeatureSet set, const Fold& fold) {
   intent::TrainingOptions training = options_.training;
   training.feature_set = set;
   training.fit.threads = options_.threads;
+  training.fit.cancel = options_.cancel;
   intent::Provenance provenance;
   if (fold.train_hand) provenance.hands = std::string(ToString(*fold.train_hand));
   try {
@@ -114,6 +115,8 @@ IntentionModel Evaluation::Train(FeatureSet set, const Fold& fold) {
         std::move(provenance));
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(fmt::format("fold {}: {}", fold.name, e.what()));
+  } catch (const hmm::FitCancelled&) {
+    throw Cancelled();
   }
 }
 

@@ -1071,6 +1071,10 @@ struct FitDriver {
     if (!(o.variance_floor >= 0.0 && std::isfinite(o.variance_floor)))
       Invalid(fmt::format("FitOptions.variance_floor must be finite and >= 0, got {}", o.variance_floor));
     if (seqs.empty()) Invalid("Fit: no sequences");
+    const auto check_cancel = [&o] {
+      if (o.cancel && o.cancel->load(std::memory_order_relaxed)) throw FitCancelled();
+    };
+    check_cancel();
     Initialise(m, seqs, o);
     std::vector<Scratch> scratch = MakeScratch(seqs, o.threads, m.n_components_, m.n_features_);
     // With a floor, min_covar bounds every variance too (hmmlearn documents
@@ -1084,6 +1088,7 @@ struct FitDriver {
     FitResult r;
     r.log_likelihood = -kInf;
     for (int it = 0; it < o.n_iter; ++it) {
+      check_cancel();
       const Accum a = EStep(m, seqs, o.implementation, scratch);
       r.skipped_sequences += a.skipped;
       MStep(m, a, o, floor, r);

@@ -31,8 +31,10 @@
 // non-finite data throw std::invalid_argument with the offending field (JSON
 // loaders in hmm_json.h turn those into intentscope::InputError).
 
+#include <atomic>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -70,6 +72,15 @@ struct FitOptions {
   int kmeans_n_init = 10;   ///< k-means restarts; the lowest inertia wins
   unsigned threads = 0;     ///< E-step workers; 0 = all cores. Results do not depend on it.
   Implementation implementation = Implementation::kScaling;
+  /// Checked before the initialisation and before every iteration: once set,
+  /// Fit throws FitCancelled (the model then holds the last completed
+  /// iteration's parameters, or its initialisation). Null = never.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+/// Thrown by Fit when FitOptions::cancel is set.
+struct FitCancelled : std::runtime_error {
+  FitCancelled() : std::runtime_error("fit cancelled") {}
 };
 
 /// What Fit did. Iteration i's log-likelihood is computed under the parameters

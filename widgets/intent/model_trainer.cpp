@@ -45,6 +45,7 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
       post([this, total] { emit progress(total, total + 1, tr("fitting the pick and place models…")); });
       intent::Provenance provenance;
       provenance.hands = "both";
+      options.fit.cancel = cancel.get();  // Cancel stops the fit at its next iteration
       const intent::IntentionModel model = eval::TrainOnSegments(*data, options, {}, std::move(provenance));
       if (cancel->load()) return;
       const std::filesystem::path path = file.toStdString();
@@ -55,6 +56,8 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
         m_running = -1;
         emit finished(file, shared);
       });
+    } catch (const hmm::FitCancelled&) {
+      return;  // cancel() has already reset the state
     } catch (const std::exception& e) {
       const QString message = tr("Cannot train a model on %1:\n%2").arg(what, QString::fromUtf8(e.what()));
       post([this, message] {

@@ -444,3 +444,31 @@ TEST(GaussianHmmTest, SettersValidateAndNameTheField) {
 
 }  // namespace
 }  // namespace intentscope::hmm
+
+namespace intentscope::hmm {
+namespace {
+
+TEST(GaussianHmmCancelTest, ACancelledFitThrowsAndAnUnsetFlagChangesNothing) {
+  const GaussianHmm truth = RandomModel(3, 2, 21);
+  const std::vector<Eigen::MatrixXd> sequences = {truth.Sample(200, 1).X, truth.Sample(150, 2).X};
+  std::atomic<bool> cancel{true};
+  FitOptions options;
+  options.n_iter = 5;
+  options.seed = 4;
+  options.cancel = &cancel;
+  GaussianHmm cancelled(3, 2);
+  const Eigen::MatrixXd means_before = cancelled.means();
+  EXPECT_THROW(cancelled.Fit(sequences, options), FitCancelled);
+  EXPECT_EQ(cancelled.means(), means_before) << "cancelled before the initialisation";
+
+  cancel = false;
+  GaussianHmm a(3, 2), b(3, 2);
+  const FitResult with_flag = a.Fit(sequences, options);
+  options.cancel = nullptr;
+  const FitResult without = b.Fit(sequences, options);
+  EXPECT_EQ(with_flag.history, without.history);
+  EXPECT_EQ(a.means(), b.means());
+}
+
+}  // namespace
+}  // namespace intentscope::hmm
