@@ -5,6 +5,10 @@
 #include <array>
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include <Eigen/Core>
 
 namespace intentscope::motion {
@@ -25,11 +29,22 @@ double SampleByArcLength(const CubicBezier3d& segment, std::array<Eigen::Vector3
   Eigen::Vector3d d1 = a * (h * h * h) + b * (h * h) + c * h;  // B(h) − B(0)
   Eigen::Vector3d d2 = a * (6.0 * h * h * h) + b * (2.0 * h * h);
   const Eigen::Vector3d d3 = a * (6.0 * h * h * h);
-  for (int i = 1; i <= kChords; ++i) {
-    cumulative[i] = cumulative[i - 1] + d1.norm();
+  // Squared chord lengths first, then the square roots two at a time (SSE2's
+  // sqrtpd is the same correctly rounded sqrt as the scalar one), so the
+  // roots leave the forward-difference chain; then the running sum in order.
+  alignas(16) std::array<double, kChords> chord_length;
+  for (int i = 0; i < kChords; ++i) {
+    chord_length[i] = d1.squaredNorm();
     d1 += d2;
     d2 += d3;
   }
+#if defined(__SSE2__)
+  for (int i = 0; i < kChords; i += 2)
+    _mm_store_pd(chord_length.data() + i, _mm_sqrt_pd(_mm_load_pd(chord_length.data() + i)));
+#else
+  for (double& l : chord_length) l = std::sqrt(l);
+#endif
+  for (int i = 1; i <= kChords; ++i) cumulative[i] = cumulative[i - 1] + chord_length[i - 1];
   const double length = cumulative[kChords];
   int chord = 0;
   for (int j = 0; j < kSamples; ++j) {
