@@ -342,6 +342,37 @@ void NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, con
   if (p < n) NearestOf4Block<true>(X, ld, p, D, C, labels, dist, LaneMask(n - p));
 }
 
+void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, double* sums, double* counts) {
+  // Lanes past D load (and add) zeros. Runs of equal labels are the rule in
+  // time series, so the switch predicts well and each sum's chain is only
+  // its own additions, not a store and reload per point.
+  const __m256i mask_a = LaneMask(D < 4 ? D : 4), mask_b = LaneMask(D > 4 ? D - 4 : 0);
+  V a0 = _mm256_setzero_pd(), b0 = a0, a1 = a0, b1 = a0, a2 = a0, b2 = a0, a3 = a0, b3 = a0;
+  Index c0 = 0, c1 = 0, c2 = 0, c3 = 0;
+  for (Index p = 0; p < n; ++p) {
+    const double* x = XT + p * D;
+    const V xa = _mm256_maskload_pd(x, mask_a);
+    const V xb = _mm256_maskload_pd(x + 4, mask_b);
+    switch (labels[p]) {
+      case 0: a0 = _mm256_add_pd(a0, xa); b0 = _mm256_add_pd(b0, xb); ++c0; break;
+      case 1: a1 = _mm256_add_pd(a1, xa); b1 = _mm256_add_pd(b1, xb); ++c1; break;
+      case 2: a2 = _mm256_add_pd(a2, xa); b2 = _mm256_add_pd(b2, xb); ++c2; break;
+      default: a3 = _mm256_add_pd(a3, xa); b3 = _mm256_add_pd(b3, xb); ++c3; break;
+    }
+  }
+  alignas(32) double out[4][8];
+  const V parts[4][2] = {{a0, b0}, {a1, b1}, {a2, b2}, {a3, b3}};
+  for (int c = 0; c < 4; ++c) {
+    _mm256_store_pd(out[c], parts[c][0]);
+    _mm256_store_pd(out[c] + 4, parts[c][1]);
+    for (int j = 0; j < D; ++j) sums[j + D * c] = out[c][j];
+  }
+  counts[0] = static_cast<double>(c0);
+  counts[1] = static_cast<double>(c1);
+  counts[2] = static_cast<double>(c2);
+  counts[3] = static_cast<double>(c3);
+}
+
 void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* c,
                       const double* cap, double* out) {
   const __m256i all = _mm256_set1_epi64x(-1);
@@ -364,6 +395,7 @@ double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrd
   __builtin_trap();
 }
 void NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, int*, double*) { __builtin_trap(); }
+void ClusterSums4(const double*, std::ptrdiff_t, int, const int*, double*, double*) { __builtin_trap(); }
 void SquaredDistances(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, const double*, double*) {
   __builtin_trap();
 }

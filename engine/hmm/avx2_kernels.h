@@ -57,6 +57,12 @@ double ScoreWindow4(const double* lanes, int D, const double* x, std::ptrdiff_t 
 void NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
                 double* dist);
 
+/// k-means centre sums for k = 4: sums[j + D·c] = Σ x_p[j] over the points
+/// with labels[p] = c, counts[c] their number; XT is D × n (point p at
+/// XT + p·D), 1 ≤ D ≤ kMaxFeatures. The additions run in point order, as the
+/// generic loop's do (bit-identical), with the sums held in registers.
+void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, double* sums, double* counts);
+
 /// k-means++ seeding distances: out[p] = |x_p − c|², or min(cap[p], that)
 /// when cap is not null; X as in NearestOf4, c the D coordinates of a point.
 void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* c,

@@ -169,11 +169,15 @@ KMeansResult Lloyd(const Points& points, const Eigen::MatrixXd& centers, int max
     if (!changed) break;
     Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(D, k);
     Eigen::VectorXd counts = Eigen::VectorXd::Zero(k);
-    for (Index p = 0; p < n; ++p) {  // raw pointers: a dynamic-size column add per point costs more than its sum
-      double* sum = sums.data() + static_cast<Index>(r.labels[p]) * D;
-      const double* x = XT.data() + p * D;
-      for (Index j = 0; j < D; ++j) sum[j] += x[j];
-      counts[r.labels[p]] += 1.0;
+    if (simd) {
+      avx2::ClusterSums4(XT.data(), n, static_cast<int>(D), r.labels.data(), sums.data(), counts.data());
+    } else {
+      for (Index p = 0; p < n; ++p) {  // raw pointers: a dynamic-size column add per point costs more than its sum
+        double* sum = sums.data() + static_cast<Index>(r.labels[p]) * D;
+        const double* x = XT.data() + p * D;
+        for (Index j = 0; j < D; ++j) sum[j] += x[j];
+        counts[r.labels[p]] += 1.0;
+      }
     }
     Eigen::MatrixXd next = CT;
     for (Index c = 0; c < k; ++c) {
