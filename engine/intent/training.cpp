@@ -1,11 +1,13 @@
 #include "engine/intent/training.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "engine/common/parallel_for.h"
 #include "engine/common/version.h"
 #include "engine/intent/window_classifier.h"
 
@@ -81,22 +83,36 @@ IntentionModel TrainIntentionModel(const PhaseSequences& pick, const PhaseSequen
   if (model.provenance.created.empty()) model.provenance.created = NowUtcIso8601();
   model.scoring = options.scoring;
   Provenance& p = model.provenance;
-  model.pick = Fit(pick.target, options, dims, "pick", p.pick);
-  model.place = Fit(place.target, options, dims, "place", p.place);
-  if (options.window_start_from_occupancy) {
-    model.pick_window_start = StateOccupancy(model.pick, pick.target);
-    model.place_window_start = StateOccupancy(model.place, place.target);
+  const bool ratio = options.scoring == Scoring::kLikelihoodRatio;
+  BackgroundModels b;
+  struct Job {
+    const std::vector<Eigen::MatrixXd>* sequences;
+    const char* name;
+    hmm::GaussianHmm* model;
+    Eigen::VectorXd* window_start;
+    FitSummary* summary;
+  };
+  // Largest first (place segments are about twice as long), so the fits
+  // balance over the workers.
+  std::vector<Job> jobs = {{&place.target, "place", &model.place, &model.place_window_start, &p.place},
+                           {&pick.target, "pick", &model.pick, &model.pick_window_start, &p.pick}};
+  if (ratio) {
+    jobs.insert(jobs.begin() + 1, {&place.background, "background place", &b.place, &b.place_window_start,
+                                   &p.background_place});
+    jobs.push_back({&pick.background, "background pick", &b.pick, &b.pick_window_start, &p.background_pick});
   }
-  if (options.scoring == Scoring::kLikelihoodRatio) {
-    BackgroundModels b;
-    b.pick = Fit(pick.background, options, dims, "background pick", p.background_pick);
-    b.place = Fit(place.background, options, dims, "background place", p.background_place);
-    if (options.window_start_from_occupancy) {
-      b.pick_window_start = StateOccupancy(b.pick, pick.background);
-      b.place_window_start = StateOccupancy(b.place, place.background);
-    }
-    model.background = std::move(b);
-  }
+  // The fits run side by side, each E-step on one thread: the same results
+  // as one fit after another on all threads (EM and k-means do not depend on
+  // the thread count), with the fits' serial parts overlapping.
+  const unsigned threads = options.fit.threads == 0 ? DefaultThreadCount() : options.fit.threads;
+  TrainingOptions one = options;
+  one.fit.threads = std::max(1u, threads / static_cast<unsigned>(jobs.size()));
+  ParallelFor(jobs.size(), threads, [&](std::size_t i, unsigned) {
+    const Job& job = jobs[i];
+    *job.model = Fit(*job.sequences, one, dims, job.name, *job.summary);
+    if (options.window_start_from_occupancy) *job.window_start = StateOccupancy(*job.model, *job.sequences);
+  });
+  if (ratio) model.background = std::move(b);
   return model;
 }
 
