@@ -22,3 +22,14 @@ qt_add_resources(intentscope_widgets intentscope_widget_resources
     ${PROJECT_SOURCE_DIR}/resources/shaders/scene.frag
     ${PROJECT_SOURCE_DIR}/resources/shaders/gaze_depth.frag
     ${PROJECT_SOURCE_DIR}/resources/meshes/gripper.obj)
+
+# The German user interface (docs/GUI.md "Languages"): lrelease compiles
+# translations/intentscope_de.ts into :/i18n/intentscope_de.qm whenever the
+# library builds; `cmake --build … --target update_translations` re-extracts
+# the strings of the widgets and the GUI's main.cpp with lupdate.
+qt_add_translations(intentscope_widgets
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/intentscope_de.ts
+  RESOURCE_PREFIX /i18n
+  SOURCES ${_widget_sources} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+  LUPDATE_OPTIONS -locations relative)

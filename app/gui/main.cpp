@@ -20,6 +20,7 @@
 
 #include "engine/common/version.h"
 #include "widgets/mainwindow/main_window.h"
+#include "widgets/mainwindow/translations.h"
 #include "widgets/replay/replay_session.h"
 #include "widgets/sceneview/scene_view.h"
 
@@ -51,6 +52,7 @@ int main(int argc, char* argv[]) {
   QApplication::setOrganizationName("Intentscope");
   QApplication::setApplicationName("intentscope");
   QApplication::setApplicationVersion(QString::fromUtf8(intentscope::EngineVersion().data()));
+  intentscope::widgets::installTranslations(app, QLocale::system());  // before any tr(): help, menus
 
   QCommandLineParser parser;
   parser.setApplicationDescription(

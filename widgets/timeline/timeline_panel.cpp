@@ -31,7 +31,7 @@ TimelinePanel::TimelinePanel(SegmentModel* segments, LikelihoodModel* likelihood
   auto* splitter = new QSplitter(Qt::Vertical, this);
   splitter->setObjectName("timelineSplitter");
   const QString titles[kPlotCount] = {tr("AOI per object"), tr("TPA per target"),
-                                      tr("GS (grasp state)"), tr("Log-likelihood per candidate")};
+                                      tr("GS (grasp state)"), tr("Score per candidate")};
   const char* names[kPlotCount] = {"aoiPlot", "tpaPlot", "gsPlot", "likelihoodPlot"};
   for (int i = 0; i < kPlotCount; ++i) {
     auto* plot = new TimelinePlot(titles[i], splitter);
@@ -72,7 +72,7 @@ void TimelinePanel::setShownHand(Hand hand) {
   const QString name = hand == Hand::kLeft ? tr("left hand") : tr("right hand");
   m_plots[kTpa]->setTitle(tr("TPA per target — %1").arg(name));
   m_plots[kGs]->setTitle(tr("GS (grasp state) — %1").arg(name));
-  m_plots[kLikelihood]->setTitle(tr("Log-likelihood per candidate — %1").arg(name));
+  m_plots[kLikelihood]->setTitle(tr("Score per candidate — %1").arg(name));
 }
 
 void TimelinePanel::setCursorTime(double seconds) {
