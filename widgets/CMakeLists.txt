@@ -12,7 +12,7 @@ target_compile_definitions(intentscope_widgets PRIVATE
   INTENTSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 intentscope_set_warnings(intentscope_widgets)
 
-# Shaders and the built-in gripper mesh are compiled into the program, so the
+# Shaders, the built-in gripper mesh and the icon are compiled into the program, so the
 # installed binary needs no resource directory: :/shaders/…, :/meshes/….
 qt_add_resources(intentscope_widgets intentscope_widget_resources
   PREFIX "/"
@@ -21,7 +21,8 @@ qt_add_resources(intentscope_widgets intentscope_widget_resources
     ${PROJECT_SOURCE_DIR}/resources/shaders/scene.vert
     ${PROJECT_SOURCE_DIR}/resources/shaders/scene.frag
     ${PROJECT_SOURCE_DIR}/resources/shaders/gaze_depth.frag
-    ${PROJECT_SOURCE_DIR}/resources/meshes/gripper.obj)
+    ${PROJECT_SOURCE_DIR}/resources/meshes/gripper.obj
+    ${PROJECT_SOURCE_DIR}/resources/icons/intentscope.svg)
 
 # The German user interface (docs/GUI.md "Languages"): lrelease compiles
 # translations/intentscope_de.ts into :/i18n/intentscope_de.qm whenever the

@@ -5,6 +5,7 @@
 #include <QAction>
 #include <QElapsedTimer>
 #include <QFileInfo>
+#include <QImage>
 #include <QSignalSpy>
 #include <QDoubleSpinBox>
 #include <QLegend>
@@ -94,6 +95,11 @@ TEST_F(MainWindowTest, HasMenusDocksA3dViewTimelinesAndAPlaybackBar) {
   EXPECT_TRUE(window.studyBrowser()->isVisible());
   EXPECT_TRUE(window.playbackBar()->isVisible());
   EXPECT_EQ(window.timelines()->plots().size(), TimelinePanel::kPlotCount);
+  // The application icon (resources/icons/intentscope.svg) renders: the SVG
+  // icon engine is there and the file is compiled in.
+  const QImage icon = window.windowIcon().pixmap(64, 64).toImage();
+  ASSERT_FALSE(icon.isNull());
+  EXPECT_NE(icon.pixelColor(32, 32), icon.pixelColor(0, 0)) << "a blank icon";
 }
 
 TEST_F(MainWindowTest, OpeningAStudyFillsTheBrowserAndSelectsTheFirstTrial) {

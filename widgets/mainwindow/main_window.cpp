@@ -7,6 +7,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QIcon>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenuBar>
@@ -49,6 +50,7 @@ QString demoStudyDirectory() {
 MainWindow::MainWindow(Options options, QWidget* parent)
     : QMainWindow(parent), m_options(options) {
   setWindowTitle(tr("Intentscope"));
+  setWindowIcon(QIcon(QStringLiteral(":/icons/intentscope.svg")));  // resources/icons, compiled in
   setObjectName("MainWindow");
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
 
