@@ -88,15 +88,15 @@ struct WindowSplit {
 };
 
 inline WindowSplit SplitWindow(int s, int t, int w) {
-  const int a = s + 1;
+  const int a = s + 1;  // the products cover frames a..t
   if (a > t) return {false, false, true};
-  const int ka = a < w ? 0 : a / w, kb = t / w;
-  if (ka == kb) {
+  const int ka = a / w, kb = t / w;
+  if (ka == kb) {  // within one block: a prefix (from its start) or a suffix (to its end)
     if (a == BlockStart(a, w)) return {false, true, true};
     if (t == BlockEnd(t, w)) return {true, false, true};
     return {false, false, false};
   }
-  if (kb == ka + 1) return {true, t >= BlockStart(t, w), true};
+  if (kb == ka + 1) return {true, true, true};  // a suffix of a's block times a prefix of t's
   return {false, false, false};
 }
 
