@@ -7,6 +7,9 @@
 //     (tol = −inf); the counter is seconds per EM iteration.
 //   BM_ScoreWindow: 1440 windows of 54 samples (the first 54 of each
 //     sequence, each a contiguous matrix), one core; counter = s per window.
+//   BM_KMeans: the k-means++ initialisation of a fit on the same ≈262k
+//     samples (k = 4, 10 restarts, one thread; the samples come in the
+//     generating model's state runs, as a time series' do).
 //   The *Generic variants run the same on the baseline SSE2 kernels; the
 //   others on the CPU's best (AVX2 + FMA where available, kernel_dispatch.h).
 // Run: bench_hmm --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -19,6 +22,7 @@
 
 #include "engine/hmm/gaussian_hmm.h"
 #include "engine/hmm/kernel_dispatch.h"
+#include "engine/hmm/kmeans.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -161,6 +165,19 @@ void BM_EmIterationLogSpace(benchmark::State& state) {
       static_cast<double>(state.iterations() * 2), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_EmIterationLogSpace)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_KMeans(benchmark::State& state) {
+  const Workload& w = GetWorkload();
+  for (auto _ : state) benchmark::DoNotOptimize(KMeans(w.stacked, kStates, 2022, 10, 300, 1e-4, 1).inertia);
+  state.counters["samples"] = static_cast<double>(w.stacked.rows());
+}
+BENCHMARK(BM_KMeans)->Unit(benchmark::kMillisecond);
+
+void BM_KMeansGeneric(benchmark::State& state) {
+  const GenericKernels generic;
+  BM_KMeans(state);
+}
+BENCHMARK(BM_KMeansGeneric)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace intentscope::hmm
