@@ -334,6 +334,43 @@ inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, con
 
 }  // namespace
 
+void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D, int K, const double* gamma,
+                    std::ptrdiff_t ldg, const double* means, double* s1, double* const* s2) {
+  const __m256i all = _mm256_set1_epi64x(-1);
+  for (int k = 0; k < K; ++k) {
+    V first[kMaxFeatures];
+    V second[kMaxFeatures * (kMaxFeatures + 1) / 2];  // lower triangle, row i at i(i + 1)/2
+    V centre[kMaxFeatures];
+    for (int i = 0; i < D; ++i) {
+      first[i] = _mm256_setzero_pd();
+      centre[i] = Set(means[k + i * K]);
+    }
+    for (int i = 0; i < D * (D + 1) / 2; ++i) second[i] = _mm256_setzero_pd();
+    const double* g_k = gamma + k * ldg;
+    for (Index t = 0; t < T; t += 4) {
+      const __m256i mask = t + 4 <= T ? all : LaneMask(T - t);
+      const V g = _mm256_maskload_pd(g_k + t, mask);  // 0 past T: those lanes add nothing
+      V z[kMaxFeatures];
+      for (int i = 0; i < D; ++i) z[i] = _mm256_sub_pd(_mm256_maskload_pd(x + i * ld + t, mask), centre[i]);
+      for (int i = 0; i < D; ++i) {
+        const V gz = _mm256_mul_pd(g, z[i]);
+        first[i] = _mm256_add_pd(first[i], gz);
+        V* row = second + i * (i + 1) / 2;
+        for (int j = 0; j <= i; ++j) row[j] = _mm256_fmadd_pd(gz, z[j], row[j]);
+      }
+    }
+    const auto lanes_sum = [](V v) {
+      alignas(32) double l[4];
+      _mm256_store_pd(l, v);
+      return (l[0] + l[1]) + (l[2] + l[3]);
+    };
+    for (int i = 0; i < D; ++i) {
+      s1[k + i * K] += lanes_sum(first[i]);
+      for (int j = 0; j <= i; ++j) s2[k][i + j * D] += lanes_sum(second[i * (i + 1) / 2 + j]);
+    }
+  }
+}
+
 void NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
                 double* dist) {
   const __m256i all = _mm256_set1_epi64x(-1);
@@ -396,6 +433,10 @@ double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrd
 }
 void NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, int*, double*) { __builtin_trap(); }
 void ClusterSums4(const double*, std::ptrdiff_t, int, const int*, double*, double*) { __builtin_trap(); }
+void CentredMoments(const double*, std::ptrdiff_t, std::ptrdiff_t, int, int, const double*, std::ptrdiff_t,
+                    const double*, double*, double* const*) {
+  __builtin_trap();
+}
 void SquaredDistances(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, const double*, double*) {
   __builtin_trap();
 }

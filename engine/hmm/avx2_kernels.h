@@ -49,6 +49,16 @@ void ExpOfDifference(const double* a, const double* b, double* out, std::ptrdiff
 double ScoreWindow4(const double* lanes, int D, const double* x, std::ptrdiff_t ld,
                     std::ptrdiff_t T, double min_scale);
 
+/// The E-step's centred moments of one sequence (full covariances): for
+/// every state k, with z_t = x_t − c_k, s1(k, ·) += Σ_t γ_tk z_t and the
+/// lower triangle (i ≥ j) of s2[k] += Σ_t γ_tk z_t z_tᵀ. x is T × D (column
+/// stride ld), gamma T × K (column stride ldg), means and s1 K × D
+/// column-major, s2[k] D × D column-major; 1 ≤ D ≤ kMaxFeatures. Four samples
+/// per register, each lane's partial sums added at the end (in a fixed
+/// order): the same sums as the generic GEMM to rounding.
+void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D, int K, const double* gamma,
+                    std::ptrdiff_t ldg, const double* means, double* s1, double* const* s2);
+
 /// k-means assignment to k = 4 centres: for points p < n of X (n × D, column
 /// j at X + j·ld), labels[p] = the nearest centre (the lowest index on ties)
 /// and dist[p] its squared distance. C is 4 × D column-major (C(c, j) at

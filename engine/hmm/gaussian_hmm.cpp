@@ -513,6 +513,13 @@ struct HmmInternals {
     if (T > 1) acc.trans += w.xi;
     acc.post += gamma.colwise().sum().transpose();
     const bool diag = m.type_ == CovarianceType::kDiag;
+    constexpr int kMaxSimdStates = 8;
+    if (!diag && D <= avx2::kMaxFeatures && K <= kMaxSimdStates && ActiveKernel() == Kernel::kAvx2Fma) {
+      double* s2[kMaxSimdStates];
+      for (int k = 0; k < K; ++k) s2[k] = acc.s2[k].data();
+      avx2::CentredMoments(s.data, s.ld, T, D, K, gamma.data(), w.gamma.rows(), m.means_.data(), acc.s1.data(), s2);
+      return;
+    }
     for (int k = 0; k < K; ++k) {
       auto z = w.z.topRows(T);
       auto g = w.w.topRows(T);
