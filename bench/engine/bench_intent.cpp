@@ -41,12 +41,7 @@ void BM_StreamingPredictorFrame(benchmark::State& state) {
       f = 0;
       state.ResumeTiming();
     }
-    features::FrameInput in;
-    in.time = trial.time[f];
-    in.gaze = trial.gaze[f];
-    in.hands = {trial.hand(Hand::kLeft, f), trial.hand(Hand::kRight, f)};
-    in.object_poses = {trial.object_poses.data() + f * trial.object_ids.size(), trial.object_ids.size()};
-    benchmark::DoNotOptimize(predictor.Push(in));
+    benchmark::DoNotOptimize(predictor.Push(features::InputAt(trial, f)));
     ++f;
   }
 }

@@ -4,31 +4,7 @@
 #include <limits>
 #include <span>
 
-#include <fmt/format.h>
-
-#include "engine/common/input_error.h"
-
 namespace intentscope::features {
-
-namespace {
-
-void CheckStreams(const study::Trial& trial) {
-  const std::size_t n = trial.FrameCount();
-  auto fail = [&](const char* field, std::size_t got) {
-    throw InputError(trial.info.id, 0, 0, field,
-                     fmt::format("expected {} samples (one per frame), got {}", n, got));
-  };
-  if (trial.gaze.size() != n) fail("gaze", trial.gaze.size());
-  for (Hand h : kBothHands) {
-    if (trial.hands[Index(h)].size() != n) fail(h == Hand::kLeft ? "hands.left" : "hands.right",
-                                                trial.hands[Index(h)].size());
-  }
-  if (trial.object_poses.size() != n * trial.object_ids.size()) {
-    fail("object_poses", trial.object_poses.size());
-  }
-}
-
-}  // namespace
 
 double ActingSwitchTime(const study::Trial& trial, const study::Labels* labels) {
   const Hand picking = study::PickingHand(trial.info.block);
@@ -60,16 +36,6 @@ FeatureTable EmptyTable(const study::Trial& trial, HandChoice choice, const Feat
   table.values = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(trial.FrameCount()), columns.size());
   table.hand.resize(trial.FrameCount());
   return table;
-}
-
-FrameInput InputAt(const study::Trial& trial, std::size_t f) {
-  const std::size_t movable = trial.object_ids.size();
-  FrameInput in;
-  in.time = trial.time[f];
-  in.gaze = trial.gaze[f];
-  in.hands = {trial.hand(Hand::kLeft, f), trial.hand(Hand::kRight, f)};
-  in.object_poses = std::span<const scene::Pose>(trial.object_poses.data() + f * movable, movable);
-  return in;
 }
 
 }  // namespace

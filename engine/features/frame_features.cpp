@@ -1,6 +1,36 @@
 #include "engine/features/frame_features.h"
 
+#include <fmt/format.h>
+
+#include "engine/common/input_error.h"
+
 namespace intentscope::features {
+
+void CheckStreams(const study::Trial& trial) {
+  const std::size_t n = trial.FrameCount();
+  auto fail = [&](const char* field, std::size_t got) {
+    throw InputError(trial.info.id, 0, 0, field,
+                     fmt::format("expected {} samples (one per frame), got {}", n, got));
+  };
+  if (trial.gaze.size() != n) fail("gaze", trial.gaze.size());
+  for (Hand h : kBothHands) {
+    if (trial.hands[Index(h)].size() != n) fail(h == Hand::kLeft ? "hands.left" : "hands.right",
+                                                trial.hands[Index(h)].size());
+  }
+  if (trial.object_poses.size() != n * trial.object_ids.size()) {
+    fail("object_poses", trial.object_poses.size());
+  }
+}
+
+FrameInput InputAt(const study::Trial& trial, std::size_t frame) {
+  const std::size_t movable = trial.object_ids.size();
+  FrameInput in;
+  in.time = trial.time[frame];
+  in.gaze = trial.gaze[frame];
+  in.hands = {trial.hand(Hand::kLeft, frame), trial.hand(Hand::kRight, frame)};
+  in.object_poses = std::span<const scene::Pose>(trial.object_poses.data() + frame * movable, movable);
+  return in;
+}
 
 FrameFeatures::FrameFeatures(const scene::Scene& scene, const FeatureOptions& options)
     : scene_(&scene),

@@ -45,6 +45,14 @@ struct FrameInput {
   std::span<const scene::Pose> object_poses;  ///< movable objects, in the columns given to Reset
 };
 
+/// Throws InputError (naming the trial and the stream) unless every stream of
+/// `trial` has one sample per frame: InputAt indexes them all by frame.
+void CheckStreams(const study::Trial& trial);
+
+/// Frame `frame` of a recorded trial as FrameFeatures' input (object poses
+/// in trial.object_ids' order; a view into the trial, no copy).
+FrameInput InputAt(const study::Trial& trial, std::size_t frame);
+
 class FrameFeatures {
  public:
   /// `scene` must outlive this. Throws InputError for invalid options.

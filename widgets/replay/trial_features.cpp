@@ -2,9 +2,6 @@
 
 #include <span>
 
-#include <fmt/format.h>
-
-#include "engine/common/input_error.h"
 #include "engine/features/frame_features.h"
 
 namespace intentscope::widgets {
@@ -14,29 +11,15 @@ QVector3D toQt(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
-// The step indexes every stream by frame; a recording whose streams disagree
-// must be refused before it reads past one of them.
-void checkStreams(const study::Trial& trial) {
-  const std::size_t n = trial.FrameCount();
-  const auto fail = [&](const char* field, std::size_t got) {
-    throw InputError(trial.info.id, 0, 0, field,
-                     fmt::format("expected {} samples (one per frame), got {}", n, got));
-  };
-  if (trial.gaze.size() != n) fail("gaze", trial.gaze.size());
-  if (trial.hands[Index(Hand::kLeft)].size() != n) fail("hands.left", trial.hands[Index(Hand::kLeft)].size());
-  if (trial.hands[Index(Hand::kRight)].size() != n) fail("hands.right", trial.hands[Index(Hand::kRight)].size());
-  if (trial.object_poses.size() != n * trial.object_ids.size()) fail("object_poses", trial.object_poses.size());
-}
 
 }  // namespace
 
 std::optional<TrialFeatures> TrialFeatures::compute(const scene::Scene& scene, const study::Trial& trial,
                                                     const std::atomic<bool>* cancel) {
-  checkStreams(trial);
+  features::CheckStreams(trial);  // InputAt indexes every stream by frame
   features::FrameFeatures step(scene, features::FeatureOptions{});
   TrialFeatures result(trial.info.id, step.columns());
   const std::size_t frames = trial.FrameCount();
-  const std::size_t objects = trial.object_ids.size();
   for (Hand h : kBothHands) {
     result.m_rows[Index(h)].resize(static_cast<Eigen::Index>(frames), step.columns().size());
     Geometry& g = result.m_geometry[Index(h)];
@@ -53,12 +36,7 @@ std::optional<TrialFeatures> TrialFeatures::compute(const scene::Scene& scene, c
   step.Reset(trial.object_ids, {true, true});
   for (std::size_t f = 0; f < frames; ++f) {
     if (cancel != nullptr && f % 16 == 0 && cancel->load(std::memory_order_relaxed)) return std::nullopt;
-    features::FrameInput in;
-    in.time = trial.time[f];
-    in.gaze = trial.gaze[f];
-    in.hands = {trial.hand(Hand::kLeft, f), trial.hand(Hand::kRight, f)};
-    in.object_poses = std::span<const scene::Pose>(trial.object_poses.data() + f * objects, objects);
-    step.Update(in);
+    step.Update(features::InputAt(trial, f));
     for (Hand h : kBothHands) {
       result.m_rows[Index(h)].row(static_cast<Eigen::Index>(f)) = step.row(h);
       const motion::TpaExtractor& extractor = *step.tpa(h);

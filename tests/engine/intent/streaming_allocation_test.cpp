@@ -49,11 +49,7 @@ TEST(StreamingAllocationTest, PushingAFrameAllocatesNothing) {
   predictor.Reset(trial.object_ids);
   long pushed = 0;
   for (std::size_t f = 0; f < trial.FrameCount(); ++f) {
-    features::FrameInput in;
-    in.time = trial.time[f];
-    in.gaze = trial.gaze[f];
-    in.hands = {trial.hand(Hand::kLeft, f), trial.hand(Hand::kRight, f)};
-    in.object_poses = {trial.object_poses.data() + f * trial.object_ids.size(), trial.object_ids.size()};
+    const features::FrameInput in = features::InputAt(trial, f);
     // The first frames may size what Reset could not know; after that, nothing.
     const bool measured = f >= 2;
     counting.store(measured);

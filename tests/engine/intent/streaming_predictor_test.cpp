@@ -55,12 +55,7 @@ TEST_F(StreamingPredictorTest, EqualsTheBatchClassifierFrameByFrame) {
     online.Reset(trial.object_ids);
     int predicted_frames = 0;
     for (std::size_t f = 0; f < trial.FrameCount(); ++f) {
-      features::FrameInput in;
-      in.time = trial.time[f];
-      in.gaze = trial.gaze[f];
-      in.hands = {trial.hand(Hand::kLeft, f), trial.hand(Hand::kRight, f)};
-      in.object_poses = {trial.object_poses.data() + f * trial.object_ids.size(), trial.object_ids.size()};
-      const StreamingOutput& out = online.Push(in);
+      const StreamingOutput& out = online.Push(features::InputAt(trial, f));
       for (Hand h : kBothHands) {
         const auto& scores = out.hands[Index(h)].scores;
         ASSERT_EQ(scores.size(), static_cast<std::size_t>(batch[Index(h)].cols()));
