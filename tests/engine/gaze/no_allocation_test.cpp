@@ -1,11 +1,7 @@
 // CONVENTIONS "no allocation per frame in the online path": counts global
 // allocations while rendering recorded frames (held cylinders interpenetrating
-// their gripper included). Replacing operator new is global to this test
-// binary; it only counts.
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// their gripper included), with the test binary's counting operator new
+// (tests/support/allocation_counter.h).
 
 #include <gtest/gtest.h>
 
@@ -14,22 +10,13 @@
 #include "engine/gaze/trial_poses.h"
 #include "engine/scene/scene_json.h"
 #include "engine/sim/simulate.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/shared_data.h"
-
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace intentscope::gaze {
 namespace {
+
+using intentscope::testing::AllocationCount;
 
 TEST(AoiNoAllocationTest, RenderingRecordedFramesAllocatesNothing) {
   sim::SimulationOptions options;
@@ -42,10 +29,10 @@ TEST(AoiNoAllocationTest, RenderingRecordedFramesAllocatesNothing) {
   for (AoiShapes shapes : {AoiShapes::kBoundingBoxes, AoiShapes::kExact}) {
     AoiOptions aoi;
     aoi.shapes = shapes;
-    const long at_start = allocations;
+    const long at_start = AllocationCount();
     AoiRenderer renderer(study.scene, aoi);
     AoiTracker tracker(&renderer);
-    ASSERT_GT(allocations - at_start, 0);  // the counter sees the library's allocations
+    ASSERT_GT(AllocationCount() - at_start, 0);  // the counter sees the library's allocations
     TrialPoses poses(study.scene);
     long during = 0;
     std::size_t frames = 0;
@@ -53,13 +40,13 @@ TEST(AoiNoAllocationTest, RenderingRecordedFramesAllocatesNothing) {
       for (const study::Trial& trial : block.trials) {
         poses.Bind(trial, &renderer);  // allocates: once per trial
         tracker.Reset();
-        const long before = allocations;
+        const long before = AllocationCount();
         for (std::size_t f = 0; f < trial.FrameCount(); f += 3) {
           poses.Apply(f, &renderer);
           tracker.Update(trial.time[f], trial.gaze[f]);
           ++frames;
         }
-        during += allocations - before;
+        during += AllocationCount() - before;
       }
     }
     EXPECT_GT(frames, 1000u);

@@ -1,10 +1,7 @@
-// The streaming predictor allocates nothing per frame (issue 7): every
-// operator new in this executable is counted while a frame is pushed. Its
-// own executable, because it replaces the global allocation functions.
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// The streaming predictor allocates nothing per frame (issue 7): the
+// executable's operator new counts (tests/support/allocation_counter.h), and
+// the count must not move while a frame is pushed. Its own executable, so
+// that no other test shares the replaced allocation functions.
 
 #include <gtest/gtest.h>
 
@@ -13,20 +10,8 @@
 #include "engine/intent/streaming_predictor.h"
 #include "engine/sim/simulate.h"
 #include "engine/study/labels.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/shared_data.h"
-
-namespace {
-std::atomic<bool> counting{false};
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (counting.load(std::memory_order_relaxed)) allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace intentscope::intent {
 namespace {
@@ -47,18 +32,18 @@ TEST(StreamingAllocationTest, PushingAFrameAllocatesNothing) {
   const study::Trial& trial = study.participants[0].blocks[2].trials[0];  // a hand-over: both hands busy
   ASSERT_GT(trial.FrameCount(), 4u * static_cast<std::size_t>(predictor.window_frames()));
   predictor.Reset(trial.object_ids);
-  long pushed = 0;
+  long pushed = 0, allocations = 0;
   for (std::size_t f = 0; f < trial.FrameCount(); ++f) {
     const features::FrameInput in = features::InputAt(trial, f);
     // The first frames may size what Reset could not know; after that, nothing.
     const bool measured = f >= 2;
-    counting.store(measured);
+    const long before = intentscope::testing::AllocationCount();
     predictor.Push(in);
-    counting.store(false);
+    if (measured) allocations += intentscope::testing::AllocationCount() - before;
     pushed += measured;
   }
   EXPECT_GT(pushed, 3 * predictor.window_frames()) << "several block ends must be crossed";
-  EXPECT_EQ(allocations.load(), 0) << "allocations while pushing " << pushed << " frames";
+  EXPECT_EQ(allocations, 0) << "allocations while pushing " << pushed << " frames";
 }
 
 }  // namespace
