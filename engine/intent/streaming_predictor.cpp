@@ -117,15 +117,8 @@ double StreamingPredictor::ScoreWindow(Hand hand, int model_index, const StateEm
                     static_cast<std::size_t>(u % w)];
   };
   if (t >= 1) {
-    if (t == BlockStart(t, w)) {
-      StartProduct(prefix, a, emission_at(t));
-    } else {
-      ExtendPrefix(prefix, a, emission_at(t));
-    }
-    if (t == BlockEnd(t, w)) {
-      StartProduct(suffix_at(t), a, emission_at(t));
-      for (int u = t - 1; u >= BlockStart(t, w); --u) ExtendSuffix(suffix_at(u), suffix_at(u + 1), a, emission_at(u));
-    }
+    AdvancePrefix(prefix, t, w, a, emission_at(t));
+    if (t == BlockEnd(t, w)) BuildSuffixes(t, BlockStart(t, w), a, suffix_at, emission_at);
   }
   const WindowSplit split = SplitWindow(s, t, w);
   if (!split.valid) {

@@ -88,24 +88,17 @@ class SpanProducts {
     suffix_.resize(static_cast<std::size_t>(span));
     const Eigen::Matrix4d a = model.transmat();
     const int last = first + span - 1;
-    bool have_previous = false;
-    for (int u = std::max(first, 1); u <= last; ++u) {
+    const auto emission = [&](int u) -> const ScaledEmission& { return e[static_cast<std::size_t>(u - first)]; };
+    int from = std::max(first, 1);
+    if (from != BlockStart(from, w)) from = BlockEnd(from, w) + 1;  // skip a block begun before `first`
+    for (int u = from; u <= last; ++u) {
       BlockProduct& p = prefix_[static_cast<std::size_t>(u - first)];
-      if (u == BlockStart(u, w)) {
-        StartProduct(p, a, e[static_cast<std::size_t>(u - first)]);
-        have_previous = true;
-      } else if (have_previous) {
-        p = prefix_[static_cast<std::size_t>(u - 1 - first)];
-        ExtendPrefix(p, a, e[static_cast<std::size_t>(u - first)]);
-      }
+      if (u > from) p = prefix_[static_cast<std::size_t>(u - 1 - first)];
+      AdvancePrefix(p, u, w, a, emission(u));
     }
-    for (int end = BlockEnd(std::max(first, 1), w); end <= last; end += w) {
-      const int low = std::max(first, BlockStart(end, w));
-      StartProduct(suffix_[static_cast<std::size_t>(end - first)], a, e[static_cast<std::size_t>(end - first)]);
-      for (int u = end - 1; u >= low; --u)
-        ExtendSuffix(suffix_[static_cast<std::size_t>(u - first)], suffix_[static_cast<std::size_t>(u + 1 - first)], a,
-                     e[static_cast<std::size_t>(u - first)]);
-    }
+    for (int end = BlockEnd(std::max(first, 1), w); end <= last; end += w)
+      BuildSuffixes(end, std::max(first, BlockStart(end, w)), a,
+                    [&](int u) -> BlockProduct& { return suffix_[static_cast<std::size_t>(u - first)]; }, emission);
   }
   const BlockProduct& Prefix(int u) const { return prefix_[static_cast<std::size_t>(u - first_)]; }
   const BlockProduct& Suffix(int u) const { return suffix_[static_cast<std::size_t>(u - first_)]; }

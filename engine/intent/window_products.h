@@ -79,6 +79,26 @@ inline void ExtendSuffix(BlockProduct& s, const BlockProduct& next, const Eigen:
   detail::Renormalize(s);
 }
 
+/// The prefix product at frame u ≥ 1, `p` holding the one at u − 1 (not read
+/// when u starts a block). Every caller builds prefixes with this, so they
+/// agree bit for bit.
+inline void AdvancePrefix(BlockProduct& p, int u, int w, const Eigen::Matrix4d& a, const ScaledEmission& e) {
+  if (u == BlockStart(u, w)) {
+    StartProduct(p, a, e);
+  } else {
+    ExtendPrefix(p, a, e);
+  }
+}
+
+/// The suffix products of the block that ends at frame `end`, from `end` down
+/// to `low` ≥ its start; suffix(u) returns frame u's BlockProduct&, emission(u)
+/// its const ScaledEmission&.
+template <typename SuffixAt, typename EmissionAt>
+void BuildSuffixes(int end, int low, const Eigen::Matrix4d& a, SuffixAt&& suffix, EmissionAt&& emission) {
+  StartProduct(suffix(end), a, emission(end));
+  for (int u = end - 1; u >= low; --u) ExtendSuffix(suffix(u), suffix(u + 1), a, emission(u));
+}
+
 /// The products a window needs: which of the suffix of a = s + 1 and the
 /// prefix of t, or none when the window is a single frame.
 struct WindowSplit {

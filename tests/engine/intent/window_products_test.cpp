@@ -34,19 +34,13 @@ void ExpectEqualsTheForwardRecursion(int frames, int w, std::uint64_t seed) {
     ScaleEmission(log_b, e[static_cast<std::size_t>(t)]);
   }
   std::vector<BlockProduct> prefix(static_cast<std::size_t>(frames)), suffix(static_cast<std::size_t>(frames));
-  for (int t = 1; t < frames; ++t) {
-    if (t == BlockStart(t, w)) {
-      StartProduct(prefix[t], a, e[t]);
-    } else {
-      prefix[t] = prefix[t - 1];
-      ExtendPrefix(prefix[t], a, e[t]);
-    }
-  }
-  for (int end = BlockEnd(1, w); end < frames; end += w) {
-    StartProduct(suffix[end], a, e[end]);
-    for (int v = end - 1; v >= BlockStart(end, w); --v) ExtendSuffix(suffix[v], suffix[v + 1], a, e[v]);
-  }
   const auto emission = [&](int v) -> const ScaledEmission& { return e[static_cast<std::size_t>(v)]; };
+  for (int t = 1; t < frames; ++t) {
+    if (t > 1) prefix[t] = prefix[t - 1];
+    AdvancePrefix(prefix[t], t, w, a, e[t]);
+  }
+  for (int end = BlockEnd(1, w); end < frames; end += w)
+    BuildSuffixes(end, BlockStart(end, w), a, [&](int v) -> BlockProduct& { return suffix[v]; }, emission);
   int impossible = 0;
   for (int t = 0; t < frames; ++t) {
     const int s = t - std::min(w, t + 1) + 1;
