@@ -8,35 +8,17 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
-#include <new>
 #include <numbers>
 #include <numeric>
 #include <random>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
-#include <Eigen/QR>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-// Counts heap allocations while g_count_allocations is set (ScoreWindow test).
-namespace {
-std::atomic<bool> g_count_allocations{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// GCC cannot see that the replaced operator new is malloc-based.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  if (g_count_allocations) ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/engine/hmm/random_model.h"
+#include "tests/support/allocation_counter.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -47,44 +29,6 @@ using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-MatrixXd RandomSpd(int D, std::mt19937_64& rng, double lo = 0.2, double hi = 2.0) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::uniform_real_distribution<double> u(lo, hi);
-  MatrixXd a(D, D);
-  for (Index i = 0; i < a.size(); ++i) a(i) = n(rng);
-  Eigen::HouseholderQR<MatrixXd> qr(a);
-  const MatrixXd q = qr.householderQ();
-  VectorXd ev(D);
-  for (int i = 0; i < D; ++i) ev[i] = u(rng);
-  MatrixXd c = q * ev.asDiagonal() * q.transpose();
-  return 0.5 * (c + c.transpose());
-}
-
-GaussianHmm RandomModel(int K, int D, std::uint64_t seed, CovarianceType type = CovarianceType::kFull) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.1, 1.0);
-  GaussianHmm m(K, D, type);
-  VectorXd sp(K);
-  MatrixXd tm(K, K), mu(K, D);
-  for (int k = 0; k < K; ++k) sp[k] = u(rng);
-  for (Index i = 0; i < tm.size(); ++i) tm(i) = u(rng);
-  for (Index i = 0; i < mu.size(); ++i) mu(i) = 2.0 * n(rng);
-  m.SetStartprob(sp / sp.sum());
-  m.SetTransmat((tm.array().colwise() / tm.rowwise().sum().array()).matrix());
-  m.SetMeans(mu);
-  if (type == CovarianceType::kFull) {
-    std::vector<MatrixXd> c;
-    for (int k = 0; k < K; ++k) c.push_back(RandomSpd(D, rng));
-    m.SetCovars(c);
-  } else {
-    MatrixXd v(K, D);
-    for (Index i = 0; i < v.size(); ++i) v(i) = u(rng) + 0.2;
-    m.SetDiagCovars(v);
-  }
-  return m;
-}
 
 double LogNormal(const VectorXd& x, const VectorXd& mu, const MatrixXd& cov) {
   const Eigen::LLT<MatrixXd> llt(cov);
@@ -181,11 +125,9 @@ TEST(GaussianHmmTest, ScoreWindowEqualsScoreWithoutAllocating) {
   // Windows are blocks of a bigger column-major matrix: no copy either.
   std::vector<double> scores;
   scores.reserve(20);
-  g_allocations = 0;
-  g_count_allocations = true;
+  const long before = intentscope::testing::AllocationCount();
   for (Index t0 = 0; t0 + 54 <= X.rows(); t0 += 20) scores.push_back(m.ScoreWindow(X.middleRows(t0, 54), ws));
-  g_count_allocations = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(intentscope::testing::AllocationCount() - before, 0);
   std::size_t i = 0;
   for (Index t0 = 0; t0 + 54 <= X.rows(); t0 += 20, ++i) {
     const double expected = m.Score(MatrixXd(X.middleRows(t0, 54)));

@@ -14,11 +14,11 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include "engine/hmm/avx2_kernels.h"
 #include "engine/hmm/gaussian_hmm.h"
+#include "tests/engine/hmm/random_model.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -49,38 +49,6 @@ void ExpectClose(double avx, double generic, const char* what) {
   EXPECT_NEAR(avx, generic, kRel * (1.0 + std::abs(generic))) << what;
 }
 
-GaussianHmm RandomModel(int K, int D, CovarianceType type, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::normal_distribution<double> n(0.0, 1.0);
-  std::uniform_real_distribution<double> u(0.1, 1.0);
-  GaussianHmm m(K, D, type);
-  VectorXd sp(K);
-  MatrixXd tm(K, K), mu(K, D);
-  for (int k = 0; k < K; ++k) sp[k] = u(rng);
-  for (Index i = 0; i < tm.size(); ++i) tm(i) = u(rng);
-  for (Index i = 0; i < mu.size(); ++i) mu(i) = 2.0 * n(rng);
-  m.SetStartprob(sp / sp.sum());
-  m.SetTransmat((tm.array().colwise() / tm.rowwise().sum().array()).matrix());
-  m.SetMeans(mu);
-  if (type == CovarianceType::kDiag) {
-    MatrixXd v(K, D);
-    for (Index i = 0; i < v.size(); ++i) v(i) = u(rng) + 0.2;
-    m.SetDiagCovars(v);
-    return m;
-  }
-  std::vector<MatrixXd> covars;
-  for (int k = 0; k < K; ++k) {
-    MatrixXd a(D, D);
-    for (Index i = 0; i < a.size(); ++i) a(i) = n(rng);
-    const MatrixXd q = Eigen::HouseholderQR<MatrixXd>(a).householderQ();
-    VectorXd ev(D);
-    for (int i = 0; i < D; ++i) ev[i] = 0.2 + 1.8 * u(rng);
-    const MatrixXd c = q * ev.asDiagonal() * q.transpose();
-    covars.push_back(0.5 * (c + c.transpose()));
-  }
-  m.SetCovars(covars);
-  return m;
-}
 
 // Everything a kernel feeds, for one model and data set.
 struct Outputs {
@@ -119,7 +87,7 @@ TEST(KernelDispatchTest, KernelsAgreeOnScoresEmissionsPosteriorsAndPaths) {
   for (CovarianceType type : {CovarianceType::kFull, CovarianceType::kDiag})
     for (int K : {1, 2, 3, 4, 5})
       for (int D : {1, 2, 4, 5, 7, 8, 9}) {
-        const GaussianHmm m = RandomModel(K, D, type, ++seed);
+        const GaussianHmm m = RandomModel(K, D, ++seed, type);
         const MatrixXd X = m.Sample(120, seed).X;
         const Outputs g = RunAll(m, X, Kernel::kGeneric);
         const Outputs a = RunAll(m, X, Kernel::kAvx2Fma);
@@ -137,7 +105,7 @@ TEST(KernelDispatchTest, KernelsAgreeOnScoresEmissionsPosteriorsAndPaths) {
 
 TEST(KernelDispatchTest, FitAgreesAcrossKernels) {
   REQUIRE_AVX2();
-  const GaussianHmm truth = RandomModel(4, 8, CovarianceType::kFull, 7);
+  const GaussianHmm truth = RandomModel(4, 8, 7);
   std::vector<MatrixXd> seqs;
   for (int s = 0; s < 30; ++s) seqs.push_back(truth.Sample(60 + 7 * s, 50 + s).X);
   FitOptions o;
