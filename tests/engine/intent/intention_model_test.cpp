@@ -119,14 +119,21 @@ TEST_F(IntentionModelTest, SaveLoadRoundTripKeepsScoresAndProvenance) {
   fs::remove(file);
 }
 
-void ExpectRejected(const std::function<void(nlohmann::json&)>& edit, const IntentionModel& model,
-                    const std::string& field, const std::string& words) {
-  const fs::path file = TempFile("intentscope-model-bad");
+// Saves `model`, applies `edit` to the file's JSON and writes it back.
+fs::path SaveEdited(const IntentionModel& model, const std::function<void(nlohmann::json&)>& edit,
+                    const std::string& stem) {
+  const fs::path file = TempFile(stem);
   SaveIntentionModel(model, file);
   nlohmann::json j;
   std::ifstream(file) >> j;
   edit(j);
   std::ofstream(file) << j.dump();
+  return file;
+}
+
+void ExpectRejected(const std::function<void(nlohmann::json&)>& edit, const IntentionModel& model,
+                    const std::string& field, const std::string& words) {
+  const fs::path file = SaveEdited(model, edit, "intentscope-model-bad");
   try {
     LoadIntentionModel(file);
     ADD_FAILURE() << "accepted a model with a bad " << field;
@@ -168,13 +175,13 @@ TEST_F(IntentionModelTest, WindowStartIsTheStateOccupancyAndRoundTrips) {
 }
 
 TEST_F(IntentionModelTest, VersionOneFilesLoadAndScoreWindowsFromStartprob) {
-  const fs::path file = TempFile("intentscope-model-v1");
-  SaveIntentionModel(*model_, file);
-  nlohmann::json j;
-  std::ifstream(file) >> j;
-  j["schema_version"] = 1;
-  j.erase("window_start");
-  std::ofstream(file) << j.dump();
+  const fs::path file = SaveEdited(
+      *model_,
+      [](auto& j) {
+        j["schema_version"] = 1;
+        j.erase("window_start");
+      },
+      "intentscope-model-v1");
   const IntentionModel v1 = LoadIntentionModel(file);
   fs::remove(file);
   EXPECT_EQ(v1.pick_window_start.size(), 0);
@@ -290,14 +297,14 @@ TEST_F(IntentionModelTest, RatioModelsRoundTripAndNameTheirWrongFields) {
 }
 
 TEST_F(IntentionModelTest, VersionTwoFilesLoadWithThePapersScoring) {
-  const fs::path file = TempFile("intentscope-model-v2");
-  SaveIntentionModel(*model_, file);
-  nlohmann::json j;
-  std::ifstream(file) >> j;
-  j["schema_version"] = 2;
-  j.erase("scoring");
-  j.erase("background");
-  std::ofstream(file) << j.dump();
+  const fs::path file = SaveEdited(
+      *model_,
+      [](auto& j) {
+        j["schema_version"] = 2;
+        j.erase("scoring");
+        j.erase("background");
+      },
+      "intentscope-model-v2");
   const IntentionModel v2 = LoadIntentionModel(file);
   fs::remove(file);
   EXPECT_EQ(v2.scoring, Scoring::kLikelihood);
