@@ -76,35 +76,58 @@ const StateEmissions* WindowClassifier::BackgroundFor(int candidate) const {
 
 namespace {
 
-// The block products of one model over the frames [first, first + span) of a
-// Score call (window_products.h), built in the order StreamingPredictor
-// builds them. Prefixes whose block starts before `first` are never needed
-// (every window starts at or after it) and are not built.
-class SpanProducts {
+// Window log-likelihoods of one model over the frames [first, first + span)
+// of a Score call: from block products (window_products.h, built on first
+// use, in the order StreamingPredictor builds them) for K = 4, else — or for
+// a window longer than a block — by the forward recursion. Prefixes whose
+// block starts before `first` are never needed (every window starts at or
+// after it) and are not built.
+class SpanWindows {
  public:
-  void Build(const StateEmissions& model, const std::vector<ScaledEmission>& e, int first, int span, int w) {
-    first_ = first;
-    prefix_.resize(static_cast<std::size_t>(span));
-    suffix_.resize(static_cast<std::size_t>(span));
-    const Eigen::Matrix4d a = model.transmat();
-    const int last = first + span - 1;
-    const auto emission = [&](int u) -> const ScaledEmission& { return e[static_cast<std::size_t>(u - first)]; };
-    int from = std::max(first, 1);
-    if (from != BlockStart(from, w)) from = BlockEnd(from, w) + 1;  // skip a block begun before `first`
-    for (int u = from; u <= last; ++u) {
-      BlockProduct& p = prefix_[static_cast<std::size_t>(u - first)];
-      if (u > from) p = prefix_[static_cast<std::size_t>(u - 1 - first)];
-      AdvancePrefix(p, u, w, a, emission(u));
-    }
-    for (int end = BlockEnd(std::max(first, 1), w); end <= last; end += w)
-      BuildSuffixes(end, std::max(first, BlockStart(end, w)), a,
-                    [&](int u) -> BlockProduct& { return suffix_[static_cast<std::size_t>(u - first)]; }, emission);
+  SpanWindows(const std::vector<ScaledEmission>& emissions, int first, int span, int w)
+      : e_(emissions), first_(first), span_(span), w_(w) {}
+
+  void Reset(const StateEmissions& model) {
+    model_ = &model;
+    built_ = false;
   }
-  const BlockProduct& Prefix(int u) const { return prefix_[static_cast<std::size_t>(u - first_)]; }
-  const BlockProduct& Suffix(int u) const { return suffix_[static_cast<std::size_t>(u - first_)]; }
+
+  double LogLikelihood(int s, int t) {
+    const auto emission = [&](int u) -> const ScaledEmission& { return e_[static_cast<std::size_t>(u - first_)]; };
+    const WindowSplit split = SplitWindow(s, t, w_);
+    if (model_->n_states() != 4 || !split.valid)
+      return ForwardWindow(model_->StartFor(s), model_->transmat(), t - s + 1,
+                           [&](int u) -> const ScaledEmission& { return emission(s + u); });
+    if (!built_) Build();
+    return WindowLogLikelihood(model_->StartFor(s), model_->transmat(), s, t,
+                               split.suffix ? &suffix_[static_cast<std::size_t>(s + 1 - first_)] : nullptr,
+                               split.prefix ? &prefix_[static_cast<std::size_t>(t - first_)] : nullptr, emission);
+  }
 
  private:
-  int first_ = 0;
+  void Build() {
+    prefix_.resize(static_cast<std::size_t>(span_));
+    suffix_.resize(static_cast<std::size_t>(span_));
+    const Eigen::Matrix4d a = model_->transmat();
+    const int last = first_ + span_ - 1;
+    const auto emission = [&](int u) -> const ScaledEmission& { return e_[static_cast<std::size_t>(u - first_)]; };
+    int from = std::max(first_, 1);
+    if (from != BlockStart(from, w_)) from = BlockEnd(from, w_) + 1;  // skip a block begun before `first`
+    for (int u = from; u <= last; ++u) {
+      BlockProduct& p = prefix_[static_cast<std::size_t>(u - first_)];
+      if (u > from) p = prefix_[static_cast<std::size_t>(u - 1 - first_)];
+      AdvancePrefix(p, u, w_, a, emission(u));
+    }
+    for (int end = BlockEnd(std::max(first_, 1), w_); end <= last; end += w_)
+      BuildSuffixes(end, std::max(first_, BlockStart(end, w_)), a,
+                    [&](int u) -> BlockProduct& { return suffix_[static_cast<std::size_t>(u - first_)]; }, emission);
+    built_ = true;
+  }
+
+  const std::vector<ScaledEmission>& e_;
+  int first_, span_, w_;
+  const StateEmissions* model_ = nullptr;
+  bool built_ = false;
   std::vector<BlockProduct> prefix_, suffix_;
 };
 
@@ -132,7 +155,7 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
   // window's log-likelihood is at most its shifts' sum (window_products.h).
   std::vector<double> shift_sums(static_cast<std::size_t>(span) + 1);
   std::vector<int> impossible(static_cast<std::size_t>(span) + 1);
-  SpanProducts products, background_products;
+  SpanWindows windows(emissions, first, span, w), background_windows(background_emissions, first, span, w);
   // A window whose log-likelihood cannot exceed the paper's threshold scores
   // at most (log-likelihood − threshold), so it may be abandoned below that.
   const double likelihood_floor = pick_background_ ? model_threshold_ + std::min(0.0, floor) : floor;
@@ -140,7 +163,7 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
   for (int c = 0; c < n_cands; ++c) {
     const StateEmissions& model = ModelFor(c);
     const StateEmissions* background = BackgroundFor(c);
-    const bool use_products = model.n_states() == 4 && (!background || background->n_states() == 4);
+    windows.Reset(model);
     for (int u = 0; u < span; ++u) {
       samples[u] = ReducedSample(layout_, c, feature_set_, rows.row(u), sums[u]);
       model.Emit(samples[u], emissions[u]);
@@ -148,40 +171,17 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
       shift_sums[u + 1] = shift_sums[u] + (finite ? emissions[u].shift : 0.0);
       impossible[u + 1] = impossible[u] + (finite ? 0 : 1);
     }
-    const auto emission_at = [&](int u) -> const ScaledEmission& { return emissions[static_cast<std::size_t>(u - first)]; };
-    bool built = false;
     for (std::size_t i = 0; i < frames.size(); ++i) {
       const int t = frames[i];
       const int s = t - std::min(w, t + 1) + 1;
-      double& ll = likelihood[i];
       const int lo = s - first, hi = t - first + 1;
-      if (impossible[hi] - impossible[lo] > 0) {
-        ll = -std::numeric_limits<double>::infinity();
-        continue;
-      }
       const double bound = shift_sums[hi] - shift_sums[lo];
-      if (bound + 1e-9 * (1.0 + std::abs(bound)) <= likelihood_floor) {  // cannot reach the floor
-        ll = -std::numeric_limits<double>::infinity();
-        continue;
-      }
-      const WindowSplit split = SplitWindow(s, t, w);
-      if (!use_products || !split.valid) {
-        ll = ForwardWindow(model.StartFor(s), model.transmat(), t - s + 1,
-                           [&](int u) -> const ScaledEmission& { return emission_at(s + u); });
-        continue;
-      }
-      if (!built) {
-        products.Build(model, emissions, first, span, w);
-        built = true;
-      }
-      ll = WindowLogLikelihood(model.StartFor(s), model.transmat(), s, t, split.suffix ? &products.Suffix(s + 1) : nullptr,
-                               split.prefix ? &products.Prefix(t) : nullptr, emission_at);
+      const bool hopeless = impossible[hi] - impossible[lo] > 0 ||
+                            bound + 1e-9 * (1.0 + std::abs(bound)) <= likelihood_floor;  // cannot reach the floor
+      likelihood[i] = hopeless ? -std::numeric_limits<double>::infinity() : windows.LogLikelihood(s, t);
     }
     // The ratio's second pass, for the windows the paper's rule lets through.
     bool background_ready = false;
-    const auto background_at = [&](int u) -> const ScaledEmission& {
-      return background_emissions[static_cast<std::size_t>(u - first)];
-    };
     for (std::size_t i = 0; i < frames.size(); ++i) {
       double score = likelihood[i];
       if (background) {
@@ -191,15 +191,10 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
           const int s = t - std::min(w, t + 1) + 1;
           if (!background_ready) {  // most candidates of the other phase never get here
             for (int u = 0; u < span; ++u) background->Emit(samples[u], background_emissions[u]);
-            if (use_products) background_products.Build(*background, background_emissions, first, span, w);
+            background_windows.Reset(*background);
             background_ready = true;
           }
-          const WindowSplit split = SplitWindow(s, t, w);
-          b = use_products && split.valid
-                  ? WindowLogLikelihood(background->StartFor(s), background->transmat(), s, t, split.suffix ? &background_products.Suffix(s + 1) : nullptr,
-                                        split.prefix ? &background_products.Prefix(t) : nullptr, background_at)
-                  : ForwardWindow(background->StartFor(s), background->transmat(), t - s + 1,
-                                  [&](int u) -> const ScaledEmission& { return background_at(s + u); });
+          b = background_windows.LogLikelihood(s, t);
         }
         score = RatioScore(score, b, model_threshold_);
       }
