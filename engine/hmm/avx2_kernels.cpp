@@ -283,6 +283,39 @@ double ScoreWindow4(const double* lanes, int D, const double* x, Index ld, Index
 
 namespace {
 
+template <int D>
+void ScaledEmission4D(const double* lanes, const double* x, double* log_b, double* b, double* shift) {
+  V bad = _mm256_setzero_pd();
+  const V lb = LogDensities<D>(lanes, x, 1, bad);
+  V mx = _mm256_max_pd(lb, _mm256_permute_pd(lb, 0x5));
+  mx = _mm256_max_pd(mx, _mm256_permute2f128_pd(mx, mx, 0x01));
+  // An overflowing |L⁻¹(x − μ)|² is a zero density (−inf), as in the generic
+  // kernel; every state −inf leaves max −inf and b = exp(NaN) = 0.
+  const V neg_inf = Set(-__builtin_inf());
+  const V safe = _mm256_blendv_pd(lb, neg_inf, _mm256_cmp_pd(lb, lb, _CMP_UNORD_Q));
+  _mm256_storeu_pd(log_b, safe);
+  _mm256_storeu_pd(b, ExpNonPositive(_mm256_sub_pd(safe, mx)));
+  *shift = _mm256_cvtsd_f64(mx);
+}
+
+}  // namespace
+
+void ScaledEmission4(const double* lanes, int D, const double* x, double* log_b, double* b, double* shift) {
+  switch (D) {
+    case 1: return ScaledEmission4D<1>(lanes, x, log_b, b, shift);
+    case 2: return ScaledEmission4D<2>(lanes, x, log_b, b, shift);
+    case 3: return ScaledEmission4D<3>(lanes, x, log_b, b, shift);
+    case 4: return ScaledEmission4D<4>(lanes, x, log_b, b, shift);
+    case 5: return ScaledEmission4D<5>(lanes, x, log_b, b, shift);
+    case 6: return ScaledEmission4D<6>(lanes, x, log_b, b, shift);
+    case 7: return ScaledEmission4D<7>(lanes, x, log_b, b, shift);
+    case 8: return ScaledEmission4D<8>(lanes, x, log_b, b, shift);
+    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
+  }
+}
+
+namespace {
+
 template <bool kTail>
 inline void NearestOf4Block(const double* X, Index ld, Index p, int D, const double* C, int* labels, double* dist,
                             __m256i mask) {
@@ -440,6 +473,7 @@ void CentredMoments(const double*, std::ptrdiff_t, std::ptrdiff_t, int, int, con
 void SquaredDistances(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, const double*, double*) {
   __builtin_trap();
 }
+void ScaledEmission4(const double*, int, const double*, double*, double*, double*) { __builtin_trap(); }
 }  // namespace intentscope::hmm::avx2
 
 #endif

@@ -49,6 +49,13 @@ void ExpOfDifference(const double* a, const double* b, double* out, std::ptrdiff
 double ScoreWindow4(const double* lanes, int D, const double* x, std::ptrdiff_t ld,
                     std::ptrdiff_t T, double min_scale);
 
+/// One sample's scaled emissions for K ≤ 4 (the window lanes above, x the D
+/// features contiguous): log_b[k] = log N(x | μ_k, Σ_k) (−inf where the
+/// quadratic form overflows or the lane is padding), *shift = max_k log_b[k]
+/// and b[k] = exp(log_b[k] − *shift) (all 0 when *shift is −inf). Writes four
+/// values to log_b and b. x must be finite.
+void ScaledEmission4(const double* lanes, int D, const double* x, double* log_b, double* b, double* shift);
+
 /// The E-step's centred moments of one sequence (full covariances): for
 /// every state k, with z_t = x_t − c_k, s1(k, ·) += Σ_t γ_tk z_t and the
 /// lower triangle (i ≥ j) of s2[k] += Σ_t γ_tk z_t z_tᵀ. x is T × D (column

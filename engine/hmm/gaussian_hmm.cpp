@@ -777,6 +777,33 @@ double GaussianHmm::ScoreWindow(const SequenceRef& window, ScoreWorkspace& ws) c
   return HmmInternals::ForwardLog(*this, T, log_b, ld, fwd.data(), T);
 }
 
+void GaussianHmm::ScaledEmissions(const double* x, double* log_b, double* b, double& shift) const {
+  if (window_lanes_.size() > 0 && ActiveKernel() == Kernel::kAvx2Fma) {
+    avx2::ScaledEmission4(window_lanes_.data(), n_features_, x, log_b, b, &shift);
+    return;
+  }
+  const int K = n_components_, D = n_features_;
+  constexpr int kMaxD = 64;
+  if (D > kMaxD) Invalid(fmt::format("ScaledEmissions: at most {} features, the model has {}", kMaxD, D));
+  shift = -kInf;
+  for (int k = 0; k < K; ++k) {
+    const double* L = chol_.data() + static_cast<Index>(k) * D * D;  // column-major D × D
+    double yk[kMaxD];
+    double norm = 0.0;
+    for (int i = 0; i < D; ++i) {
+      double v = x[i] - means_(k, i);
+      for (int j = 0; j < i; ++j) v -= L[i + static_cast<Index>(j) * D] * yk[j];
+      yk[i] = v * inv_diag_(i, k);
+      norm += yk[i] * yk[i];
+    }
+    log_b[k] = log_norm_[k] - 0.5 * norm;
+    shift = std::max(shift, log_b[k]);
+  }
+  // std::exp, not a vectorised exp that clamps −inf to ≈ 5e−309: a
+  // structural zero stays exactly zero.
+  for (int k = 0; k < K; ++k) b[k] = shift == -kInf ? 0.0 : std::exp(log_b[k] - shift);
+}
+
 Posteriors GaussianHmm::ScoreSamples(const SequenceRef& X, Implementation implementation) const {
   const Index lengths[] = {X.rows()};
   return ScoreSamples(X, lengths, implementation);

@@ -198,6 +198,14 @@ class GaussianHmm {
   /// shape mismatch or non-finite data.
   double ScoreWindow(const SequenceRef& window, ScoreWorkspace& workspace) const;
 
+  /// One sample's emissions, allocation-free (the online classifier's
+  /// per-frame step): log_b[k] = log N(x | μ_k, Σ_k), shift = max_k log_b[k]
+  /// and b[k] = exp(log_b[k] − shift) — 0 where log_b is −inf, all 0 and
+  /// shift −inf when every state's is. x holds n_features finite values;
+  /// log_b and b hold max(4, n_components) (the AVX2 kernel writes 4 lanes).
+  /// Throws std::invalid_argument for more than 64 features.
+  void ScaledEmissions(const double* x, double* log_b, double* b, double& shift) const;
+
   /// kLog computes exactly hmmlearn's log-space recursion (for checking).
   Posteriors ScoreSamples(const SequenceRef& X,
                           Implementation implementation = Implementation::kScaling) const;

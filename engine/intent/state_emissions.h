@@ -2,10 +2,11 @@
 
 // Per-state Gaussian log-densities of one HMM for single samples, fixed-size
 // and allocation-free: the inner loop of the window classifier and the
-// streaming predictor (both use this class, so their outputs agree bit for bit).
-//
-//   log b_k(x) = −½ (|L_k⁻¹ (x − μ_k)|² + D log 2π) − Σ_i log L_k(i, i),
-// with Σ_k = L_k L_kᵀ (Cholesky, computed once from the model).
+// streaming predictor (both use this class, so their outputs agree bit for
+// bit). The densities are GaussianHmm::ScaledEmissions: the four states of a
+// sample in one AVX2 register where the CPU has it, the forward substitution
+//   log b_k(x) = −½ (|L_k⁻¹ (x − μ_k)|² + D log 2π) − Σ_i log L_k(i, i)
+// state by state otherwise (Σ_k = L_k L_kᵀ, factored once by the model).
 
 #include <limits>
 
@@ -42,16 +43,12 @@ class StateEmissions {
   void Emit(const Sample& x, ScaledEmission& out) const;
 
  private:
-  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kFullDims, kFullDims>;
+  hmm::GaussianHmm model_;
   int n_states_ = 0;
   int n_features_ = 0;
   Eigen::VectorXd startprob_;
   Eigen::VectorXd window_start_;
   Eigen::MatrixXd transmat_;
-  Sample means_[kMaxStates];
-  Matrix chol_[kMaxStates];  // lower-triangular L_k
-  Sample inv_diag_[kMaxStates];  // 1 / L_k(i, i)
-  double log_norm_[kMaxStates] = {};
   double max_log_norm_ = -std::numeric_limits<double>::infinity();
 };
 
