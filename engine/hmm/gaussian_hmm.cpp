@@ -448,9 +448,11 @@ struct HmmInternals {
 
   // Scaled backward pass after ForwardScaled(alpha, scale): γ and Σ ξ. False
   // if β left the safe range (caller redoes the sequence in log space).
-  static bool BackwardScaled(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg,
-                             bool want_xi, double* buf) {
-    const int K = m.n_components_;
+  // K fixed at compile time (KK > 0) unrolls the K-loops, as in ForwardScaledK.
+  template <int KK>
+  static bool BackwardScaledK(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg,
+                              bool want_xi, double* buf) {
+    const int K = KK > 0 ? KK : m.n_components_;
     const double* At = m.transmat_t_.data();  // col i of Aᵀ = row i of A
     double* beta = buf;
     double* next = buf + K;
@@ -490,6 +492,16 @@ struct HmmInternals {
     }
     if (want_xi) w.xi = (w.xi.array() * m.transmat_.array()).matrix();
     return true;
+  }
+
+  static bool BackwardScaled(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg,
+                             bool want_xi, double* buf) {
+    switch (m.n_components_) {
+      case 2: return BackwardScaledK<2>(m, T, w, gamma, ldg, want_xi, buf);
+      case 3: return BackwardScaledK<3>(m, T, w, gamma, ldg, want_xi, buf);
+      case 4: return BackwardScaledK<4>(m, T, w, gamma, ldg, want_xi, buf);
+      default: return BackwardScaledK<0>(m, T, w, gamma, ldg, want_xi, buf);
+    }
   }
 
   // Adds one sequence to `acc` (moments centred on the current means).
