@@ -381,10 +381,14 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
     for (int i = 0; i < D * (D + 1) / 2; ++i) second[i] = _mm256_setzero_pd();
     const double* g_k = gamma + k * ldg;
     for (Index t = 0; t < T; t += 4) {
-      const __m256i mask = t + 4 <= T ? all : LaneMask(T - t);
-      const V g = _mm256_maskload_pd(g_k + t, mask);  // 0 past T: those lanes add nothing
+      // Masked loads only in the tail: they cost several plain loads on some
+      // CPUs (AMD Zen) even with every lane set.
+      const bool full = t + 4 <= T;
+      const __m256i mask = full ? all : LaneMask(T - t);
+      const auto load = [&](const double* p) { return full ? _mm256_loadu_pd(p) : _mm256_maskload_pd(p, mask); };
+      const V g = load(g_k + t);  // 0 past T: those lanes add nothing
       V z[kMaxFeatures];
-      for (int i = 0; i < D; ++i) z[i] = _mm256_sub_pd(_mm256_maskload_pd(x + i * ld + t, mask), centre[i]);
+      for (int i = 0; i < D; ++i) z[i] = _mm256_sub_pd(load(x + i * ld + t), centre[i]);
       for (int i = 0; i < D; ++i) {
         const V gz = _mm256_mul_pd(g, z[i]);
         first[i] = _mm256_add_pd(first[i], gz);
@@ -416,13 +420,25 @@ void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, 
   // Lanes past D load (and add) zeros. Runs of equal labels are the rule in
   // time series, so the switch predicts well and each sum's chain is only
   // its own additions, not a store and reload per point.
+  // Plain loads with the lanes past D cleared: a masked load costs several
+  // times as much on some CPUs (AMD Zen), and the points are contiguous, so
+  // only the last ⌈8/D⌉ can reach past the end of XT.
   const __m256i mask_a = LaneMask(D < 4 ? D : 4), mask_b = LaneMask(D > 4 ? D - 4 : 0);
+  const V keep_a = _mm256_castsi256_pd(mask_a), keep_b = _mm256_castsi256_pd(mask_b);
+  const Index tail = (8 + D - 1) / D;
+  const Index safe = n > tail ? n - tail : 0;  // points p < safe: p·D + 8 ≤ n·D
   V a0 = _mm256_setzero_pd(), b0 = a0, a1 = a0, b1 = a0, a2 = a0, b2 = a0, a3 = a0, b3 = a0;
   Index c0 = 0, c1 = 0, c2 = 0, c3 = 0;
   for (Index p = 0; p < n; ++p) {
     const double* x = XT + p * D;
-    const V xa = _mm256_maskload_pd(x, mask_a);
-    const V xb = _mm256_maskload_pd(x + 4, mask_b);
+    V xa, xb;
+    if (p < safe) [[likely]] {
+      xa = _mm256_and_pd(_mm256_loadu_pd(x), keep_a);
+      xb = _mm256_and_pd(_mm256_loadu_pd(x + 4), keep_b);
+    } else {
+      xa = _mm256_maskload_pd(x, mask_a);
+      xb = _mm256_maskload_pd(x + 4, mask_b);
+    }
     switch (labels[p]) {
       case 0: a0 = _mm256_add_pd(a0, xa); b0 = _mm256_add_pd(b0, xb); ++c0; break;
       case 1: a1 = _mm256_add_pd(a1, xa); b1 = _mm256_add_pd(b1, xb); ++c1; break;
