@@ -49,7 +49,7 @@ void Evaluate(const EvaluateArgs& a) {
   // Features take about a third of the run; report them as the first third.
   auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, [](std::size_t done, std::size_t total) {
     ProgressLine(0.3 * static_cast<double>(done) / static_cast<double>(total), "features");
-  });
+  }, nullptr, eval::FeatureHands::kLabeled);
   options.seed = a.seed;
   options.threads = a.threads;
   options.training.fit.threads = a.threads;

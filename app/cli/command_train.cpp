@@ -42,7 +42,7 @@ void Train(const TrainArgs& a) {
   fopts.threads = a.threads;
   fopts.features.with_tpa = intent::UsesTpa(*set);
   std::cerr << fmt::format("computing features of {} trials…\n", loaded.study.TrialCount());
-  auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts);
+  auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, {}, nullptr, eval::FeatureHands::kLabeled);
 
   const std::set<std::string> chosen(a.participants.begin(), a.participants.end());
   for (const std::string& p : chosen) {

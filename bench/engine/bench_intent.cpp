@@ -50,7 +50,8 @@ BENCHMARK(BM_StreamingPredictorFrame)->Unit(benchmark::kMicrosecond);
 void BM_EvaluateDemoStudy(benchmark::State& state) {
   const study::Study study = Simulate(10, 0);
   for (auto _ : state) {
-    const auto data = eval::BuildEvaluationData(study, study::DefaultLabels(study));
+    const auto data = eval::BuildEvaluationData(study, study::DefaultLabels(study), {}, {}, nullptr,
+                                                eval::FeatureHands::kLabeled);
     const eval::Report report = eval::Evaluate(*data, {});
     benchmark::DoNotOptimize(report.ablation.data());
   }

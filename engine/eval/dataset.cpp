@@ -29,19 +29,34 @@ void EvaluationData::ResolveSegments() {
 std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, study::Labels labels,
                                                   const features::StudyFeaturesOptions& options,
                                                   const features::ProgressCallback& progress,
-                                                  const std::atomic<bool>* cancel) {
+                                                  const std::atomic<bool>* cancel, FeatureHands hands) {
   EvaluationData data;
   data.study = &study;
   data.labels = std::move(labels);
   const std::vector<const study::Trial*> trials = features::TrialsInOrder(study);
   data.trials.resize(trials.size());
   for (std::size_t i = 0; i < trials.size(); ++i) data.trials[i].trial = trials[i];
+  std::unordered_map<std::string, std::array<bool, 2>> labeled;
+  for (const study::Segment& s : data.labels) labeled[s.trial][Index(s.hand)] = true;
+  const auto needed = [&](const study::Trial& t) -> std::array<bool, 2> {
+    if (hands == FeatureHands::kBoth || study::PickingHand(t.info.block) != study::PlacingHand(t.info.block))
+      return {true, true};
+    const auto it = labeled.find(t.info.id);
+    return it == labeled.end() ? std::array<bool, 2>{false, false} : it->second;
+  };
+  features::StudyFeaturesOptions computing = options;
+  computing.tpa_hands = needed;
   features::BothHandsFeatures computed =
-      features::ComputeStudyFeaturesBothHands(study, options, progress, cancel);
+      features::ComputeStudyFeaturesBothHands(study, computing, progress, cancel);
   if (computed.cancelled) return std::nullopt;
   for (std::size_t i = 0; i < trials.size(); ++i) {
     if (data.columns.empty()) data.columns = computed.tables[i][0].columns;
-    for (Hand hand : kBothHands) data.trials[i].features[Index(hand)] = std::move(computed.tables[i][Index(hand)].values);
+    const std::array<bool, 2> keep = needed(*trials[i]);
+    for (Hand hand : kBothHands) {
+      Eigen::MatrixXd& values = data.trials[i].features[Index(hand)];
+      values = std::move(computed.tables[i][Index(hand)].values);
+      if (!keep[Index(hand)]) values.resize(0, values.cols());
+    }
   }
   data.ResolveSegments();
   return std::optional<EvaluationData>(std::move(data));

@@ -22,7 +22,19 @@ namespace intentscope::eval {
 
 struct TrialFeatures {
   const study::Trial* trial = nullptr;
-  std::array<Eigen::MatrixXd, 2> features;  ///< indexed by Index(Hand): frames × columns
+  /// Indexed by Index(Hand): frames × columns, or 0 rows for a hand
+  /// FeatureHands::kLabeled left out (HasFeatures).
+  std::array<Eigen::MatrixXd, 2> features;
+  bool HasFeatures(Hand hand) const { return features[Index(hand)].rows() > 0; }
+};
+
+/// Whose features BuildEvaluationData computes.
+enum class FeatureHands {
+  kBoth,     ///< both hands of every trial (prediction, display)
+  /// The hands a labeled segment of the trial belongs to, and both hands of
+  /// hand-over trials: all that training and evaluation read. A single-hand
+  /// trial's idle hand would cost a quarter of the study's TPA for nothing.
+  kLabeled,
 };
 
 /// A labeled segment resolved to its trial and frames [first, end).
@@ -50,12 +62,13 @@ struct EvaluationData {
   void ResolveSegments();
 };
 
-/// Computes both hands' feature tables of every trial (in parallel, with
+/// Computes the feature tables of every trial (`hands`; in parallel, with
 /// progress (trials done, total) and cancel) and resolves the segments.
 /// Returns nullopt when cancelled. `study` must outlive the result.
 std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, study::Labels labels,
                                                   const features::StudyFeaturesOptions& options = {},
                                                   const features::ProgressCallback& progress = {},
-                                                  const std::atomic<bool>* cancel = nullptr);
+                                                  const std::atomic<bool>* cancel = nullptr,
+                                                  FeatureHands hands = FeatureHands::kBoth);
 
 }  // namespace intentscope::eval

@@ -217,6 +217,7 @@ HandoverDetection Evaluation::DetectHandovers(const std::vector<IntentionModel>&
     CheckCancel();
     const TrialFeatures& tf = data_.trials[jobs[j].trial];
     const study::Trial& trial = *tf.trial;
+    if (!tf.HasFeatures(Hand::kLeft) || !tf.HasFeatures(Hand::kRight)) return;
     const Hand giver = study::PickingHand(trial.info.block);
     const Hand receiver = Other(giver);
     std::array<ScoreRows, 2> scores;

@@ -65,11 +65,11 @@ FeatureTable FeatureExtractor::Compute(const study::Trial& trial, HandChoice cho
   return table;
 }
 
-std::array<FeatureTable, 2> FeatureExtractor::ComputeBothHands(const study::Trial& trial) {
+std::array<FeatureTable, 2> FeatureExtractor::ComputeBothHands(const study::Trial& trial, std::array<bool, 2> tpa_hands) {
   CheckStreams(trial);
   std::array<FeatureTable, 2> tables = {EmptyTable(trial, HandChoice::kLeft, frame_.columns()),
                                         EmptyTable(trial, HandChoice::kRight, frame_.columns())};
-  frame_.Reset(trial.object_ids, {true, true});
+  frame_.Reset(trial.object_ids, tpa_hands);
   for (std::size_t f = 0; f < trial.FrameCount(); ++f) {
     frame_.Update(InputAt(trial, f));
     for (Hand h : kBothHands) {

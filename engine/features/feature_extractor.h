@@ -58,8 +58,9 @@ class FeatureExtractor {
                        const study::Labels* labels = nullptr);
 
   /// Both hands' tables of `trial` at once (AOI computed once for both):
-  /// [Index(Hand::kLeft)] and [Index(Hand::kRight)].
-  std::array<FeatureTable, 2> ComputeBothHands(const study::Trial& trial);
+  /// [Index(Hand::kLeft)] and [Index(Hand::kRight)]. `tpa_hands` selects
+  /// whose TPA is computed; the other's TPA columns stay 0.
+  std::array<FeatureTable, 2> ComputeBothHands(const study::Trial& trial, std::array<bool, 2> tpa_hands = {true, true});
 
  private:
   FeatureOptions options_;

@@ -69,7 +69,10 @@ BothHandsFeatures ComputeStudyFeaturesBothHands(const study::Study& study, const
                                                 const std::atomic<bool>* cancel) {
   BothHandsFeatures result;
   result.cancelled = !ForEachTrial(study, options, progress, cancel, result.tables,
-                                   [](FeatureExtractor& e, const study::Trial& t) { return e.ComputeBothHands(t); });
+                                   [&](FeatureExtractor& e, const study::Trial& t) {
+                                     return e.ComputeBothHands(t, options.tpa_hands ? options.tpa_hands(t)
+                                                                                   : std::array<bool, 2>{true, true});
+                                   });
   return result;
 }
 

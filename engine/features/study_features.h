@@ -24,6 +24,9 @@ using ProgressCallback = std::function<void(std::size_t done, std::size_t total)
 struct StudyFeaturesOptions {
   FeatureOptions features;
   unsigned threads = 0;  ///< workers; 0 = DefaultThreadCount()
+  /// ComputeStudyFeaturesBothHands: whose TPA a trial needs ([Index(hand)];
+  /// the other's TPA columns stay 0). Empty: both hands of every trial.
+  std::function<std::array<bool, 2>(const study::Trial&)> tpa_hands;
 };
 
 struct StudyFeatures {

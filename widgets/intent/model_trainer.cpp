@@ -39,7 +39,8 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
         post([this, d, t] { emit progress(d, t + 1, tr("computing features: %1 of %2 trials").arg(d).arg(t)); });
       };
       std::optional<eval::EvaluationData> data =
-          eval::BuildEvaluationData(*study, std::move(labels), featureOptions, onProgress, cancel.get());
+          eval::BuildEvaluationData(*study, std::move(labels), featureOptions, onProgress, cancel.get(),
+                                    eval::FeatureHands::kLabeled);
       if (!data || cancel->load()) return;
       const int total = static_cast<int>(data->trials.size());
       post([this, total] { emit progress(total, total + 1, tr("fitting the pick and place models…")); });
