@@ -317,7 +317,7 @@ void ScaledEmission4(const double* lanes, int D, const double* x, double* log_b,
 namespace {
 
 template <bool kTail>
-inline void NearestOf4Block(const double* X, Index ld, Index p, int D, const double* C, int* labels, double* dist,
+inline bool NearestOf4Block(const double* X, Index ld, Index p, int D, const double* C, int* labels, double* dist,
                             __m256i mask) {
   V acc0 = _mm256_setzero_pd(), acc1 = acc0, acc2 = acc0, acc3 = acc0;
   for (int j = 0; j < D; ++j) {
@@ -338,30 +338,50 @@ inline void NearestOf4Block(const double* X, Index ld, Index p, int D, const dou
     best = _mm256_blendv_pd(best, candidates[c], less);
     index = _mm256_blendv_pd(index, Set(static_cast<double>(c + 1)), less);
   }
-  alignas(32) double d[4], k[4];
-  _mm256_store_pd(d, best);
-  _mm256_store_pd(k, index);
-  const int lanes = kTail ? static_cast<int>(_mm256_movemask_pd(_mm256_castsi256_pd(mask))) : 0xF;
-  for (int l = 0; l < 4; ++l) {
-    if (!(lanes & (1 << l))) continue;
-    dist[p + l] = d[l];
-    labels[p + l] = static_cast<int>(k[l]);
+  const __m128i k = _mm256_cvttpd_epi32(index);
+  if constexpr (!kTail) {
+    __m128i* out = reinterpret_cast<__m128i*>(labels + p);
+    const __m128i old = _mm_loadu_si128(out);
+    _mm256_storeu_pd(dist + p, best);
+    _mm_storeu_si128(out, k);
+    return _mm_movemask_epi8(_mm_cmpeq_epi32(old, k)) != 0xFFFF;
+  } else {
+    alignas(32) double d[4];
+    alignas(16) int ks[4];
+    _mm256_store_pd(d, best);
+    _mm_store_si128(reinterpret_cast<__m128i*>(ks), k);
+    const int lanes = _mm256_movemask_pd(_mm256_castsi256_pd(mask));
+    bool changed = false;
+    for (int l = 0; l < 4; ++l) {
+      if (!(lanes & (1 << l))) continue;
+      changed |= labels[p + l] != ks[l];
+      dist[p + l] = d[l];
+      labels[p + l] = ks[l];
+    }
+    return changed;
   }
 }
 
 template <bool kTail>
-inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, const double* c, const double* cap,
-                                  double* out, __m256i mask) {
-  V acc = _mm256_setzero_pd();
+inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, const double* const* c, int m,
+                                  const double* cap, double* const* out, __m256i mask) {
+  V acc[kMaxCandidates];
+  for (int q = 0; q < m; ++q) acc[q] = _mm256_setzero_pd();
   for (int j = 0; j < D; ++j) {
-    const V diff = _mm256_sub_pd(Load<kTail>(X + j * ld + p, mask), Bcast(c + j));
-    acc = _mm256_fmadd_pd(diff, diff, acc);
+    const V x = Load<kTail>(X + j * ld + p, mask);
+    for (int q = 0; q < m; ++q) {
+      const V diff = _mm256_sub_pd(x, Bcast(c[q] + j));
+      acc[q] = _mm256_fmadd_pd(diff, diff, acc[q]);
+    }
   }
-  if (cap) acc = _mm256_min_pd(acc, Load<kTail>(cap + p, mask));
-  if constexpr (kTail) {
-    _mm256_maskstore_pd(out + p, mask, acc);
-  } else {
-    _mm256_storeu_pd(out + p, acc);
+  const V bound = cap ? Load<kTail>(cap + p, mask) : V{};
+  for (int q = 0; q < m; ++q) {
+    const V d = cap ? _mm256_min_pd(acc[q], bound) : acc[q];
+    if constexpr (kTail) {
+      _mm256_maskstore_pd(out[q] + p, mask, d);
+    } else {
+      _mm256_storeu_pd(out[q] + p, d);
+    }
   }
 }
 
@@ -408,12 +428,14 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
   }
 }
 
-void NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
+bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
                 double* dist) {
   const __m256i all = _mm256_set1_epi64x(-1);
   Index p = 0;
-  for (; p + 4 <= n; p += 4) NearestOf4Block<false>(X, ld, p, D, C, labels, dist, all);
-  if (p < n) NearestOf4Block<true>(X, ld, p, D, C, labels, dist, LaneMask(n - p));
+  bool changed = false;
+  for (; p + 4 <= n; p += 4) changed |= NearestOf4Block<false>(X, ld, p, D, C, labels, dist, all);
+  if (p < n) changed |= NearestOf4Block<true>(X, ld, p, D, C, labels, dist, LaneMask(n - p));
+  return changed;
 }
 
 void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, double* sums, double* counts) {
@@ -459,12 +481,12 @@ void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, 
   counts[3] = static_cast<double>(c3);
 }
 
-void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* c,
-                      const double* cap, double* out) {
+void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* const* c, int m,
+                      const double* cap, double* const* out) {
   const __m256i all = _mm256_set1_epi64x(-1);
   Index p = 0;
-  for (; p + 4 <= n; p += 4) SquaredDistancesBlock<false>(X, ld, p, D, c, cap, out, all);
-  if (p < n) SquaredDistancesBlock<true>(X, ld, p, D, c, cap, out, LaneMask(n - p));
+  for (; p + 4 <= n; p += 4) SquaredDistancesBlock<false>(X, ld, p, D, c, m, cap, out, all);
+  if (p < n) SquaredDistancesBlock<true>(X, ld, p, D, c, m, cap, out, LaneMask(n - p));
 }
 
 }  // namespace intentscope::hmm::avx2
@@ -480,13 +502,14 @@ void ExpOfDifference(const double*, const double*, double*, std::ptrdiff_t) { __
 double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double) {
   __builtin_trap();
 }
-void NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, int*, double*) { __builtin_trap(); }
+bool NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, int*, double*) { __builtin_trap(); }
 void ClusterSums4(const double*, std::ptrdiff_t, int, const int*, double*, double*) { __builtin_trap(); }
 void CentredMoments(const double*, std::ptrdiff_t, std::ptrdiff_t, int, int, const double*, std::ptrdiff_t,
                     const double*, double*, double* const*) {
   __builtin_trap();
 }
-void SquaredDistances(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, const double*, double*) {
+void SquaredDistances(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double* const*, int, const double*,
+                      double* const*) {
   __builtin_trap();
 }
 void ScaledEmission4(const double*, int, const double*, double*, double*, double*) { __builtin_trap(); }

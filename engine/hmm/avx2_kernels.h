@@ -68,10 +68,11 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
 
 /// k-means assignment to k = 4 centres: for points p < n of X (n × D, column
 /// j at X + j·ld), labels[p] = the nearest centre (the lowest index on ties)
-/// and dist[p] its squared distance. C is 4 × D column-major (C(c, j) at
-/// C[c + 4j]). Four points per register; each point's sum runs over j in
-/// order, as the generic loop's does, with FMA.
-void NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
+/// and dist[p] its squared distance; true if some label differs from what
+/// labels[p] held before. C is 4 × D column-major (C(c, j) at C[c + 4j]).
+/// Four points per register; each point's sum runs over j in order, as the
+/// generic loop's does, with FMA.
+bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
                 double* dist);
 
 /// k-means centre sums for k = 4: sums[j + D·c] = Σ x_p[j] over the points
@@ -80,9 +81,14 @@ void NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, con
 /// generic loop's do (bit-identical), with the sums held in registers.
 void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, double* sums, double* counts);
 
-/// k-means++ seeding distances: out[p] = |x_p − c|², or min(cap[p], that)
-/// when cap is not null; X as in NearestOf4, c the D coordinates of a point.
-void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* c,
-                      const double* cap, double* out);
+/// Most candidates SquaredDistances takes at once.
+inline constexpr int kMaxCandidates = 4;
+
+/// k-means++ seeding distances to m ≤ kMaxCandidates points c[q] (D
+/// coordinates each) in one pass over X (as in NearestOf4; the pass is
+/// bound by memory, so the candidates share it): out[q][p] = |x_p − c[q]|²,
+/// or min(cap[p], that) when cap is not null.
+void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* const* c, int m,
+                      const double* cap, double* const* out);
 
 }  // namespace intentscope::hmm::avx2

@@ -40,21 +40,29 @@ struct Points {
   bool simd;  // ActiveKernel() is AVX2 + FMA (kernel_dispatch.h: agrees to rounding)
 };
 
-// Squared distances of every point to point `from`, capped at `cap`.
-void DistancesTo(const Points& points, Index from, const Eigen::VectorXd* cap, Eigen::VectorXd& out) {
+// Squared distances of every point to the points `from[q]`, capped at `cap`,
+// into out[q] (q < m ≤ avx2::kMaxCandidates).
+void DistancesTo(const Points& points, const Index* from, int m, const Eigen::VectorXd* cap, Eigen::VectorXd* out) {
   const Eigen::MatrixXd& XT = points.XT;
   const Index n = XT.cols(), D = XT.rows();
   if (points.simd) {
-    avx2::SquaredDistances(points.x, points.ld, n, static_cast<int>(D), XT.col(from).data(),
-                           cap ? cap->data() : nullptr, out.data());
+    const double* c[avx2::kMaxCandidates];
+    double* o[avx2::kMaxCandidates];
+    for (int q = 0; q < m; ++q) {
+      c[q] = XT.col(from[q]).data();
+      o[q] = out[q].data();
+    }
+    avx2::SquaredDistances(points.x, points.ld, n, static_cast<int>(D), c, m, cap ? cap->data() : nullptr, o);
     return;
   }
-  const double* c = XT.col(from).data();
-  for (Index p = 0; p < n; ++p) {
-    const double* x = XT.col(p).data();
-    double d = 0.0;
-    for (Index j = 0; j < D; ++j) d += (x[j] - c[j]) * (x[j] - c[j]);
-    out[p] = cap ? std::min(d, (*cap)[p]) : d;
+  for (int q = 0; q < m; ++q) {
+    const double* c = XT.col(from[q]).data();
+    for (Index p = 0; p < n; ++p) {
+      const double* x = XT.col(p).data();
+      double d = 0.0;
+      for (Index j = 0; j < D; ++j) d += (x[j] - c[j]) * (x[j] - c[j]);
+      out[q][p] = cap ? std::min(d, (*cap)[p]) : d;
+    }
   }
 }
 
@@ -65,25 +73,30 @@ Eigen::MatrixXd SeedPlusPlus(const Points& points, int k, std::mt19937_64& rng) 
   Eigen::MatrixXd centers(k, XT.rows());
   const Index first = std::min<Index>(static_cast<Index>(Uniform(rng) * static_cast<double>(n)), n - 1);
   centers.row(0) = XT.col(first).transpose();
-  Eigen::VectorXd closest(n), cumulative(n), candidate_d(n), best_d(n);
-  DistancesTo(points, first, nullptr, closest);
+  Eigen::VectorXd closest(n), cumulative(n);
+  std::vector<Eigen::VectorXd> candidate_d(static_cast<std::size_t>(trials), Eigen::VectorXd(n));
+  std::vector<Index> cands(static_cast<std::size_t>(trials));
+  DistancesTo(points, &first, 1, nullptr, &closest);
   for (int c = 1; c < k; ++c) {
     std::partial_sum(closest.data(), closest.data() + n, cumulative.data());
+    // Every draw of a step reads the same cumulative sums, so the candidates
+    // are drawn first and share one pass over the points.
+    for (int trial = 0; trial < trials; ++trial)  // all points on chosen centres: any point will do
+      cands[trial] = cumulative[n - 1] > 0.0 ? Draw(cumulative, rng) : static_cast<Index>(trial % n);
+    for (int q = 0; q < trials; q += avx2::kMaxCandidates)
+      DistancesTo(points, cands.data() + q, std::min(avx2::kMaxCandidates, trials - q), &closest,
+                  candidate_d.data() + q);
     double best_pot = std::numeric_limits<double>::infinity();
-    Index best = 0;
+    int best = 0;
     for (int trial = 0; trial < trials; ++trial) {
-      // All points coincide with chosen centres: any point will do.
-      const Index cand = cumulative[n - 1] > 0.0 ? Draw(cumulative, rng) : static_cast<Index>(trial % n);
-      DistancesTo(points, cand, &closest, candidate_d);
-      const double pot = candidate_d.sum();
+      const double pot = candidate_d[trial].sum();
       if (pot < best_pot) {
         best_pot = pot;
-        best = cand;
-        best_d = candidate_d;
+        best = trial;
       }
     }
-    centers.row(c) = XT.col(best).transpose();
-    closest = best_d;
+    centers.row(c) = XT.col(cands[best]).transpose();
+    closest.swap(candidate_d[best]);
   }
   return centers;
 }
@@ -144,7 +157,6 @@ KMeansResult Lloyd(const Points& points, const Eigen::MatrixXd& centers, int max
   const Index n = XT.cols(), D = XT.rows();
   const Index k = centers.rows();
   const bool simd = points.simd && k == 4;
-  std::vector<int> nearest(simd ? static_cast<std::size_t>(n) : 0);
   KMeansResult r;
   r.labels = Eigen::VectorXi::Constant(n, -1);
   Eigen::MatrixXd CT = centers.transpose();
@@ -153,11 +165,7 @@ KMeansResult Lloyd(const Points& points, const Eigen::MatrixXd& centers, int max
   for (int it = 1; it <= max_iter; ++it) {
     bool changed = false;
     if (simd) {
-      avx2::NearestOf4(points.x, points.ld, n, static_cast<int>(D), C.data(), nearest.data(), dist.data());
-      for (Index p = 0; p < n; ++p) {
-        if (r.labels[p] != nearest[static_cast<std::size_t>(p)]) changed = true;
-        r.labels[p] = nearest[static_cast<std::size_t>(p)];
-      }
+      changed = avx2::NearestOf4(points.x, points.ld, n, static_cast<int>(D), C.data(), r.labels.data(), dist.data());
     } else {
       for (Index p = 0; p < n; ++p) {
         const Index best = Nearest(XT, p, C, dist[p]);
