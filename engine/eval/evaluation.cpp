@@ -349,6 +349,12 @@ Report Evaluation::Run() {
   for (double w : options_.window_sweep_s) {
     TestResult pooled(classes_);
     const int frames = intent::WindowFrames(w, frame_rate_);
+    if (frames == base_window) {  // the models' own window: the ablation's all/users row, every frame
+      const AblationRow& main_row = report.ablation.front();
+      report.window_sweep.push_back({w, main_row.f1, main_row.predictability});
+      Progress(fmt::format("window {:.2f} s", w));
+      continue;
+    }
     for (std::size_t f = 0; f < user_folds.size(); ++f)
       pooled.Merge(Test(all_user_models[f], user_folds[f], frames, std::max(1, options_.sweep_stride), false));
     report.window_sweep.push_back(
