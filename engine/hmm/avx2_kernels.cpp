@@ -438,19 +438,17 @@ bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, con
   return changed;
 }
 
-void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, double* sums, double* counts) {
-  // Lanes past D load (and add) zeros. Runs of equal labels are the rule in
-  // time series, so the switch predicts well and each sum's chain is only
-  // its own additions, not a store and reload per point.
-  // Plain loads with the lanes past D cleared: a masked load costs several
-  // times as much on some CPUs (AMD Zen), and the points are contiguous, so
-  // only the last ⌈8/D⌉ can reach past the end of XT.
+void ClusterSums4Runs(const double* XT, std::ptrdiff_t n, int D, int runs, const int* const* labels,
+                      double* const* sums, double* const* counts) {
+  // Each run's sums in memory, 8 doubles per cluster: the runs' chains of
+  // additions are independent, so interleaving them per point hides the
+  // add latency one run alone is bound by. Lanes past D add zeros.
   const __m256i mask_a = LaneMask(D < 4 ? D : 4), mask_b = LaneMask(D > 4 ? D - 4 : 0);
   const V keep_a = _mm256_castsi256_pd(mask_a), keep_b = _mm256_castsi256_pd(mask_b);
   const Index tail = (8 + D - 1) / D;
-  const Index safe = n > tail ? n - tail : 0;  // points p < safe: p·D + 8 ≤ n·D
-  V a0 = _mm256_setzero_pd(), b0 = a0, a1 = a0, b1 = a0, a2 = a0, b2 = a0, a3 = a0, b3 = a0;
-  Index c0 = 0, c1 = 0, c2 = 0, c3 = 0;
+  const Index safe = n > tail ? n - tail : 0;
+  alignas(32) double acc[kMaxRuns][4][8] = {};
+  Index count[kMaxRuns][4] = {};
   for (Index p = 0; p < n; ++p) {
     const double* x = XT + p * D;
     V xa, xb;
@@ -461,24 +459,19 @@ void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, 
       xa = _mm256_maskload_pd(x, mask_a);
       xb = _mm256_maskload_pd(x + 4, mask_b);
     }
-    switch (labels[p]) {
-      case 0: a0 = _mm256_add_pd(a0, xa); b0 = _mm256_add_pd(b0, xb); ++c0; break;
-      case 1: a1 = _mm256_add_pd(a1, xa); b1 = _mm256_add_pd(b1, xb); ++c1; break;
-      case 2: a2 = _mm256_add_pd(a2, xa); b2 = _mm256_add_pd(b2, xb); ++c2; break;
-      default: a3 = _mm256_add_pd(a3, xa); b3 = _mm256_add_pd(b3, xb); ++c3; break;
+    for (int r = 0; r < runs; ++r) {
+      const int c = labels[r][p] & 3;
+      double* a = acc[r][c];
+      _mm256_store_pd(a, _mm256_add_pd(_mm256_load_pd(a), xa));
+      _mm256_store_pd(a + 4, _mm256_add_pd(_mm256_load_pd(a + 4), xb));
+      ++count[r][c];
     }
   }
-  alignas(32) double out[4][8];
-  const V parts[4][2] = {{a0, b0}, {a1, b1}, {a2, b2}, {a3, b3}};
-  for (int c = 0; c < 4; ++c) {
-    _mm256_store_pd(out[c], parts[c][0]);
-    _mm256_store_pd(out[c] + 4, parts[c][1]);
-    for (int j = 0; j < D; ++j) sums[j + D * c] = out[c][j];
-  }
-  counts[0] = static_cast<double>(c0);
-  counts[1] = static_cast<double>(c1);
-  counts[2] = static_cast<double>(c2);
-  counts[3] = static_cast<double>(c3);
+  for (int r = 0; r < runs; ++r)
+    for (int c = 0; c < 4; ++c) {
+      for (int j = 0; j < D; ++j) sums[r][j + D * c] = acc[r][c][j];
+      counts[r][c] = static_cast<double>(count[r][c]);
+    }
 }
 
 void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* const* c, int m,
@@ -503,7 +496,9 @@ double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrd
   __builtin_trap();
 }
 bool NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, int*, double*) { __builtin_trap(); }
-void ClusterSums4(const double*, std::ptrdiff_t, int, const int*, double*, double*) { __builtin_trap(); }
+void ClusterSums4Runs(const double*, std::ptrdiff_t, int, int, const int* const*, double* const*, double* const*) {
+  __builtin_trap();
+}
 void CentredMoments(const double*, std::ptrdiff_t, std::ptrdiff_t, int, int, const double*, std::ptrdiff_t,
                     const double*, double*, double* const*) {
   __builtin_trap();

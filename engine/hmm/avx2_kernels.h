@@ -75,11 +75,16 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
 bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
                 double* dist);
 
-/// k-means centre sums for k = 4: sums[j + D·c] = Σ x_p[j] over the points
-/// with labels[p] = c, counts[c] their number; XT is D × n (point p at
-/// XT + p·D), 1 ≤ D ≤ kMaxFeatures. The additions run in point order, as the
-/// generic loop's do (bit-identical), with the sums held in registers.
-void ClusterSums4(const double* XT, std::ptrdiff_t n, int D, const int* labels, double* sums, double* counts);
+/// Most k-means restarts ClusterSums4Runs takes at once.
+inline constexpr int kMaxRuns = 16;
+
+/// k-means centre sums for k = 4 of several restarts (runs ≤ kMaxRuns) in
+/// one pass over XT (D × n, point p at XT + p·D, 1 ≤ D ≤ kMaxFeatures):
+/// sums[r][j + D·c] = Σ x_p[j] over the points with labels[r][p] = c (in
+/// [0, 4)), counts[r][c] their number. Each run's additions run in point
+/// order, as the generic loop's do (bit-identical).
+void ClusterSums4Runs(const double* XT, std::ptrdiff_t n, int D, int runs, const int* const* labels,
+                      double* const* sums, double* const* counts);
 
 /// Most candidates SquaredDistances takes at once.
 inline constexpr int kMaxCandidates = 4;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -148,7 +149,35 @@ Index Nearest(const Eigen::MatrixXd& XT, Index p, const Eigen::MatrixXd& C, doub
   return best;
 }
 
-// Lloyd iterations from `centers`; returns the result of this restart. Works
+// The centres' update of a Lloyd iteration: each cluster's mean, an empty
+// cluster moved to the point farthest from its centre (whose distance then
+// counts as 0). Returns the squared shift; CT (D × k) is updated.
+double MoveCentres(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& sums, const Eigen::VectorXd& counts,
+                   Eigen::VectorXd& dist, Eigen::MatrixXd& CT) {
+  Eigen::MatrixXd next = CT;
+  for (Index c = 0; c < CT.cols(); ++c) {
+    if (counts[c] > 0.0) {
+      next.col(c) = sums.col(c) / counts[c];
+    } else {
+      Index far;
+      dist.maxCoeff(&far);
+      next.col(c) = XT.col(far);
+      dist[far] = 0.0;
+    }
+  }
+  const double shift = (next - CT).squaredNorm();
+  CT = std::move(next);
+  return shift;
+}
+
+void Finish(const Eigen::MatrixXd& XT, const Eigen::MatrixXd& CT, KMeansResult& r) {
+  r.inertia = 0.0;
+  for (Index p = 0; p < XT.cols(); ++p) r.inertia += (XT.col(p) - CT.col(r.labels[p])).squaredNorm();
+  r.centers = CT.transpose();
+}
+
+// Lloyd iterations from `centers` (the generic kernels); returns the result
+// of this restart. Works
 // on transposed copies (one point, one centre per contiguous column): the
 // per-point loops over a column-major N × D matrix were strided and cost
 // most of an HMM fit's initialisation.
@@ -156,7 +185,6 @@ KMeansResult Lloyd(const Points& points, const Eigen::MatrixXd& centers, int max
   const Eigen::MatrixXd& XT = points.XT;
   const Index n = XT.cols(), D = XT.rows();
   const Index k = centers.rows();
-  const bool simd = points.simd && k == 4;
   KMeansResult r;
   r.labels = Eigen::VectorXi::Constant(n, -1);
   Eigen::MatrixXd CT = centers.transpose();
@@ -164,57 +192,113 @@ KMeansResult Lloyd(const Points& points, const Eigen::MatrixXd& centers, int max
   Eigen::VectorXd dist(n);
   for (int it = 1; it <= max_iter; ++it) {
     bool changed = false;
-    if (simd) {
-      changed = avx2::NearestOf4(points.x, points.ld, n, static_cast<int>(D), C.data(), r.labels.data(), dist.data());
-    } else {
-      for (Index p = 0; p < n; ++p) {
-        const Index best = Nearest(XT, p, C, dist[p]);
-        if (r.labels[p] != best) changed = true;
-        r.labels[p] = static_cast<int>(best);
-      }
+    for (Index p = 0; p < n; ++p) {
+      const Index best = Nearest(XT, p, C, dist[p]);
+      if (r.labels[p] != best) changed = true;
+      r.labels[p] = static_cast<int>(best);
     }
     r.iterations = it;
     if (!changed) break;
     Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(D, k);
     Eigen::VectorXd counts = Eigen::VectorXd::Zero(k);
-    if (simd) {
-      avx2::ClusterSums4(XT.data(), n, static_cast<int>(D), r.labels.data(), sums.data(), counts.data());
-    } else {
-      for (Index p = 0; p < n; ++p) {  // raw pointers: a dynamic-size column add per point costs more than its sum
-        double* sum = sums.data() + static_cast<Index>(r.labels[p]) * D;
-        const double* x = XT.data() + p * D;
-        for (Index j = 0; j < D; ++j) sum[j] += x[j];
-        counts[r.labels[p]] += 1.0;
-      }
+    for (Index p = 0; p < n; ++p) {  // raw pointers: a dynamic-size column add per point costs more than its sum
+      double* sum = sums.data() + static_cast<Index>(r.labels[p]) * D;
+      const double* x = XT.data() + p * D;
+      for (Index j = 0; j < D; ++j) sum[j] += x[j];
+      counts[r.labels[p]] += 1.0;
     }
-    Eigen::MatrixXd next = CT;
-    for (Index c = 0; c < k; ++c) {
-      if (counts[c] > 0.0) {
-        next.col(c) = sums.col(c) / counts[c];
-      } else {
-        Index far;
-        dist.maxCoeff(&far);
-        next.col(c) = XT.col(far);
-        dist[far] = 0.0;
-      }
-    }
-    const double shift = (next - CT).squaredNorm();
-    CT = std::move(next);
+    const double shift = MoveCentres(XT, sums, counts, dist, CT);
     C = CT.transpose();
     if (shift <= shift_tol) {
-      if (simd) {
-        avx2::NearestOf4(points.x, points.ld, n, static_cast<int>(D), C.data(), r.labels.data(), dist.data());
-      } else {
-        double unused;
-        for (Index p = 0; p < n; ++p) r.labels[p] = static_cast<int>(Nearest(XT, p, C, unused));
-      }
+      double unused;
+      for (Index p = 0; p < n; ++p) r.labels[p] = static_cast<int>(Nearest(XT, p, C, unused));
       break;
     }
   }
-  r.inertia = 0.0;
-  for (Index p = 0; p < n; ++p) r.inertia += (XT.col(p) - CT.col(r.labels[p])).squaredNorm();
-  r.centers = CT.transpose();
+  Finish(XT, CT, r);
   return r;
+}
+
+// Lloyd for several restarts with k = 4 on the AVX2 kernels, in lockstep:
+// each iteration assigns the points chunk by chunk for every running restart
+// (a chunk stays in cache across restarts; alone, each pass would stream the
+// points from memory) and sums all restarts' clusters in one pass. Each
+// restart computes exactly what Lloyd computes for it.
+std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen::MatrixXd> seeds, int max_iter,
+                                    double shift_tol) {
+  constexpr Index kChunk = 512;
+  const Eigen::MatrixXd& XT = points.XT;
+  const Index n = XT.cols(), D = XT.rows();
+  const std::size_t runs = seeds.size();
+  struct Run {
+    KMeansResult r;
+    Eigen::MatrixXd CT, C;
+    Eigen::VectorXd dist;
+    Eigen::MatrixXd sums;
+    Eigen::VectorXd counts;
+    bool running = true;
+  };
+  std::vector<Run> state(runs);
+  for (std::size_t i = 0; i < runs; ++i) {
+    state[i].r.labels = Eigen::VectorXi::Constant(n, -1);
+    state[i].C = seeds[i];
+    state[i].CT = seeds[i].transpose();
+    state[i].dist.resize(n);
+    state[i].sums = Eigen::MatrixXd::Zero(D, 4);
+    state[i].counts = Eigen::VectorXd::Zero(4);
+  }
+  const auto assign = [&](const std::vector<Run*>& which, std::vector<char>& changed) {
+    changed.assign(which.size(), 0);
+    for (Index p0 = 0; p0 < n; p0 += kChunk) {
+      const Index len = std::min(kChunk, n - p0);
+      for (std::size_t w = 0; w < which.size(); ++w)
+        changed[w] |= avx2::NearestOf4(points.x + p0, points.ld, len, static_cast<int>(D), which[w]->C.data(),
+                                       which[w]->r.labels.data() + p0, which[w]->dist.data() + p0);
+    }
+  };
+  std::vector<char> changed;
+  for (int it = 1; it <= max_iter; ++it) {
+    std::vector<Run*> running;
+    for (Run& s : state)
+      if (s.running) running.push_back(&s);
+    if (running.empty()) break;
+    assign(running, changed);
+    std::vector<Run*> moving;
+    for (std::size_t w = 0; w < running.size(); ++w) {
+      running[w]->r.iterations = it;
+      if (changed[w]) {
+        moving.push_back(running[w]);
+      } else {
+        running[w]->running = false;
+      }
+    }
+    for (std::size_t b = 0; b < moving.size(); b += avx2::kMaxRuns) {
+      const int m = static_cast<int>(std::min<std::size_t>(avx2::kMaxRuns, moving.size() - b));
+      const int* labels[avx2::kMaxRuns];
+      double* sums[avx2::kMaxRuns];
+      double* counts[avx2::kMaxRuns];
+      for (int q = 0; q < m; ++q) {
+        labels[q] = moving[b + q]->r.labels.data();
+        sums[q] = moving[b + q]->sums.data();
+        counts[q] = moving[b + q]->counts.data();
+      }
+      avx2::ClusterSums4Runs(XT.data(), n, static_cast<int>(D), m, labels, sums, counts);
+    }
+    std::vector<Run*> converged;
+    for (Run* s : moving) {
+      const double shift = MoveCentres(XT, s->sums, s->counts, s->dist, s->CT);
+      s->C = s->CT.transpose();
+      if (shift <= shift_tol) converged.push_back(s);
+    }
+    if (!converged.empty()) assign(converged, changed);  // the final labels of a converged restart
+    for (Run* s : converged) s->running = false;
+  }
+  std::vector<KMeansResult> out(runs);
+  for (std::size_t i = 0; i < runs; ++i) {
+    Finish(XT, state[i].CT, state[i].r);
+    out[i] = std::move(state[i].r);
+  }
+  return out;
 }
 
 }  // namespace
@@ -241,9 +325,20 @@ KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint
   std::vector<Eigen::MatrixXd> seeds;
   for (int run = 0; run < n_init; ++run) seeds.push_back(SeedPlusPlus(points, k, rng));
   std::vector<KMeansResult> runs(static_cast<std::size_t>(n_init));
-  ParallelFor(runs.size(), threads, [&](std::size_t run, unsigned) {
-    runs[run] = Lloyd(points, seeds[run], max_iter, tol * mean_var);
-  });
+  if (points.simd && k == 4) {
+    // Restarts in lockstep, one group per thread (LloydRuns).
+    const std::size_t groups = std::min<std::size_t>(runs.size(), threads == 0 ? DefaultThreadCount() : threads);
+    ParallelFor(groups, threads, [&](std::size_t g, unsigned) {
+      const std::size_t begin = g * runs.size() / groups, end = (g + 1) * runs.size() / groups;
+      std::vector<KMeansResult> part = LloydRuns(points, std::span(seeds).subspan(begin, end - begin), max_iter,
+                                                 tol * mean_var);
+      for (std::size_t i = begin; i < end; ++i) runs[i] = std::move(part[i - begin]);
+    });
+  } else {
+    ParallelFor(runs.size(), threads, [&](std::size_t run, unsigned) {
+      runs[run] = Lloyd(points, seeds[run], max_iter, tol * mean_var);
+    });
+  }
   for (KMeansResult& r : runs)
     if (r.inertia < best.inertia) best = std::move(r);
   return best;
