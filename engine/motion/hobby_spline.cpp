@@ -1,12 +1,17 @@
 #include "engine/motion/hobby_spline.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
+#include <cstdlib>
 #include <string>
+#include <string_view>
 
 #include <fmt/format.h>
 
 #include "engine/common/input_error.h"
+#include "engine/motion/arc_length_avx2.h"
+#include "engine/motion/arc_length_kernels.h"
 
 namespace intentscope::motion {
 namespace {
@@ -213,6 +218,62 @@ CubicBezier3d HobbySegmentFreeEnd(const Eigen::Vector3d& z0, const Eigen::Vector
   const double st = perp.norm();  // θ ≥ 0 in the plane of chord and d0
   const Eigen::Vector3d normal = st > 0.0 ? Eigen::Vector3d(perp / st) : Eigen::Vector3d::Zero();
   return FreeEnd<3>(z0, u0, z1, c, normal, length, st, ct, curl, tension);
+}
+
+namespace {
+
+// The layouts arc_length_kernels.h works on.
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) && sizeof(CubicBezier3d) == 12 * sizeof(double) &&
+              sizeof(ArcLengthTable) == (kArcLengthChords + 1) * sizeof(double));
+
+const double* Data(const CubicBezier3d& s) { return s.p0.data(); }
+
+}  // namespace
+
+namespace avx2 {
+
+bool Available() {
+#if defined(INTENTSCOPE_MOTION_AVX2)
+  static const bool available = [] {
+    const char* env = std::getenv("INTENTSCOPE_HMM_KERNEL");
+    if (env != nullptr && std::string_view(env) == "generic") return false;
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2") != 0;
+  }();
+  return available;
+#else
+  return false;
+#endif
+}
+
+}  // namespace avx2
+
+void ArcLengthTables(std::span<const CubicBezier3d> segments, std::span<ArcLengthTable> tables) {
+  assert(segments.size() == tables.size());
+  if (segments.empty()) return;
+  const auto n = static_cast<long>(segments.size());
+  if (avx2::Available()) {
+    avx2::ArcLengthTables(Data(segments[0]), n, tables[0].data());
+  } else {
+    arc_length_kernels::Tables<arc_length_kernels::Lanes2>(Data(segments[0]), n, tables[0].data());
+  }
+}
+
+template <>
+double SampleByArcLength<8>(const CubicBezier3d& segment, const ArcLengthTable& table,
+                            std::array<Eigen::Vector3d, 8>& points, std::array<Eigen::Vector3d, 8>& tangents) {
+  double* p = points[0].data();
+  double* t = tangents[0].data();
+  if (avx2::Available()) return avx2::SampleByArcLength8(Data(segment), table.data(), p, t);
+  return arc_length_kernels::Sample<arc_length_kernels::Lanes2, 8>(Data(segment), table.data(), p, t);
+}
+
+template <>
+double SampleByArcLength<8>(const CubicBezier3d& segment, std::array<Eigen::Vector3d, 8>& points,
+                            std::array<Eigen::Vector3d, 8>& tangents) {
+  ArcLengthTable table;
+  ArcLengthTables({&segment, 1}, {&table, 1});
+  return SampleByArcLength<8>(segment, table, points, tangents);
 }
 
 }  // namespace intentscope::motion

@@ -36,6 +36,7 @@
 // z0 == z1 gives the degenerate segment c0 = c1 = z0. No allocation.
 
 #include <array>
+#include <span>
 
 #include <Eigen/Core>
 
@@ -95,11 +96,33 @@ double HobbyVelocity(double sin_theta, double cos_theta, double sin_phi, double 
 /// last exactly p1, with the unit tangent there (zero where the segment is
 /// degenerate). Arc length by a fixed 32-chord polyline (a relative error
 /// of ~1e-4 for TPA's gently curved segments), inverted linearly within a
-/// chord. Returns the polyline length (the caller's unit).
+/// chord. Returns the polyline length (the caller's unit). Defined for
+/// kSamples = 8 (TPA's n) in hobby_spline.cpp.
 template <int kSamples>
 double SampleByArcLength(const CubicBezier3d& segment, std::array<Eigen::Vector3d, kSamples>& points,
                          std::array<Eigen::Vector3d, kSamples>& tangents);
 
-}  // namespace intentscope::motion
+/// The polyline behind SampleByArcLength: table[i] = its length from u = 0
+/// to u = i/32 (table[0] = 0, table[32] the whole length; non-decreasing).
+inline constexpr int kArcLengthChords = 32;
+using ArcLengthTable = std::array<double, kArcLengthChords + 1>;
 
-#include "engine/motion/hobby_spline_sampling.h"
+/// tables[i] = the table of segments[i] (equal sizes), bit for bit what one
+/// segment alone gives; several segments are computed side by side, which
+/// is faster than one at a time. No allocation.
+void ArcLengthTables(std::span<const CubicBezier3d> segments, std::span<ArcLengthTable> tables);
+
+/// SampleByArcLength with the segment's table already computed.
+template <int kSamples>
+double SampleByArcLength(const CubicBezier3d& segment, const ArcLengthTable& table,
+                         std::array<Eigen::Vector3d, kSamples>& points,
+                         std::array<Eigen::Vector3d, kSamples>& tangents);
+
+template <>
+double SampleByArcLength<8>(const CubicBezier3d& segment, std::array<Eigen::Vector3d, 8>& points,
+                            std::array<Eigen::Vector3d, 8>& tangents);
+template <>
+double SampleByArcLength<8>(const CubicBezier3d& segment, const ArcLengthTable& table,
+                            std::array<Eigen::Vector3d, 8>& points, std::array<Eigen::Vector3d, 8>& tangents);
+
+}  // namespace intentscope::motion

@@ -81,6 +81,9 @@ TpaExtractor::TpaExtractor(const scene::Scene& scene, Hand hand, const TpaParams
   z_.assign(target_ids_.size(), 0.0);
   tpa_.assign(target_ids_.size(), 0.0);
   paths_.assign(target_ids_.size(), TpaTargetPath{});
+  approaches_.resize(kApproachKinds * target_ids_.size());
+  segments_.resize(approaches_.size());
+  tables_.resize(approaches_.size());
 }
 
 std::optional<std::size_t> TpaExtractor::TargetOf(std::size_t scene_index) const {
@@ -203,8 +206,8 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
   const bool isotropic = is_scalar_block(0, 0) && is_scalar_block(0, 3) && is_scalar_block(3, 0) &&
                          is_scalar_block(3, 3);
 
-  std::array<Eigen::Vector3d, kTpaPoints> points;
-  std::array<Eigen::Vector3d, kTpaPoints> tangents;
+  // Every target's splines first, then their arc-length tables in one batch.
+  std::size_t count = 0;
   for (std::size_t t = 0; t < target_ids_.size(); ++t) {
     scene::Pose pose = scene_poses_[t];
     if (column_of_target_[t] >= 0 && static_cast<std::size_t>(column_of_target_[t]) < frame.object_poses.size()) {
@@ -212,10 +215,6 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
     }
     if (other_hand_target_ && t == *other_hand_target_) pose.position = other_hand_position_;
     const Eigen::Vector3d centre = pose.position;
-
-    double best = std::numeric_limits<double>::infinity();
-    TpaTargetPath& path = paths_[t];
-    path.valid = false;
     for (int k = 0; k < kApproachKinds; ++k) {
       const auto kind = static_cast<ApproachKind>(k);
       Eigen::Vector3d goal = centre;
@@ -237,8 +236,24 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
         const double d = to_goal.norm();
         depart = d > 1e-9 ? Eigen::Vector3d(to_goal / d) : arrive;
       }
-      const CubicBezier3d segment = HobbySegment(p, depart, goal, arrive, tension);
-      const double length = SampleByArcLength<kTpaPoints>(segment, points, tangents);
+      approaches_[count] = Approach{t, kind, depart};
+      segments_[count] = HobbySegment(p, depart, goal, arrive, tension);
+      ++count;
+    }
+  }
+  ArcLengthTables(std::span(segments_).first(count), std::span(tables_).first(count));
+
+  std::array<Eigen::Vector3d, kTpaPoints> points;
+  std::array<Eigen::Vector3d, kTpaPoints> tangents;
+  std::size_t a = 0;
+  for (std::size_t t = 0; t < target_ids_.size(); ++t) {
+    double best = std::numeric_limits<double>::infinity();
+    TpaTargetPath& path = paths_[t];
+    path.valid = false;
+    for (; a < count && approaches_[a].target == t; ++a) {
+      const Eigen::Vector3d& depart = approaches_[a].depart;
+      const CubicBezier3d& segment = segments_[a];
+      const double length = SampleByArcLength<kTpaPoints>(segment, tables_[a], points, tangents);
       const double horizon = std::clamp(length / horizon_speed, params_.horizon_min, params_.horizon_max);
 
       double z = 0.0;
@@ -265,7 +280,7 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
       if (z < best) {
         best = z;
         path.valid = true;
-        path.approach = kind;
+        path.approach = approaches_[a].kind;
         path.horizon = horizon;
         path.segment = segment;
         path.spline = points;

@@ -128,7 +128,13 @@ class TpaExtractor {
   std::span<const TpaTargetPath> paths() const { return paths_; }
 
  private:
-  struct Target;
+  // One spline of the frame: all are built first, so that their arc-length
+  // tables can be computed in one batch (ArcLengthTables).
+  struct Approach {
+    std::size_t target = 0;
+    ApproachKind kind = ApproachKind::kLine;
+    Eigen::Vector3d depart = Eigen::Vector3d::Zero();  ///< the spline's start direction
+  };
   void ComputeDistances(const TpaFrame& frame);
 
   Hand hand_;
@@ -148,6 +154,10 @@ class TpaExtractor {
   std::vector<double> z_;
   std::vector<double> tpa_;
   std::vector<TpaTargetPath> paths_;
+  // Per-frame scratch, kApproachKinds per target, sized at construction.
+  std::vector<Approach> approaches_;
+  std::vector<CubicBezier3d> segments_;
+  std::vector<ArcLengthTable> tables_;
 };
 
 }  // namespace intentscope::motion

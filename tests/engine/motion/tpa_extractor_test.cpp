@@ -6,13 +6,18 @@
 #include <cstdlib>
 #include <new>
 #include <numeric>
+#include <random>
+#include <span>
 #include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "engine/common/input_error.h"
+#include "engine/motion/arc_length_avx2.h"
+#include "engine/motion/arc_length_kernels.h"
 #include "engine/motion/bhattacharyya.h"
+#include "engine/motion/hobby_spline.h"
 #include "engine/scene/scene_json.h"
 #include "tests/support/shared_data.h"
 
@@ -209,6 +214,128 @@ TEST(TpaExtractorTest, DistancesEqualTheSpecFormulaWithTheGeneralBhattacharyya) 
       EXPECT_NEAR(tpa.distances()[t], z, 1e-9 * (1.0 + z)) << "frame " << k << " target " << tpa.target_ids()[t];
     }
   }
+}
+
+// The one-segment SampleByArcLength before the arc-length tables were batched
+// and the kernels vectorized (engine/motion/hobby_spline_sampling.h, verbatim
+// but for its SSE2 square roots): the batched, SSE2 and AVX2 paths must give
+// its values bit for bit, so TPA is unchanged.
+template <int kSamples>
+double ReferenceSampleByArcLength(const CubicBezier3d& segment, std::array<Eigen::Vector3d, kSamples>& points,
+                                  std::array<Eigen::Vector3d, kSamples>& tangents) {
+  constexpr int kChords = 32;
+  std::array<double, kChords + 1> cumulative;
+  cumulative[0] = 0.0;
+  // The chords' vectors by forward differences of the cubic in power form,
+  // B(u) = a u³ + b u² + c u + p0: three vector additions per chord instead of
+  // a Bernstein evaluation (rounding drift over 32 steps ≈ 1e−15 m).
+  constexpr double h = 1.0 / kChords;
+  const Eigen::Vector3d c = 3.0 * (segment.c0 - segment.p0);
+  const Eigen::Vector3d b = 3.0 * (segment.c1 - 2.0 * segment.c0 + segment.p0);
+  const Eigen::Vector3d a = segment.p1 - 3.0 * segment.c1 + 3.0 * segment.c0 - segment.p0;
+  Eigen::Vector3d d1 = a * (h * h * h) + b * (h * h) + c * h;  // B(h) − B(0)
+  Eigen::Vector3d d2 = a * (6.0 * h * h * h) + b * (2.0 * h * h);
+  const Eigen::Vector3d d3 = a * (6.0 * h * h * h);
+  // Squared chord lengths first, then the square roots two at a time (SSE2's
+  // sqrtpd is the same correctly rounded sqrt as the scalar one), so the
+  // roots leave the forward-difference chain; then the running sum in order.
+  std::array<double, kChords> chord_length;
+  for (int i = 0; i < kChords; ++i) {
+    chord_length[i] = d1.squaredNorm();
+    d1 += d2;
+    d2 += d3;
+  }
+  for (double& l : chord_length) l = std::sqrt(l);
+  for (int i = 1; i <= kChords; ++i) cumulative[i] = cumulative[i - 1] + chord_length[i - 1];
+  const double length = cumulative[kChords];
+  int chord = 0;
+  for (int j = 0; j < kSamples; ++j) {
+    double u = 1.0;
+    if (j + 1 < kSamples && length > 0.0) {
+      const double target = length * static_cast<double>(j + 1) / kSamples;
+      while (chord < kChords - 1 && cumulative[chord + 1] < target) ++chord;
+      const double span = cumulative[chord + 1] - cumulative[chord];
+      const double fraction = span > 0.0 ? (target - cumulative[chord]) / span : 0.0;
+      u = (chord + fraction) / kChords;
+    }
+    points[j] = u == 1.0 ? segment.p1 : segment.Evaluate(u);
+    Eigen::Vector3d tangent = segment.Derivative(u);
+    // At an end whose control point coincides with it the derivative vanishes;
+    // the second-order direction is then towards the other control point.
+    if (tangent.squaredNorm() < 1e-24) tangent = u > 0.5 ? segment.p1 - segment.c0 : segment.c1 - segment.p0;
+    const double norm = tangent.norm();
+    tangents[j] = norm > 1e-12 ? Eigen::Vector3d(tangent / norm) : Eigen::Vector3d::Zero();
+  }
+  return length;
+}
+
+// TPA-like segments (random hand states and targets, as HobbySegment makes
+// them) and degenerate ones: a point, coincident control points, a line.
+std::vector<CubicBezier3d> SamplingSegments() {
+  std::mt19937_64 rng(20240611);
+  std::uniform_real_distribution<double> coordinate(-0.5, 0.5);
+  const auto random_vector = [&] { return Eigen::Vector3d(coordinate(rng), coordinate(rng), coordinate(rng)); };
+  std::vector<CubicBezier3d> out;
+  for (int i = 0; i < 500; ++i) {
+    out.push_back(HobbySegment(random_vector(), random_vector(), random_vector(), random_vector()));
+  }
+  const Eigen::Vector3d a(0.1, 0.2, 0.3), b(-0.2, 0.4, 0.1), c(0.3, -0.1, 0.2);
+  out.push_back(CubicBezier3d{a, a, a, a});
+  out.push_back(CubicBezier3d{a, a, b, c});
+  out.push_back(CubicBezier3d{a, b, c, c});
+  out.push_back(CubicBezier3d{a, a, c, c});
+  out.push_back(CubicBezier3d{a, (2 * a + c) / 3, (a + 2 * c) / 3, c});
+  return out;
+}
+
+void ExpectSameSamples(const std::array<Eigen::Vector3d, 8>& points, const std::array<Eigen::Vector3d, 8>& tangents,
+                       const std::array<Eigen::Vector3d, 8>& expected_points,
+                       const std::array<Eigen::Vector3d, 8>& expected_tangents, std::size_t segment) {
+  for (int j = 0; j < 8; ++j) {
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_EQ(points[j][k], expected_points[j][k]) << "segment " << segment << " sample " << j;
+      ASSERT_EQ(tangents[j][k], expected_tangents[j][k]) << "segment " << segment << " sample " << j;
+    }
+  }
+}
+
+TEST(TpaExtractorTest, BatchedVectorizedArcLengthSamplingEqualsTheOneSegmentReference) {
+  const std::vector<CubicBezier3d> segments = SamplingSegments();
+  std::vector<std::array<Eigen::Vector3d, 8>> points(segments.size()), tangents(segments.size());
+  std::vector<double> lengths(segments.size());
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    lengths[i] = ReferenceSampleByArcLength<8>(segments[i], points[i], tangents[i]);
+  }
+  std::array<Eigen::Vector3d, 8> p, t;
+  for (std::size_t i = 0; i < segments.size(); ++i) {  // one segment, dispatched kernel
+    ASSERT_EQ(SampleByArcLength<8>(segments[i], p, t), lengths[i]) << i;
+    ExpectSameSamples(p, t, points[i], tangents[i], i);
+  }
+  // Batches of every size against a short last batch, through both kernels.
+  std::vector<ArcLengthTable> tables(segments.size());
+  for (std::size_t batch = 1; batch <= 9; ++batch) {
+    for (std::size_t first = 0; first < segments.size(); first += batch) {
+      const std::size_t n = std::min(batch, segments.size() - first);
+      ArcLengthTables(std::span(segments).subspan(first, n), std::span(tables).subspan(first, n));
+    }
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+      ASSERT_EQ(SampleByArcLength<8>(segments[i], tables[i], p, t), lengths[i]) << i;
+      ExpectSameSamples(p, t, points[i], tangents[i], i);
+      const double generic_length = arc_length_kernels::Sample<arc_length_kernels::Lanes2, 8>(
+          segments[i].p0.data(), tables[i].data(), p[0].data(), t[0].data());
+      ASSERT_EQ(generic_length, lengths[i]) << i;
+      ExpectSameSamples(p, t, points[i], tangents[i], i);
+      if (avx2::Available()) {
+        ASSERT_EQ(avx2::SampleByArcLength8(segments[i].p0.data(), tables[i].data(), p[0].data(), t[0].data()),
+                  lengths[i]);
+        ExpectSameSamples(p, t, points[i], tangents[i], i);
+      }
+    }
+  }
+  std::vector<ArcLengthTable> generic(segments.size());
+  arc_length_kernels::Tables<arc_length_kernels::Lanes2>(segments[0].p0.data(), static_cast<long>(segments.size()),
+                                                          generic[0].data());
+  EXPECT_EQ(generic, tables);
 }
 
 TEST(TpaExtractorTest, UpdateDoesNotAllocate) {
