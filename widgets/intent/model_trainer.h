@@ -17,8 +17,8 @@ namespace intentscope::widgets {
 
 /// Trains an intention model on a study off the GUI thread, exactly as
 /// `intentscope-cli train STUDY --out FILE` does with its defaults:
-/// eval::BuildEvaluationData (both hands' features of every trial, in
-/// parallel) then eval::TrainOnSegments on every labeled segment, then
+/// eval::BuildEvaluationData (the features of every hand with labeled
+/// segments, in parallel) then eval::TrainOnSegments on every labeled segment, then
 /// intent::SaveIntentionModel (atomic) into the given file.
 ///
 /// One training at a time; train() while one runs supersedes it. cancel()
