@@ -253,6 +253,95 @@ void Emissions(const EmissionParams& p, const double* x, Index ld, Index T, doub
   }
 }
 
+namespace {
+
+// Column t of a K = 4, column-major T × 4 array with column stride ld, as a register.
+inline V Row4(const double* e, Index ld, Index t) { return _mm256_setr_pd(e[t], e[ld + t], e[2 * ld + t], e[3 * ld + t]); }
+
+inline V Lane(V v, int i) {
+  switch (i) {
+    case 0: return _mm256_permute4x64_pd(v, 0x00);
+    case 1: return _mm256_permute4x64_pd(v, 0x55);
+    case 2: return _mm256_permute4x64_pd(v, 0xAA);
+    default: return _mm256_permute4x64_pd(v, 0xFF);
+  }
+}
+
+// Σ_i rows[i] · v_i: a tree, so only two FMAs sit on a recursion's chain.
+inline V Combine(const V rows[4], V v) {
+  const V s01 = _mm256_fmadd_pd(rows[1], Lane(v, 1), _mm256_mul_pd(rows[0], Lane(v, 0)));
+  const V s23 = _mm256_fmadd_pd(rows[3], Lane(v, 3), _mm256_mul_pd(rows[2], Lane(v, 2)));
+  return _mm256_add_pd(s01, s23);
+}
+
+inline double HorizontalMax(V v) {
+  __m128d m = _mm_max_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
+  return _mm_cvtsd_f64(_mm_max_sd(m, _mm_unpackhi_pd(m, m)));
+}
+
+}  // namespace
+
+double Forward4(const double* startprob, const double* transmat_t, const double* e, Index ld, const double* max,
+                Index T, double min_scale, double* alpha_out, double* scale) {
+  V rows[4];  // row i of A, lanes j
+  for (int i = 0; i < 4; ++i) rows[i] = _mm256_loadu_pd(transmat_t + 4 * i);
+  V cur = _mm256_mul_pd(_mm256_loadu_pd(startprob), Row4(e, ld, 0));
+  double log_lik = 0.0, product = 1.0, max_sum = 0.0;
+  for (Index t = 0;; ++t) {
+    const double c = HorizontalSum(cur);
+    if (!(c >= min_scale)) return __builtin_nan("");
+    const double inv = 1.0 / c;
+    if (scale) scale[t] = c;
+    if (alpha_out) _mm256_storeu_pd(alpha_out + 4 * t, _mm256_mul_pd(cur, Set(inv)));
+    max_sum += max[t];
+    if (c < 1e-100) {
+      log_lik += __builtin_log(c);
+    } else {
+      product *= c;
+      if (product < 1e-200) {
+        log_lik += __builtin_log(product);
+        product = 1.0;
+      }
+    }
+    if (t + 1 == T) break;
+    // αA first, the 1/c_t folded into the emission factor beside it.
+    cur = _mm256_mul_pd(Combine(rows, cur), _mm256_mul_pd(Row4(e, ld, t + 1), Set(inv)));
+  }
+  return log_lik + __builtin_log(product) + max_sum;
+}
+
+bool Backward4(const double* transmat, const double* alpha, const double* e, Index ld, const double* scale, Index T,
+               double max_beta, double* gamma, Index ldg, double* xi) {
+  V cols[4];  // column j of A, lanes i
+  for (int j = 0; j < 4; ++j) cols[j] = _mm256_loadu_pd(transmat + 4 * j);
+  V m[4];  // column j of Σ_t α_t u_{t+1}ᵀ, lanes i
+  for (int j = 0; j < 4; ++j) m[j] = xi ? _mm256_loadu_pd(xi + 4 * j) : _mm256_setzero_pd();
+  V beta = Set(1.0);
+  const auto store_gamma = [&](Index t) {
+    const V ab = _mm256_mul_pd(_mm256_loadu_pd(alpha + 4 * t), beta);
+    const double sum = HorizontalSum(ab);
+    const double inv = 1.0 / sum;
+    alignas(32) double g[4];
+    _mm256_store_pd(g, _mm256_mul_pd(ab, Set(inv)));
+    for (int k = 0; k < 4; ++k) gamma[k * ldg + t] = g[k];
+    return sum > 0.0 && __builtin_isfinite(inv);
+  };
+  if (!store_gamma(T - 1)) return false;
+  for (Index t = T - 2; t >= 0; --t) {
+    const V u = _mm256_mul_pd(_mm256_mul_pd(Row4(e, ld, t + 1), beta), Set(1.0 / scale[t + 1]));
+    if (xi) {
+      const V a = _mm256_loadu_pd(alpha + 4 * t);
+      for (int j = 0; j < 4; ++j) m[j] = _mm256_fmadd_pd(a, Lane(u, j), m[j]);
+    }
+    beta = Combine(cols, u);
+    if (!(HorizontalMax(_mm256_max_pd(beta, _mm256_setzero_pd())) < max_beta)) return false;
+    if (!store_gamma(t)) return false;
+  }
+  if (xi)
+    for (int j = 0; j < 4; ++j) _mm256_storeu_pd(xi + 4 * j, m[j]);
+  return true;
+}
+
 void ExpOfDifference(const double* a, const double* b, double* out, Index n) {
   Index i = 0;
   for (; i + 4 <= n; i += 4) {
@@ -492,6 +581,14 @@ void Emissions(const EmissionParams&, const double*, std::ptrdiff_t, std::ptrdif
   __builtin_trap();
 }
 void ExpOfDifference(const double*, const double*, double*, std::ptrdiff_t) { __builtin_trap(); }
+double Forward4(const double*, const double*, const double*, std::ptrdiff_t, const double*, std::ptrdiff_t, double,
+                double*, double*) {
+  __builtin_trap();
+}
+bool Backward4(const double*, const double*, const double*, std::ptrdiff_t, const double*, std::ptrdiff_t, double,
+               double*, std::ptrdiff_t, double*) {
+  __builtin_trap();
+}
 double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double) {
   __builtin_trap();
 }

@@ -33,6 +33,22 @@ void Emissions(const EmissionParams& p, const double* x, std::ptrdiff_t ld, std:
 /// by Estrin's scheme, ≤ 5e-16 relative error.
 void ExpOfDifference(const double* a, const double* b, double* out, std::ptrdiff_t n);
 
+/// ForwardScaled for K = 4, states in the lanes (same results to rounding):
+/// e is the scaled emissions (T × 4, column stride ld), max their shifts,
+/// transmat_t Aᵀ column-major (row i of A at transmat_t + 4i). Writes α̂_t
+/// to alpha_out + 4t and c_t to scale[t] (either may be null); returns
+/// log p(x), or NaN if some c_t < min_scale.
+double Forward4(const double* startprob, const double* transmat_t, const double* e, std::ptrdiff_t ld,
+                const double* max, std::ptrdiff_t T, double min_scale, double* alpha_out, double* scale);
+
+/// The scaled backward pass for K = 4 after Forward4: γ (T × 4, column
+/// stride ldg) and, if xi is not null, xi (4 × 4 column-major) +=
+/// Σ_t α̂_t(i) ũ_{t+1}(j) (the caller multiplies by A). transmat is A
+/// column-major. False if β reaches max_beta or a γ row cannot be
+/// normalised (the caller redoes the sequence in log space).
+bool Backward4(const double* transmat, const double* alpha, const double* e, std::ptrdiff_t ld, const double* scale,
+               std::ptrdiff_t T, double max_beta, double* gamma, std::ptrdiff_t ldg, double* xi);
+
 /// ScoreWindow's constants for K ≤ 4, states across the four lanes of a
 /// register (state k in lane k), as GaussianHmm::RefreshCache packs them:
 ///   [0, 4) startprob; [4, 20) A, row i at 4 + 4i; [20, 24) log_norm; then

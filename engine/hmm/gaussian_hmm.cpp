@@ -340,6 +340,8 @@ struct HmmInternals {
   static double ForwardScaled(const GaussianHmm& m, Index T, const double* e, Index ld,
                               const double* max, double* alpha_out, double* scale,
                               double* tmp) {
+    if (m.n_components_ == 4 && ActiveKernel() == Kernel::kAvx2Fma)
+      return avx2::Forward4(m.startprob_.data(), m.transmat_t_.data(), e, ld, max, T, kMinScale, alpha_out, scale);
     switch (m.n_components_) {
       case 2: return ForwardScaledK<2>(m, T, e, ld, max, alpha_out, scale, tmp);
       case 3: return ForwardScaledK<3>(m, T, e, ld, max, alpha_out, scale, tmp);
@@ -496,6 +498,13 @@ struct HmmInternals {
 
   static bool BackwardScaled(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg,
                              bool want_xi, double* buf) {
+    if (m.n_components_ == 4 && ActiveKernel() == Kernel::kAvx2Fma) {
+      if (!avx2::Backward4(m.transmat_.data(), w.alpha.data(), w.e.data(), w.cap, w.scale.data(), T, 1.0 / kMinScale,
+                           gamma, ldg, want_xi ? w.xi.data() : nullptr))
+        return false;
+      if (want_xi) w.xi = (w.xi.array() * m.transmat_.array()).matrix();
+      return true;
+    }
     switch (m.n_components_) {
       case 2: return BackwardScaledK<2>(m, T, w, gamma, ldg, want_xi, buf);
       case 3: return BackwardScaledK<3>(m, T, w, gamma, ldg, want_xi, buf);
