@@ -166,6 +166,26 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
     windows.Reset(model);
     for (int u = 0; u < span; ++u) {
       samples[u] = ReducedSample(layout_, c, feature_set_, rows.row(u), sums[u]);
+      shift_sums[u + 1] = shift_sums[u] + model.ShiftBound(samples[u][0]);
+    }
+    // Every window of a wrong-phase candidate (GS alone rules it out) is
+    // dropped by the first feature's bound, before any emission is computed:
+    // it would be dropped below anyway, the scores are the same.
+    const auto hopeless = [&](double bound) { return bound + 1e-9 * (1.0 + std::abs(bound)) <= likelihood_floor; };
+    bool any_window = false;
+    for (std::size_t i = 0; i < frames.size() && !any_window; ++i) {
+      const int t = frames[i];
+      const int s = t - std::min(w, t + 1) + 1;
+      any_window = !hopeless(shift_sums[t - first + 1] - shift_sums[s - first]);
+    }
+    if (!any_window) {
+      for (std::size_t i = 0; i < frames.size(); ++i)
+        scores(static_cast<Eigen::Index>(i), c) =
+            background ? RatioScore(-std::numeric_limits<double>::infinity(), 0.0, model_threshold_)
+                       : -std::numeric_limits<double>::infinity();
+      continue;
+    }
+    for (int u = 0; u < span; ++u) {
       model.Emit(samples[u], emissions[u]);
       const bool finite = std::isfinite(emissions[u].shift);
       shift_sums[u + 1] = shift_sums[u] + (finite ? emissions[u].shift : 0.0);
@@ -176,9 +196,8 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
       const int s = t - std::min(w, t + 1) + 1;
       const int lo = s - first, hi = t - first + 1;
       const double bound = shift_sums[hi] - shift_sums[lo];
-      const bool hopeless = impossible[hi] - impossible[lo] > 0 ||
-                            bound + 1e-9 * (1.0 + std::abs(bound)) <= likelihood_floor;  // cannot reach the floor
-      likelihood[i] = hopeless ? -std::numeric_limits<double>::infinity() : windows.LogLikelihood(s, t);
+      const bool drop = impossible[hi] - impossible[lo] > 0 || hopeless(bound);  // cannot reach the floor
+      likelihood[i] = drop ? -std::numeric_limits<double>::infinity() : windows.LogLikelihood(s, t);
     }
     // The ratio's second pass, for the windows the paper's rule lets through.
     bool background_ready = false;

@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -102,7 +105,8 @@ TEST(HmmJsonTest, EmbeddedModelsReportTheirPath) {
 }
 
 TEST(HmmJsonTest, FilesAndSyntaxErrors) {
-  const auto dir = std::filesystem::temp_directory_path() / "intentscope_hmm_json_test";
+  // Per process: the test also runs under the generic kernel, possibly at the same time.
+  const auto dir = std::filesystem::temp_directory_path() / ("intentscope_hmm_json_test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const GaussianHmm m = HmmFromJson(Valid(), "m.json");
   SaveHmm(dir / "m.json", m);
