@@ -31,8 +31,14 @@ struct EvaluateArgs {
   bool png = true;
 };
 
+// Rewritten in place, and only when it changes: per-trial progress would
+// otherwise put thousands of identical lines into a log that is not a terminal.
 void ProgressLine(double fraction, const std::string& stage) {
-  std::cerr << fmt::format("\r[{:3.0f}%] {:<60}", 100 * fraction, stage) << std::flush;
+  static std::string last;
+  std::string line = fmt::format("\r[{:3.0f}%] {:<60}", 100 * fraction, stage);
+  if (line == last) return;
+  std::cerr << line << std::flush;
+  last = std::move(line);
 }
 
 void Evaluate(const EvaluateArgs& a) {
@@ -46,15 +52,15 @@ void Evaluate(const EvaluateArgs& a) {
   eval::UserFolds(participants, options.user_folds, a.seed);
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
-  // Features take about a third of the run; report them as the first third.
+  // Features take about a fifth of the run; report them as the first fifth.
   auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, [](std::size_t done, std::size_t total) {
-    ProgressLine(0.3 * static_cast<double>(done) / static_cast<double>(total), "features");
+    ProgressLine(0.2 * static_cast<double>(done) / static_cast<double>(total), "features");
   }, nullptr, eval::FeatureHands::kLabeled);
   options.seed = a.seed;
   options.threads = a.threads;
   options.training.fit.threads = a.threads;
   options.training.scoring = *intent::ParseScoring(a.scoring);
-  options.progress = [](double f, const std::string& stage) { ProgressLine(0.3 + 0.7 * f, stage); };
+  options.progress = [](double f, const std::string& stage) { ProgressLine(0.2 + 0.8 * f, stage); };
   const eval::Report report = eval::Evaluate(*data, options);
   std::cerr << "\n";
   std::vector<std::filesystem::path> written = eval::WriteReport(report, a.out);
