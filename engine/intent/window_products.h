@@ -17,7 +17,9 @@
 // product vanishes (a window only an improbable path explains) the caller
 // falls back to the log-space recursion, as ForwardWindow does.
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <Eigen/Core>
@@ -44,9 +46,19 @@ namespace detail {
 inline void Renormalize(BlockProduct& p) {
   const double max = p.matrix.maxCoeff();
   if (!(max > 0) || !std::isfinite(max)) return;  // zero stays zero; −inf shifts carry the verdict
-  int e = 0;
-  std::frexp(max, &e);
-  p.matrix *= std::ldexp(1.0, -e);
+  // frexp's exponent and ldexp(1, −e) read and written as bits (the calls
+  // cost more than the 4 × 4 product): the same e and the same power of two
+  // for every normal max whose 2^−e is normal, frexp/ldexp otherwise.
+  const auto biased = static_cast<int>((std::bit_cast<std::uint64_t>(max) >> 52) & 0x7FF);
+  const int e = biased - 1022;  // max = m · 2^e with m in [0.5, 1)
+  if (biased == 0 || e <= -1022 || e >= 1022) {
+    int e2 = 0;
+    std::frexp(max, &e2);
+    p.matrix *= std::ldexp(1.0, -e2);
+    p.exponent += e2;
+    return;
+  }
+  p.matrix *= std::bit_cast<double>(static_cast<std::uint64_t>(1023 - e) << 52);
   p.exponent += e;
 }
 
