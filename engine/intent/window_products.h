@@ -24,6 +24,8 @@
 
 #include <Eigen/Core>
 
+#include "engine/hmm/kernel_dispatch.h"
+#include "engine/intent/products_avx2.h"
 #include "engine/intent/window_forward.h"
 
 namespace intentscope::intent {
@@ -42,6 +44,10 @@ inline int BlockStart(int u, int w) { return u < w ? 1 : (u / w) * w; }
 inline int BlockEnd(int u, int w) { return (u / w + 1) * w - 1; }
 
 namespace detail {
+
+// The products' kernel: the AVX2 one wherever the HMM kernels use AVX2, so
+// the classifier and the streaming predictor always share one.
+inline bool UseAvx2() { return hmm::ActiveKernel() == hmm::Kernel::kAvx2Fma; }
 
 inline void Renormalize(BlockProduct& p) {
   const double max = p.matrix.maxCoeff();
@@ -76,16 +82,24 @@ inline void StartProduct(BlockProduct& p, const Eigen::Matrix4d& a, const Scaled
 
 /// prefix ← prefix · M_u.
 inline void ExtendPrefix(BlockProduct& p, const Eigen::Matrix4d& a, const ScaledEmission& e) {
-  const Eigen::Matrix4d pa = p.matrix * a;
-  p.matrix = pa * detail::B4(e).asDiagonal();
+  if (detail::UseAvx2()) {
+    avx2::PrefixStep(p.matrix.data(), a.data(), e.b.data(), p.matrix.data());
+  } else {
+    const Eigen::Matrix4d pa = p.matrix * a;
+    p.matrix = pa * detail::B4(e).asDiagonal();
+  }
   p.shift_sum += e.shift;
   detail::Renormalize(p);
 }
 
 /// suffix ← M_u · next (next is the suffix from u + 1).
 inline void ExtendSuffix(BlockProduct& s, const BlockProduct& next, const Eigen::Matrix4d& a, const ScaledEmission& e) {
-  const Eigen::Matrix4d scaled = detail::B4(e).asDiagonal() * next.matrix;
-  s.matrix = a * scaled;
+  if (detail::UseAvx2()) {
+    avx2::SuffixStep(a.data(), e.b.data(), next.matrix.data(), s.matrix.data());
+  } else {
+    const Eigen::Matrix4d scaled = detail::B4(e).asDiagonal() * next.matrix;
+    s.matrix = a * scaled;
+  }
   s.exponent = next.exponent;
   s.shift_sum = e.shift + next.shift_sum;
   detail::Renormalize(s);
