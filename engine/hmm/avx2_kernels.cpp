@@ -310,6 +310,75 @@ double Forward4(const double* startprob, const double* transmat_t, const double*
   return log_lik + __builtin_log(product) + max_sum;
 }
 
+namespace {
+
+template <int D>
+double EmitForward4D(const double* lanes, const double* x, Index ld, Index T, double min_scale, double* e, Index lde,
+                     double* max, double* alpha_out, double* scale) {
+  V rows[4];  // row i of A, lanes j
+  for (int i = 0; i < 4; ++i) rows[i] = _mm256_loadu_pd(lanes + 4 + 4 * i);
+  V bad = _mm256_setzero_pd();
+  // Sample t's scaled emissions (stored, as Emissions + ScaleEmissions store
+  // them), or false when every state's density is 0.
+  const auto emit = [&](Index t, V& out) {
+    const V lb = LogDensities<D>(lanes, x + t, ld, bad);
+    V mx = _mm256_max_pd(lb, _mm256_permute_pd(lb, 0x5));
+    mx = _mm256_max_pd(mx, _mm256_permute2f128_pd(mx, mx, 0x01));
+    out = ExpNonPositive(_mm256_sub_pd(lb, mx));
+    alignas(32) double v[4];
+    _mm256_store_pd(v, out);
+    for (int k = 0; k < 4; ++k) e[k * lde + t] = v[k];
+    max[t] = _mm256_cvtsd_f64(mx);
+    return max[t] > -__builtin_inf();
+  };
+  V e_t;
+  if (!emit(0, e_t)) return __builtin_nan("");
+  V cur = _mm256_mul_pd(_mm256_loadu_pd(lanes), e_t);
+  double log_lik = 0.0, product = 1.0, max_sum = 0.0;
+  for (Index t = 0;; ++t) {
+    // The next sample's densities first: they do not depend on the
+    // recursion, so they fill its latency.
+    V e_next = _mm256_setzero_pd();
+    if (t + 1 < T && !emit(t + 1, e_next)) return __builtin_nan("");
+    const double c = HorizontalSum(cur);
+    if (!(c >= min_scale)) return __builtin_nan("");
+    const double inv = 1.0 / c;
+    scale[t] = c;
+    _mm256_storeu_pd(alpha_out + 4 * t, _mm256_mul_pd(cur, Set(inv)));
+    max_sum += max[t];
+    if (c < 1e-100) {
+      log_lik += __builtin_log(c);
+    } else {
+      product *= c;
+      if (product < 1e-200) {
+        log_lik += __builtin_log(product);
+        product = 1.0;
+      }
+    }
+    if (t + 1 == T) break;
+    cur = _mm256_mul_pd(Combine(rows, cur), _mm256_mul_pd(e_next, Set(inv)));
+  }
+  if (_mm256_movemask_pd(bad) != 0) return __builtin_nan("");
+  return log_lik + __builtin_log(product) + max_sum;
+}
+
+}  // namespace
+
+double EmitForward4(const double* lanes, int D, const double* x, Index ld, Index T, double min_scale, double* e,
+                    Index lde, double* max, double* alpha_out, double* scale) {
+  switch (D) {
+    case 1: return EmitForward4D<1>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+    case 2: return EmitForward4D<2>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+    case 3: return EmitForward4D<3>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+    case 4: return EmitForward4D<4>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+    case 5: return EmitForward4D<5>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+    case 6: return EmitForward4D<6>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+    case 7: return EmitForward4D<7>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+    case 8: return EmitForward4D<8>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
+  }
+}
+
 bool Backward4(const double* transmat, const double* alpha, const double* e, Index ld, const double* scale, Index T,
                double max_beta, double* gamma, Index ldg, double* xi) {
   V cols[4];  // column j of A, lanes i
@@ -587,6 +656,10 @@ double Forward4(const double*, const double*, const double*, std::ptrdiff_t, con
 }
 bool Backward4(const double*, const double*, const double*, std::ptrdiff_t, const double*, std::ptrdiff_t, double,
                double*, std::ptrdiff_t, double*) {
+  __builtin_trap();
+}
+double EmitForward4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double, double*, std::ptrdiff_t,
+                    double*, double*, double*) {
   __builtin_trap();
 }
 double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double) {

@@ -41,6 +41,16 @@ void ExpOfDifference(const double* a, const double* b, double* out, std::ptrdiff
 double Forward4(const double* startprob, const double* transmat_t, const double* e, std::ptrdiff_t ld,
                 const double* max, std::ptrdiff_t T, double min_scale, double* alpha_out, double* scale);
 
+/// Emissions (LogDensities of the window lanes), ScaleEmissions and Forward4
+/// of one sequence in one pass, for K = 4 (the window lanes below; x T × D,
+/// column stride ld): writes the scaled emissions e (T × 4, column stride
+/// lde) and their shifts max, α̂ and c_t as Forward4 does — the same values
+/// as the three steps apart, since each is the same arithmetic. Returns log
+/// p(x), or NaN when the separate steps must decide (a sample whose
+/// densities are all 0 or not finite, or c_t < min_scale).
+double EmitForward4(const double* lanes, int D, const double* x, std::ptrdiff_t ld, std::ptrdiff_t T,
+                    double min_scale, double* e, std::ptrdiff_t lde, double* max, double* alpha_out, double* scale);
+
 /// The scaled backward pass for K = 4 after Forward4: γ (T × 4, column
 /// stride ldg) and, if xi is not null, xi (4 × 4 column-major) +=
 /// Σ_t α̂_t(i) ũ_{t+1}(j) (the caller multiplies by A). transmat is A

@@ -405,8 +405,17 @@ struct HmmInternals {
     const int K = m.n_components_;
     const Index T = s.rows;
     w.Reserve(T, K, m.n_features_);
-    Emissions(m, s, w.y.data(), w.log_b.data(), w.cap);
     if (want_xi) w.xi.setZero();
+    // K = 4 on AVX2: emissions, scaling and the forward pass in one sweep
+    // (the same values as the steps below); anything unusual redoes them.
+    if (impl == Implementation::kScaling && K == 4 && m.type_ == CovarianceType::kFull && m.window_lanes_.size() > 0 &&
+        ActiveKernel() == Kernel::kAvx2Fma) {
+      const double ll = avx2::EmitForward4(m.window_lanes_.data(), m.n_features_, s.data, s.ld, T, kMinScale,
+                                           w.e.data(), w.cap, w.max.data(), w.alpha.data(), w.scale.data());
+      if (!std::isnan(ll) && BackwardScaled(m, T, w, gamma, ldg, want_xi, nullptr)) return ll;
+      if (want_xi) w.xi.setZero();
+    }
+    Emissions(m, s, w.y.data(), w.log_b.data(), w.cap);
     if (impl == Implementation::kScaling &&
         ScaleEmissions(K, T, w.log_b.data(), w.cap, w.e.data(), w.max.data())) {
       double tmp[128];
