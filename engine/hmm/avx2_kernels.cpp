@@ -18,6 +18,8 @@
 
 #include <immintrin.h>
 
+#include <type_traits>
+
 namespace intentscope::hmm::avx2 {
 namespace {
 
@@ -117,6 +119,47 @@ inline double HorizontalSum(V v) {
   return _mm_cvtsd_f64(_mm_add_sd(s, _mm_unpackhi_pd(s, s)));
 }
 
+// The max of the four lanes, in every lane.
+inline V LaneMax(V v) {
+  const V m = _mm256_max_pd(v, _mm256_permute_pd(v, 0x5));
+  return _mm256_max_pd(m, _mm256_permute2f128_pd(m, m, 0x01));
+}
+
+// f(std::integral_constant<int, D>{}) for the run-time D ≤ kMaxFeatures:
+// the kernels keep a sample's D features in registers.
+template <typename F>
+decltype(auto) WithFeatures(int D, F&& f) {
+  switch (D) {
+    case 1: return f(std::integral_constant<int, 1>{});
+    case 2: return f(std::integral_constant<int, 2>{});
+    case 3: return f(std::integral_constant<int, 3>{});
+    case 4: return f(std::integral_constant<int, 4>{});
+    case 5: return f(std::integral_constant<int, 5>{});
+    case 6: return f(std::integral_constant<int, 6>{});
+    case 7: return f(std::integral_constant<int, 7>{});
+    case 8: return f(std::integral_constant<int, 8>{});
+    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
+  }
+}
+
+// Σ_t log c_t of a scaled forward recursion with few logs: multiply while
+// the product stays normal.
+struct LogScales {
+  double log_lik = 0.0, product = 1.0;
+  void Add(double c) {
+    if (c < 1e-100) {
+      log_lik += __builtin_log(c);
+    } else {
+      product *= c;
+      if (product < 1e-200) {
+        log_lik += __builtin_log(product);
+        product = 1.0;
+      }
+    }
+  }
+  double Total() const { return log_lik + __builtin_log(product); }
+};
+
 // Offset of feature i's constants in the window lanes (avx2_kernels.h).
 constexpr Index RowOffset(int i) { return 24 + 4 * (2 * i + i * (i - 1) / 2); }
 
@@ -155,7 +198,7 @@ struct Forward {
   V alpha;         // α̂, unnormalised within a block of four samples
   V max_sum = _mm256_setzero_pd();  // Σ_t max_k log b_k(t), in every lane
   V bad = _mm256_setzero_pd();      // LogDensities' flag
-  double log_lik = 0.0, product = 1.0;
+  LogScales scales;
   bool started = false;
 
   // exp(log b(t) − max_k log b_k(t)) of one sample; the max in every lane.
@@ -163,8 +206,7 @@ struct Forward {
   template <int D>
   V Scaled(const double* lanes, const double* x, Index ld) {
     const V lb = LogDensities<D>(lanes, x, ld, bad);
-    V mx = _mm256_max_pd(lb, _mm256_permute_pd(lb, 0x5));
-    mx = _mm256_max_pd(mx, _mm256_permute2f128_pd(mx, mx, 0x01));
+    const V mx = LaneMax(lb);
     max_sum = _mm256_add_pd(max_sum, mx);
     return ExpNonPositive(_mm256_sub_pd(lb, mx));
   }
@@ -193,16 +235,7 @@ struct Forward {
     const double c = HorizontalSum(alpha);
     if (!(c >= min_scale)) return false;
     alpha = _mm256_mul_pd(alpha, Set(1.0 / c));
-    // Σ log c with few logs: multiply while the product stays normal.
-    if (c < 1e-100) {
-      log_lik += __builtin_log(c);
-    } else {
-      product *= c;
-      if (product < 1e-200) {
-        log_lik += __builtin_log(product);
-        product = 1.0;
-      }
-    }
+    scales.Add(c);
     return true;
   }
 };
@@ -233,24 +266,14 @@ double ScoreWindow4D(const double* lanes, const double* x, Index ld, Index T, do
     for (int s = 0; s < 4; ++s) cur[s] = next[s];
   }
   if (_mm256_movemask_pd(f.bad) != 0) return __builtin_nan("");
-  return f.log_lik + __builtin_log(f.product) + _mm256_cvtsd_f64(f.max_sum);
+  return f.scales.Total() + _mm256_cvtsd_f64(f.max_sum);
 }
 
 }  // namespace
 
 void Emissions(const EmissionParams& p, const double* x, Index ld, Index T, double* out,
                Index ldo) {
-  switch (p.D) {
-    case 1: return EmissionsD<1>(p, x, ld, T, out, ldo);
-    case 2: return EmissionsD<2>(p, x, ld, T, out, ldo);
-    case 3: return EmissionsD<3>(p, x, ld, T, out, ldo);
-    case 4: return EmissionsD<4>(p, x, ld, T, out, ldo);
-    case 5: return EmissionsD<5>(p, x, ld, T, out, ldo);
-    case 6: return EmissionsD<6>(p, x, ld, T, out, ldo);
-    case 7: return EmissionsD<7>(p, x, ld, T, out, ldo);
-    case 8: return EmissionsD<8>(p, x, ld, T, out, ldo);
-    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
-  }
+  WithFeatures(p.D, [&](auto d) { EmissionsD<decltype(d)::value>(p, x, ld, T, out, ldo); });
 }
 
 namespace {
@@ -274,9 +297,30 @@ inline V Combine(const V rows[4], V v) {
   return _mm256_add_pd(s01, s23);
 }
 
-inline double HorizontalMax(V v) {
-  __m128d m = _mm_max_pd(_mm256_castpd256_pd128(v), _mm256_extractf128_pd(v, 1));
-  return _mm_cvtsd_f64(_mm_max_sd(m, _mm_unpackhi_pd(m, m)));
+// The scaled forward recursion of Forward4 and EmitForward4 from α̂_0's
+// unnormalised cur: next(t, e) sets e to sample t's scaled emissions
+// (false: the caller's separate steps decide). The emissions of t + 1 come
+// first: they do not depend on the recursion, so they fill its latency.
+template <typename Next>
+double ScaledForward4(const V rows[4], V cur, const double* max, Index T, double min_scale, double* alpha_out,
+                      double* scale, Next&& next) {
+  LogScales scales;
+  double max_sum = 0.0;
+  for (Index t = 0;; ++t) {
+    V e_next = _mm256_setzero_pd();
+    if (t + 1 < T && !next(t + 1, e_next)) return __builtin_nan("");
+    const double c = HorizontalSum(cur);
+    if (!(c >= min_scale)) return __builtin_nan("");
+    const double inv = 1.0 / c;
+    if (scale) scale[t] = c;
+    if (alpha_out) _mm256_storeu_pd(alpha_out + 4 * t, _mm256_mul_pd(cur, Set(inv)));
+    max_sum += max[t];
+    scales.Add(c);
+    if (t + 1 == T) break;
+    // αA first, the 1/c_t folded into the emission factor beside it.
+    cur = _mm256_mul_pd(Combine(rows, cur), _mm256_mul_pd(e_next, Set(inv)));
+  }
+  return scales.Total() + max_sum;
 }
 
 }  // namespace
@@ -285,29 +329,11 @@ double Forward4(const double* startprob, const double* transmat_t, const double*
                 Index T, double min_scale, double* alpha_out, double* scale) {
   V rows[4];  // row i of A, lanes j
   for (int i = 0; i < 4; ++i) rows[i] = _mm256_loadu_pd(transmat_t + 4 * i);
-  V cur = _mm256_mul_pd(_mm256_loadu_pd(startprob), Row4(e, ld, 0));
-  double log_lik = 0.0, product = 1.0, max_sum = 0.0;
-  for (Index t = 0;; ++t) {
-    const double c = HorizontalSum(cur);
-    if (!(c >= min_scale)) return __builtin_nan("");
-    const double inv = 1.0 / c;
-    if (scale) scale[t] = c;
-    if (alpha_out) _mm256_storeu_pd(alpha_out + 4 * t, _mm256_mul_pd(cur, Set(inv)));
-    max_sum += max[t];
-    if (c < 1e-100) {
-      log_lik += __builtin_log(c);
-    } else {
-      product *= c;
-      if (product < 1e-200) {
-        log_lik += __builtin_log(product);
-        product = 1.0;
-      }
-    }
-    if (t + 1 == T) break;
-    // αA first, the 1/c_t folded into the emission factor beside it.
-    cur = _mm256_mul_pd(Combine(rows, cur), _mm256_mul_pd(Row4(e, ld, t + 1), Set(inv)));
-  }
-  return log_lik + __builtin_log(product) + max_sum;
+  const V cur = _mm256_mul_pd(_mm256_loadu_pd(startprob), Row4(e, ld, 0));
+  return ScaledForward4(rows, cur, max, T, min_scale, alpha_out, scale, [&](Index t, V& out) {
+    out = Row4(e, ld, t);
+    return true;
+  });
 }
 
 namespace {
@@ -322,8 +348,7 @@ double EmitForward4D(const double* lanes, const double* x, Index ld, Index T, do
   // them), or false when every state's density is 0.
   const auto emit = [&](Index t, V& out) {
     const V lb = LogDensities<D>(lanes, x + t, ld, bad);
-    V mx = _mm256_max_pd(lb, _mm256_permute_pd(lb, 0x5));
-    mx = _mm256_max_pd(mx, _mm256_permute2f128_pd(mx, mx, 0x01));
+    const V mx = LaneMax(lb);
     out = ExpNonPositive(_mm256_sub_pd(lb, mx));
     alignas(32) double v[4];
     _mm256_store_pd(v, out);
@@ -331,52 +356,18 @@ double EmitForward4D(const double* lanes, const double* x, Index ld, Index T, do
     max[t] = _mm256_cvtsd_f64(mx);
     return max[t] > -__builtin_inf();
   };
-  V e_t;
-  if (!emit(0, e_t)) return __builtin_nan("");
-  V cur = _mm256_mul_pd(_mm256_loadu_pd(lanes), e_t);
-  double log_lik = 0.0, product = 1.0, max_sum = 0.0;
-  for (Index t = 0;; ++t) {
-    // The next sample's densities first: they do not depend on the
-    // recursion, so they fill its latency.
-    V e_next = _mm256_setzero_pd();
-    if (t + 1 < T && !emit(t + 1, e_next)) return __builtin_nan("");
-    const double c = HorizontalSum(cur);
-    if (!(c >= min_scale)) return __builtin_nan("");
-    const double inv = 1.0 / c;
-    scale[t] = c;
-    _mm256_storeu_pd(alpha_out + 4 * t, _mm256_mul_pd(cur, Set(inv)));
-    max_sum += max[t];
-    if (c < 1e-100) {
-      log_lik += __builtin_log(c);
-    } else {
-      product *= c;
-      if (product < 1e-200) {
-        log_lik += __builtin_log(product);
-        product = 1.0;
-      }
-    }
-    if (t + 1 == T) break;
-    cur = _mm256_mul_pd(Combine(rows, cur), _mm256_mul_pd(e_next, Set(inv)));
-  }
-  if (_mm256_movemask_pd(bad) != 0) return __builtin_nan("");
-  return log_lik + __builtin_log(product) + max_sum;
+  V e_0;
+  if (!emit(0, e_0)) return __builtin_nan("");
+  const double ll =
+      ScaledForward4(rows, _mm256_mul_pd(_mm256_loadu_pd(lanes), e_0), max, T, min_scale, alpha_out, scale, emit);
+  return _mm256_movemask_pd(bad) != 0 ? __builtin_nan("") : ll;
 }
 
 }  // namespace
 
 double EmitForward4(const double* lanes, int D, const double* x, Index ld, Index T, double min_scale, double* e,
                     Index lde, double* max, double* alpha_out, double* scale) {
-  switch (D) {
-    case 1: return EmitForward4D<1>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
-    case 2: return EmitForward4D<2>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
-    case 3: return EmitForward4D<3>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
-    case 4: return EmitForward4D<4>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
-    case 5: return EmitForward4D<5>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
-    case 6: return EmitForward4D<6>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
-    case 7: return EmitForward4D<7>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
-    case 8: return EmitForward4D<8>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
-    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
-  }
+  return WithFeatures(D, [&](auto d) { return EmitForward4D<decltype(d)::value>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale); });
 }
 
 bool Backward4(const double* transmat, const double* alpha, const double* e, Index ld, const double* scale, Index T,
@@ -403,7 +394,7 @@ bool Backward4(const double* transmat, const double* alpha, const double* e, Ind
       for (int j = 0; j < 4; ++j) m[j] = _mm256_fmadd_pd(a, Lane(u, j), m[j]);
     }
     beta = Combine(cols, u);
-    if (!(HorizontalMax(_mm256_max_pd(beta, _mm256_setzero_pd())) < max_beta)) return false;
+    if (!(_mm256_cvtsd_f64(LaneMax(_mm256_max_pd(beta, _mm256_setzero_pd()))) < max_beta)) return false;
     if (!store_gamma(t)) return false;
   }
   if (xi)
@@ -426,17 +417,7 @@ void ExpOfDifference(const double* a, const double* b, double* out, Index n) {
 
 double ScoreWindow4(const double* lanes, int D, const double* x, Index ld, Index T,
                     double min_scale) {
-  switch (D) {
-    case 1: return ScoreWindow4D<1>(lanes, x, ld, T, min_scale);
-    case 2: return ScoreWindow4D<2>(lanes, x, ld, T, min_scale);
-    case 3: return ScoreWindow4D<3>(lanes, x, ld, T, min_scale);
-    case 4: return ScoreWindow4D<4>(lanes, x, ld, T, min_scale);
-    case 5: return ScoreWindow4D<5>(lanes, x, ld, T, min_scale);
-    case 6: return ScoreWindow4D<6>(lanes, x, ld, T, min_scale);
-    case 7: return ScoreWindow4D<7>(lanes, x, ld, T, min_scale);
-    case 8: return ScoreWindow4D<8>(lanes, x, ld, T, min_scale);
-    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
-  }
+  return WithFeatures(D, [&](auto d) { return ScoreWindow4D<decltype(d)::value>(lanes, x, ld, T, min_scale); });
 }
 
 namespace {
@@ -445,8 +426,7 @@ template <int D>
 void ScaledEmission4D(const double* lanes, const double* x, double* log_b, double* b, double* shift) {
   V bad = _mm256_setzero_pd();
   const V lb = LogDensities<D>(lanes, x, 1, bad);
-  V mx = _mm256_max_pd(lb, _mm256_permute_pd(lb, 0x5));
-  mx = _mm256_max_pd(mx, _mm256_permute2f128_pd(mx, mx, 0x01));
+  const V mx = LaneMax(lb);
   // An overflowing |L⁻¹(x − μ)|² is a zero density (−inf), as in the generic
   // kernel; every state −inf leaves max −inf and b = exp(NaN) = 0.
   const V neg_inf = Set(-__builtin_inf());
@@ -459,17 +439,7 @@ void ScaledEmission4D(const double* lanes, const double* x, double* log_b, doubl
 }  // namespace
 
 void ScaledEmission4(const double* lanes, int D, const double* x, double* log_b, double* b, double* shift) {
-  switch (D) {
-    case 1: return ScaledEmission4D<1>(lanes, x, log_b, b, shift);
-    case 2: return ScaledEmission4D<2>(lanes, x, log_b, b, shift);
-    case 3: return ScaledEmission4D<3>(lanes, x, log_b, b, shift);
-    case 4: return ScaledEmission4D<4>(lanes, x, log_b, b, shift);
-    case 5: return ScaledEmission4D<5>(lanes, x, log_b, b, shift);
-    case 6: return ScaledEmission4D<6>(lanes, x, log_b, b, shift);
-    case 7: return ScaledEmission4D<7>(lanes, x, log_b, b, shift);
-    case 8: return ScaledEmission4D<8>(lanes, x, log_b, b, shift);
-    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
-  }
+  WithFeatures(D, [&](auto d) { ScaledEmission4D<decltype(d)::value>(lanes, x, log_b, b, shift); });
 }
 
 namespace {
