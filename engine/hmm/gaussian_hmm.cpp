@@ -834,6 +834,15 @@ void GaussianHmm::ScaledEmissions(const double* x, double* log_b, double* b, dou
   for (int k = 0; k < K; ++k) b[k] = shift == -kInf ? 0.0 : std::exp(log_b[k] - shift);
 }
 
+double GaussianHmm::FirstFeatureShiftBound(double x0) const {
+  double bound = -kInf;
+  for (int k = 0; k < n_components_; ++k) {
+    const double y = (x0 - means_(k, 0)) * inv_diag_(0, k);
+    bound = std::max(bound, log_norm_[k] - 0.5 * y * y);
+  }
+  return bound;
+}
+
 Posteriors GaussianHmm::ScoreSamples(const SequenceRef& X, Implementation implementation) const {
   const Index lengths[] = {X.rows()};
   return ScoreSamples(X, lengths, implementation);

@@ -205,6 +205,11 @@ class GaussianHmm {
   /// log_b and b hold max(4, n_components) (the AVX2 kernel writes 4 lanes).
   /// Throws std::invalid_argument for more than 64 features.
   void ScaledEmissions(const double* x, double* log_b, double* b, double& shift) const;
+  /// An upper bound on ScaledEmissions' shift from the sample's first
+  /// feature x0 alone: |L_k⁻¹(x − μ_k)|² ≥ ((x0 − μ_k0) / L_k(0, 0))². A few
+  /// operations per state; lets a caller drop a window that cannot reach a
+  /// floor before computing its emissions.
+  double FirstFeatureShiftBound(double x0) const;
 
   /// kLog computes exactly hmmlearn's log-space recursion (for checking).
   Posteriors ScoreSamples(const SequenceRef& X,

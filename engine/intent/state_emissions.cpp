@@ -30,9 +30,6 @@ StateEmissions::StateEmissions(const hmm::GaussianHmm& model, const Eigen::Vecto
       throw std::invalid_argument(fmt::format("covars[{}] is not positive definite", k));
     const double log_norm = -0.5 * n_features_ * log_2pi - llt.matrixLLT().diagonal().array().log().sum();
     max_log_norm_ = std::max(max_log_norm_, log_norm);
-    log_norm_[k] = log_norm;
-    first_mean_[k] = model.means()(k, 0);
-    first_inv_sd_[k] = 1.0 / llt.matrixLLT()(0, 0);
   }
 }
 

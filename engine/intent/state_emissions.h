@@ -8,7 +8,6 @@
 //   log b_k(x) = −½ (|L_k⁻¹ (x − μ_k)|² + D log 2π) − Σ_i log L_k(i, i)
 // state by state otherwise (Σ_k = L_k L_kᵀ, factored once by the model).
 
-#include <algorithm>
 #include <limits>
 
 #include <Eigen/Core>
@@ -43,18 +42,9 @@ class StateEmissions {
   /// Scaled emissions of one sample x (n_features values) into `out`.
   void Emit(const Sample& x, ScaledEmission& out) const;
 
-  /// An upper bound on Emit's shift (max_k log b_k(x)) from the sample's
-  /// first feature alone, x0: |L_k⁻¹(x − μ_k)|² ≥ ((x0 − μ_k0) / L_k(0, 0))².
-  /// Costs a few operations per state; lets a window that cannot reach a
-  /// floor be dropped before its emissions are computed.
-  double ShiftBound(double x0) const {
-    double bound = -std::numeric_limits<double>::infinity();
-    for (int k = 0; k < n_states_; ++k) {
-      const double y = (x0 - first_mean_[k]) * first_inv_sd_[k];
-      bound = std::max(bound, log_norm_[k] - 0.5 * y * y);
-    }
-    return bound;
-  }
+  /// An upper bound on Emit's shift from the sample's first feature alone
+  /// (GaussianHmm::FirstFeatureShiftBound).
+  double ShiftBound(double x0) const { return model_.FirstFeatureShiftBound(x0); }
 
  private:
   hmm::GaussianHmm model_;
@@ -64,9 +54,6 @@ class StateEmissions {
   Eigen::VectorXd window_start_;
   Eigen::MatrixXd transmat_;
   double max_log_norm_ = -std::numeric_limits<double>::infinity();
-  double first_mean_[kMaxStates] = {};
-  double first_inv_sd_[kMaxStates] = {};
-  double log_norm_[kMaxStates] = {};
 };
 
 }  // namespace intentscope::intent

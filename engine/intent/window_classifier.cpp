@@ -159,6 +159,9 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
   // A window whose log-likelihood cannot exceed the paper's threshold scores
   // at most (log-likelihood − threshold), so it may be abandoned below that.
   const double likelihood_floor = pick_background_ ? model_threshold_ + std::min(0.0, floor) : floor;
+  // The first frame of the window that ends at frame t (clipped at the trial start).
+  const auto WindowStart = [w](int t) { return t - std::min(w, t + 1) + 1; };
+  const auto hopeless = [&](double bound) { return bound + 1e-9 * (1.0 + std::abs(bound)) <= likelihood_floor; };
   std::vector<double> likelihood(frames.size());
   for (int c = 0; c < n_cands; ++c) {
     const StateEmissions& model = ModelFor(c);
@@ -171,29 +174,22 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
     // Every window of a wrong-phase candidate (GS alone rules it out) is
     // dropped by the first feature's bound, before any emission is computed:
     // it would be dropped below anyway, the scores are the same.
-    const auto hopeless = [&](double bound) { return bound + 1e-9 * (1.0 + std::abs(bound)) <= likelihood_floor; };
     bool any_window = false;
     for (std::size_t i = 0; i < frames.size() && !any_window; ++i) {
       const int t = frames[i];
-      const int s = t - std::min(w, t + 1) + 1;
+      const int s = WindowStart(t);
       any_window = !hopeless(shift_sums[t - first + 1] - shift_sums[s - first]);
     }
-    if (!any_window) {
-      for (std::size_t i = 0; i < frames.size(); ++i)
-        scores(static_cast<Eigen::Index>(i), c) =
-            background ? RatioScore(-std::numeric_limits<double>::infinity(), 0.0, model_threshold_)
-                       : -std::numeric_limits<double>::infinity();
-      continue;
-    }
-    for (int u = 0; u < span; ++u) {
+    if (!any_window) std::fill(likelihood.begin(), likelihood.end(), -std::numeric_limits<double>::infinity());
+    for (int u = 0; u < span && any_window; ++u) {
       model.Emit(samples[u], emissions[u]);
       const bool finite = std::isfinite(emissions[u].shift);
       shift_sums[u + 1] = shift_sums[u] + (finite ? emissions[u].shift : 0.0);
       impossible[u + 1] = impossible[u] + (finite ? 0 : 1);
     }
-    for (std::size_t i = 0; i < frames.size(); ++i) {
+    for (std::size_t i = 0; i < frames.size() && any_window; ++i) {
       const int t = frames[i];
-      const int s = t - std::min(w, t + 1) + 1;
+      const int s = WindowStart(t);
       const int lo = s - first, hi = t - first + 1;
       const double bound = shift_sums[hi] - shift_sums[lo];
       const bool drop = impossible[hi] - impossible[lo] > 0 || hopeless(bound);  // cannot reach the floor
@@ -207,7 +203,7 @@ Eigen::MatrixXd WindowClassifier::Score(const Eigen::Ref<const Eigen::MatrixXd>&
         double b = 0.0;
         if (score > model_threshold_) {
           const int t = frames[i];
-          const int s = t - std::min(w, t + 1) + 1;
+          const int s = WindowStart(t);
           if (!background_ready) {  // most candidates of the other phase never get here
             for (int u = 0; u < span; ++u) background->Emit(samples[u], background_emissions[u]);
             background_windows.Reset(*background);
