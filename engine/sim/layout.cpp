@@ -11,7 +11,7 @@ namespace intentscope::sim {
 
 SceneLayout AnalyzeScene(const scene::Scene& scene) {
   SceneLayout layout;
-  layout.hand_rest = {Eigen::Vector3d(-0.25, 0.05, 0.20), Eigen::Vector3d(0.25, 0.05, 0.20)};
+  layout.hand_rest = {Eigen::Vector3d(-0.25, -0.05, 0.15), Eigen::Vector3d(0.25, -0.05, 0.15)};
   for (Hand hand : kBothHands)
     if (auto index = scene.HandIndex(hand))
       layout.hand_rest[Index(hand)] = scene.object(*index).pose.position;

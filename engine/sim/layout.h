@@ -49,7 +49,7 @@ struct SceneLayout {
   std::vector<PickableInfo> pickables;
   std::vector<PlaceableInfo> placeables;
   /// Rest position of each hand (indexed by Index(Hand)): the scene's hand
-  /// objects, or (±0.25, 0.05, 0.20) m when the scene has none.
+  /// objects, or (±0.25, −0.05, 0.15) m when the scene has none.
   std::array<Eigen::Vector3d, 2> hand_rest;
   /// Centroid of the pickables' initial centres (where visual search lands
   /// first under the global effect, and where a reach heads before the

@@ -373,6 +373,30 @@ TEST_F(SimulatedStudyTest, IdleHandRestsWithSmallTrackedMotion) {
   });
 }
 
+// The paper's participants never looked at the idle hand in one-handed
+// blocks; an idle gripper resting in the line of sight would hide the target
+// itself (it once hid the near coasters b2/b5 from the eye, so a gaze-only
+// model read "place at the other hand" there).
+TEST_F(SimulatedStudyTest, IdleGripperNeverHidesTheTargetFromTheEye) {
+  const scene::Scene& scene = study_->scene;
+  int checked = 0;
+  ForEachTrial([&](const auto&, const auto& b, const Trial& t) {
+    if (b.type != BlockType::kLeft && b.type != BlockType::kRight) return;
+    const Hand idle = Other(study::PickingHand(b.type));
+    const Vector3d half = scene.object(*scene.HandIndex(idle)).shape.HalfExtents();
+    for (const study::Segment& s : study::DefaultLabels(t)) {
+      const Vector3d target = scene.object(*scene.IndexOf(s.target)).pose.position;
+      for (std::size_t i = 0; i < t.FrameCount(); i += 6) {
+        if (t.time[i] < s.start || t.time[i] >= s.end) continue;
+        ++checked;
+        ASSERT_FALSE(testing::SegmentHitsBox(t.gaze[i].origin, target, t.hand(idle, i).pose.ToIsometry(), half))
+            << t.info.id << " " << s.target << " at " << t.time[i] << " s";
+      }
+    }
+  });
+  EXPECT_GT(checked, 10000);
+}
+
 TEST(SimulateOptionsTest, RejectsBadOptionsWithTheFieldNamed) {
   SimulationOptions options;
   options.scene = LoadDefaultScene(intentscope::testing::ResourceDir() / "scenes/pick-place-12.json");

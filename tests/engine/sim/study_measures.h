@@ -143,4 +143,24 @@ inline double HiddenFraction(const scene::Scene& scene, std::size_t target,
   return hits ? static_cast<double>(hidden) / hits : 0.0;
 }
 
+/// Whether the segment from `from` to `to` passes through the box of half
+/// extents `half` at `pose` (own slab test in the box's frame).
+inline bool SegmentHitsBox(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                           const Eigen::Isometry3d& pose, const Eigen::Vector3d& half) {
+  const Eigen::Isometry3d box_from_world = pose.inverse();
+  const Eigen::Vector3d o = box_from_world * from, d = box_from_world * to - o;
+  double t_in = 0.0, t_out = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(d[k]) < 1e-15) {
+      if (std::abs(o[k]) > half[k]) return false;
+      continue;
+    }
+    double a = (-half[k] - o[k]) / d[k], b = (half[k] - o[k]) / d[k];
+    if (a > b) std::swap(a, b);
+    t_in = std::max(t_in, a);
+    t_out = std::min(t_out, b);
+  }
+  return t_in <= t_out;
+}
+
 }  // namespace intentscope::sim::testing
