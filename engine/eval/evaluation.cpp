@@ -72,8 +72,9 @@ class Evaluation {
   void CheckCancel() const {
     if (options_.cancel && options_.cancel->load()) throw Cancelled();
   }
-  void Progress(const std::string& stage) {
-    ++done_;
+  // `units` of the total done; 0 only names the stage now running.
+  void Progress(const std::string& stage, double units = 1.0) {
+    done_ += units;
     if (options_.progress) options_.progress(std::min(1.0, done_ / total_), stage);
   }
   const std::string& ParticipantOf(const SegmentFrames& s) const { return eval::ParticipantOf(data_, s); }
@@ -84,7 +85,7 @@ class Evaluation {
     return layouts_[Index(s.segment->hand)].Find(s.segment->target, s.segment->phase);
   }
 
-  IntentionModel Train(FeatureSet set, const Fold& fold);
+  std::vector<IntentionModel> TrainFolds(FeatureSet set, const std::vector<Fold>& folds);
   TestResult Test(const IntentionModel& model, const Fold& fold, int window_frames, int stride, bool earliness);
   TestResult TestBaseline(int window_frames);
   HandoverDetection DetectHandovers(const std::vector<IntentionModel>& models, const std::vector<Fold>& folds);
@@ -99,22 +100,33 @@ class Evaluation {
   double total_ = 1;
 };
 
-IntentionModel Evaluation::Train(FeatureSet set, const Fold& fold) {
+std::vector<IntentionModel> Evaluation::TrainFolds(FeatureSet set, const std::vector<Fold>& folds) {
   intent::TrainingOptions training = options_.training;
   training.feature_set = set;
   training.fit.threads = options_.threads;
   training.fit.cancel = options_.cancel;
-  intent::Provenance provenance;
-  if (fold.train_hand) provenance.hands = std::string(ToString(*fold.train_hand));
+  std::vector<SegmentSequences> sequences;
+  sequences.reserve(folds.size());
+  std::vector<intent::ModelTraining> models;
+  for (const Fold& fold : folds) {
+    CheckCancel();
+    try {
+      sequences.push_back(RearrangeSegments(data_, training, [&](const EvaluationData& data, const SegmentFrames& s) {
+        return fold.Trains(eval::ParticipantOf(data, s), s.segment->hand);
+      }));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("fold {}: {}", fold.name, e.what()));
+    }
+    intent::Provenance provenance;
+    provenance.study = data_.study->name;
+    provenance.participants = sequences.back().participants;
+    if (fold.train_hand) provenance.hands = std::string(ToString(*fold.train_hand));
+    models.push_back({&sequences.back().pick, &sequences.back().place, training, std::move(provenance)});
+  }
   try {
-    return TrainOnSegments(
-        data_, training,
-        [&](const EvaluationData& data, const SegmentFrames& s) {
-          return fold.Trains(eval::ParticipantOf(data, s), s.segment->hand);
-        },
-        std::move(provenance));
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(fmt::format("fold {}: {}", fold.name, e.what()));
+    // All folds' fits in one pool: a fold's fits end unevenly, and the next
+    // fold's fill the gap (one fold at a time left a core idle ≈ 0.3 s per fold).
+    return intent::TrainIntentionModels(models, options_.threads);
   } catch (const hmm::FitCancelled&) {
     throw Cancelled();
   }
@@ -312,15 +324,20 @@ Report Evaluation::Run() {
       const bool main_run = users && set == FeatureSet::kAll;
       TestResult pooled(classes_);
       std::vector<ConfusionMatrix> per_fold;
-      for (const Fold& fold : *folds) {
+      // A fold is one unit of progress: about 3/4 training, 1/4 testing.
+      const std::string name = fmt::format("{} / {}", ToString(set), users ? "users" : "hands");
+      Progress(fmt::format("{}: training {} folds", name, folds->size()), 0.0);
+      std::vector<IntentionModel> models = TrainFolds(set, *folds);
+      Progress(fmt::format("{}: testing", name), 0.75 * static_cast<double>(folds->size()));
+      for (std::size_t f = 0; f < folds->size(); ++f) {
         CheckCancel();
-        IntentionModel model = Train(set, fold);
-        TestResult r = Test(model, fold, base_window, 1, main_run);
+        const Fold& fold = (*folds)[f];
+        TestResult r = Test(models[f], fold, base_window, 1, main_run);
         per_fold.push_back(r.confusion);
         pooled.Merge(r);
-        if (main_run) all_user_models.push_back(std::move(model));
-        Progress(fmt::format("{} / {}: {}", ToString(set), users ? "users" : "hands", fold.name));
+        Progress(fmt::format("{}: {}", name, fold.name), 0.25);
       }
+      if (main_run) all_user_models = std::move(models);
       AblationRow row;
       row.features = set;
       row.validation = users ? "users" : "hands";

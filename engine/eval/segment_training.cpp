@@ -13,8 +13,8 @@ const std::string& ParticipantOf(const EvaluationData& data, const SegmentFrames
   return data.trials[static_cast<std::size_t>(segment.trial)].trial->info.participant;
 }
 
-intent::IntentionModel TrainOnSegments(const EvaluationData& data, const intent::TrainingOptions& options,
-                                       const SegmentFilter& keep, intent::Provenance provenance) {
+SegmentSequences RearrangeSegments(const EvaluationData& data, const intent::TrainingOptions& options,
+                                   const SegmentFilter& keep) {
   std::array<intent::CandidateLayout, 2> layouts;
   for (Hand h : kBothHands)
     layouts[Index(h)] = intent::CandidateLayout::Create(data.study->scene, h, data.columns,
@@ -41,27 +41,35 @@ intent::IntentionModel TrainOnSegments(const EvaluationData& data, const intent:
     if (background && (layout.pick_count() < 2 || n - layout.pick_count() < 2))
       throw std::invalid_argument("a likelihood ratio needs at least two pick and two place candidates");
   }
-  intent::PhaseSequences sequences[2];
+  SegmentSequences out;
+  intent::PhaseSequences* sequences[2] = {&out.pick, &out.place};
   for (int p = 0; p < 2; ++p) {
     const std::size_t n = chosen[p].size();
-    sequences[p].target.resize(n);
-    if (background) sequences[p].background.resize(n);
+    sequences[p]->target.resize(n);
+    if (background) sequences[p]->background.resize(n);
     ParallelFor(n, options.fit.threads, [&](std::size_t i, unsigned) {
       const SegmentFrames& s = *chosen[p][i].segment;
       const intent::CandidateLayout& layout = layouts[Index(s.segment->hand)];
       const auto& features = data.trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)];
       const int truth = chosen[p][i].candidate;
-      sequences[p].target[i] = intent::RearrangedSequence(layout, features, s.first, s.end, truth, options.feature_set);
+      sequences[p]->target[i] = intent::RearrangedSequence(layout, features, s.first, s.end, truth, options.feature_set);
       if (!background) return;
       const int first = p == 0 ? 0 : layout.pick_count();
       const int end = p == 0 ? layout.pick_count() : static_cast<int>(layout.candidates().size());
       const int other = intent::BackgroundCandidate(truth, first, end, i);
-      sequences[p].background[i] = intent::RearrangedSequence(layout, features, s.first, s.end, other, options.feature_set);
+      sequences[p]->background[i] = intent::RearrangedSequence(layout, features, s.first, s.end, other, options.feature_set);
     });
   }
+  out.participants.assign(participants.begin(), participants.end());
+  return out;
+}
+
+intent::IntentionModel TrainOnSegments(const EvaluationData& data, const intent::TrainingOptions& options,
+                                       const SegmentFilter& keep, intent::Provenance provenance) {
+  SegmentSequences sequences = RearrangeSegments(data, options, keep);
   if (provenance.study.empty()) provenance.study = data.study->name;
-  provenance.participants.assign(participants.begin(), participants.end());
-  return intent::TrainIntentionModel(sequences[0], sequences[1], options, std::move(provenance));
+  provenance.participants = std::move(sequences.participants);
+  return intent::TrainIntentionModel(sequences.pick, sequences.place, options, std::move(provenance));
 }
 
 }  // namespace intentscope::eval

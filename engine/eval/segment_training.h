@@ -25,6 +25,15 @@ using SegmentFilter = std::function<bool(const EvaluationData& data, const Segme
 intent::IntentionModel TrainOnSegments(const EvaluationData& data, const intent::TrainingOptions& options,
                                        const SegmentFilter& keep = {}, intent::Provenance provenance = {});
 
+/// TrainOnSegments' first half: the rearranged sequences, and the
+/// participants they come from (sorted). Throws as TrainOnSegments does.
+struct SegmentSequences {
+  intent::PhaseSequences pick, place;
+  std::vector<std::string> participants;
+};
+SegmentSequences RearrangeSegments(const EvaluationData& data, const intent::TrainingOptions& options,
+                                   const SegmentFilter& keep = {});
+
 /// The participant of a segment's trial.
 const std::string& ParticipantOf(const EvaluationData& data, const SegmentFrames& segment);
 

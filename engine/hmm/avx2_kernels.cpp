@@ -356,10 +356,19 @@ double EmitForward4D(const double* lanes, const double* x, Index ld, Index T, do
     max[t] = _mm256_cvtsd_f64(mx);
     return max[t] > -__builtin_inf();
   };
-  V e_0;
-  if (!emit(0, e_0)) return __builtin_nan("");
-  const double ll =
-      ScaledForward4(rows, _mm256_mul_pd(_mm256_loadu_pd(lanes), e_0), max, T, min_scale, alpha_out, scale, emit);
+  // Three samples ahead of the recursion: one sample's emissions (a chain
+  // of ≈ 65 cycles through the substitution and the exp) no longer sit on
+  // the step that consumes them, so the recursion's own chain (≈ 30 cycles)
+  // sets the pace instead of their latency. ring[s & 3] holds sample s.
+  constexpr Index kAhead = 3;
+  V ring[4];
+  for (Index s = 0; s <= kAhead && s < T; ++s)
+    if (!emit(s, ring[s])) return __builtin_nan("");
+  const double ll = ScaledForward4(rows, _mm256_mul_pd(_mm256_loadu_pd(lanes), ring[0]), max, T, min_scale,
+                                   alpha_out, scale, [&](Index t, V& out) {
+                                     out = ring[t & 3];
+                                     return t + kAhead >= T || emit(t + kAhead, ring[(t + kAhead) & 3]);
+                                   });
   return _mm256_movemask_pd(bad) != 0 ? __builtin_nan("") : ll;
 }
 

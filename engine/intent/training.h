@@ -63,6 +63,23 @@ struct PhaseSequences {
 IntentionModel TrainIntentionModel(const PhaseSequences& pick, const PhaseSequences& place,
                                    const TrainingOptions& options, Provenance provenance);
 
+/// What TrainIntentionModel takes, for training several models at once
+/// (the sequences stay the caller's).
+struct ModelTraining {
+  const PhaseSequences* pick = nullptr;
+  const PhaseSequences* place = nullptr;
+  TrainingOptions options;
+  Provenance provenance;
+};
+
+/// Several models at once (cross-validation folds): every HMM fit of every
+/// model is one job, handed out largest first over `threads` workers (0 =
+/// all cores), so a worker whose fit ends early takes another model's
+/// instead of waiting for the slowest fit of its own. Each model equals
+/// TrainIntentionModel's on the same input (fits do not depend on the
+/// schedule). Throws as TrainIntentionModel does.
+std::vector<IntentionModel> TrainIntentionModels(std::span<const ModelTraining> models, unsigned threads);
+
 /// The non-target candidate a segment's background sequence is rearranged
 /// for: the `ordinal`-th segment of its phase with target `truth` among the
 /// phase's candidates [first, end) gets the (ordinal mod (n − 1))-th other

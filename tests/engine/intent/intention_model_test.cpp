@@ -58,8 +58,12 @@ class IntentionModelTest : public ::testing::Test {
     provenance.study = "synthetic";
     provenance.participants = {"S1"};
     model_ = new IntentionModel(TrainIntentionModel(pick, place, options, provenance));
+    pick_ = new PhaseSequences(std::move(pick));
+    place_ = new PhaseSequences(std::move(place));
   }
   static void TearDownTestSuite() {
+    delete place_;
+    delete pick_;
     delete model_;
     delete columns_;
     delete scene_;
@@ -68,11 +72,59 @@ class IntentionModelTest : public ::testing::Test {
   static scene::Scene* scene_;
   static std::vector<std::string>* columns_;
   static IntentionModel* model_;
+  static PhaseSequences* pick_;
+  static PhaseSequences* place_;
 };
 
 scene::Scene* IntentionModelTest::scene_ = nullptr;
 std::vector<std::string>* IntentionModelTest::columns_ = nullptr;
 IntentionModel* IntentionModelTest::model_ = nullptr;
+PhaseSequences* IntentionModelTest::pick_ = nullptr;
+PhaseSequences* IntentionModelTest::place_ = nullptr;
+
+void ExpectSameHmm(const hmm::GaussianHmm& a, const hmm::GaussianHmm& b) {
+  EXPECT_EQ(a.startprob(), b.startprob());
+  EXPECT_EQ(a.transmat(), b.transmat());
+  EXPECT_EQ(a.means(), b.means());
+  ASSERT_EQ(a.covars().size(), b.covars().size());
+  for (std::size_t k = 0; k < a.covars().size(); ++k) EXPECT_EQ(a.covars()[k], b.covars()[k]);
+}
+
+// The folds' pooled training: every fit of every model in one pool gives
+// each model exactly what training it alone gives.
+TEST_F(IntentionModelTest, TrainingSeveralModelsAtOnceGivesEachTheModelTrainedAlone) {
+  PhaseSequences half_pick, half_place;
+  for (std::size_t i = 0; i < pick_->target.size(); i += 2) {
+    half_pick.target.push_back(pick_->target[i]);
+    half_pick.background.push_back(pick_->background[i]);
+    half_place.target.push_back(place_->target[i]);
+    half_place.background.push_back(place_->background[i]);
+  }
+  TrainingOptions options;
+  options.fit.n_iter = 5;
+  TrainingOptions plain = options;
+  plain.scoring = Scoring::kLikelihood;
+  const std::vector<ModelTraining> trainings = {{pick_, place_, options, {}},
+                                                {&half_pick, &half_place, plain, {}},
+                                                {&half_pick, &half_place, options, {}}};
+  const std::vector<IntentionModel> pooled = TrainIntentionModels(trainings, 2);
+  ASSERT_EQ(pooled.size(), trainings.size());
+  for (std::size_t m = 0; m < trainings.size(); ++m) {
+    const ModelTraining& t = trainings[m];
+    const IntentionModel alone = TrainIntentionModel(*t.pick, *t.place, t.options, {});
+    SCOPED_TRACE(m);
+    ExpectSameHmm(pooled[m].pick, alone.pick);
+    ExpectSameHmm(pooled[m].place, alone.place);
+    EXPECT_EQ(pooled[m].pick_window_start, alone.pick_window_start);
+    ASSERT_EQ(pooled[m].background.has_value(), alone.background.has_value());
+    if (alone.background) {
+      ExpectSameHmm(pooled[m].background->pick, alone.background->pick);
+      ExpectSameHmm(pooled[m].background->place, alone.background->place);
+    }
+    EXPECT_EQ(pooled[m].provenance.place.iterations, alone.provenance.place.iterations);
+  }
+  EXPECT_FALSE(pooled[1].background.has_value());
+}
 
 TEST_F(IntentionModelTest, PredictsTheTrueTargetLateInEachPhaseAndNeverConfusesPickWithPlace) {
   const WindowClassifier classifier(*model_, CandidateLayout::Create(*scene_, Hand::kRight, *columns_, true), 120.0);
