@@ -245,6 +245,12 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
 
   std::array<Eigen::Vector3d, kTpaPoints> points;
   std::array<Eigen::Vector3d, kTpaPoints> tangents;
+  // The isotropic D_B's variance terms depend on the horizon alone, and every
+  // target farther than horizon_max · horizon_min_speed from a still hand has
+  // the clamped horizon: those terms (a log each) are computed once per
+  // distinct horizon, in the same operations, so the values are unchanged.
+  double terms_horizon = std::numeric_limits<double>::quiet_NaN();
+  std::array<double, kTpaPoints> eight_s_mean{}, log_term{};
   std::size_t a = 0;
   for (std::size_t t = 0; t < target_ids_.size(); ++t) {
     double best = std::numeric_limits<double>::infinity();
@@ -256,18 +262,25 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
       const double length = SampleByArcLength<kTpaPoints>(segment, tables_[a], points, tangents);
       const double horizon = std::clamp(length / horizon_speed, params_.horizon_min, params_.horizon_max);
 
+      if (isotropic && !(horizon == terms_horizon)) {
+        // Σ_h = s_h I, Σ_p = s_p I: D_B = |Δ|²/(8 s̄) + 3/2 ln(s̄ / √(s_h s_p)), s̄ = (s_h + s_p)/2.
+        for (int j = 0; j < kTpaPoints; ++j) {
+          const double tau = horizon * (j + 1) / kTpaPoints;
+          const double s_h = pp + tau * (2.0 * pv + tau * vv) + q_third * tau * tau * tau;
+          const double s_p = spline_var[j];
+          const double s_mean = 0.5 * (s_h + s_p);
+          eight_s_mean[j] = 8.0 * s_mean;
+          log_term[j] = 0.75 * std::log(s_mean * s_mean / (s_h * s_p));
+        }
+        terms_horizon = horizon;
+      }
       double z = 0.0;
       for (int j = 0; j < kTpaPoints; ++j) {
         const double tau = horizon * (j + 1) / kTpaPoints;
         const Eigen::Vector3d hand_mean = p + tau * v;
         double db = 0.0;
         if (isotropic) {
-          // Σ_h = s_h I, Σ_p = s_p I: D_B = |Δ|²/(8 s̄) + 3/2 ln(s̄ / √(s_h s_p)), s̄ = (s_h + s_p)/2.
-          const double s_h = pp + tau * (2.0 * pv + tau * vv) + q_third * tau * tau * tau;
-          const double s_p = spline_var[j];
-          const double s_mean = 0.5 * (s_h + s_p);
-          db = (hand_mean - points[j]).squaredNorm() / (8.0 * s_mean) +
-               0.75 * std::log(s_mean * s_mean / (s_h * s_p));
+          db = (hand_mean - points[j]).squaredNorm() / eight_s_mean[j] + log_term[j];
         } else {
           const Eigen::Matrix3d hand_cov = filter_.PredictedPositionCovariance(tau);
           const double hand_log_det = LogDetFromCholesky<3>(Eigen::LLT<Eigen::Matrix3d>(hand_cov));
