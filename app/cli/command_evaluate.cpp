@@ -28,6 +28,7 @@ struct EvaluateArgs {
   std::uint64_t seed = 2022;
   unsigned threads = 0;
   std::string scoring = "likelihood-ratio";
+  std::string aoi_shapes = "boxes";
   bool png = true;
 };
 
@@ -52,6 +53,7 @@ void Evaluate(const EvaluateArgs& a) {
   eval::UserFolds(participants, options.user_folds, a.seed);
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
+  fopts.features.aoi.shapes = *gaze::ParseAoiShapes(a.aoi_shapes);
   // Features take about a fifth of the run; report them as the first fifth.
   auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, [](std::size_t done, std::size_t total) {
     ProgressLine(0.2 * static_cast<double>(done) / static_cast<double>(total), "features");
@@ -90,6 +92,7 @@ void AddEvaluateCommand(CLI::App& app) {
                   "How windows are scored: likelihood-ratio (against the not-the-target models) or likelihood "
                   "(the paper's rule; docs/INTENT.md)")
       ->check(CLI::IsMember({"likelihood-ratio", "likelihood"}));
+  cmd->add_option("--aoi-shapes", args->aoi_shapes, kAoiShapesHelp)->check(CLI::IsMember({"boxes", "exact"}));
   cmd->add_flag("!--no-png", args->png, "Write SVG figures only");
   cmd->callback([args] { Evaluate(*args); });
 }

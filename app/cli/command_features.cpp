@@ -22,6 +22,7 @@ struct FeaturesArgs {
   std::string study;
   std::string out;
   std::string hand = "acting";
+  std::string aoi_shapes = "boxes";
   unsigned threads = 0;
 };
 
@@ -37,12 +38,14 @@ void AddFeaturesCommand(CLI::App& app) {
                   "Hand whose features to write: left, right, or acting (the picking hand "
                   "until its pick ends, then the placing hand)")
       ->check(CLI::IsMember({"left", "right", "acting"}));
+  cmd->add_option("--aoi-shapes", args->aoi_shapes, kAoiShapesHelp)->check(CLI::IsMember({"boxes", "exact"}));
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
   cmd->callback([args] {
     const auto start = std::chrono::steady_clock::now();
     const study::LoadedStudy loaded = study::LoadStudy(args->study, {args->threads});
     features::StudyFeaturesOptions options;
     options.threads = args->threads;
+    options.features.aoi.shapes = *gaze::ParseAoiShapes(args->aoi_shapes);
     const features::StudyFeatures result = features::ComputeStudyFeatures(
         loaded.study, *features::ParseHandChoice(args->hand), &loaded.labels, options);
     features::WriteFeatureCsv(result.tables, args->out);

@@ -19,4 +19,9 @@ void AddTrainCommand(CLI::App& app);
 void AddPredictCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 
+/// --aoi-shapes of the commands that compute features (features, evaluate).
+inline constexpr const char* kAoiShapesHelp =
+    "AOI geometry: boxes (oriented bounding boxes, the paper's) or exact (cylinders and discs as 128-sided "
+    "prisms; about 35x the AOI time; docs/AOI.md)";
+
 }  // namespace intentscope::cli

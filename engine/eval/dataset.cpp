@@ -32,6 +32,7 @@ std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, stu
                                                   const std::atomic<bool>* cancel, FeatureHands hands) {
   EvaluationData data;
   data.study = &study;
+  data.aoi_shapes = options.features.aoi.shapes;
   data.labels = std::move(labels);
   const std::vector<const study::Trial*> trials = features::TrialsInOrder(study);
   data.trials.resize(trials.size());

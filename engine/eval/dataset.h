@@ -56,6 +56,7 @@ struct EvaluationData {
   std::vector<TrialFeatures> trials;  ///< one per trial, study order
   study::Labels labels;
   std::vector<SegmentFrames> segments;  ///< one per label that has ≥ 1 frame
+  gaze::AoiShapes aoi_shapes = gaze::AoiShapes::kBoundingBoxes;  ///< the features' AOI geometry
 
   /// Fills `segments` from `labels` (frames with start ≤ time < end).
   /// `segments` points into `labels`: move an EvaluationData, never copy it.

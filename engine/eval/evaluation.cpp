@@ -314,6 +314,7 @@ Report Evaluation::Run() {
   report.window_s = options_.training.window_s;
   report.threshold = options_.training.threshold;
   report.scoring = options_.training.scoring;
+  report.aoi_shapes = data_.aoi_shapes;
   for (const auto& c : layouts_[Index(Hand::kRight)].candidates())
     report.class_labels.push_back(c.phase == Phase::kPlace && c.id.rfind("hand_", 0) == 0 ? "other hand" : c.id);
 

@@ -86,6 +86,7 @@ struct Report {
   double window_s = 0.45;
   double threshold = 0;
   intent::Scoring scoring = intent::Scoring::kLikelihoodRatio;
+  gaze::AoiShapes aoi_shapes = gaze::AoiShapes::kBoundingBoxes;  ///< of the features evaluated
   std::vector<std::string> class_labels;
   std::vector<AblationRow> ablation;
   std::vector<ClassScores> per_class;  ///< users CV, all features

@@ -100,6 +100,7 @@ json ReportToJson(const Report& r) {
           {"window_s", r.window_s},
           {"threshold", r.threshold},
           {"scoring", std::string(intent::ToString(r.scoring))},
+          {"aoi_shapes", std::string(gaze::ToString(r.aoi_shapes))},
           {"seconds", r.seconds},
           {"classes", r.class_labels},
           {"ablation", ablation},
@@ -148,10 +149,10 @@ std::vector<Finding> CheckFindings(const Report& r) {
 std::string ReportToMarkdown(const Report& r) {
   std::string md = fmt::format(
       "# Intention estimation report: {}\n\n"
-      "{} participants, {} trials, {} labeled segments; window {:.2f} s, threshold {}, {} scoring; fold seed {}; "
-      "engine {}; computed in {:.1f} s.\n\n",
-      r.study, r.participants, r.trials, r.segments, r.window_s, r.threshold, intent::ToString(r.scoring), r.seed,
-      EngineVersion(), r.seconds);
+      "{} participants, {} trials, {} labeled segments; window {:.2f} s, threshold {}, {} scoring; AOI shapes: {}; "
+      "fold seed {}; engine {}; computed in {:.1f} s.\n\n",
+      r.study, r.participants, r.trials, r.segments, r.window_s, r.threshold, intent::ToString(r.scoring),
+      gaze::ToString(r.aoi_shapes), r.seed, EngineVersion(), r.seconds);
   md += "## Ablation (paper Table I beside this study)\n\n"
         "F1 is macro-averaged over predicted samples only; predictability is the mean over classes of the "
         "share of samples with a prediction (SPEC §9). Paper figures are from its real VR data, for "

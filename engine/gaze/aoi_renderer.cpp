@@ -9,6 +9,15 @@
 
 namespace intentscope::gaze {
 
+std::string_view ToString(AoiShapes shapes) { return shapes == AoiShapes::kExact ? "exact" : "boxes"; }
+
+std::optional<AoiShapes> ParseAoiShapes(std::string_view text) {
+  if (text == "boxes") return AoiShapes::kBoundingBoxes;
+  if (text == "exact") return AoiShapes::kExact;
+  return std::nullopt;
+}
+
+
 namespace {
 
 // Exact-shape cylinders are prisms of this many sides, their corners at a

@@ -69,6 +69,10 @@ enum class AoiShapes {
   kExact,          ///< cylinders/discs as 128-sided prisms, boxes as boxes
 };
 
+/// "boxes" / "exact" (the CLI's --aoi-shapes, report.json's aoi_shapes).
+std::string_view ToString(AoiShapes shapes);
+std::optional<AoiShapes> ParseAoiShapes(std::string_view text);
+
 struct AoiOptions {
   double sigma = std::numbers::pi / 180.0;  ///< gaze Gaussian σ, rad (1°)
   int quadrature_steps = 12;  ///< Gauss–Legendre steps per cap diameter (docs/AOI.md, accuracy)

@@ -79,6 +79,40 @@ TEST_F(CliFeaturesTest, WritesOneRowPerFrameWithNamedColumns) {
   EXPECT_TRUE(saw_left && saw_right);  // handover blocks switch hands
 }
 
+// Exact cylinders and discs move gaze mass that a box's corners took: AOI
+// values change, and nothing else does.
+TEST_F(CliFeaturesTest, ExactAoiShapesChangeTheAoiColumnsOnly) {
+  std::vector<std::vector<std::string>> tables[2];
+  for (int exact = 0; exact < 2; ++exact) {
+    const auto out = dir_ / (exact ? "exact.csv" : "boxes.csv");
+    const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " + out.string() +
+                              " --aoi-shapes " + (exact ? "exact" : "boxes"));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(out);
+    for (std::string line; std::getline(in, line);) tables[exact].push_back(Split(line));
+  }
+  ASSERT_EQ(tables[0].size(), tables[1].size());
+  int aoi_differs = 0;
+  for (std::size_t r = 0; r < tables[0].size(); ++r) {
+    ASSERT_EQ(tables[0][r].size(), tables[1][r].size());
+    for (std::size_t c = 0; c < tables[0][r].size(); ++c) {
+      if (c >= 4 && c < 18) {
+        aoi_differs += tables[0][r][c] != tables[1][r][c];
+      } else {
+        ASSERT_EQ(tables[0][r][c], tables[1][r][c]) << "row " << r << " column " << tables[0][0][c];
+      }
+    }
+  }
+  EXPECT_GT(aoi_differs, 100);
+}
+
+TEST_F(CliFeaturesTest, RejectsUnknownAoiShapes) {
+  const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " +
+                            (dir_ / "z.csv").string() + " --aoi-shapes round");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("round"));
+}
+
 TEST_F(CliFeaturesTest, RejectsAnUnknownHand) {
   const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " +
                             (dir_ / "x.csv").string() + " --hand both");

@@ -85,6 +85,7 @@ TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
     }
     EXPECT_GE(row["pick_place_confusions"].get<int>(), 0);
   }
+  EXPECT_EQ(report["aoi_shapes"], "boxes");
   EXPECT_TRUE(report["baseline"].contains("f1"));
   EXPECT_TRUE(report["baseline"].contains("predictability"));
   EXPECT_EQ(report["window_sweep"].size(), 8u);
