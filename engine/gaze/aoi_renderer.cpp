@@ -17,7 +17,6 @@ std::optional<AoiShapes> ParseAoiShapes(std::string_view text) {
   return std::nullopt;
 }
 
-
 namespace {
 
 // Exact-shape cylinders are prisms of this many sides, their corners at a

@@ -1,8 +1,5 @@
 #include "engine/intent/state_emissions.h"
 
-#include <algorithm>
-#include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
@@ -23,13 +20,10 @@ StateEmissions::StateEmissions(const hmm::GaussianHmm& model, const Eigen::Vecto
   if (n_states_ > kMaxStates || n_features_ > kFullDims)
     throw std::invalid_argument(fmt::format("intention models support at most {} states and {} features, got {} and {}",
                                             kMaxStates, kFullDims, n_states_, n_features_));
-  const double log_2pi = std::log(2.0 * std::numbers::pi);
   for (int k = 0; k < n_states_; ++k) {
     const Eigen::LLT<Eigen::MatrixXd> llt(model.covars()[k]);
     if (llt.info() != Eigen::Success)
       throw std::invalid_argument(fmt::format("covars[{}] is not positive definite", k));
-    const double log_norm = -0.5 * n_features_ * log_2pi - llt.matrixLLT().diagonal().array().log().sum();
-    max_log_norm_ = std::max(max_log_norm_, log_norm);
   }
 }
 

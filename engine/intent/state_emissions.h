@@ -8,7 +8,6 @@
 //   log b_k(x) = −½ (|L_k⁻¹ (x − μ_k)|² + D log 2π) − Σ_i log L_k(i, i)
 // state by state otherwise (Σ_k = L_k L_kᵀ, factored once by the model).
 
-#include <limits>
 
 #include <Eigen/Core>
 
@@ -35,9 +34,6 @@ class StateEmissions {
   /// at the trial's first frame, else the window start distribution.
   const Eigen::VectorXd& StartFor(int first_frame) const { return first_frame == 0 ? startprob_ : window_start_; }
   const Eigen::MatrixXd& transmat() const { return transmat_; }
-  /// max_k of the states' peak log-density: no frame adds more to a window's
-  /// log-likelihood (the bound that lets a hopeless window be abandoned).
-  double max_log_density() const { return max_log_norm_; }
 
   /// Scaled emissions of one sample x (n_features values) into `out`.
   void Emit(const Sample& x, ScaledEmission& out) const;
@@ -53,7 +49,6 @@ class StateEmissions {
   Eigen::VectorXd startprob_;
   Eigen::VectorXd window_start_;
   Eigen::MatrixXd transmat_;
-  double max_log_norm_ = -std::numeric_limits<double>::infinity();
 };
 
 }  // namespace intentscope::intent

@@ -84,14 +84,6 @@ double ForwardWindowLogSpace(const Eigen::Ref<const Eigen::VectorXd>& pi,
   return log_sum_exp(alpha);
 }
 
-/// Early abandonment: a window whose log-likelihood provably stays at or
-/// below `floor` returns −inf. Valid when `max_step` bounds every frame's
-/// contribution (StateEmissions::max_log_density()); the default never abandons.
-struct AbandonBelow {
-  double floor = -std::numeric_limits<double>::infinity();
-  double max_step = std::numeric_limits<double>::infinity();
-};
-
 namespace detail {
 
 // The scaled recursion for K states; K > 0 fixes the count at compile time
@@ -99,8 +91,7 @@ namespace detail {
 // it from pi. Same operations in the same order either way.
 template <int K, typename EmissionAt>
 double ForwardWindowScaled(const Eigen::Ref<const Eigen::VectorXd>& pi,
-                           const Eigen::Ref<const Eigen::MatrixXd>& transmat, int n, EmissionAt&& emission,
-                           const AbandonBelow& abandon) {
+                           const Eigen::Ref<const Eigen::MatrixXd>& transmat, int n, EmissionAt&& emission) {
   constexpr double kNegInf = -std::numeric_limits<double>::infinity();
   const int k_states = K > 0 ? K : static_cast<int>(pi.size());
   double a[kMaxStates][kMaxStates];
@@ -131,8 +122,6 @@ double ForwardWindowScaled(const Eigen::Ref<const Eigen::VectorXd>& pi,
     if (!(c > 0)) return ForwardWindowLogSpace(pi, transmat, n, emission);
     for (int k = 0; k < k_states; ++k) alpha[k] = next[k];
     log_likelihood += e.shift;
-    // Σ shift bounds the log-likelihood so far (Π c ≤ 1), max_step each frame to come.
-    if (log_likelihood + (n - 1 - u) * abandon.max_step <= abandon.floor) return kNegInf;
     if (scale_product < 1e-150 || c < 1e-150) {  // the product of two such could underflow
       log_likelihood += std::log(scale_product);
       scale_product = 1.0;
@@ -150,9 +139,9 @@ double ForwardWindowScaled(const Eigen::Ref<const Eigen::VectorXd>& pi,
 /// `const ScaledEmission&`. No allocation.
 template <typename EmissionAt>
 double ForwardWindow(const Eigen::Ref<const Eigen::VectorXd>& pi, const Eigen::Ref<const Eigen::MatrixXd>& transmat,
-                     int n, EmissionAt&& emission, const AbandonBelow& abandon = {}) {
-  if (pi.size() == 4) return detail::ForwardWindowScaled<4>(pi, transmat, n, emission, abandon);
-  return detail::ForwardWindowScaled<0>(pi, transmat, n, emission, abandon);
+                     int n, EmissionAt&& emission) {
+  if (pi.size() == 4) return detail::ForwardWindowScaled<4>(pi, transmat, n, emission);
+  return detail::ForwardWindowScaled<0>(pi, transmat, n, emission);
 }
 
 }  // namespace intentscope::intent
