@@ -1,8 +1,8 @@
 #include "engine/hmm/kernel_dispatch.h"
 
 #include <atomic>
-#include <cstdlib>
-#include <string_view>
+
+#include "engine/common/kernel_env.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -17,8 +17,7 @@ bool CpuHasAvx2Fma() {
 }
 
 Kernel Detect() {
-  const char* env = std::getenv("INTENTSCOPE_HMM_KERNEL");
-  if (env != nullptr && std::string_view(env) == "generic") return Kernel::kGeneric;
+  if (GenericKernelsRequested()) return Kernel::kGeneric;
   return CpuHasAvx2Fma() ? Kernel::kAvx2Fma : Kernel::kGeneric;
 }
 

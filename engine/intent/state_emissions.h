@@ -8,7 +8,6 @@
 //   log b_k(x) = −½ (|L_k⁻¹ (x − μ_k)|² + D log 2π) − Σ_i log L_k(i, i)
 // state by state otherwise (Σ_k = L_k L_kᵀ, factored once by the model).
 
-
 #include <Eigen/Core>
 
 #include "engine/hmm/gaussian_hmm.h"

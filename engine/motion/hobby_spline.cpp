@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstdlib>
 #include <string>
-#include <string_view>
 
 #include <fmt/format.h>
 
 #include "engine/common/input_error.h"
+#include "engine/common/kernel_env.h"
 #include "engine/motion/arc_length_avx2.h"
 #include "engine/motion/arc_length_kernels.h"
 
@@ -235,8 +234,7 @@ namespace avx2 {
 bool Available() {
 #if defined(INTENTSCOPE_MOTION_AVX2)
   static const bool available = [] {
-    const char* env = std::getenv("INTENTSCOPE_HMM_KERNEL");
-    if (env != nullptr && std::string_view(env) == "generic") return false;
+    if (GenericKernelsRequested()) return false;
     __builtin_cpu_init();
     return __builtin_cpu_supports("avx2") != 0;
   }();
