@@ -2,8 +2,11 @@
 // time of an *empty* GL view — a clear, nothing drawn — 728×932 pixels in a
 // 1600×1000 window, as a QOpenGLWidget (Qt composes the whole window with it
 // on every frame) and as a QOpenGLWindow in a window container (it presents
-// only its own pixels). Frames are requested back to back; the interval
-// between frameSwapped signals is the frame time.
+// only its own pixels). Two ways to keep a QOpenGLWidget are measured too: a
+// QOpenGLWidget made native itself, and one inside a native child widget
+// (which limits Qt's composition to that child's pixels). Frames are
+// requested back to back; the interval between frameSwapped signals is the
+// frame time.
 
 #include <QHBoxLayout>
 #include <QLabel>
@@ -64,6 +67,24 @@ void BM_EmptyQOpenGLWidget(benchmark::State& state) {
   Measure(state, static_cast<QOpenGLWidget*>(gl), gl);
 }
 BENCHMARK(BM_EmptyQOpenGLWidget)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_EmptyQOpenGLWidgetInNativeChild(benchmark::State& state) {
+  auto* gl = new EmptyGl<QOpenGLWidget>;
+  auto* holder = new QWidget;
+  holder->setAttribute(Qt::WA_NativeWindow);
+  auto* layout = new QHBoxLayout(holder);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(gl);
+  Measure(state, static_cast<QOpenGLWidget*>(gl), holder);
+}
+BENCHMARK(BM_EmptyQOpenGLWidgetInNativeChild)->Unit(benchmark::kSecond)->Iterations(1);
+
+void BM_EmptyNativeQOpenGLWidget(benchmark::State& state) {
+  auto* gl = new EmptyGl<QOpenGLWidget>;
+  gl->setAttribute(Qt::WA_NativeWindow);
+  Measure(state, static_cast<QOpenGLWidget*>(gl), gl);
+}
+BENCHMARK(BM_EmptyNativeQOpenGLWidget)->Unit(benchmark::kSecond)->Iterations(1);
 
 void BM_EmptyQOpenGLWindowInContainer(benchmark::State& state) {
   auto* gl = new EmptyGl<QOpenGLWindow>;
