@@ -454,8 +454,8 @@ void ScaledEmission4(const double* lanes, int D, const double* x, double* log_b,
 namespace {
 
 template <bool kTail>
-inline bool NearestOf4Block(const double* X, Index ld, Index p, int D, const double* C, int* labels, double* dist,
-                            __m256i mask) {
+inline bool NearestOf4Block(const double* X, Index ld, Index p, int D, const double* C, unsigned char* labels,
+                            double* dist, __m256i mask) {
   V acc0 = _mm256_setzero_pd(), acc1 = acc0, acc2 = acc0, acc3 = acc0;
   for (int j = 0; j < D; ++j) {
     const V x = Load<kTail>(X + j * ld + p, mask);
@@ -475,25 +475,27 @@ inline bool NearestOf4Block(const double* X, Index ld, Index p, int D, const dou
     best = _mm256_blendv_pd(best, candidates[c], less);
     index = _mm256_blendv_pd(index, Set(static_cast<double>(c + 1)), less);
   }
-  const __m128i k = _mm256_cvttpd_epi32(index);
+  // The four labels as bytes: 32-bit lanes packed to 16, then to 8 bits.
+  const __m128i k32 = _mm256_cvttpd_epi32(index);
+  const __m128i k8 = _mm_packus_epi16(_mm_packus_epi32(k32, k32), _mm_setzero_si128());
   if constexpr (!kTail) {
-    __m128i* out = reinterpret_cast<__m128i*>(labels + p);
-    const __m128i old = _mm_loadu_si128(out);
-    _mm256_storeu_pd(dist + p, best);
-    _mm_storeu_si128(out, k);
-    return _mm_movemask_epi8(_mm_cmpeq_epi32(old, k)) != 0xFFFF;
+    const int fresh = _mm_cvtsi128_si32(k8);
+    const int old = _mm_cvtsi128_si32(_mm_loadu_si32(labels + p));
+    _mm_storeu_si32(labels + p, k8);
+    if (dist) _mm256_storeu_pd(dist + p, best);
+    return fresh != old;
   } else {
     alignas(32) double d[4];
-    alignas(16) int ks[4];
     _mm256_store_pd(d, best);
-    _mm_store_si128(reinterpret_cast<__m128i*>(ks), k);
+    const unsigned fresh = static_cast<unsigned>(_mm_cvtsi128_si32(k8));
     const int lanes = _mm256_movemask_pd(_mm256_castsi256_pd(mask));
     bool changed = false;
     for (int l = 0; l < 4; ++l) {
       if (!(lanes & (1 << l))) continue;
-      changed |= labels[p + l] != ks[l];
-      dist[p + l] = d[l];
-      labels[p + l] = ks[l];
+      const auto k = static_cast<unsigned char>(fresh >> (8 * l));
+      changed |= labels[p + l] != k;
+      labels[p + l] = k;
+      if (dist) dist[p + l] = d[l];
     }
     return changed;
   }
@@ -565,8 +567,8 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
   }
 }
 
-bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
-                double* dist) {
+bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C,
+                unsigned char* labels, double* dist) {
   const __m256i all = _mm256_set1_epi64x(-1);
   Index p = 0;
   bool changed = false;
@@ -575,7 +577,7 @@ bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, con
   return changed;
 }
 
-void ClusterSums4Runs(const double* XT, std::ptrdiff_t n, int D, int runs, const int* const* labels,
+void ClusterSums4Runs(const double* XT, std::ptrdiff_t n, int D, int runs, const unsigned char* const* labels,
                       double* const* sums, double* const* counts) {
   // Each run's sums in memory, 8 doubles per cluster: the runs' chains of
   // additions are independent, so interleaving them per point hides the
@@ -644,8 +646,11 @@ double EmitForward4(const double*, int, const double*, std::ptrdiff_t, std::ptrd
 double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double) {
   __builtin_trap();
 }
-bool NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, int*, double*) { __builtin_trap(); }
-void ClusterSums4Runs(const double*, std::ptrdiff_t, int, int, const int* const*, double* const*, double* const*) {
+bool NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, unsigned char*, double*) {
+  __builtin_trap();
+}
+void ClusterSums4Runs(const double*, std::ptrdiff_t, int, int, const unsigned char* const*, double* const*,
+                      double* const*) {
   __builtin_trap();
 }
 void CentredMoments(const double*, std::ptrdiff_t, std::ptrdiff_t, int, int, const double*, std::ptrdiff_t,

@@ -94,12 +94,15 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
 
 /// k-means assignment to k = 4 centres: for points p < n of X (n × D, column
 /// j at X + j·ld), labels[p] = the nearest centre (the lowest index on ties)
-/// and dist[p] its squared distance; true if some label differs from what
-/// labels[p] held before. C is 4 × D column-major (C(c, j) at C[c + 4j]).
-/// Four points per register; each point's sum runs over j in order, as the
-/// generic loop's does, with FMA.
-bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, int* labels,
-                double* dist);
+/// and, when dist is not null, dist[p] its squared distance; true if some
+/// label differs from what labels[p] held before. C is 4 × D column-major
+/// (C(c, j) at C[c + 4j]). Four points per register; each point's sum runs
+/// over j in order, as the generic loop's does, with FMA. Labels are bytes
+/// and the distances optional because the pass is bound by memory: with
+/// 32-bit labels and the distances stored it moved 24 bytes per point and
+/// restart, now 2.
+bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C,
+                unsigned char* labels, double* dist);
 
 /// Most k-means restarts ClusterSums4Runs takes at once.
 inline constexpr int kMaxRuns = 16;
@@ -109,7 +112,7 @@ inline constexpr int kMaxRuns = 16;
 /// sums[r][j + D·c] = Σ x_p[j] over the points with labels[r][p] = c (in
 /// [0, 4)), counts[r][c] their number. Each run's additions run in point
 /// order, as the generic loop's do (bit-identical).
-void ClusterSums4Runs(const double* XT, std::ptrdiff_t n, int D, int runs, const int* const* labels,
+void ClusterSums4Runs(const double* XT, std::ptrdiff_t n, int D, int runs, const unsigned char* const* labels,
                       double* const* sums, double* const* counts);
 
 /// Most candidates SquaredDistances takes at once.

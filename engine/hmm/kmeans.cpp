@@ -223,27 +223,29 @@ KMeansResult Lloyd(const Points& points, const Eigen::MatrixXd& centers, int max
 // each iteration assigns the points chunk by chunk for every running restart
 // (a chunk stays in cache across restarts; alone, each pass would stream the
 // points from memory) and sums all restarts' clusters in one pass. Each
-// restart computes exactly what Lloyd computes for it.
+// restart computes exactly what Lloyd computes for it. Labels are kept as
+// bytes and the distances formed only when a cluster empties (MoveCentres
+// needs them then), since the assignment is bound by that memory traffic.
 std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen::MatrixXd> seeds, int max_iter,
                                     double shift_tol) {
   constexpr Index kChunk = 512;
+  constexpr unsigned char kUnassigned = 0xFF;
   const Eigen::MatrixXd& XT = points.XT;
   const Index n = XT.cols(), D = XT.rows();
   const std::size_t runs = seeds.size();
   struct Run {
-    KMeansResult r;
+    std::vector<unsigned char> labels;
+    int iterations = 0;
     Eigen::MatrixXd CT, C;
-    Eigen::VectorXd dist;
     Eigen::MatrixXd sums;
     Eigen::VectorXd counts;
     bool running = true;
   };
   std::vector<Run> state(runs);
   for (std::size_t i = 0; i < runs; ++i) {
-    state[i].r.labels = Eigen::VectorXi::Constant(n, -1);
+    state[i].labels.assign(static_cast<std::size_t>(n), kUnassigned);
     state[i].C = seeds[i];
     state[i].CT = seeds[i].transpose();
-    state[i].dist.resize(n);
     state[i].sums = Eigen::MatrixXd::Zero(D, 4);
     state[i].counts = Eigen::VectorXd::Zero(4);
   }
@@ -253,10 +255,11 @@ std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen:
       const Index len = std::min(kChunk, n - p0);
       for (std::size_t w = 0; w < which.size(); ++w)
         changed[w] |= avx2::NearestOf4(points.x + p0, points.ld, len, static_cast<int>(D), which[w]->C.data(),
-                                       which[w]->r.labels.data() + p0, which[w]->dist.data() + p0);
+                                       which[w]->labels.data() + p0, nullptr);
     }
   };
   std::vector<char> changed;
+  Eigen::VectorXd dist;
   for (int it = 1; it <= max_iter; ++it) {
     std::vector<Run*> running;
     for (Run& s : state)
@@ -265,7 +268,7 @@ std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen:
     assign(running, changed);
     std::vector<Run*> moving;
     for (std::size_t w = 0; w < running.size(); ++w) {
-      running[w]->r.iterations = it;
+      running[w]->iterations = it;
       if (changed[w]) {
         moving.push_back(running[w]);
       } else {
@@ -274,11 +277,11 @@ std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen:
     }
     for (std::size_t b = 0; b < moving.size(); b += avx2::kMaxRuns) {
       const int m = static_cast<int>(std::min<std::size_t>(avx2::kMaxRuns, moving.size() - b));
-      const int* labels[avx2::kMaxRuns];
+      const unsigned char* labels[avx2::kMaxRuns];
       double* sums[avx2::kMaxRuns];
       double* counts[avx2::kMaxRuns];
       for (int q = 0; q < m; ++q) {
-        labels[q] = moving[b + q]->r.labels.data();
+        labels[q] = moving[b + q]->labels.data();
         sums[q] = moving[b + q]->sums.data();
         counts[q] = moving[b + q]->counts.data();
       }
@@ -286,7 +289,11 @@ std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen:
     }
     std::vector<Run*> converged;
     for (Run* s : moving) {
-      const double shift = MoveCentres(XT, s->sums, s->counts, s->dist, s->CT);
+      if (s->counts.minCoeff() == 0.0) {  // the distances of this assignment (same labels again)
+        dist.resize(n);
+        avx2::NearestOf4(points.x, points.ld, n, static_cast<int>(D), s->C.data(), s->labels.data(), dist.data());
+      }
+      const double shift = MoveCentres(XT, s->sums, s->counts, dist, s->CT);
       s->C = s->CT.transpose();
       if (shift <= shift_tol) converged.push_back(s);
     }
@@ -295,8 +302,11 @@ std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen:
   }
   std::vector<KMeansResult> out(runs);
   for (std::size_t i = 0; i < runs; ++i) {
-    Finish(XT, state[i].CT, state[i].r);
-    out[i] = std::move(state[i].r);
+    KMeansResult& r = out[i];
+    r.iterations = state[i].iterations;
+    r.labels = Eigen::Map<const Eigen::Matrix<unsigned char, Eigen::Dynamic, 1>>(state[i].labels.data(), n)
+                   .cast<int>();
+    Finish(XT, state[i].CT, r);
   }
   return out;
 }

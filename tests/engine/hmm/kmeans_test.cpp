@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/hmm/kernel_dispatch.h"
+
 namespace intentscope::hmm {
 namespace {
 
@@ -58,6 +60,42 @@ TEST(KMeansTest, DuplicatePointsAndBadArguments) {
   EXPECT_EQ(r.inertia, 0.0);
   EXPECT_THROW(KMeans(same, 6, 1), std::invalid_argument);
   EXPECT_THROW(KMeans(same, 0, 1), std::invalid_argument);
+}
+
+// The AVX2 restarts in lockstep (byte labels, distances formed only when a
+// cluster empties) against the generic Lloyd loop: the same labels, centres
+// to rounding (the kernels agree to rounding, kernel_dispatch.h).
+KMeansResult WithKernel(Kernel kernel, const Eigen::MatrixXd& X, int k, std::uint64_t seed) {
+  const Kernel previous = ActiveKernel();
+  SelectKernel(kernel);
+  KMeansResult r = KMeans(X, k, seed, 10, 300, 1e-4, 2);
+  SelectKernel(previous);
+  return r;
+}
+
+TEST(KMeansTest, LockstepKernelGivesTheGenericResult) {
+  if (!KernelSupported(Kernel::kAvx2Fma)) GTEST_SKIP() << "this CPU has no AVX2 + FMA";
+  const Eigen::MatrixXd X = Blobs(Eigen::MatrixXd::Random(4, 8) * 2, 700, 1.0, 3);  // 2800 points: chunks and a tail
+  const KMeansResult generic = WithKernel(Kernel::kGeneric, X, 4, 11);
+  const KMeansResult simd = WithKernel(Kernel::kAvx2Fma, X, 4, 11);
+  EXPECT_EQ(simd.labels, generic.labels);
+  EXPECT_LT((simd.centers - generic.centers).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(simd.inertia, generic.inertia, 1e-9 * generic.inertia);
+}
+
+TEST(KMeansTest, LockstepKernelMovesAnEmptiedCluster) {
+  if (!KernelSupported(Kernel::kAvx2Fma)) GTEST_SKIP() << "this CPU has no AVX2 + FMA";
+  // Three locations, 4 clusters: seeding runs out of distance and takes a
+  // duplicate centre, which loses every tie and empties.
+  Eigen::MatrixXd X(90, 3);
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+    X.row(i) = Eigen::RowVector3d(i % 3 == 0 ? 5.0 : 0.0, i % 3 == 1 ? 5.0 : 0.0, 1.0);
+  const KMeansResult generic = WithKernel(Kernel::kGeneric, X, 4, 4);
+  const KMeansResult simd = WithKernel(Kernel::kAvx2Fma, X, 4, 4);
+  EXPECT_EQ(simd.labels, generic.labels);
+  EXPECT_EQ(simd.centers, generic.centers);
+  EXPECT_EQ(simd.inertia, 0.0);
+  EXPECT_TRUE(simd.centers.allFinite());
 }
 
 }  // namespace
