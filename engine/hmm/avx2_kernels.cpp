@@ -524,36 +524,93 @@ inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, con
   }
 }
 
-}  // namespace
+// CentredMoments in chunks of kMomentChunk samples: first z = x − c_k of the
+// chunk into a buffer (with the first moments), then the lower triangle of
+// Σ γ z zᵀ tile by tile, two rows × four columns, whose eight accumulators
+// stay in registers over the chunk. Formed in one pass, the 36 accumulators
+// (D = 8) lived on the stack and every FMA waited on a store. Each
+// accumulator still receives the same products in the same order.
+constexpr Index kMomentChunk = 128;
 
-void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D, int K, const double* gamma,
-                    std::ptrdiff_t ldg, const double* means, double* s1, double* const* s2) {
+template <int D>
+struct MomentChunk {
+  alignas(32) double z[D][kMomentChunk];
+  alignas(32) double g[kMomentChunk];
+};
+
+constexpr int Tri(int i) { return i * (i + 1) / 2; }
+
+template <int D, int I0, int J0>
+inline void MomentTile(const MomentChunk<D>& c, int blocks, V* second) {
+  constexpr int kRows = I0 + 1 < D ? 2 : 1;
+  const auto used = [](int r, int col) { return J0 + col <= I0 + r; };  // lower triangle (j < D follows)
+  V a[2][4];
+#pragma GCC unroll 2
+  for (int r = 0; r < kRows; ++r)
+#pragma GCC unroll 4
+    for (int col = 0; col < 4; ++col)
+      if (used(r, col)) a[r][col] = second[Tri(I0 + r) + J0 + col];
+  for (int b = 0; b < blocks; ++b) {
+    const V g = _mm256_load_pd(c.g + 4 * b);
+    V gz[2];
+#pragma GCC unroll 2
+    for (int r = 0; r < kRows; ++r) gz[r] = _mm256_mul_pd(g, _mm256_load_pd(c.z[I0 + r] + 4 * b));
+#pragma GCC unroll 4
+    for (int col = 0; col < 4; ++col) {
+      if (!used(kRows - 1, col)) continue;
+      const V zj = _mm256_load_pd(c.z[J0 + col] + 4 * b);
+#pragma GCC unroll 2
+      for (int r = 0; r < kRows; ++r)
+        if (used(r, col)) a[r][col] = _mm256_fmadd_pd(gz[r], zj, a[r][col]);
+    }
+  }
+#pragma GCC unroll 2
+  for (int r = 0; r < kRows; ++r)
+#pragma GCC unroll 4
+    for (int col = 0; col < 4; ++col)
+      if (used(r, col)) second[Tri(I0 + r) + J0 + col] = a[r][col];
+  if constexpr (J0 + 4 <= I0 + kRows - 1) {
+    MomentTile<D, I0, J0 + 4>(c, blocks, second);  // the row pair's next four columns
+  } else if constexpr (I0 + 2 < D) {
+    MomentTile<D, I0 + 2, 0>(c, blocks, second);
+  }
+}
+
+template <int D>
+void CentredMomentsD(const double* x, Index ld, Index T, int K, const double* gamma, Index ldg, const double* means,
+                     double* s1, double* const* s2) {
   const __m256i all = _mm256_set1_epi64x(-1);
+  MomentChunk<D> chunk;
   for (int k = 0; k < K; ++k) {
-    V first[kMaxFeatures];
-    V second[kMaxFeatures * (kMaxFeatures + 1) / 2];  // lower triangle, row i at i(i + 1)/2
-    V centre[kMaxFeatures];
+    V first[D];
+    V second[Tri(D)];  // lower triangle, row i at Tri(i)
+    V centre[D];
     for (int i = 0; i < D; ++i) {
       first[i] = _mm256_setzero_pd();
       centre[i] = Set(means[k + i * K]);
     }
-    for (int i = 0; i < D * (D + 1) / 2; ++i) second[i] = _mm256_setzero_pd();
+    for (int i = 0; i < Tri(D); ++i) second[i] = _mm256_setzero_pd();
     const double* g_k = gamma + k * ldg;
-    for (Index t = 0; t < T; t += 4) {
-      // Masked loads only in the tail: they cost several plain loads on some
-      // CPUs (AMD Zen) even with every lane set.
-      const bool full = t + 4 <= T;
-      const __m256i mask = full ? all : LaneMask(T - t);
-      const auto load = [&](const double* p) { return full ? _mm256_loadu_pd(p) : _mm256_maskload_pd(p, mask); };
-      const V g = load(g_k + t);  // 0 past T: those lanes add nothing
-      V z[kMaxFeatures];
-      for (int i = 0; i < D; ++i) z[i] = _mm256_sub_pd(load(x + i * ld + t), centre[i]);
-      for (int i = 0; i < D; ++i) {
-        const V gz = _mm256_mul_pd(g, z[i]);
-        first[i] = _mm256_add_pd(first[i], gz);
-        V* row = second + i * (i + 1) / 2;
-        for (int j = 0; j <= i; ++j) row[j] = _mm256_fmadd_pd(gz, z[j], row[j]);
+    for (Index t0 = 0; t0 < T; t0 += kMomentChunk) {
+      const Index len = T - t0 < kMomentChunk ? T - t0 : kMomentChunk;
+      const int blocks = static_cast<int>((len + 3) / 4);
+      for (int b = 0; b < blocks; ++b) {
+        const Index t = t0 + 4 * b;
+        // Masked loads only in the tail: they cost several plain loads on
+        // some CPUs (AMD Zen) even with every lane set.
+        const bool full = t + 4 <= T;
+        const __m256i mask = full ? all : LaneMask(T - t);
+        const auto load = [&](const double* p) { return full ? _mm256_loadu_pd(p) : _mm256_maskload_pd(p, mask); };
+        const V g = load(g_k + t);  // 0 past T: those lanes add nothing
+        _mm256_store_pd(chunk.g + 4 * b, g);
+#pragma GCC unroll 8
+        for (int i = 0; i < D; ++i) {
+          const V z = _mm256_sub_pd(load(x + i * ld + t), centre[i]);
+          _mm256_store_pd(chunk.z[i] + 4 * b, z);
+          first[i] = _mm256_add_pd(first[i], _mm256_mul_pd(g, z));
+        }
       }
+      MomentTile<D, 0, 0>(chunk, blocks, second);
     }
     const auto lanes_sum = [](V v) {
       alignas(32) double l[4];
@@ -562,8 +619,24 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
     };
     for (int i = 0; i < D; ++i) {
       s1[k + i * K] += lanes_sum(first[i]);
-      for (int j = 0; j <= i; ++j) s2[k][i + j * D] += lanes_sum(second[i * (i + 1) / 2 + j]);
+      for (int j = 0; j <= i; ++j) s2[k][i + j * D] += lanes_sum(second[Tri(i) + j]);
     }
+  }
+}
+
+}  // namespace
+
+void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D, int K, const double* gamma,
+                    std::ptrdiff_t ldg, const double* means, double* s1, double* const* s2) {
+  switch (D) {
+    case 1: return CentredMomentsD<1>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 2: return CentredMomentsD<2>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 3: return CentredMomentsD<3>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 4: return CentredMomentsD<4>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 5: return CentredMomentsD<5>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 6: return CentredMomentsD<6>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 7: return CentredMomentsD<7>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    default: return CentredMomentsD<8>(x, ld, T, K, gamma, ldg, means, s1, s2);
   }
 }
 
