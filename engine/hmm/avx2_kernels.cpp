@@ -453,27 +453,45 @@ void ScaledEmission4(const double* lanes, int D, const double* x, double* log_b,
 
 namespace {
 
-template <bool kTail>
-inline bool NearestOf4Block(const double* X, Index ld, Index p, int D, const double* C, unsigned char* labels,
-                            double* dist, __m256i mask) {
-  V acc0 = _mm256_setzero_pd(), acc1 = acc0, acc2 = acc0, acc3 = acc0;
+// Squared distances of the 4·B points from p to the four centres C (acc[b][c]
+// for the points p + 4b …). B = 2 interleaves two blocks' chains of D
+// dependent FMAs, which alone left the FMA units waiting on latency, and
+// shares each broadcast centre coordinate between them.
+template <int B, bool kTail>
+inline void CentreDistances4(const double* X, Index ld, Index p, int D, const double* C, __m256i mask,
+                             V (&acc)[B][4]) {
+#pragma GCC unroll 2
+  for (int b = 0; b < B; ++b)
+#pragma GCC unroll 4
+    for (int c = 0; c < 4; ++c) acc[b][c] = _mm256_setzero_pd();
   for (int j = 0; j < D; ++j) {
-    const V x = Load<kTail>(X + j * ld + p, mask);
+    V x[B];
+#pragma GCC unroll 2
+    for (int b = 0; b < B; ++b) x[b] = Load<kTail>(X + j * ld + p + 4 * b, mask);
     const double* cj = C + 4 * j;
-    const V d0 = _mm256_sub_pd(Bcast(cj), x), d1 = _mm256_sub_pd(Bcast(cj + 1), x);
-    const V d2 = _mm256_sub_pd(Bcast(cj + 2), x), d3 = _mm256_sub_pd(Bcast(cj + 3), x);
-    acc0 = _mm256_fmadd_pd(d0, d0, acc0);
-    acc1 = _mm256_fmadd_pd(d1, d1, acc1);
-    acc2 = _mm256_fmadd_pd(d2, d2, acc2);
-    acc3 = _mm256_fmadd_pd(d3, d3, acc3);
+#pragma GCC unroll 4
+    for (int c = 0; c < 4; ++c) {
+      const V centre = Bcast(cj + c);
+#pragma GCC unroll 2
+      for (int b = 0; b < B; ++b) {
+        const V d = _mm256_sub_pd(centre, x[b]);
+        acc[b][c] = _mm256_fmadd_pd(d, d, acc[b][c]);
+      }
+    }
   }
+}
+
+// The nearest of the four centres for points p … p + 3 from their squared
+// distances acc[c]: stores the labels (bytes) and, if dist is not null, the
+// distances; true if a label changed.
+template <bool kTail>
+inline bool AssignNearest4(const V (&acc)[4], Index p, unsigned char* labels, double* dist, __m256i mask) {
   // Strictly smaller replaces: the lowest index wins ties.
-  V best = acc0, index = _mm256_setzero_pd();
-  const V candidates[3] = {acc1, acc2, acc3};
-  for (int c = 0; c < 3; ++c) {
-    const V less = _mm256_cmp_pd(candidates[c], best, _CMP_LT_OQ);
-    best = _mm256_blendv_pd(best, candidates[c], less);
-    index = _mm256_blendv_pd(index, Set(static_cast<double>(c + 1)), less);
+  V best = acc[0], index = _mm256_setzero_pd();
+  for (int c = 1; c < 4; ++c) {
+    const V less = _mm256_cmp_pd(acc[c], best, _CMP_LT_OQ);
+    best = _mm256_blendv_pd(best, acc[c], less);
+    index = _mm256_blendv_pd(index, Set(static_cast<double>(c)), less);
   }
   // The four labels as bytes: 32-bit lanes packed to 16, then to 8 bits.
   const __m128i k32 = _mm256_cvttpd_epi32(index);
@@ -501,27 +519,54 @@ inline bool NearestOf4Block(const double* X, Index ld, Index p, int D, const dou
   }
 }
 
-template <bool kTail>
-inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, const double* const* c, int m,
+// Distances of the 4·B points from p to the M candidates (B = 2 interleaves
+// two blocks' FMA chains, as in CentreDistances4).
+template <int M, int B, bool kTail>
+inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, const double* const* c,
                                   const double* cap, double* const* out, __m256i mask) {
-  V acc[kMaxCandidates];
-  for (int q = 0; q < m; ++q) acc[q] = _mm256_setzero_pd();
+  V acc[B][M];
+#pragma GCC unroll 2
+  for (int b = 0; b < B; ++b)
+#pragma GCC unroll 4
+    for (int q = 0; q < M; ++q) acc[b][q] = _mm256_setzero_pd();
   for (int j = 0; j < D; ++j) {
-    const V x = Load<kTail>(X + j * ld + p, mask);
-    for (int q = 0; q < m; ++q) {
-      const V diff = _mm256_sub_pd(x, Bcast(c[q] + j));
-      acc[q] = _mm256_fmadd_pd(diff, diff, acc[q]);
+    V x[B];
+#pragma GCC unroll 2
+    for (int b = 0; b < B; ++b) x[b] = Load<kTail>(X + j * ld + p + 4 * b, mask);
+#pragma GCC unroll 4
+    for (int q = 0; q < M; ++q) {
+      const V centre = Bcast(c[q] + j);
+#pragma GCC unroll 2
+      for (int b = 0; b < B; ++b) {
+        const V diff = _mm256_sub_pd(x[b], centre);
+        acc[b][q] = _mm256_fmadd_pd(diff, diff, acc[b][q]);
+      }
     }
   }
-  const V bound = cap ? Load<kTail>(cap + p, mask) : V{};
-  for (int q = 0; q < m; ++q) {
-    const V d = cap ? _mm256_min_pd(acc[q], bound) : acc[q];
-    if constexpr (kTail) {
-      _mm256_maskstore_pd(out[q] + p, mask, d);
-    } else {
-      _mm256_storeu_pd(out[q] + p, d);
+#pragma GCC unroll 2
+  for (int b = 0; b < B; ++b) {
+    const Index at = p + 4 * b;
+    const V bound = cap ? Load<kTail>(cap + at, mask) : V{};
+#pragma GCC unroll 4
+    for (int q = 0; q < M; ++q) {
+      const V d = cap ? _mm256_min_pd(acc[b][q], bound) : acc[b][q];
+      if constexpr (kTail) {
+        _mm256_maskstore_pd(out[q] + at, mask, d);
+      } else {
+        _mm256_storeu_pd(out[q] + at, d);
+      }
     }
   }
+}
+
+template <int M>
+void SquaredDistancesM(const double* X, Index ld, Index n, int D, const double* const* c, const double* cap,
+                       double* const* out) {
+  const __m256i all = _mm256_set1_epi64x(-1);
+  Index p = 0;
+  for (; p + 8 <= n; p += 8) SquaredDistancesBlock<M, 2, false>(X, ld, p, D, c, cap, out, all);
+  for (; p + 4 <= n; p += 4) SquaredDistancesBlock<M, 1, false>(X, ld, p, D, c, cap, out, all);
+  if (p < n) SquaredDistancesBlock<M, 1, true>(X, ld, p, D, c, cap, out, LaneMask(n - p));
 }
 
 // CentredMoments in chunks of kMomentChunk samples: first z = x − c_k of the
@@ -645,8 +690,24 @@ bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, con
   const __m256i all = _mm256_set1_epi64x(-1);
   Index p = 0;
   bool changed = false;
-  for (; p + 4 <= n; p += 4) changed |= NearestOf4Block<false>(X, ld, p, D, C, labels, dist, all);
-  if (p < n) changed |= NearestOf4Block<true>(X, ld, p, D, C, labels, dist, LaneMask(n - p));
+  for (; p + 8 <= n; p += 8) {
+    V acc[2][4];
+    CentreDistances4<2, false>(X, ld, p, D, C, all, acc);
+    changed |= AssignNearest4<false>(acc[0], p, labels, dist, all);
+    changed |= AssignNearest4<false>(acc[1], p + 4, labels, dist, all);
+  }
+  for (; p < n; p += 4) {
+    const bool tail = p + 4 > n;
+    const __m256i mask = tail ? LaneMask(n - p) : all;
+    V acc[1][4];
+    if (tail) {
+      CentreDistances4<1, true>(X, ld, p, D, C, mask, acc);
+      changed |= AssignNearest4<true>(acc[0], p, labels, dist, mask);
+    } else {
+      CentreDistances4<1, false>(X, ld, p, D, C, mask, acc);
+      changed |= AssignNearest4<false>(acc[0], p, labels, dist, mask);
+    }
+  }
   return changed;
 }
 
@@ -688,10 +749,12 @@ void ClusterSums4Runs(const double* XT, std::ptrdiff_t n, int D, int runs, const
 
 void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* const* c, int m,
                       const double* cap, double* const* out) {
-  const __m256i all = _mm256_set1_epi64x(-1);
-  Index p = 0;
-  for (; p + 4 <= n; p += 4) SquaredDistancesBlock<false>(X, ld, p, D, c, m, cap, out, all);
-  if (p < n) SquaredDistancesBlock<true>(X, ld, p, D, c, m, cap, out, LaneMask(n - p));
+  switch (m) {
+    case 1: return SquaredDistancesM<1>(X, ld, n, D, c, cap, out);
+    case 2: return SquaredDistancesM<2>(X, ld, n, D, c, cap, out);
+    case 3: return SquaredDistancesM<3>(X, ld, n, D, c, cap, out);
+    default: return SquaredDistancesM<4>(X, ld, n, D, c, cap, out);
+  }
 }
 
 }  // namespace intentscope::hmm::avx2
