@@ -3,6 +3,9 @@
 // cursors following, on the demo study's first trial with its features (and
 // the cached demo model's scores) shown. Target (issue 8): ≥ 30 fps under
 // Xvfb with llvmpipe, reported as the median and 95th percentile frame time.
+// BM_ReplayAtRealTime uses the surface the app chooses (a native window on
+// llvmpipe); BM_ReplayAtRealTimeOnQOpenGLWidget forces the QOpenGLWidget
+// the app takes on a GPU, to show what it costs here (docs/GUI.md).
 
 #include "bench/widgets/bench_support.h"
 #include "engine/study/study.h"
@@ -11,8 +14,8 @@
 
 namespace {
 
-void BM_ReplayAtRealTime(benchmark::State& state) {
-  auto window = intentscope::bench::OpenDemoWindow();
+void Replay(benchmark::State& state, intentscope::widgets::GlHost host) {
+  auto window = intentscope::bench::OpenDemoWindow(host);
   if (!window) {
     state.SkipWithError("cannot open the demo study");
     return;
@@ -48,7 +51,14 @@ void BM_ReplayAtRealTime(benchmark::State& state) {
   // 1.0 = the replay kept real time (trial seconds per wall-clock second).
   state.counters["realtime_ratio"] = wall > 0 ? replayed / wall : 0.0;
 }
+
+void BM_ReplayAtRealTime(benchmark::State& state) { Replay(state, intentscope::widgets::GlHost::kAuto); }
 BENCHMARK(BM_ReplayAtRealTime)->Unit(benchmark::kSecond)->Iterations(2);
+
+void BM_ReplayAtRealTimeOnQOpenGLWidget(benchmark::State& state) {
+  Replay(state, intentscope::widgets::GlHost::kWidget);
+}
+BENCHMARK(BM_ReplayAtRealTimeOnQOpenGLWidget)->Unit(benchmark::kSecond)->Iterations(2);
 
 }  // namespace
 

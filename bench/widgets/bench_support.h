@@ -71,9 +71,11 @@ inline widgets::MainWindow::Options BenchOptions() {
 }
 
 /// A shown 1600×1000 window with the demo study open on its first trial,
-/// features computed.
-inline std::unique_ptr<widgets::MainWindow> OpenDemoWindow() {
-  auto window = std::make_unique<widgets::MainWindow>(BenchOptions());
+/// features computed; the 3D view on the GL surface `host`.
+inline std::unique_ptr<widgets::MainWindow> OpenDemoWindow(widgets::GlHost host = widgets::GlHost::kAuto) {
+  widgets::MainWindow::Options options = BenchOptions();
+  options.sceneHost = host;
+  auto window = std::make_unique<widgets::MainWindow>(options);
   window->resize(1600, 1000);
   ShowAndWait(*window);
   if (!window->openStudyNow(DemoStudyDir()) || !WaitForAnalysis(*window)) return nullptr;

@@ -1,8 +1,13 @@
 // What the 3D view draws for the gaze: the ray's documented colours (white
 // when valid, dashed grey when invalid) and the winning AOI's highlight.
 
-#include <QTest>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include <QOpenGLWidget>
 #include <QOpenGLWindow>
+#include <QTest>
 #include <gtest/gtest.h>
 
 #include "tests/support/gui_test.h"
@@ -117,29 +122,98 @@ TEST_F(SceneViewTest, TheAoiHighlightIsTheWinningAoiWithItsValue) {
   EXPECT_EQ(scene.object(window.sceneView()->aoiHighlight()->sceneIndex).id, "a3");
 }
 
-TEST_F(SceneViewTest, PlaybackKeysWorkWhileThe3dViewHasFocus) {
+TEST(GlHostTest, AutoTakesTheWidgetUnlessTheRendererIsSoftwareAndTheVariableOverrides) {
+  EXPECT_TRUE(isSoftwareRenderer("llvmpipe (LLVM 15.0.6, 256 bits)"));
+  EXPECT_TRUE(isSoftwareRenderer("softpipe"));
+  EXPECT_TRUE(isSoftwareRenderer("Google SwiftShader"));
+  EXPECT_FALSE(isSoftwareRenderer("NVIDIA GeForce RTX 3080/PCIe/SSE2"));
+  EXPECT_FALSE(isSoftwareRenderer("Mesa Intel(R) UHD Graphics 620 (KBL GT2)"));
+  EXPECT_FALSE(isSoftwareRenderer("AMD Radeon RX 6800 (radeonsi, navi21, LLVM 15.0.6, DRM 3.49)"));
+
+  const QByteArray saved = qgetenv("INTENTSCOPE_GL_HOST");
+  qunsetenv("INTENTSCOPE_GL_HOST");
+  const QString renderer = probeGlRenderer();
+  const GlHost expected =
+      renderer.isEmpty() || isSoftwareRenderer(renderer) ? GlHost::kNativeWindow : GlHost::kWidget;
+  EXPECT_EQ(resolveGlHost(GlHost::kAuto), expected) << "renderer: " << renderer.toStdString();
+  qputenv("INTENTSCOPE_GL_HOST", "widget");
+  EXPECT_EQ(resolveGlHost(GlHost::kAuto), GlHost::kWidget);
+  qputenv("INTENTSCOPE_GL_HOST", "window");
+  EXPECT_EQ(resolveGlHost(GlHost::kAuto), GlHost::kNativeWindow);
+  EXPECT_EQ(resolveGlHost(GlHost::kWidget), GlHost::kWidget);  // an explicit request wins
+  if (saved.isNull()) {
+    qunsetenv("INTENTSCOPE_GL_HOST");
+  } else {
+    qputenv("INTENTSCOPE_GL_HOST", saved);
+  }
+}
+
+/// Both GL surfaces (GlHost): the view is drawn on screen, the screenshot
+/// shows it, and the playback keys work while the view has the focus.
+class SceneHostTest : public SceneViewTest, public ::testing::WithParamInterface<GlHost> {};
+
+TEST_P(SceneHostTest, ShowsTheSceneAndTakesThePlaybackKeys) {
   INTENTSCOPE_REQUIRE_GL();
   MainWindow::Options options;
   options.restoreSession = false;
+  options.sceneHost = GetParam();
   MainWindow window(options);
+  window.resize(1200, 800);
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   ASSERT_TRUE(window.openStudyNow(QString::fromStdString(dir_->string())));
+  ASSERT_TRUE(testing::WaitForAnalysis(*window.session()));
   window.activateWindow();
   ASSERT_TRUE(QTest::qWaitForWindowActive(&window));
-  // The 3D view is a native child window; with the keyboard focus in it the
-  // main window's shortcuts must still see the keys.
-  const QList<QOpenGLWindow*> children = window.windowHandle()->findChildren<QOpenGLWindow*>();
-  ASSERT_EQ(children.size(), 1);
-  QWindow* scene = children.front();
-  window.sceneView()->findChild<QWidget*>("sceneWindowContainer")->setFocus();  // what a click does
-  ASSERT_TRUE(QTest::qWaitFor([&] { return QGuiApplication::focusWindow() == scene; }, 2000))
-      << "focus window: " << (QGuiApplication::focusWindow() ? QGuiApplication::focusWindow()->objectName().toStdString() : "none");
-  QTest::keyClick(scene, Qt::Key_Right);
-  EXPECT_EQ(window.sceneView()->frame(), 1u);
-  QTest::keyClick(scene, Qt::Key_End);
-  EXPECT_NEAR(window.sceneView()->time(), testing::kTestTrialSeconds, 1e-9);
+  SceneView* view = window.sceneView();
+  ASSERT_EQ(view->host(), GetParam());
+  ASSERT_TRUE(QTest::qWaitFor([&] { return view->glReady(); }, 5000)) << view->glError().toStdString();
+
+  // The surface is the one asked for: a QOpenGLWidget, or a native child window.
+  const QList<QOpenGLWindow*> windows = window.windowHandle()->findChildren<QOpenGLWindow*>();
+  EXPECT_EQ(view->findChildren<QOpenGLWidget*>().size(), GetParam() == GlHost::kWidget ? 1 : 0);
+  EXPECT_EQ(windows.size(), GetParam() == GlHost::kNativeWindow ? 1 : 0);
+
+  window.seek(0.4);
+  QTest::qWait(50);
+  const QString file = QString::fromStdString(
+      (std::filesystem::temp_directory_path() / ("intentscope-host-" + std::to_string(::getpid()) + ".png")).string());
+  ASSERT_TRUE(window.saveScreenshot(file)) << window.lastError().toStdString();
+  const QImage image(file);
+  std::filesystem::remove(file.toStdString());
+  ASSERT_FALSE(image.isNull());
+  const QRect area(view->mapTo(&window, QPoint(0, 0)), view->size());
+  EXPECT_GT(testing::GreyVariance(image, area), 100.0);  // a cleared GL area has variance 0
+
+  // With the keyboard focus in the 3D view the main window's shortcuts
+  // must still see the keys (for a native window they go to that window).
+  window.seek(0.0);
+  view->findChild<QWidget*>("sceneSurface")->setFocus();  // what a click does
+  QWindow* target = window.windowHandle();
+  if (GetParam() == GlHost::kNativeWindow) {
+    ASSERT_EQ(windows.size(), 1);
+    target = windows.front();
+    ASSERT_TRUE(QTest::qWaitFor([&] { return QGuiApplication::focusWindow() == target; }, 2000))
+        << "focus window: "
+        << (QGuiApplication::focusWindow() ? QGuiApplication::focusWindow()->objectName().toStdString() : "none");
+    QTest::keyClick(target, Qt::Key_Right);
+  } else {
+    ASSERT_TRUE(QTest::qWaitFor([&] { return view->findChild<QWidget*>("sceneSurface")->hasFocus(); }, 2000));
+    QTest::keyClick(view->findChild<QWidget*>("sceneSurface"), Qt::Key_Right);
+  }
+  EXPECT_EQ(view->frame(), 1u);
+  if (GetParam() == GlHost::kNativeWindow) {
+    QTest::keyClick(target, Qt::Key_End);
+  } else {
+    QTest::keyClick(view->findChild<QWidget*>("sceneSurface"), Qt::Key_End);
+  }
+  EXPECT_NEAR(view->time(), testing::kTestTrialSeconds, 1e-9);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothSurfaces, SceneHostTest, ::testing::Values(GlHost::kWidget, GlHost::kNativeWindow),
+                         [](const ::testing::TestParamInfo<GlHost>& info) {
+                           return info.param == GlHost::kWidget ? "QOpenGLWidget" : "QOpenGLWindow";
+                         });
 
 }  // namespace
 }  // namespace intentscope::widgets

@@ -62,7 +62,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   auto* centreLayout = new QVBoxLayout(centre);
   centreLayout->setContentsMargins(0, 0, 0, 0);
   centreLayout->setSpacing(0);
-  m_sceneView = new SceneView(centre);
+  m_sceneView = new SceneView(centre, m_options.sceneHost);
   m_sceneView->setObjectName("sceneView");
   m_playbackBar = new PlaybackBar(m_session->clock(), centre);
   m_playbackBar->setObjectName("playbackBar");
@@ -347,8 +347,8 @@ void MainWindow::setHandSelection(HandSelection selection) {
 
 bool MainWindow::saveScreenshot(const QString& file) {
   QPixmap pixmap = grab();
-  // grab() renders widgets only; the 3D view is a native GL window: paste its frame.
-  if (!pixmap.isNull() && m_sceneView->isVisible()) {
+  // grab() does not see a native GL window: paste the 3D view's frame.
+  if (!pixmap.isNull() && m_sceneView->isVisible() && m_sceneView->host() == GlHost::kNativeWindow) {
     const QImage scene = m_sceneView->grabFramebuffer();
     if (!scene.isNull()) {
       QPainter painter(&pixmap);

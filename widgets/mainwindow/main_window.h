@@ -8,6 +8,7 @@
 
 #include "widgets/mainwindow/app_settings.h"
 #include "widgets/replay/hand_selection.h"
+#include "widgets/sceneview/gl_host.h"
 
 class QDockWidget;
 class QMenu;
@@ -55,6 +56,9 @@ class MainWindow : public QMainWindow {
     /// Train the demo study's model in the background when it is not cached
     /// (off for --screenshot runs, which never wait for a training).
     bool trainDemoModel = true;
+    /// The 3D view's GL surface (kAuto: a QOpenGLWidget unless the driver is
+    /// a software rasterizer; docs/GUI.md, "3D view").
+    GlHost sceneHost = GlHost::kAuto;
   };
 
   MainWindow() : MainWindow(Options{}) {}

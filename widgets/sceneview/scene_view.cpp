@@ -11,6 +11,7 @@
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLShaderProgram>
+#include <QOpenGLWidget>
 #include <QOpenGLWindow>
 #include <QSurfaceFormat>
 #include <QVBoxLayout>
@@ -85,14 +86,12 @@ Mesh cubeEdges() {
 
 }  // namespace
 
-/// The native OpenGL window inside the view. A QOpenGLWidget would render
-/// into a texture that Qt composes with the whole main window on every frame
-/// (a full-window clear and blend, which on a software rasterizer costs more
-/// than the scene; docs/PERFORMANCE.md, GUI); a native child window presents
-/// only its own pixels. It forwards everything to the view.
-class SceneWindow : public QOpenGLWindow {
+/// The GL surface inside the view, a QOpenGLWidget or a QOpenGLWindow
+/// (GlHost): it forwards everything to the view.
+template <typename Base>
+class SceneSurface : public Base {
  public:
-  explicit SceneWindow(SceneView* view) : m_view(view) {}
+  explicit SceneSurface(SceneView* view) : m_view(view) {}
   void detach() { m_view = nullptr; }
 
  protected:
@@ -116,7 +115,7 @@ class SceneWindow : public QOpenGLWindow {
   SceneView* m_view;
 };
 
-SceneView::SceneView(QWidget* parent) : QWidget(parent) {
+SceneView::SceneView(QWidget* parent, GlHost host) : QWidget(parent), m_host(resolveGlHost(host)) {
   QSurfaceFormat format;
   format.setVersion(3, 3);
   format.setProfile(QSurfaceFormat::CoreProfile);
@@ -124,11 +123,20 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent) {
   // No multisampling: on software rasterizers (llvmpipe under Xvfb) 4× MSAA
   // costs most of the frame time; the replay must hold 30 fps there.
   format.setSamples(0);
-  m_window = new SceneWindow(this);
-  m_window->setFormat(format);
-  connect(m_window, &QOpenGLWindow::frameSwapped, this, &SceneView::frameSwapped);
-  m_container = QWidget::createWindowContainer(m_window, this);
-  m_container->setObjectName("sceneWindowContainer");
+  if (m_host == GlHost::kWidget) {
+    auto* widget = new SceneSurface<QOpenGLWidget>(this);
+    widget->setFormat(format);
+    connect(widget, &QOpenGLWidget::frameSwapped, this, &SceneView::frameSwapped);
+    m_widget = widget;
+    m_container = widget;
+  } else {
+    auto* window = new SceneSurface<QOpenGLWindow>(this);
+    window->setFormat(format);
+    connect(window, &QOpenGLWindow::frameSwapped, this, &SceneView::frameSwapped);
+    m_window = window;
+    m_container = QWidget::createWindowContainer(window, this);
+  }
+  m_container->setObjectName("sceneSurface");
   m_container->setFocusPolicy(Qt::ClickFocus);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -143,19 +151,35 @@ SceneView::SceneView(QWidget* parent) : QWidget(parent) {
 }
 
 SceneView::~SceneView() {
-  // The window (a child of the container) outlives this destructor: release
-  // now, and let neither it nor aboutToBeDestroyed reach a half-destroyed view.
-  static_cast<SceneWindow*>(m_window)->detach();
-  if (m_window->context() != nullptr) {
-    disconnect(m_window->context(), &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
-    m_window->makeCurrent();
+  // The surface (a child) outlives this destructor: release now, and let
+  // neither it nor aboutToBeDestroyed reach a half-destroyed view.
+  if (m_widget != nullptr) static_cast<SceneSurface<QOpenGLWidget>*>(m_widget)->detach();
+  if (m_window != nullptr) static_cast<SceneSurface<QOpenGLWindow>*>(m_window)->detach();
+  if (QOpenGLContext* context = glContext()) {
+    disconnect(context, &QOpenGLContext::aboutToBeDestroyed, this, nullptr);
+    makeCurrent();
     releaseGl();
-    m_window->doneCurrent();
+    doneCurrent();
   }
 }
 
-void SceneView::makeCurrent() { m_window->makeCurrent(); }
-void SceneView::doneCurrent() { m_window->doneCurrent(); }
+void SceneView::makeCurrent() {
+  if (m_widget != nullptr) m_widget->makeCurrent();
+  if (m_window != nullptr) m_window->makeCurrent();
+}
+
+void SceneView::doneCurrent() {
+  if (m_widget != nullptr) m_widget->doneCurrent();
+  if (m_window != nullptr) m_window->doneCurrent();
+}
+
+QOpenGLContext* SceneView::glContext() const {
+  return m_widget != nullptr ? m_widget->context() : m_window->context();
+}
+
+qreal SceneView::glPixelRatio() const {
+  return m_widget != nullptr ? m_widget->devicePixelRatioF() : m_window->devicePixelRatio();
+}
 
 void SceneView::setStudy(std::shared_ptr<const study::Study> study) {
   m_study = std::move(study);
@@ -202,7 +226,10 @@ void SceneView::setCameraMode(CameraMode mode) {
   refresh();
 }
 
-void SceneView::refresh() { m_window->update(); }
+void SceneView::refresh() {
+  if (m_widget != nullptr) m_widget->update();
+  if (m_window != nullptr) m_window->update();
+}
 
 void SceneView::resetCamera() {
   m_camera.reset();
@@ -218,7 +245,7 @@ void SceneView::fail(const QString& message) {
 }
 
 void SceneView::initializeGl() {
-  const QSurfaceFormat actual = m_window->context()->format();
+  const QSurfaceFormat actual = glContext()->format();
   const bool core33 = actual.version() >= qMakePair(3, 3) && initializeOpenGLFunctions();
   if (!core33) {
     fail(tr("OpenGL 3.3 core is not available (got %1.%2)")
@@ -226,10 +253,10 @@ void SceneView::initializeGl() {
              .arg(actual.minorVersion()));
     return;
   }
-  connect(m_window->context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-    m_window->makeCurrent();
+  connect(glContext(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+    makeCurrent();
     releaseGl();
-    m_window->doneCurrent();
+    doneCurrent();
   });
   if (!buildPrograms()) return;
   QOpenGLFramebufferObjectFormat gazeFormat;
@@ -425,8 +452,9 @@ void SceneView::drawSolids(QOpenGLShaderProgram& program, bool transparentPass) 
 
 void SceneView::paintGl() {
   if (!m_glReady) return;
-  const qreal dpr = m_window->devicePixelRatio();
-  renderFrame(m_window->defaultFramebufferObject(), (QSizeF(size()) * dpr).toSize());
+  const qreal dpr = glPixelRatio();
+  const GLuint target = m_widget != nullptr ? m_widget->defaultFramebufferObject() : m_window->defaultFramebufferObject();
+  renderFrame(target, (QSizeF(size()) * dpr).toSize());
 }
 
 QImage SceneView::grabFramebuffer() {
@@ -436,14 +464,14 @@ QImage SceneView::grabFramebuffer() {
   while (!m_glReady && !m_glFailed && isVisible() && timer.elapsed() < 5000)
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
   if (!m_glReady) return {};
-  m_window->makeCurrent();
-  const qreal dpr = m_window->devicePixelRatio();
+  makeCurrent();
+  const qreal dpr = glPixelRatio();
   const QSize pixels = (QSizeF(size()) * dpr).toSize();
   QOpenGLFramebufferObject target(pixels, QOpenGLFramebufferObject::CombinedDepthStencil);
   renderFrame(target.handle(), pixels);
   QImage image = target.toImage();
   image.setDevicePixelRatio(dpr);
-  m_window->doneCurrent();
+  doneCurrent();
   return image;
 }
 

@@ -12,21 +12,25 @@
 #include <QWidget>
 
 #include "engine/study/study.h"
+#include "widgets/sceneview/gl_host.h"
 #include "widgets/sceneview/label_layer.h"
 #include "widgets/sceneview/mesh.h"
 #include "widgets/sceneview/orbit_camera.h"
 #include "widgets/sceneview/scene_overlay.h"
 
 class QMouseEvent;
+class QOpenGLContext;
 class QOpenGLFramebufferObject;
 class QOpenGLShaderProgram;
+class QOpenGLWidget;
 class QOpenGLWindow;
 class QWheelEvent;
 
 namespace intentscope::widgets {
 
 class GpuMesh;
-class SceneWindow;
+template <typename Base>
+class SceneSurface;
 
 /// The 3D replay view (SPEC §11): an OpenGL 3.3 core view drawing the
 /// study's scene at one frame of one trial — table, cylinders and coasters in
@@ -37,21 +41,25 @@ class SceneWindow;
 ///
 /// Mouse: left drag orbits, right or middle drag pans, wheel zooms.
 ///
-/// The drawing happens in a native OpenGL window (QOpenGLWindow) embedded
-/// with QWidget::createWindowContainer, so a frame costs only the view's own
-/// pixels; a QOpenGLWidget made Qt recompose the whole main window every
-/// frame (docs/GUI.md, "3D view"). The labels are blitted over the GL image
-/// (LabelLayer). GL resources are created when the window first initializes
-/// and released when its context is about to be destroyed; meshes stay in
-/// CPU memory (Mesh) across contexts.
+/// The drawing happens in a QOpenGLWidget, or — on a software rasterizer,
+/// where Qt's composition of a QOpenGLWidget with the whole main window
+/// costs more than the scene — in a native OpenGL window (QOpenGLWindow)
+/// embedded with QWidget::createWindowContainer, which presents only its own
+/// pixels (GlHost, docs/GUI.md "3D view"). The labels are blitted over the
+/// GL image (LabelLayer). GL resources are created when the surface first
+/// initializes and released when its context is about to be destroyed;
+/// meshes stay in CPU memory (Mesh) across contexts.
 class SceneView : public QWidget, protected QOpenGLFunctions_3_3_Core {
   Q_OBJECT
 
  public:
   enum class CameraMode { kOrbit, kParticipantEye };
 
-  explicit SceneView(QWidget* parent = nullptr);
+  explicit SceneView(QWidget* parent = nullptr, GlHost host = GlHost::kAuto);
   ~SceneView() override;
+
+  /// The surface drawn into (resolveGlHost of the constructor's request).
+  GlHost host() const { return m_host; }
 
   /// Whether the window obtained a 3.3 core context; false until the view is
   /// first shown, and false for good when the driver refused.
@@ -102,7 +110,8 @@ class SceneView : public QWidget, protected QOpenGLFunctions_3_3_Core {
   void frameSwapped();
 
  private:
-  friend class SceneWindow;
+  template <typename Base>
+  friend class SceneSurface;
   struct Drawable {
     std::size_t sceneIndex = 0;
     std::unique_ptr<GpuMesh> mesh;
@@ -155,8 +164,13 @@ class SceneView : public QWidget, protected QOpenGLFunctions_3_3_Core {
   OrbitCamera m_camera;
   QPoint m_lastMouse;
 
-  QOpenGLWindow* m_window = nullptr;
-  QWidget* m_container = nullptr;
+  QOpenGLContext* glContext() const;
+  qreal glPixelRatio() const;
+
+  GlHost m_host = GlHost::kNativeWindow;
+  QOpenGLWindow* m_window = nullptr;  ///< the native window (kNativeWindow), or null
+  QOpenGLWidget* m_widget = nullptr;  ///< the widget (kWidget), or null
+  QWidget* m_container = nullptr;     ///< what the layout holds: the window's container or the widget
   GLuint m_target = 0;  ///< framebuffer of the frame being drawn
   LabelLayer m_labels;
   std::unique_ptr<QOpenGLShaderProgram> m_sceneProgram;
