@@ -345,6 +345,13 @@ Report Evaluation::Run() {
       row.f1 = pooled.confusion.MacroF1().value_or(0.0);
       row.predictability = pooled.confusion.MacroPredictability().value_or(0.0);
       row.pick_place_confusions = pooled.pick_place_confusions;
+      for (int c = 0; c < classes_; ++c) {
+        // Only true classes count in the macro F1 (SPEC §9), so only they get one here.
+        const bool truth = pooled.confusion.totals()[c] > 0;
+        row.class_f1.push_back(truth ? pooled.confusion.F1(c) : std::nullopt);
+        row.class_predictability.push_back(pooled.confusion.Predictability(c));
+      }
+      row.confusion_counts = pooled.confusion.counts();
       report.ablation.push_back(row);
       if (main_run) {
         report.confusion_counts = pooled.confusion.counts();

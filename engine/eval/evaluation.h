@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,11 @@ struct AblationRow {
   double f1 = 0;             ///< macro F1 over predicted samples, folds pooled
   double predictability = 0; ///< mean over classes of the share of samples with a prediction
   int pick_place_confusions = 0;  ///< samples whose true phase differs from the predicted one
+  /// Per class (Report::class_labels order), folds pooled: F1 and
+  /// predictability, nothing for a class without true samples (f1 and
+  /// predictability above are the means of the others).
+  std::vector<std::optional<double>> class_f1, class_predictability;
+  Eigen::MatrixXd confusion_counts;  ///< truth × prediction, predicted samples only, folds pooled
 };
 
 struct ClassScores {

@@ -32,6 +32,13 @@ const AblationRow* Find(const Report& r, FeatureSet set, const std::string& vali
   return nullptr;
 }
 
+// null where a value does not exist (never NaN).
+json OptionalsToJson(const std::vector<std::optional<double>>& values) {
+  json out = json::array();
+  for (const auto& v : values) out.push_back(v ? json(*v) : json(nullptr));
+  return out;
+}
+
 json MatrixToJson(const Eigen::MatrixXd& m) {
   json rows = json::array();
   for (Eigen::Index r = 0; r < m.rows(); ++r) {
@@ -80,7 +87,10 @@ json ReportToJson(const Report& r) {
                         {"validation", row.validation},
                         {"f1", row.f1},
                         {"predictability", row.predictability},
-                        {"pick_place_confusions", row.pick_place_confusions}});
+                        {"pick_place_confusions", row.pick_place_confusions},
+                        {"class_f1", OptionalsToJson(row.class_f1)},
+                        {"class_predictability", OptionalsToJson(row.class_predictability)},
+                        {"confusion_counts", MatrixToJson(row.confusion_counts)}});
   json per_class = json::array();
   for (const ClassScores& c : r.per_class)
     per_class.push_back({{"class", c.label}, {"f1_per_fold", c.f1_per_fold},
@@ -146,6 +156,43 @@ std::vector<Finding> CheckFindings(const Report& r) {
   return out;
 }
 
+namespace {
+
+// F1 and predictability of every class in every ablation row (folds
+// pooled), classes without true samples left out.
+std::string PerClassTables(const Report& r) {
+  std::vector<std::size_t> shown;
+  for (std::size_t c = 0; c < r.class_labels.size(); ++c)
+    for (const AblationRow& row : r.ablation)
+      if (c < row.class_predictability.size() && row.class_predictability[c]) {
+        shown.push_back(c);
+        break;
+      }
+  if (shown.empty()) return {};
+  std::string header = "| features | validation |", rule = "|---|---|";
+  for (std::size_t c : shown) {
+    header += fmt::format(" {} |", r.class_labels[c]);
+    rule += "---|";
+  }
+  const auto cell = [](const std::vector<std::optional<double>>& v, std::size_t c) {
+    return c < v.size() && v[c] ? fmt::format("{:.2f}", *v[c]) : std::string("–");
+  };
+  std::string md = "## Per class (folds pooled)\n\n";
+  for (const bool f1 : {true, false}) {
+    md += f1 ? "F1:\n\n" : "Predictability:\n\n";
+    md += fmt::format("{}\n{}\n", header, rule);
+    for (const AblationRow& row : r.ablation) {
+      md += fmt::format("| {} | {} |", intent::ToString(row.features), row.validation);
+      for (std::size_t c : shown) md += fmt::format(" {} |", cell(f1 ? row.class_f1 : row.class_predictability, c));
+      md += '\n';
+    }
+    md += "\n";
+  }
+  return md;
+}
+
+}  // namespace
+
 std::string ReportToMarkdown(const Report& r) {
   std::string md = fmt::format(
       "# Intention estimation report: {}\n\n"
@@ -171,6 +218,7 @@ std::string ReportToMarkdown(const Report& r) {
   }
   md += fmt::format("\nFixation baseline (winning AOI in the window, no HMM): F1 {}, predictability {}.\n\n",
                     Percent(r.baseline_f1), Percent(r.baseline_predictability));
+  md += PerClassTables(r);
   md += "## The paper's findings on this study\n\n";
   for (const Finding& f : CheckFindings(r))
     md += fmt::format("- {} **{}** — {}\n", f.holds ? "✔" : "✘", f.claim, f.detail);

@@ -84,7 +84,29 @@ TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
       EXPECT_LE(row[key].get<double>(), 1.0);
     }
     EXPECT_GE(row["pick_place_confusions"].get<int>(), 0);
+    // Per class, folds pooled: the macro figures are their means over the
+    // classes that have one (null elsewhere, never NaN).
+    ASSERT_EQ(row["class_f1"].size(), report["classes"].size());
+    ASSERT_EQ(row["class_predictability"].size(), report["classes"].size());
+    for (const char* key : {"f1", "predictability"}) {
+      double sum = 0;
+      int n = 0;
+      for (const auto& v : row[std::string("class_") + key])
+        if (!v.is_null()) {
+          EXPECT_GE(v.get<double>(), 0.0);
+          EXPECT_LE(v.get<double>(), 1.0);
+          sum += v.get<double>();
+          ++n;
+        }
+      ASSERT_GT(n, 0) << key;
+      EXPECT_NEAR(sum / n, row[key].get<double>(), 1e-12) << key;
+    }
+    EXPECT_EQ(row["confusion_counts"].size(), report["classes"].size());
   }
+  // The main model's confusion matrix is the all / users row's.
+  EXPECT_EQ(report["ablation"][0]["features"], "all");
+  EXPECT_EQ(report["ablation"][0]["validation"], "users");
+  EXPECT_EQ(report["ablation"][0]["confusion_counts"], report["confusion"]["counts"]);
   EXPECT_EQ(report["aoi_shapes"], "boxes");
   EXPECT_TRUE(report["baseline"].contains("f1"));
   EXPECT_TRUE(report["baseline"].contains("predictability"));
@@ -94,6 +116,7 @@ TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
                         "earliness_place.svg", "per_class_f1.svg", "ablation_f1.svg"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   EXPECT_THAT(Slurp(out / "report.md"), HasSubstr("| aoi+tpa | hands |"));
+  EXPECT_THAT(Slurp(out / "report.md"), HasSubstr("## Per class (folds pooled)"));
 }
 
 TEST_F(CliIntentTest, BadInputFailsWithTheFieldOrFileNamed) {
