@@ -52,12 +52,12 @@
 <context>
     <name>intentscope::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+51"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+52"/>
         <source>Intentscope</source>
         <translation>Intentscope</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>Study</source>
         <translation>Studie</translation>
     </message>
@@ -437,7 +437,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Merkmale werden berechnet: %1 von %2 Durchgängen</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>fitting the pick and place models…</source>
         <translation>Greif- und Ablegemodelle werden angepasst…</translation>
     </message>
@@ -498,7 +498,12 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::SceneView</name>
     <message>
-        <location filename="../widgets/sceneview/scene_view.cpp" line="+224"/>
+        <location filename="../widgets/sceneview/scene_view.cpp" line="+176"/>
+        <source>OpenGL: cannot create a context for the 3D view</source>
+        <translation>OpenGL: für die 3D-Ansicht lässt sich kein Kontext erzeugen</translation>
+    </message>
+    <message>
+        <location line="+89"/>
         <source>OpenGL 3.3 core is not available (got %1.%2)</source>
         <translation>OpenGL 3.3 Core ist nicht verfügbar (erhalten: %1.%2)</translation>
     </message>
@@ -513,7 +518,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>OpenGL: Shader %1 lässt sich nicht bauen: %2</translation>
     </message>
     <message>
-        <location line="+320"/>
+        <location line="+321"/>
         <source>AOI %1 %2</source>
         <translation>AOI %1 %2</translation>
     </message>

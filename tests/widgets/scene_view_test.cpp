@@ -211,8 +211,8 @@ TEST_P(SceneHostTest, ShowsTheSceneAndTakesThePlaybackKeys) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothSurfaces, SceneHostTest, ::testing::Values(GlHost::kWidget, GlHost::kNativeWindow),
-                         [](const ::testing::TestParamInfo<GlHost>& info) {
-                           return info.param == GlHost::kWidget ? "QOpenGLWidget" : "QOpenGLWindow";
+                         [](const ::testing::TestParamInfo<GlHost>& surface) {
+                           return surface.param == GlHost::kWidget ? "QOpenGLWidget" : "QOpenGLWindow";
                          });
 
 }  // namespace

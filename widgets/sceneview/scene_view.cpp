@@ -14,6 +14,7 @@
 #include <QOpenGLWidget>
 #include <QOpenGLWindow>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QWheelEvent>
 
@@ -161,6 +162,19 @@ SceneView::~SceneView() {
     releaseGl();
     doneCurrent();
   }
+}
+
+void SceneView::showEvent(QShowEvent* event) {
+  QWidget::showEvent(event);
+  if (m_widget == nullptr) return;
+  // A QOpenGLWidget whose context cannot be made only warns and never calls
+  // initializeGL (a QOpenGLWindow calls it with the dead context, and
+  // initializeGl reports that): report it the same way.
+  QTimer::singleShot(2000, this, [this] {
+    if (m_glReady || m_glFailed || !isVisible()) return;
+    if (m_widget->context() == nullptr || !m_widget->context()->isValid())
+      fail(tr("OpenGL: cannot create a context for the 3D view"));
+  });
 }
 
 void SceneView::makeCurrent() {

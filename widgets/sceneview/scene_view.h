@@ -24,6 +24,7 @@ class QOpenGLFramebufferObject;
 class QOpenGLShaderProgram;
 class QOpenGLWidget;
 class QOpenGLWindow;
+class QShowEvent;
 class QWheelEvent;
 
 namespace intentscope::widgets {
@@ -117,6 +118,7 @@ class SceneView : public QWidget, protected QOpenGLFunctions_3_3_Core {
     std::unique_ptr<GpuMesh> mesh;
   };
 
+  void showEvent(QShowEvent* event) override;
   void initializeGl();
   void paintGl();
   /// Draws the scene into framebuffer `target` of `pixels` size.
