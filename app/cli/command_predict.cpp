@@ -39,6 +39,7 @@ void Predict(const PredictArgs& a) {
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
   fopts.features.with_tpa = intent::UsesTpa(model.feature_set);
+  fopts.features.aoi.shapes = model.aoi_shapes;  // the AOIs the model was trained on
   auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts);
   const scene::Scene& scene = loaded.study.scene;
 

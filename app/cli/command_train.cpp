@@ -31,6 +31,7 @@ struct TrainArgs {
   std::string hands = "both";
   unsigned threads = 0;
   std::string scoring = "likelihood-ratio";
+  std::string aoi_shapes = "boxes";
 };
 
 void Train(const TrainArgs& a) {
@@ -41,6 +42,7 @@ void Train(const TrainArgs& a) {
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
   fopts.features.with_tpa = intent::UsesTpa(*set);
+  fopts.features.aoi.shapes = *gaze::ParseAoiShapes(a.aoi_shapes);  // stored in the model
   std::cerr << fmt::format("computing features of {} trials…\n", loaded.study.TrialCount());
   auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, {}, nullptr, eval::FeatureHands::kLabeled);
 
@@ -92,6 +94,8 @@ void AddTrainCommand(CLI::App& app) {
                   "How windows are scored: likelihood-ratio (against the not-the-target models) or likelihood "
                   "(the paper's rule; docs/INTENT.md)")
       ->check(CLI::IsMember({"likelihood-ratio", "likelihood"}));
+  cmd->add_option("--aoi-shapes", args->aoi_shapes, std::string(kAoiShapesHelp) + "; stored in the model")
+      ->check(CLI::IsMember({"boxes", "exact"}));
   cmd->callback([args] { Train(*args); });
 }
 

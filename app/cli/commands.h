@@ -19,7 +19,8 @@ void AddTrainCommand(CLI::App& app);
 void AddPredictCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 
-/// --aoi-shapes of the commands that compute features (features, evaluate).
+/// --aoi-shapes of the commands that compute features (features, evaluate,
+/// train; predict takes the model's).
 inline constexpr const char* kAoiShapesHelp =
     "AOI geometry: boxes (oriented bounding boxes, the paper's) or exact (cylinders and discs as 128-sided "
     "prisms; about 35x the AOI time; docs/AOI.md)";

@@ -69,7 +69,10 @@ intent::IntentionModel TrainOnSegments(const EvaluationData& data, const intent:
   SegmentSequences sequences = RearrangeSegments(data, options, keep);
   if (provenance.study.empty()) provenance.study = data.study->name;
   provenance.participants = std::move(sequences.participants);
-  return intent::TrainIntentionModel(sequences.pick, sequences.place, options, std::move(provenance));
+  intent::IntentionModel model = intent::TrainIntentionModel(sequences.pick, sequences.place, options,
+                                                              std::move(provenance));
+  model.aoi_shapes = data.aoi_shapes;  // whoever scores with it must compute the AOIs alike
+  return model;
 }
 
 }  // namespace intentscope::eval

@@ -149,6 +149,7 @@ void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& fi
         {"place", SummaryToJson(p.place)}}}};
   j["window_start"] = WindowStartJson(m.pick_window_start, m.pick, m.place_window_start, m.place);
   j["scoring"] = std::string(ToString(m.scoring));
+  j["aoi_shapes"] = std::string(gaze::ToString(m.aoi_shapes));
   if (m.scoring == Scoring::kLikelihoodRatio) {
     if (!m.background) throw std::invalid_argument("a likelihood-ratio model needs its background models");
     const BackgroundModels& b = *m.background;
@@ -192,6 +193,12 @@ IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
     const auto parsed_scoring = ParseScoring(scoring);
     if (!parsed_scoring) r.Fail("scoring", fmt::format("expected likelihood or likelihood-ratio, got '{}'", scoring));
     m.scoring = *parsed_scoring;
+  }
+  if (version.get<int>() >= 4) {
+    const std::string shapes = r.String(j, "", "aoi_shapes");
+    const auto parsed_shapes = gaze::ParseAoiShapes(shapes);
+    if (!parsed_shapes) r.Fail("aoi_shapes", fmt::format("expected boxes or exact, got '{}'", shapes));
+    m.aoi_shapes = *parsed_shapes;
   }
   if (m.scoring == Scoring::kLikelihoodRatio) {
     const json& bg = r.Get(j, "", "background");

@@ -11,14 +11,15 @@
 #include <string>
 #include <vector>
 
+#include "engine/gaze/aoi_renderer.h"
 #include "engine/hmm/gaussian_hmm.h"
 #include "engine/intent/feature_set.h"
 
 namespace intentscope::intent {
 
-/// 2 added `window_start`, 3 `scoring` and `background`; older files still
-/// load (window_start empty, scoring kLikelihood).
-inline constexpr int kModelSchemaVersion = 3;
+/// 2 added `window_start`, 3 `scoring` and `background`, 4 `aoi_shapes`;
+/// older files still load (window_start empty, scoring kLikelihood, boxes).
+inline constexpr int kModelSchemaVersion = 4;
 
 /// How a candidate's window is scored (docs/INTENT.md, "Scoring").
 enum class Scoring {
@@ -81,6 +82,9 @@ struct IntentionModel {
   Eigen::VectorXd pick_window_start, place_window_start;
   Scoring scoring = Scoring::kLikelihood;
   std::optional<BackgroundModels> background;  ///< present iff scoring is kLikelihoodRatio
+  /// The AOI geometry of the features it was trained on; whoever scores with
+  /// the model computes the AOI features the same way.
+  gaze::AoiShapes aoi_shapes = gaze::AoiShapes::kBoundingBoxes;
   Provenance provenance;
 };
 

@@ -1,6 +1,7 @@
 // End-to-end: simulate a small 5-participant study, then train, predict and
 // evaluate with intentscope-cli as a researcher would.
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -66,6 +67,27 @@ TEST_F(CliIntentTest, TrainWritesAModelWithProvenanceAndPredictScoresEveryFrame)
     if (line.find(",pick,") != std::string::npos || line.find(",place,") != std::string::npos) ++predicted;
   EXPECT_GT(rows, 1000);
   EXPECT_GT(predicted, 0);
+}
+
+TEST_F(CliIntentTest, AModelKeepsItsAoiShapesAndPredictComputesThemAlike) {
+  const auto model = dir_ / "model-exact.json";
+  auto r = RunCommand(kCli + " train " + Study() + " --features aoi+gs --aoi-shapes exact --out " + model.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  nlohmann::json m = nlohmann::json::parse(Slurp(model));
+  EXPECT_EQ(m["aoi_shapes"], "exact");
+  EXPECT_EQ(m["schema_version"], 4);
+  const auto exact_pred = dir_ / "pred-exact.csv", boxes_pred = dir_ / "pred-boxes.csv";
+  r = RunCommand(kCli + " predict " + Study() + " --model " + model.string() + " --out " + exact_pred.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The same HMMs told their features were boxes score other features.
+  m["aoi_shapes"] = "boxes";
+  const auto relabeled = dir_ / "model-relabeled.json";
+  std::ofstream(relabeled) << m.dump();
+  r = RunCommand(kCli + " predict " + Study() + " --model " + relabeled.string() + " --out " + boxes_pred.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string exact = Slurp(exact_pred), boxes = Slurp(boxes_pred);
+  EXPECT_EQ(std::count(exact.begin(), exact.end(), '\n'), std::count(boxes.begin(), boxes.end(), '\n'));
+  EXPECT_NE(exact, boxes);
 }
 
 TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {

@@ -20,6 +20,7 @@
 #include "widgets/intent/model_trainer.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/model_controller.h"
+#include "widgets/replay/trial_features.h"
 #include "widgets/replay/trial_scores.h"
 #include "widgets/timeline/likelihood_model.h"
 #include "widgets/timeline/timeline_panel.h"
@@ -50,7 +51,9 @@ class IntentionTimelineTest : public ::testing::Test {
   /// The engine's scores of `trial` for `hand`: what `intentscope-cli predict` computes.
   static Eigen::MatrixXd EngineScores(const intent::IntentionModel& model, const study::Study& study,
                                       const study::Trial& trial, Hand hand) {
-    features::FeatureExtractor extractor(study.scene);
+    features::FeatureOptions options;
+    options.aoi.shapes = model.aoi_shapes;
+    features::FeatureExtractor extractor(study.scene, options);
     const std::array<features::FeatureTable, 2> tables = extractor.ComputeBothHands(trial);
     const intent::CandidateLayout layout = intent::CandidateLayout::Create(
         study.scene, hand, tables[Index(hand)].columns, model.other_hand_as_place_target);
@@ -111,6 +114,31 @@ TEST_F(IntentionTimelineTest, LikelihoodPlotShowsTheEnginesScoresOfTheTrial) {
     EXPECT_TRUE(plot->placeholder().isEmpty());
     EXPECT_EQ(window->session()->likelihoods()->candidates().front(), "pick a0");
   }
+}
+
+TEST_F(IntentionTimelineTest, AModelOfExactShapeAoisIsScoredOnExactShapeFeatures) {
+  const testing::SimulatedStudy& sim = testing::TinySimulatedStudy();
+  intent::IntentionModel exact = intent::LoadIntentionModel(sim.modelFile);
+  exact.aoi_shapes = gaze::AoiShapes::kExact;
+  const std::filesystem::path file =
+      m_models.parent_path() / ("intentscope-exact-model-" + std::to_string(::getpid()) + ".json");
+  intent::SaveIntentionModel(exact, file);
+  auto window = OpenWindow();
+  ASSERT_TRUE(testing::WaitForAnalysis(*window->session()));
+  EXPECT_EQ(window->session()->features()->aoiShapes(), gaze::AoiShapes::kBoundingBoxes);  // no model yet
+  ASSERT_TRUE(window->loadModel(QString::fromStdString(file.string()))) << window->lastError().toStdString();
+  std::filesystem::remove(file);
+  ASSERT_TRUE(testing::WaitForAnalysis(*window->session()));
+  ASSERT_NE(window->session()->scores(), nullptr) << window->session()->analysisError().toStdString();
+  EXPECT_EQ(window->session()->features()->aoiShapes(), gaze::AoiShapes::kExact);
+  const Hand hand = window->session()->shownHand();
+  ExpectLikelihoodsEqual(*window->session()->likelihoods(),
+                         EngineScores(exact, *window->session()->study(), *window->session()->trial(), hand),
+                         exact.threshold);
+  // Back to a bounding-box model: the features follow.
+  ASSERT_TRUE(window->loadModel(QString::fromStdString(sim.modelFile.string())));
+  ASSERT_TRUE(testing::WaitForAnalysis(*window->session()));
+  EXPECT_EQ(window->session()->features()->aoiShapes(), gaze::AoiShapes::kBoundingBoxes);
 }
 
 TEST_F(IntentionTimelineTest, ABadModelFileIsReportedNamingFileAndFieldAndThePreviousModelKept) {

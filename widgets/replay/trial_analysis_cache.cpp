@@ -28,9 +28,12 @@ void TrialAnalysisCache::setModel(std::shared_ptr<const intent::IntentionModel> 
 
 std::optional<TrialAnalysis> TrialAnalysisCache::request(const study::Trial* trial) {
   if (!m_study || trial == nullptr) return std::nullopt;
+  // The AOI geometry the model was trained on (boxes without a model).
+  const gaze::AoiShapes shapes = m_model ? m_model->aoi_shapes : gaze::AoiShapes::kBoundingBoxes;
   std::shared_ptr<const TrialFeatures> features;
   for (auto it = m_entries.begin(); it != m_entries.end(); ++it) {
     if (it->trial != trial) continue;
+    if (it->analysis.features->aoiShapes() != shapes) break;  // computed for another model's AOIs
     if (!m_model || it->scoredWith == m_model) {
       m_entries.splice(m_entries.begin(), m_entries, it);
       TrialAnalysis analysis = m_entries.front().analysis;
@@ -45,7 +48,7 @@ std::optional<TrialAnalysis> TrialAnalysisCache::request(const study::Trial* tri
   const int id = ++m_generation;
   m_running = id;
   m_cancel = std::make_shared<std::atomic<bool>>(false);
-  QThread* worker = QThread::create([this, id, trial, features, study = m_study, model = m_model,
+  QThread* worker = QThread::create([this, id, trial, features, shapes, study = m_study, model = m_model,
                                      cancel = m_cancel] {
     std::optional<TrialAnalysis> result;
     QString error;
@@ -53,7 +56,7 @@ std::optional<TrialAnalysis> TrialAnalysisCache::request(const study::Trial* tri
       TrialAnalysis analysis;
       analysis.features = features;
       if (!analysis.features) {
-        if (std::optional<TrialFeatures> computed = TrialFeatures::compute(study->scene, *trial, cancel.get()))
+        if (std::optional<TrialFeatures> computed = TrialFeatures::compute(study->scene, *trial, cancel.get(), shapes))
           analysis.features = std::make_shared<const TrialFeatures>(std::move(*computed));
       }
       if (analysis.features && model) {

@@ -30,8 +30,9 @@ struct TrialAnalysis {
 /// Computes trials' analyses off the GUI thread and keeps the most recently
 /// used ones, so that returning to a trial is instant. One request runs at a
 /// time: a new request cancels the one in flight (selecting trial after
-/// trial only computes the last). Features do not depend on the model, so a
-/// new model rescores cached features instead of recomputing them.
+/// trial only computes the last). Features depend on the model only through
+/// its AOI geometry (IntentionModel::aoi_shapes), so a new model with the
+/// same geometry rescores cached features instead of recomputing them.
 class TrialAnalysisCache : public QObject {
   Q_OBJECT
 

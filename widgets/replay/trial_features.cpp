@@ -15,10 +15,12 @@ QVector3D toQt(const Eigen::Vector3d& v) {
 }  // namespace
 
 std::optional<TrialFeatures> TrialFeatures::compute(const scene::Scene& scene, const study::Trial& trial,
-                                                    const std::atomic<bool>* cancel) {
+                                                    const std::atomic<bool>* cancel, gaze::AoiShapes shapes) {
   features::CheckStreams(trial);  // InputAt indexes every stream by frame
-  features::FrameFeatures step(scene, features::FeatureOptions{});
-  TrialFeatures result(trial.info.id, step.columns());
+  features::FeatureOptions options;
+  options.aoi.shapes = shapes;
+  features::FrameFeatures step(scene, options);
+  TrialFeatures result(trial.info.id, step.columns(), shapes);
   const std::size_t frames = trial.FrameCount();
   for (Hand h : kBothHands) {
     result.m_rows[Index(h)].resize(static_cast<Eigen::Index>(frames), step.columns().size());

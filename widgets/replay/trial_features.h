@@ -10,6 +10,7 @@
 
 #include "engine/common/hand.h"
 #include "engine/features/feature_table.h"
+#include "engine/gaze/aoi_renderer.h"
 #include "engine/study/study.h"
 #include "widgets/sceneview/scene_overlay.h"
 
@@ -20,7 +21,8 @@ namespace intentscope::widgets {
 /// the 3D view show exactly what `intentscope-cli features` writes and the
 /// models score. The rows come from the engine's per-frame step
 /// (features::FrameFeatures, the code behind features::FeatureExtractor and
-/// the CLI) with its default options; this class only records them, plus,
+/// the CLI) with its default options but the AOI geometry asked for (an
+/// intention model's, IntentionModel::aoi_shapes); this class only records them, plus,
 /// per frame and hand, the spline to every target and the Kalman-predicted
 /// hand path that the step's TPA extractor used.
 ///
@@ -33,9 +35,11 @@ class TrialFeatures {
   /// streams that are not FrameCount() long and what the step throws
   /// (non-finite input, time not increasing).
   static std::optional<TrialFeatures> compute(const scene::Scene& scene, const study::Trial& trial,
-                                              const std::atomic<bool>* cancel = nullptr);
+                                              const std::atomic<bool>* cancel = nullptr,
+                                              gaze::AoiShapes shapes = gaze::AoiShapes::kBoundingBoxes);
 
   const std::string& trialId() const { return m_trialId; }
+  gaze::AoiShapes aoiShapes() const { return m_aoiShapes; }
   const features::FeatureColumns& columns() const { return m_columns; }
   std::size_t frameCount() const { return static_cast<std::size_t>(m_rows[0].rows()); }
   /// frames × columns().size(): row f is `hand`'s raw feature row at frame f,
@@ -63,11 +67,12 @@ class TrialFeatures {
     std::vector<QVector3D> handPaths;    ///< frames × kPoints
   };
 
-  TrialFeatures(std::string trialId, features::FeatureColumns columns)
-      : m_trialId(std::move(trialId)), m_columns(std::move(columns)) {}
+  TrialFeatures(std::string trialId, features::FeatureColumns columns, gaze::AoiShapes shapes)
+      : m_trialId(std::move(trialId)), m_columns(std::move(columns)), m_aoiShapes(shapes) {}
 
   std::string m_trialId;
   features::FeatureColumns m_columns;
+  gaze::AoiShapes m_aoiShapes;
   std::array<Eigen::MatrixXd, 2> m_rows;
   std::array<Geometry, 2> m_geometry;
   std::vector<std::optional<std::size_t>> m_aoiSceneIndex;  ///< per AOI column

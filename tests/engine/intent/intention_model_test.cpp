@@ -363,6 +363,26 @@ TEST_F(IntentionModelTest, VersionTwoFilesLoadWithThePapersScoring) {
   EXPECT_EQ(DecisionThreshold(v2), v2.threshold);
 }
 
+TEST_F(IntentionModelTest, TheAoiShapesRoundTripAndVersionThreeFilesMeanBoxes) {
+  IntentionModel exact = *model_;
+  exact.aoi_shapes = gaze::AoiShapes::kExact;
+  const fs::path file = TempFile("intentscope-model-aoi-shapes");
+  SaveIntentionModel(exact, file);
+  EXPECT_EQ(LoadIntentionModel(file).aoi_shapes, gaze::AoiShapes::kExact);
+  fs::remove(file);
+  const fs::path v3 = SaveEdited(
+      exact,
+      [](auto& j) {
+        j["schema_version"] = 3;
+        j.erase("aoi_shapes");
+      },
+      "intentscope-model-v3");
+  EXPECT_EQ(LoadIntentionModel(v3).aoi_shapes, gaze::AoiShapes::kBoundingBoxes);
+  fs::remove(v3);
+  ExpectRejected([](auto& j) { j["aoi_shapes"] = "spheres"; }, *model_, "aoi_shapes", "boxes or exact");
+  ExpectRejected([](auto& j) { j.erase("aoi_shapes"); }, *model_, "aoi_shapes", "missing");
+}
+
 TEST_F(IntentionModelTest, FailedSaveLeavesThePreviousFile) {
   const fs::path dir = fs::temp_directory_path() / "intentscope-no-such-dir" / "x";
   EXPECT_THROW(SaveIntentionModel(*model_, dir / "m.json"), std::runtime_error);
