@@ -97,10 +97,10 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
 /// and, when dist is not null, dist[p] its squared distance; true if some
 /// label differs from what labels[p] held before. C is 4 × D column-major
 /// (C(c, j) at C[c + 4j]). Four points per register; each point's sum runs
-/// over j in order, as the generic loop's does, with FMA. Labels are bytes
-/// and the distances optional because the pass is bound by memory: with
-/// 32-bit labels and the distances stored it moved 24 bytes per point and
-/// restart, now 2.
+/// over j in order, as the generic loop's does, with FMA; two blocks of
+/// four points go together so that their chains of D dependent FMAs overlap.
+/// Labels are bytes and the distances optional (only an emptied cluster
+/// needs them): 2 bytes of traffic per point and restart instead of 24.
 bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C,
                 unsigned char* labels, double* dist);
 
