@@ -1,10 +1,10 @@
 intentscope_engine_module(hmm
-  SOURCES gaussian_hmm.cpp kmeans.cpp hmm_json.cpp kernel_dispatch.cpp avx2_kernels.cpp
+  SOURCES gaussian_hmm.cpp gaussian_hmm_fit.cpp hmm_recursions.cpp kmeans.cpp hmm_json.cpp kernel_dispatch.cpp avx2_kernels.cpp
   DEPENDS intentscope::common fmt::fmt nlohmann_json::nlohmann_json)
 # No code here reads floating-point exception flags; without -ftrapping-math
 # GCC can if-convert the selects in vector_exp.h and vectorise it (values are
 # unchanged: this flag permits no value-changing transformation).
-set_source_files_properties(gaussian_hmm.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+set_source_files_properties(gaussian_hmm.cpp gaussian_hmm_fit.cpp hmm_recursions.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 # The one file built for AVX2 + FMA. The rest of the project stays baseline
 # x86-64; GaussianHmm calls into this file only when kernel_dispatch.cpp has
 # found both extensions on the running CPU. Elsewhere it compiles to stubs.
