@@ -106,8 +106,8 @@ std::vector<IntentionModel> Evaluation::TrainFolds(FeatureSet set, const std::ve
   training.fit.threads = options_.threads;
   training.fit.cancel = options_.cancel;
   std::vector<SegmentSequences> sequences;
-  sequences.reserve(folds.size());
-  std::vector<intent::ModelTraining> models;
+  sequences.reserve(folds.size());  // `models` point into it
+  std::vector<SegmentTraining> models;
   for (const Fold& fold : folds) {
     CheckCancel();
     try {
@@ -118,15 +118,13 @@ std::vector<IntentionModel> Evaluation::TrainFolds(FeatureSet set, const std::ve
       throw std::invalid_argument(fmt::format("fold {}: {}", fold.name, e.what()));
     }
     intent::Provenance provenance;
-    provenance.study = data_.study->name;
-    provenance.participants = sequences.back().participants;
     if (fold.train_hand) provenance.hands = std::string(ToString(*fold.train_hand));
-    models.push_back({&sequences.back().pick, &sequences.back().place, training, std::move(provenance)});
+    models.push_back({&sequences.back(), training, std::move(provenance)});
   }
   try {
     // All folds' fits in one pool: a fold's fits end unevenly, and the next
     // fold's fill the gap (one fold at a time left a core idle ≈ 0.3 s per fold).
-    return intent::TrainIntentionModels(models, options_.threads);
+    return TrainOnSequences(data_, models, options_.threads);
   } catch (const hmm::FitCancelled&) {
     throw Cancelled();
   }

@@ -64,15 +64,27 @@ SegmentSequences RearrangeSegments(const EvaluationData& data, const intent::Tra
   return out;
 }
 
+std::vector<intent::IntentionModel> TrainOnSequences(const EvaluationData& data,
+                                                     std::span<const SegmentTraining> models, unsigned threads) {
+  std::vector<intent::ModelTraining> inputs;
+  inputs.reserve(models.size());
+  for (const SegmentTraining& m : models) {
+    intent::Provenance provenance = m.provenance;
+    if (provenance.study.empty()) provenance.study = data.study->name;
+    provenance.participants = m.sequences->participants;
+    inputs.push_back({&m.sequences->pick, &m.sequences->place, m.options, std::move(provenance)});
+  }
+  std::vector<intent::IntentionModel> out = intent::TrainIntentionModels(inputs, threads);
+  for (intent::IntentionModel& model : out)
+    model.aoi_shapes = data.aoi_shapes;  // whoever scores with it must compute the AOIs alike
+  return out;
+}
+
 intent::IntentionModel TrainOnSegments(const EvaluationData& data, const intent::TrainingOptions& options,
                                        const SegmentFilter& keep, intent::Provenance provenance) {
-  SegmentSequences sequences = RearrangeSegments(data, options, keep);
-  if (provenance.study.empty()) provenance.study = data.study->name;
-  provenance.participants = std::move(sequences.participants);
-  intent::IntentionModel model = intent::TrainIntentionModel(sequences.pick, sequences.place, options,
-                                                              std::move(provenance));
-  model.aoi_shapes = data.aoi_shapes;  // whoever scores with it must compute the AOIs alike
-  return model;
+  const SegmentSequences sequences = RearrangeSegments(data, options, keep);
+  const SegmentTraining one{&sequences, options, std::move(provenance)};
+  return std::move(TrainOnSequences(data, std::span(&one, 1), options.fit.threads).front());
 }
 
 }  // namespace intentscope::eval

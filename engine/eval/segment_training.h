@@ -5,6 +5,9 @@
 // and the desktop tool share, so a model trained anywhere is the same model.
 
 #include <functional>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "engine/eval/dataset.h"
 #include "engine/intent/intention_model.h"
@@ -33,6 +36,19 @@ struct SegmentSequences {
 };
 SegmentSequences RearrangeSegments(const EvaluationData& data, const intent::TrainingOptions& options,
                                    const SegmentFilter& keep = {});
+
+/// TrainOnSegments' second half for several models at once (the
+/// cross-validation folds; intent::TrainIntentionModels): each model is fitted
+/// on its `sequences` (of `data`) with its `options`; its provenance gets the
+/// study (if it names none) and the sequences' participants, and the model
+/// the AOI geometry of `data`'s features.
+struct SegmentTraining {
+  const SegmentSequences* sequences = nullptr;
+  intent::TrainingOptions options;
+  intent::Provenance provenance;
+};
+std::vector<intent::IntentionModel> TrainOnSequences(const EvaluationData& data,
+                                                     std::span<const SegmentTraining> models, unsigned threads);
 
 /// The participant of a segment's trial.
 const std::string& ParticipantOf(const EvaluationData& data, const SegmentFrames& segment);
