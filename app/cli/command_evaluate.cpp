@@ -92,7 +92,7 @@ void AddEvaluateCommand(CLI::App& app) {
                   "How windows are scored: likelihood-ratio (against the not-the-target models) or likelihood "
                   "(the paper's rule; docs/INTENT.md)")
       ->check(CLI::IsMember({"likelihood-ratio", "likelihood"}));
-  cmd->add_option("--aoi-shapes", args->aoi_shapes, kAoiShapesHelp)->check(CLI::IsMember({"boxes", "exact"}));
+  AddAoiShapesOption(cmd, args->aoi_shapes);
   cmd->add_flag("!--no-png", args->png, "Write SVG figures only");
   cmd->callback([args] { Evaluate(*args); });
 }

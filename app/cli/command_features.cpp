@@ -38,7 +38,7 @@ void AddFeaturesCommand(CLI::App& app) {
                   "Hand whose features to write: left, right, or acting (the picking hand "
                   "until its pick ends, then the placing hand)")
       ->check(CLI::IsMember({"left", "right", "acting"}));
-  cmd->add_option("--aoi-shapes", args->aoi_shapes, kAoiShapesHelp)->check(CLI::IsMember({"boxes", "exact"}));
+  AddAoiShapesOption(cmd, args->aoi_shapes);
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
   cmd->callback([args] {
     const auto start = std::chrono::steady_clock::now();

@@ -94,8 +94,7 @@ void AddTrainCommand(CLI::App& app) {
                   "How windows are scored: likelihood-ratio (against the not-the-target models) or likelihood "
                   "(the paper's rule; docs/INTENT.md)")
       ->check(CLI::IsMember({"likelihood-ratio", "likelihood"}));
-  cmd->add_option("--aoi-shapes", args->aoi_shapes, std::string(kAoiShapesHelp) + "; stored in the model")
-      ->check(CLI::IsMember({"boxes", "exact"}));
+  AddAoiShapesOption(cmd, args->aoi_shapes, "; stored in the model");
   cmd->callback([args] { Train(*args); });
 }
 

@@ -5,6 +5,8 @@
 // runs the command; failures are thrown as exceptions and turned into a
 // message on stderr and a non-zero exit code by main().
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace intentscope::cli {
@@ -20,9 +22,14 @@ void AddPredictCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 
 /// --aoi-shapes of the commands that compute features (features, evaluate,
-/// train; predict takes the model's).
-inline constexpr const char* kAoiShapesHelp =
-    "AOI geometry: boxes (oriented bounding boxes, the paper's) or exact (cylinders and discs as 128-sided "
-    "prisms; about 35x the AOI time; docs/AOI.md)";
+/// train; predict takes the model's): boxes or exact, into `value`; `extra`
+/// ends the help text.
+inline CLI::Option* AddAoiShapesOption(CLI::App* cmd, std::string& value, const std::string& extra = {}) {
+  return cmd
+      ->add_option("--aoi-shapes", value,
+                   "AOI geometry: boxes (oriented bounding boxes, the paper's) or exact (cylinders and discs as "
+                   "128-sided prisms; about 35x the AOI time; docs/AOI.md)" + extra)
+      ->check(CLI::IsMember({"boxes", "exact"}));
+}
 
 }  // namespace intentscope::cli
