@@ -1,12 +1,12 @@
 // Why the 3D view is a native GL window on software rasterizers (docs/GUI.md,
-// "3D view"): the frame time of an *empty* GL view — a clear, nothing drawn — 728×932 pixels in a
-// 1600×1000 window, as a QOpenGLWidget (Qt composes the whole window with it
-// on every frame) and as a QOpenGLWindow in a window container (it presents
-// only its own pixels). Two ways to keep a QOpenGLWidget are measured too: a
-// QOpenGLWidget made native itself, and one inside a native child widget
-// (which limits Qt's composition to that child's pixels). Frames are
-// requested back to back; the interval between frameSwapped signals is the
-// frame time.
+// "3D view"): the frame time of an *empty* GL view — a clear, nothing drawn —
+// 728×932 pixels in a 1600×1000 window, as a QOpenGLWidget (Qt composes the
+// whole window with it on every frame) and as a QOpenGLWindow in a window
+// container (it presents only its own pixels). Two ways to keep a
+// QOpenGLWidget are measured too: a QOpenGLWidget made native itself, and one
+// inside a native child widget (which limits Qt's composition to that child's
+// pixels). Frames are requested back to back; the interval between
+// frameSwapped signals is the frame time.
 
 #include <QHBoxLayout>
 #include <QLabel>

@@ -225,7 +225,7 @@ KMeansResult Lloyd(const Points& points, const Eigen::MatrixXd& centers, int max
 // points from memory) and sums all restarts' clusters in one pass. Each
 // restart computes exactly what Lloyd computes for it. Labels are kept as
 // bytes and the distances formed only when a cluster empties (MoveCentres
-// needs them then), since the assignment is bound by that memory traffic.
+// needs them then): 2 bytes of traffic per point and restart, not 24.
 std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen::MatrixXd> seeds, int max_iter,
                                     double shift_tol) {
   constexpr Index kChunk = 512;
