@@ -1,5 +1,6 @@
 intentscope_engine_module(sim
-  SOURCES layout.cpp minimum_jerk.cpp participant_model.cpp trial_simulator.cpp simulate.cpp
+  SOURCES layout.cpp minimum_jerk.cpp participant_model.cpp trial_simulator.cpp trial_hands.cpp
+          trial_gaze.cpp simulate.cpp
           demo_study.cpp
   DEPENDS intentscope::study intentscope::scene intentscope::common fmt::fmt Threads::Threads)
 # Where DefaultScenePath() looks for resources/scenes/pick-place-12.json.
