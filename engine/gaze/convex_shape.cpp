@@ -49,6 +49,9 @@ ConvexShape ConvexShape::Prism(double corner_radius, double half_height, int sid
   }
   s.AddFace(bottom);
   s.AddFace(top);
+  s.sides_ = sides;
+  s.corner_radius_ = corner_radius;
+  s.apothem_ = corner_radius * std::cos(std::numbers::pi / sides);
   return s;
 }
 
@@ -68,23 +71,89 @@ void ConvexShape::AddFace(const std::vector<int>& corners) {
   max_face_size_ = std::max(max_face_size_, corners.size());
 }
 
+namespace {
+
+// One face's bound on the ray o + t d: inside the half-space n·x ≤ c for t
+// beyond `near` (a face the ray moves towards) or before `far`; false when
+// the ray runs parallel to the face outside it.
+inline bool Bound(const Eigen::Vector3d& n, double c, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                  double& near, double& far) {
+  const double nd = n.dot(d);
+  const double room = c - n.dot(o);
+  if (nd > 0.0) {
+    far = std::min(far, room / nd);
+  } else if (nd < 0.0) {
+    near = std::max(near, room / nd);
+  } else if (room < 0.0) {
+    return false;
+  }
+  return true;
+}
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+double ConvexShape::Entry(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
+  double entry;
+  if (sides_ > 0 && PrismEntry(o, d, &entry)) return entry;
+  return EveryFaceEntry(o, d);
+}
+
 // Inside every half-space n·(o + t d) ≤ c: faces the ray moves towards bound
 // t from above, faces it moves away from bound it from below.
-double ConvexShape::Entry(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+double ConvexShape::EveryFaceEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const {
   double near = -kInfinity, far = kInfinity;
   for (std::size_t f = 0; f < normal_.size(); ++f) {
-    const double nd = normal_[f].dot(d);
-    const double room = offset_[f] - normal_[f].dot(o);
-    if (nd > 0.0) {
-      far = std::min(far, room / nd);
-    } else if (nd < 0.0) {
-      near = std::max(near, room / nd);
-    } else if (room < 0.0) {
-      return kInfinity;
-    }
+    if (!Bound(normal_[f], offset_[f], o, d, near, far)) return kInfinity;
   }
   return near <= far && near > 0.0 ? near : kInfinity;
+}
+
+// EveryFaceEntry's result from the few faces that decide it. The bound over
+// all faces is attained by the side face the ray's line crosses into the
+// polygon and the one it leaves by (and the caps); every other face's bound
+// is weaker, so the maximum and minimum over any set that contains those
+// faces are the same numbers. When the line passes through the polygon's
+// inscribed circle, it enters the circumscribed circle through the arc of
+// the side it then crosses (the region between the circle and that side is
+// all it passes on the way), so that side is the sector of the circle entry
+// point, give or take one for rounding; likewise on the way out. A line
+// between the two circles may graze a corner: false, every face decides.
+bool ConvexShape::PrismEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double* entry) const {
+  const double dx = d.x(), dy = d.y();
+  const double qa = dx * dx + dy * dy;
+  if (!(qa > 1e-12 * d.squaredNorm())) return false;  // (nearly) along the axis
+  const double cross = o.x() * dy - o.y() * dx;       // |cross| / √qa: the line's distance from the axis
+  const double cross2 = cross * cross;
+  const double outer = corner_radius_ * (1.0 + 1e-9), inner = apothem_ * (1.0 - 1e-9);
+  if (cross2 > outer * outer * qa) {
+    *entry = kInfinity;  // the line misses the circumscribed circle
+    return true;
+  }
+  if (cross2 >= inner * inner * qa) return false;
+  const double qb = o.x() * dx + o.y() * dy;
+  const double root = std::sqrt(corner_radius_ * corner_radius_ * qa - cross2);
+  const double scale = sides_ / (2.0 * std::numbers::pi);
+  auto sector = [&](double t) {
+    double a = std::atan2(o.y() + t * dy, o.x() + t * dx);
+    if (a < 0.0) a += 2.0 * std::numbers::pi;
+    return static_cast<int>(a * scale);
+  };
+  const int in = sector((-qb - root) / qa), out = sector((-qb + root) / qa);
+  double near = -kInfinity, far = kInfinity;
+  for (int k : {in - 1, in, in + 1, out - 1, out, out + 1}) {
+    const auto f = static_cast<std::size_t>((k % sides_ + sides_) % sides_);
+    if (!Bound(normal_[f], offset_[f], o, d, near, far)) return false;  // not for a line through the polygon
+  }
+  for (std::size_t f = static_cast<std::size_t>(sides_); f < normal_.size(); ++f) {
+    if (!Bound(normal_[f], offset_[f], o, d, near, far)) {
+      *entry = kInfinity;
+      return true;
+    }
+  }
+  *entry = near <= far && near > 0.0 ? near : kInfinity;
+  return true;
 }
 
 bool ConvexShape::Contains(const Eigen::Vector3d& p) const {

@@ -35,11 +35,14 @@ class ConvexShape {
   std::size_t max_face_size() const { return max_face_size_; }
 
   /// Entry distance t > 0 of the ray o + t d, or +∞ when it misses or
-  /// starts inside.
+  /// starts inside. For a prism, O(1) faces are tested unless the ray's line
+  /// passes within a hair of a side corner; the result is the same number.
   double Entry(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const;
   bool Contains(const Eigen::Vector3d& p) const;
 
  private:
+  double EveryFaceEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const;
+  bool PrismEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double* entry) const;
   void AddFace(std::initializer_list<int> corners);
   void AddFace(const std::vector<int>& corners);
 
@@ -50,6 +53,10 @@ class ConvexShape {
   std::vector<int> face_vertex_;
   std::vector<std::size_t> face_begin_{0};
   std::size_t max_face_size_ = 0;
+  // Prism only (sides_ > 0): side face k spans the corner angles 2πk/n to
+  // 2π(k + 1)/n, then the bottom and the top face.
+  int sides_ = 0;
+  double corner_radius_ = 0.0, apothem_ = 0.0;
 };
 
 }  // namespace intentscope::gaze
