@@ -228,7 +228,7 @@ void AoiRenderer::View(const Eigen::Vector3d& eye, const Eigen::Vector3d& g,
     for (std::size_t k = 0; k < local.size(); ++k) {
       tangent_vertices_[k] = v.basis.transpose() * local[k] + v.centre;
     }
-    v.outline.Build(std::span(tangent_vertices_.data(), local.size()), obj.shape.edges());
+    v.outline.BuildFromSilhouette(std::span(tangent_vertices_.data(), local.size()), obj.shape, v.origin);
     const Outline& out = v.outline;
     if (out.empty() || out.min_x() >= l || out.max_x() <= -l || out.min_y() >= l ||
         out.max_y() <= -l) {

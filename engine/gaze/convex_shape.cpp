@@ -25,6 +25,7 @@ ConvexShape ConvexShape::Box(const Eigen::Vector3d& h) {
   s.AddFace({2, 6, 7, 3});  // +y
   s.AddFace({0, 2, 3, 1});  // −z
   s.AddFace({4, 5, 7, 6});  // +z
+  s.FindEdgeFaces();
   return s;
 }
 
@@ -52,7 +53,27 @@ ConvexShape ConvexShape::Prism(double corner_radius, double half_height, int sid
   s.sides_ = sides;
   s.corner_radius_ = corner_radius;
   s.apothem_ = corner_radius * std::cos(std::numbers::pi / sides);
+  s.FindEdgeFaces();
   return s;
+}
+
+void ConvexShape::FindEdgeFaces() {
+  std::vector<std::vector<std::size_t>> at_vertex(vertices_.size());
+  for (std::size_t e = 0; e < edges_.size(); ++e) {
+    at_vertex[static_cast<std::size_t>(edges_[e].first)].push_back(e);
+    at_vertex[static_cast<std::size_t>(edges_[e].second)].push_back(e);
+  }
+  edge_faces_.assign(edges_.size(), {-1, -1});
+  for (std::size_t f = 0; f < face_count(); ++f) {
+    const std::span<const int> corners = face(f);
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const int a = corners[i], b = corners[(i + 1) % corners.size()];
+      for (std::size_t e : at_vertex[static_cast<std::size_t>(a)]) {
+        if (edges_[e] == std::pair(a, b)) edge_faces_[e].first = static_cast<int>(f);
+        if (edges_[e] == std::pair(b, a)) edge_faces_[e].second = static_cast<int>(f);
+      }
+    }
+  }
 }
 
 void ConvexShape::AddFace(std::initializer_list<int> corners) {

@@ -25,6 +25,9 @@ class ConvexShape {
 
   std::span<const Eigen::Vector3d> vertices() const { return vertices_; }
   std::span<const std::pair<int, int>> edges() const { return edges_; }
+  /// The two faces at edge e: (the face whose counter-clockwise corners run
+  /// first → second, the face that runs second → first).
+  std::pair<int, int> edge_faces(std::size_t e) const { return edge_faces_[e]; }
   std::size_t face_count() const { return normal_.size(); }
   const Eigen::Vector3d& normal(std::size_t f) const { return normal_[f]; }
   double offset(std::size_t f) const { return offset_[f]; }
@@ -44,10 +47,12 @@ class ConvexShape {
   double EveryFaceEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const;
   bool PrismEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double* entry) const;
   void AddFace(std::initializer_list<int> corners);
+  void FindEdgeFaces();
   void AddFace(const std::vector<int>& corners);
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::pair<int, int>> edges_;
+  std::vector<std::pair<int, int>> edge_faces_;
   std::vector<Eigen::Vector3d> normal_;
   std::vector<double> offset_;
   std::vector<int> face_vertex_;

@@ -22,6 +22,8 @@ Outline::Outline(std::size_t max_vertices, std::size_t max_edges) {
   hull_.resize(2 * n + 1);
   point_.resize(n);
   line_.resize(n);
+  next_.resize(max_vertices);
+  front_.resize(max_edges);  // a polyhedron has fewer faces than edges
 }
 
 void Outline::Build(std::span<const Eigen::Vector3d> vertices,
@@ -72,7 +74,70 @@ void Outline::Build(std::span<const Eigen::Vector3d> vertices,
     while (k >= floor && Cross(at(k - 2), at(k - 1), p) <= 0.0) --k;
     hull_[k++] = order_[i];
   }
-  const std::size_t m = k - 1;  // the last point repeats the first
+  Finish(k - 1);  // the last point repeats the first
+}
+
+void Outline::BuildFromSilhouette(std::span<const Eigen::Vector3d> vertices, const ConvexShape& shape,
+                                  const Eigen::Vector3d& eye) {
+  assert(vertices.size() <= next_.size() && shape.face_count() <= front_.size());
+  for (const Eigen::Vector3d& q : vertices) {
+    if (q.z() < kNearPlane) return Build(vertices, shape.edges());
+  }
+  for (std::size_t f = 0; f < shape.face_count(); ++f) front_[f] = shape.normal(f).dot(eye) > shape.offset(f);
+  std::fill(next_.begin(), next_.begin() + static_cast<std::ptrdiff_t>(vertices.size()), -1);
+  const std::span<const std::pair<int, int>> edges = shape.edges();
+  std::size_t count = 0;
+  int start = -1;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const auto [left, right] = shape.edge_faces(e);
+    if (front_[static_cast<std::size_t>(left)] == front_[static_cast<std::size_t>(right)]) continue;
+    // Oriented with the seen face on its left, so that the edges chain.
+    auto [a, b] = edges[e];
+    if (!front_[static_cast<std::size_t>(left)]) std::swap(a, b);
+    if (next_[static_cast<std::size_t>(a)] >= 0) return Build(vertices, edges);
+    next_[static_cast<std::size_t>(a)] = b;
+    ++count;
+    start = a;
+  }
+  size_ = 0;
+  if (count < 3) return Build(vertices, edges);
+  std::size_t n = 0;
+  for (int v = start;;) {
+    candidates_3d_[n] = vertices[static_cast<std::size_t>(v)];
+    candidates_[n] = candidates_3d_[n].head<2>() / candidates_3d_[n].z();
+    ++n;
+    v = next_[static_cast<std::size_t>(v)];
+    if (v == start) break;
+    if (v < 0 || n == count) return Build(vertices, edges);
+  }
+  if (n != count) return Build(vertices, edges);
+  // Counter-clockwise from the leftmost corner, as Build's monotone chain
+  // leaves it, dropping corners where the loop does not turn left as it does.
+  double area = 0.0;
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& p = candidates_[i];
+    const Eigen::Vector2d& q = candidates_[i + 1 == n ? 0 : i + 1];
+    area += p.x() * q.y() - p.y() * q.x();
+    const Eigen::Vector2d& f = candidates_[first];
+    if (p.x() < f.x() || (p.x() == f.x() && p.y() < f.y())) first = i;
+  }
+  const bool reverse = area < 0.0;
+  auto at = [&](std::size_t h) -> const Eigen::Vector2d& {
+    return candidates_[static_cast<std::size_t>(hull_[h])];
+  };
+  std::size_t k = 0;
+  for (std::size_t j = 0; j <= n; ++j) {
+    const std::size_t i = reverse ? (first + n - j % n) % n : (first + j) % n;
+    const Eigen::Vector2d& p = candidates_[i];
+    while (k >= 2 && Cross(at(k - 2), at(k - 1), p) <= 0.0) --k;
+    hull_[k++] = static_cast<int>(i);
+  }
+  Finish(k - 1);
+}
+
+void Outline::Finish(std::size_t m) {
+  size_ = 0;
   if (m < 3) return;
   size_ = m;
   bottom_ = top_ = 0;

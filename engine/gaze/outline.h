@@ -23,6 +23,8 @@
 
 #include <Eigen/Geometry>
 
+#include "engine/gaze/convex_shape.h"
+
 namespace intentscope::gaze {
 
 class Outline {
@@ -40,6 +42,15 @@ class Outline {
   void Build(std::span<const Eigen::Vector3d> vertices,
              std::span<const std::pair<int, int>> edges);
 
+  /// Build's outline of `shape` (vertices as for Build) from its silhouette
+  /// seen from `eye` (the eye in the shape's frame): the edges between a
+  /// face the eye sees and one it does not, chained into the loop — no sort,
+  /// and only the silhouette's corners projected. The same polygon, from the
+  /// same corners in the same order; falls back to Build when part of the
+  /// shape is behind the near plane or the silhouette does not close (the
+  /// eye in the plane of a face).
+  void BuildFromSilhouette(std::span<const Eigen::Vector3d> vertices, const ConvexShape& shape,
+                           const Eigen::Vector3d& eye);
   bool empty() const { return size_ < 3; }
   std::size_t size() const { return size_; }
   /// Vertex i (counter-clockwise); edge i runs from vertex i to vertex i + 1.
@@ -59,10 +70,14 @@ class Outline {
   std::optional<Span> SpanAt(double y) const;
 
  private:
+  void Finish(std::size_t corners);
+
   std::vector<Eigen::Vector2d> candidates_;  ///< projected points before the hull
   std::vector<Eigen::Vector3d> candidates_3d_;
   std::vector<int> order_;
   std::vector<int> hull_;
+  std::vector<int> next_;     ///< silhouette: the corner after each vertex, −1 if none
+  std::vector<char> front_;   ///< silhouette: whether the eye sees each face
   std::vector<Eigen::Vector2d> point_;
   std::vector<Eigen::Vector3d> line_;
   std::size_t size_ = 0;
