@@ -109,9 +109,9 @@ AoiRenderer::AoiRenderer(const scene::Scene& scene, AoiOptions options)
   // A box clipped by a convex shape gains at most one crease per face of it.
   const std::size_t creases = kReservedCreasePairs * 6 * max_faces;
   creases_.reserve(creases);
-  clip_planes_.resize(max_faces);
-  clip_points_.resize(2 * (max_face + max_faces));
-  clip_marks_.resize(2 * (max_face + max_faces));
+  clip_.planes.resize(max_faces);
+  clip_.points.resize(2 * (max_face + max_faces));
+  clip_.marks.resize(2 * (max_face + max_faces));
   // Events: segment ends and two rim crossings per segment; crossings of
   // two convex outlines, at most two per edge of one; a few per crease.
   const std::size_t outline = max_vertices + max_edges;
@@ -250,7 +250,7 @@ void AoiRenderer::FindCreases() {
       // Surfaces that do not meet (bounding boxes overlap, shapes not; or one
       // inside the other) keep one depth order, like disjoint objects.
       const std::size_t before = creases_.size();
-      AppendCreases(viewed_[i], viewed_[j], &creases_, &clip_planes_, &clip_points_, &clip_marks_);
+      AppendCreases(viewed_[i], viewed_[j], &creases_, &clip_);
       if (creases_.size() > before) order_.MarkMixed(static_cast<int>(i), static_cast<int>(j));
     }
   }

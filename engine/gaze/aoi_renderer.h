@@ -165,9 +165,7 @@ class AoiRenderer {
   std::size_t viewed_count_ = 0;
   std::vector<Eigen::Vector3d> tangent_vertices_;
   std::vector<Crease> creases_;
-  std::vector<Eigen::Vector4d> clip_planes_;
-  std::vector<Eigen::Vector3d> clip_points_;
-  std::vector<int> clip_marks_;
+  CreaseScratch clip_;
   PairOrder order_;
   Scanline scanline_;
   std::vector<Segment> segments_;

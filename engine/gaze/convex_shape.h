@@ -36,6 +36,13 @@ class ConvexShape {
         .subspan(face_begin_[f], face_begin_[f + 1] - face_begin_[f]);
   }
   std::size_t max_face_size() const { return max_face_size_; }
+  /// A prism's side count (its side face k spans the corner angles 2πk/n to
+  /// 2π(k + 1)/n about the local z axis; the bottom and top faces follow),
+  /// 0 for any other shape; its corners' and its side faces' distance from
+  /// the axis.
+  int prism_sides() const { return sides_; }
+  double prism_corner_radius() const { return corner_radius_; }
+  double prism_apothem() const { return apothem_; }
 
   /// Entry distance t > 0 of the ray o + t d, or +∞ when it misses or
   /// starts inside. For a prism, O(1) faces are tested unless the ray's line
@@ -58,9 +65,7 @@ class ConvexShape {
   std::vector<int> face_vertex_;
   std::vector<std::size_t> face_begin_{0};
   std::size_t max_face_size_ = 0;
-  // Prism only (sides_ > 0): side face k spans the corner angles 2πk/n to
-  // 2π(k + 1)/n, then the bottom and the top face.
-  int sides_ = 0;
+  int sides_ = 0;  // prism only
   double corner_radius_ = 0.0, apothem_ = 0.0;
 };
 

@@ -44,61 +44,118 @@ bool BoundingBoxesOverlap(const ViewedObject& a, const ViewedObject& b) {
   return true;
 }
 
+namespace {
+
+// A capsule around an object (tangent frame): a prism's axis and corner
+// radius; a box's longest axis and the radius of the other two.
+struct Capsule {
+  Eigen::Vector3d centre, half_axis;
+  double radius;
+};
+
+Capsule BoundingCapsule(const ViewedObject& v) {
+  const Eigen::Vector3d& h = v.box_half_extents;
+  if (v.shape->prism_sides() > 0) {
+    return {v.centre, h.z() * v.basis.row(2).transpose(), v.shape->prism_corner_radius()};
+  }
+  int axis = 0;
+  h.maxCoeff(&axis);
+  // The rows of `basis` are the object's axes in the tangent frame.
+  return {v.centre, h[axis] * v.basis.row(axis).transpose(),
+          std::sqrt(h.squaredNorm() - h[axis] * h[axis])};
+}
+
+// Distance between the segments c1 ± u1 and c2 ± u2 (Ericson, Real-Time
+// Collision Detection, 5.1.9, on the parameters s, t ∈ [−1, 1]).
+double SegmentDistance(const Capsule& p, const Capsule& q) {
+  const Eigen::Vector3d r = p.centre - q.centre;
+  const double a = p.half_axis.squaredNorm(), e = q.half_axis.squaredNorm();
+  const double b = p.half_axis.dot(q.half_axis), c = p.half_axis.dot(r), f = q.half_axis.dot(r);
+  const double denom = a * e - b * b;
+  double s = denom > 1e-12 * a * e ? std::clamp((b * f - c * e) / denom, -1.0, 1.0) : 0.0;
+  double t = (b * s + f) / e;
+  if (t < -1.0 || t > 1.0) {
+    t = std::clamp(t, -1.0, 1.0);
+    s = std::clamp((b * t - c) / a, -1.0, 1.0);
+  }
+  return (r + s * p.half_axis - t * q.half_axis).norm();
+}
+
+}  // namespace
+
+// Objects whose bounding boxes overlap often do not touch at all (a lifted
+// cylinder's box dips into its neighbour's): when their bounding capsules
+// are apart by more than the clipping's rounding could ever bridge, no face
+// of the one keeps a piece inside the other, and there is no crease.
 void AppendCreases(const ViewedObject& a, const ViewedObject& b, std::vector<Crease>* creases,
-                   std::vector<Eigen::Vector4d>* planes, std::vector<Eigen::Vector3d>* points,
-                   std::vector<int>* marks) {
+                   CreaseScratch* scratch) {
+  const Capsule ca = BoundingCapsule(a), cb = BoundingCapsule(b);
+  if (SegmentDistance(ca, cb) > ca.radius + cb.radius + 1e-6) return;
   const ViewedObject& clipped = a.shape->face_count() <= b.shape->face_count() ? a : b;
   const ViewedObject& clipper = &clipped == &a ? b : a;
   const ConvexShape& shape = *clipped.shape;
   const ConvexShape& other = *clipper.shape;
+  std::vector<Eigen::Vector3d>& points = scratch->points;
+  std::vector<int>& marks = scratch->marks;
   // The clipper's faces in the tangent frame: N·x ≤ C as (N, C).
-  planes->resize(other.face_count());
+  std::vector<Eigen::Vector4d>& planes = scratch->planes;
+  planes.resize(other.face_count());
   for (std::size_t g = 0; g < other.face_count(); ++g) {
-    (*planes)[g] << clipper.basis.transpose() * other.normal(g),
-        other.offset(g) - other.normal(g).dot(clipper.origin);
+    planes[g] << clipper.basis.transpose() * other.normal(g), other.offset(g) - other.normal(g).dot(clipper.origin);
   }
   // Polygon in the first half of the scratch, clipping output in the second.
   const std::size_t room = shape.max_face_size() + other.face_count();
-  points->resize(2 * room);
-  marks->resize(2 * room);
+  points.resize(2 * room);
+  marks.resize(2 * room);
   for (std::size_t f = 0; f < shape.face_count(); ++f) {
     std::size_t n = 0;
     for (int v : shape.face(f)) {
-      (*points)[n] = clipped.basis.transpose() * (shape.vertices()[static_cast<std::size_t>(v)] -
-                                                  clipped.origin);
-      (*marks)[n++] = -1;
+      points[n] = clipped.basis.transpose() * (shape.vertices()[static_cast<std::size_t>(v)] - clipped.origin);
+      marks[n++] = -1;
     }
+    // A ball around the face: a plane it lies inside with room to spare
+    // cannot cut the face, nor any polygon that clipping makes from it
+    // (those stay in the face's convex hull), so the corners need no test.
+    // The margin is far above the rounding of the corner tests, so the
+    // every-corner test would find no cut either: the result is the same.
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < n; ++i) centre += points[i];
+    centre /= static_cast<double>(n);
+    double radius = 0.0;
+    for (std::size_t i = 0; i < n; ++i) radius = std::max(radius, (points[i] - centre).squaredNorm());
+    radius = std::sqrt(radius) + 1e-12;
     std::size_t in = 0, out = room;
     for (std::size_t g = 0; g < other.face_count() && n >= 3; ++g) {
-      const Eigen::Vector3d normal = (*planes)[g].head<3>();
-      const double offset = (*planes)[g].w();
+      const Eigen::Vector3d normal = planes[g].head<3>();
+      const double offset = planes[g].w();
+      if (normal.dot(centre) + radius <= offset - 1e-12) continue;
       bool cut = false;
-      for (std::size_t i = 0; i < n && !cut; ++i) cut = normal.dot((*points)[in + i]) > offset;
+      for (std::size_t i = 0; i < n && !cut; ++i) cut = normal.dot(points[in + i]) > offset;
       if (!cut) continue;  // the polygon lies inside this face's half-space
       std::size_t m = 0;
       for (std::size_t i = 0; i < n; ++i) {
-        const Eigen::Vector3d& p = (*points)[in + i];
-        const Eigen::Vector3d& q = (*points)[in + (i + 1) % n];
+        const Eigen::Vector3d& p = points[in + i];
+        const Eigen::Vector3d& q = points[in + (i + 1 == n ? 0 : i + 1)];
         const double sp = normal.dot(p) - offset, sq = normal.dot(q) - offset;
-        const int mark = (*marks)[in + i];
+        const int mark = marks[in + i];
         if (sp <= 0.0) {
-          (*points)[out + m] = p;
-          (*marks)[out + m++] = mark;
+          points[out + m] = p;
+          marks[out + m++] = mark;
           if (sq > 0.0) {
-            (*points)[out + m] = p + sp / (sp - sq) * (q - p);
-            (*marks)[out + m++] = static_cast<int>(g);
+            points[out + m] = p + sp / (sp - sq) * (q - p);
+            marks[out + m++] = static_cast<int>(g);
           }
         } else if (sq <= 0.0) {
-          (*points)[out + m] = p + sp / (sp - sq) * (q - p);
-          (*marks)[out + m++] = mark;
+          points[out + m] = p + sp / (sp - sq) * (q - p);
+          marks[out + m++] = mark;
         }
       }
       n = m;
       std::swap(in, out);
     }
     for (std::size_t i = 0; i < n && n >= 3; ++i) {
-      if ((*marks)[in + i] < 0) continue;
-      Eigen::Vector3d p = (*points)[in + i], q = (*points)[in + (i + 1) % n];
+      if (marks[in + i] < 0) continue;
+      Eigen::Vector3d p = points[in + i], q = points[in + (i + 1 == n ? 0 : i + 1)];
       // Keep the part in front of the eye.
       const double z = Outline::kNearPlane;
       if (p.z() < z && q.z() < z) continue;

@@ -46,12 +46,18 @@ struct Crease {
   Eigen::Vector3d line;
 };
 
+/// Working storage of AppendCreases (any content; no allocation once it
+/// has held a pair of the largest shapes).
+struct CreaseScratch {
+  std::vector<Eigen::Vector4d> planes;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<int> marks;
+};
+
 /// Where the surfaces of two convex objects meet: every face of the one with
 /// fewer faces clipped to the other, keeping the edges the clipping made.
-/// Appends to `creases`; the last three are working storage (any content;
-/// no allocation once they have held a pair of the largest shapes).
+/// Appends to `creases`.
 void AppendCreases(const ViewedObject& a, const ViewedObject& b, std::vector<Crease>* creases,
-                   std::vector<Eigen::Vector4d>* planes, std::vector<Eigen::Vector3d>* points,
-                   std::vector<int>* marks);
+                   CreaseScratch* scratch);
 
 }  // namespace intentscope::gaze
