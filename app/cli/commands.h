@@ -28,7 +28,7 @@ inline CLI::Option* AddAoiShapesOption(CLI::App* cmd, std::string& value, const 
   return cmd
       ->add_option("--aoi-shapes", value,
                    "AOI geometry: boxes (oriented bounding boxes, the paper's) or exact (cylinders and discs as "
-                   "128-sided prisms; about 35x the AOI time; docs/AOI.md)" + extra)
+                   "128-sided prisms; about 10x the AOI time; docs/AOI.md)" + extra)
       ->check(CLI::IsMember({"boxes", "exact"}));
 }
 

@@ -40,7 +40,7 @@
 // (the held cylinder, the grippers); trial_poses.h does that from a recording.
 //
 // Cost: ≈ 4 µs per frame for the paper's scene (docs/PERFORMANCE.md, "AOI");
-// exact shapes ≈ 35 × that. No allocation in SetPose/Render (scratch is
+// exact shapes ≈ 10 × that (recorded frames of the demo). No allocation in SetPose/Render (scratch is
 // sized in the constructor for up to kReservedCreaseShapes pairs of
 // interpenetrating objects). One renderer is not thread-safe; use one per
 // worker thread.
