@@ -1,15 +1,20 @@
 #include "engine/gaze/aoi_renderer.h"
 
 #include <cmath>
+#include <iostream>
+#include <map>
 #include <numbers>
 #include <random>
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "engine/common/input_error.h"
 #include "engine/gaze/trial_poses.h"
 #include "engine/scene/scene_json.h"
+#include "engine/sim/layout.h"
+#include "engine/sim/participant_model.h"
 #include "engine/sim/simulate.h"
 #include "tests/engine/gaze/brute_force_aoi.h"
 #include "tests/engine/gaze/gaze_test_scenes.h"
@@ -367,6 +372,45 @@ TEST(AoiRendererTest, FarRowCylinderIsPartlyHiddenByTheNearRow) {
   }
   const Eigen::Vector3d top(0.04, 0.4, 0.19);
   EXPECT_GT(full.Render(eye, top - eye).probability[a2], 0.5);
+}
+
+// The same from every simulated participant's eye (its eye height is chosen
+// so that the near row hides about the lower half of the far row, SPEC §1):
+// gazes spread over the front of a far-row cylinder (a 5 × 5 grid across its
+// width and height) put part of their mass on it behind the near row — at
+// least a fifth hidden, at least a twentieth visible. Measured so, a4 is the
+// most hidden (≈ 0.9 with boxes: from a central eye it lines up behind a5,
+// the far row being shifted 4 cm to the right), a0 the least (≈ 0.6).
+TEST(AoiRendererTest, FarRowIsPartlyHiddenFromEachSimulatedParticipantsEye) {
+  const scene::Scene demo = DemoScene();
+  std::vector<scene::SceneObject> far_only;
+  for (const scene::SceneObject& o : demo.objects()) {
+    if (o.id != "a1" && o.id != "a3" && o.id != "a5") far_only.push_back(o);
+  }
+  AoiRenderer full(demo);
+  AoiRenderer without_near_row(MakeScene(far_only));
+  const sim::SceneLayout layout = sim::AnalyzeScene(demo);
+  std::map<std::string, double> mean;
+  for (int participant = 0; participant < 10; ++participant) {
+    const Eigen::Vector3d eye = sim::DrawParticipant(layout, sim::kDefaultSeed, participant).eye;
+    for (const char* id : {"a0", "a2", "a4"}) {
+      const Eigen::Vector3d base = demo.object(*demo.IndexOf(id)).pose.position - Eigen::Vector3d(0, 0, 0.1);
+      double visible = 0.0, unoccluded = 0.0;
+      for (double x : {-0.04, -0.02, 0.0, 0.02, 0.04}) {
+        for (double z : {0.02, 0.06, 0.10, 0.14, 0.18}) {
+          const Eigen::Vector3d target = base + Eigen::Vector3d(x, -std::sqrt(0.05 * 0.05 - x * x), z);
+          visible += full.Render(eye, target - eye).mass[*full.AoiIndexOf(id)];
+          unoccluded += without_near_row.Render(eye, target - eye).mass[*without_near_row.AoiIndexOf(id)];
+        }
+      }
+      const double hidden = 1.0 - visible / unoccluded;
+      EXPECT_THAT(hidden, ::testing::AllOf(::testing::Gt(0.2), ::testing::Lt(0.95)))
+          << id << " from participant " << participant + 1 << "'s eye " << eye.transpose();
+      mean[id] += hidden / 10.0;
+    }
+  }
+  std::cout << fmt::format("[ AOI      ] hidden from the participants' eyes (mean of 10): a0 {:.2f}, a2 {:.2f}, a4 {:.2f}\n",
+                           mean["a0"], mean["a2"], mean["a4"]);
 }
 
 TEST(AoiRendererTest, PosesMoveObjectsBetweenFrames) {

@@ -1,7 +1,8 @@
 // TPA on the simulated study (issue 5): at the last frame before the trigger
 // press the true pick target has the highest TPA in >= 90 % of pick
 // segments, and the true target's TPA rises on average over the last 0.5 s.
-// Runs on 2 participants (all four blocks) to stay fast.
+// Runs on the whole simulated study (the demo's: 10 participants, 1440 pick
+// segments; only the frames up to each press, ≈ 3 s).
 //
 // With INTENTSCOPE_TPA_CSV=<file> set, the TPA of every target over the
 // first right-hand trial's pick and place segments is also written there as
@@ -40,8 +41,7 @@ struct SegmentResult {
 const study::Study& SimulatedStudy() {
   static const study::Study study = [] {
     sim::SimulationOptions options;
-    options.scene = sim::LoadDefaultScene();
-    options.participants = 2;
+    options.scene = sim::LoadDefaultScene();  // and the demo's participants and seed
     return sim::SimulateStudy(options);
   }();
   return study;
@@ -110,7 +110,7 @@ TEST(TpaStudyTest, TruePickTargetLeadsAtThePressAndRisesOverTheLastHalfSecond) {
     });
     results.push_back(r);
   }
-  ASSERT_GE(results.size(), 200u);
+  ASSERT_EQ(results.size(), 1440u);
 
   std::size_t correct = 0, correct_earlier = 0;
   double rise = 0.0;
