@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
+#include "app/cli/study_argument.h"
 #include "engine/features/feature_csv.h"
 #include "engine/features/study_features.h"
 #include "engine/study/study_io.h"
@@ -32,7 +33,7 @@ void AddFeaturesCommand(CLI::App& app) {
   auto args = std::make_shared<FeaturesArgs>();
   CLI::App* cmd = app.add_subcommand(
       "features", "Compute per-frame GS, AOI and TPA features of a study and write them as CSV");
-  cmd->add_option("study", args->study, "Study directory")->required();
+  cmd->add_option("study", args->study, kStudyHelp)->required();
   cmd->add_option("--out", args->out, "CSV file to write")->required();
   cmd->add_option("--hand", args->hand,
                   "Hand whose features to write: left, right, or acting (the picking hand "
@@ -42,7 +43,7 @@ void AddFeaturesCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)");
   cmd->callback([args] {
     const auto start = std::chrono::steady_clock::now();
-    const study::LoadedStudy loaded = study::LoadStudy(args->study, {args->threads});
+    const study::LoadedStudy loaded = study::LoadStudy(ResolveStudy(args->study), {args->threads});
     features::StudyFeaturesOptions options;
     options.threads = args->threads;
     options.features.aoi.shapes = *gaze::ParseAoiShapes(args->aoi_shapes);
@@ -55,7 +56,7 @@ void AddFeaturesCommand(CLI::App& app) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << fmt::format("features ({} hand) of {} trials, {} rows, {} columns in {:.1f} s -> {}\n",
                              args->hand, result.tables.size(), rows,
-                             result.tables.empty() ? 0 : result.tables.front().columns.size() + 1,
+                             result.tables.empty() ? 0 : result.tables.front().columns.size() + 2,  // + trial, hand
                              seconds, args->out);
   });
 }

@@ -1,4 +1,4 @@
-// intentscope-cli info DIR: summarize a study directory (docs/FORMAT.md):
+// intentscope-cli info STUDY: summarize a study directory (docs/FORMAT.md) or the demo:
 // participants, trials per block type, frame counts, and each participant's
 // median pick and place durations from the study's labels (or the default
 // labels when it has no labels file).
@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "app/cli/commands.h"
+#include "app/cli/study_argument.h"
 #include "engine/study/study_io.h"
 
 namespace intentscope::cli {
@@ -96,9 +97,9 @@ void AddInfoCommand(CLI::App& app) {
   auto threads = std::make_shared<unsigned>(0);
   CLI::App* cmd = app.add_subcommand(
       "info", "Summarize a study: participants, trials per block, frames, median pick/place durations");
-  cmd->add_option("dir", *dir, "Study directory (holding study.json)")->required();
+  cmd->add_option("study", *dir, kStudyHelp)->required();
   cmd->add_option("--threads", *threads, "Worker threads for loading (0 = all cores)");
-  cmd->callback([dir, threads] { PrintInfo(*dir, *threads); });
+  cmd->callback([dir, threads] { PrintInfo(ResolveStudy(*dir).string(), *threads); });
 }
 
 }  // namespace intentscope::cli
