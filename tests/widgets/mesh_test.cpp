@@ -67,10 +67,12 @@ TEST(MeshTest, MissingOrBrokenFilesThrowNamingTheFile) {
   fs::remove(junk);
 }
 
-/// The gripper meshes of ../shared/assets/grippers: every file assimp should read.
-std::vector<fs::path> SharedGripperMeshes() {
+/// Every mesh file under ../shared/assets (grippers and scene objects): the
+/// formats the Load Gripper Mesh dialog offers (OBJ, STL, COLLADA, glTF).
+/// Textures, .mtl files and licences beside them are not meshes.
+std::vector<fs::path> SharedMeshes() {
   std::vector<fs::path> files;
-  const fs::path root = testing::SharedDir() / "assets" / "grippers";
+  const fs::path root = testing::SharedDir() / "assets";
   if (!fs::exists(root)) return files;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
     std::string ext = entry.path().extension().string();
@@ -82,18 +84,34 @@ std::vector<fs::path> SharedGripperMeshes() {
   return files;
 }
 
-TEST(MeshTest, LoadsEverySharedGripperMesh) {
-  INTENTSCOPE_REQUIRE_SHARED("assets/grippers");
-  const std::vector<fs::path> files = SharedGripperMeshes();
-  ASSERT_GE(files.size(), 15u);
+TEST(MeshTest, FindsTheSharedGripperAndSceneMeshes) {
+  INTENTSCOPE_REQUIRE_SHARED("assets");
+  const std::vector<fs::path> files = SharedMeshes();
+  // 17 gripper parts and 3 scene objects when this was written; more may come.
+  EXPECT_GE(files.size(), 20u);
+  const fs::path root = testing::SharedDir() / "assets";
+  // The scene meshes, beside the grippers: the scan must reach them.
+  for (const char* scene : {"scene/bullet3_table/table.obj", "scene/bullet3_table/table2.obj",
+                            "scene/bullet3_toys/cylinder.obj"})
+    EXPECT_NE(std::find(files.begin(), files.end(), root / scene), files.end()) << scene;
+}
+
+TEST(MeshTest, LoadsEverySharedMesh) {
+  INTENTSCOPE_REQUIRE_SHARED("assets");
+  const std::vector<fs::path> files = SharedMeshes();
+  ASSERT_GE(files.size(), 20u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     Mesh mesh;
     ASSERT_NO_THROW(mesh = loadMesh(file));
-    EXPECT_GE(mesh.triangleCount(), 12u);
+    EXPECT_GE(mesh.triangleCount(), 12u);  // the smallest is the table's cube
+    EXPECT_EQ(mesh.positions.size(), mesh.normals.size());
     mesh.fitToBox(0.14f);
     const QVector3D extent = mesh.boundsMax() - mesh.boundsMin();
     EXPECT_NEAR(std::max({extent.x(), extent.y(), extent.z()}), 0.14f, 1e-4f);
+    // Centred: bullet3_toys/cylinder.obj has its pivot far off its middle.
+    const QVector3D centre = 0.5f * (mesh.boundsMin() + mesh.boundsMax());
+    EXPECT_NEAR(centre.length(), 0.0f, 1e-5f);
   }
 }
 
@@ -106,8 +124,8 @@ int ChangedPixels(const QImage& a, const QImage& b) {
   return changed;
 }
 
-TEST(MeshTest, RendersEverySharedGripperMeshInTheSceneView) {
-  INTENTSCOPE_REQUIRE_SHARED("assets/grippers");
+TEST(MeshTest, RendersEverySharedMeshInTheSceneView) {
+  INTENTSCOPE_REQUIRE_SHARED("assets");
   INTENTSCOPE_REQUIRE_GL();
   auto loaded = std::make_shared<study::LoadedStudy>(testing::MakeTestStudy());
   auto study = std::shared_ptr<const study::Study>(loaded, &loaded->study);
@@ -123,7 +141,9 @@ TEST(MeshTest, RendersEverySharedGripperMeshInTheSceneView) {
   view.setGripperMesh(builtinGripperMesh());
   const QImage builtin = view.grabFramebuffer();
   EXPECT_GT(ChangedPixels(empty, builtin), 100);
-  for (const fs::path& file : SharedGripperMeshes()) {
+  const std::vector<fs::path> files = SharedMeshes();
+  ASSERT_GE(files.size(), 20u);
+  for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     Mesh mesh = loadMesh(file);
     mesh.fitToBox(0.14f);

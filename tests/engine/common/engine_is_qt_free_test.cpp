@@ -1,4 +1,4 @@
-// The engine must never include Qt (DEVELOPERS.md). CMake checks the link
+// The engine must never include Qt (issue 2; docs/ARCHITECTURE.md). CMake checks the link
 // graph at configure time; this test checks the sources, so a stray
 // #include <QString> in a header-only corner fails the suite too.
 
