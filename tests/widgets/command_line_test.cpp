@@ -4,6 +4,9 @@
 #include <unistd.h>
 
 #include <QImage>
+#include <QOffscreenSurface>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
 #include <gtest/gtest.h>
 
 #include "tests/support/gui_test.h"
@@ -24,10 +27,11 @@ class CommandLineTest : public ::testing::Test {
     fs::remove_all(*dir_);
     delete dir_;
   }
-  static testing::CommandResult Run(const std::string& arguments) {
+  /// `environment`: extra VAR=value assignments for the program.
+  static testing::CommandResult Run(const std::string& arguments, const std::string& environment = "") {
     // A private config dir: batch runs must neither read nor write user settings.
     return testing::RunCommand("XDG_CONFIG_HOME=" + (fs::temp_directory_path() / "intentscope-cli-cfg").string() +
-                               " " + INTENTSCOPE_GUI_EXECUTABLE + " " + arguments);
+                               " " + environment + " " + INTENTSCOPE_GUI_EXECUTABLE + " " + arguments);
   }
   static fs::path* dir_;
 };
@@ -72,6 +76,24 @@ TEST_F(CommandLineTest, AMissingGripperMeshFailsNamingTheFile) {
   EXPECT_NE(result.output.find("/nonexistent/hand.dae"), std::string::npos) << result.output;
 }
 
+// Without any OpenGL (Qt's offscreen platform, no display) the 3D view has
+// no surface at all: the run reports it and exits 1 instead of crashing in
+// Qt's QOpenGLWindow on its first expose. Where that platform does get a
+// context (EGL without a display), there is nothing to test.
+TEST_F(CommandLineTest, WithNoOpenGlContextAtAllItFailsNamingTheProblemAndDoesNotCrash) {
+  const fs::path png = fs::temp_directory_path() / ("intentscope-nogl-" + std::to_string(::getpid()) + ".png");
+  fs::remove(png);
+  const testing::CommandResult result = Run("--open " + dir_->string() + " --screenshot " + png.string(),
+                                            "env -u DISPLAY -u WAYLAND_DISPLAY QT_QPA_PLATFORM=offscreen");
+  if (result.exit_code == 0 && fs::exists(png)) {
+    fs::remove(png);
+    GTEST_SKIP() << "Qt's offscreen platform makes OpenGL contexts on this machine";
+  }
+  EXPECT_EQ(result.exit_code, 1) << result.output;  // a crash would be −1 or 128 + signal
+  EXPECT_NE(result.output.find("cannot create a context for the 3D view"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(png));
+}
+
 TEST_F(CommandLineTest, ScoresWithTheModelGivenAndRefusesABadOne) {
   INTENTSCOPE_REQUIRE_GL();
   const testing::SimulatedStudy& sim = testing::TinySimulatedStudy();
@@ -92,6 +114,42 @@ TEST_F(CommandLineTest, ScoresWithTheModelGivenAndRefusesABadOne) {
   EXPECT_NE(result.output.find("--hand"), std::string::npos) << result.output;
   EXPECT_FALSE(fs::exists(png));
 }
+
+/// GL_VERSION of a default context, e.g. "4.5 (Core Profile) Mesa 22.3.6"; empty if none.
+std::string GlVersion() {
+  QOffscreenSurface surface;
+  surface.create();
+  QOpenGLContext context;
+  if (!context.create() || !context.makeCurrent(&surface)) return {};
+  const auto* version = reinterpret_cast<const char*>(context.functions()->glGetString(GL_VERSION));
+  std::string result = version != nullptr ? version : "";
+  context.doneCurrent();
+  return result;
+}
+
+// Both GL hosts (gl_host.h): the native window is the default on llvmpipe
+// (Xvfb), the QOpenGLWidget on a GPU; each has its own way to fail.
+class CommandLineGlTest : public CommandLineTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(CommandLineGlTest, WithoutOpenGl33ItFailsNamingTheProblemAndDoesNotCrash) {
+  INTENTSCOPE_REQUIRE_GL();
+  // Mesa caps its contexts at the overridden version; other drivers ignore it.
+  if (GlVersion().find("Mesa") == std::string::npos)
+    GTEST_SKIP() << "skipped: MESA_GL_VERSION_OVERRIDE needs a Mesa driver, GL_VERSION is \"" << GlVersion()
+                 << "\"";
+  const fs::path png = fs::temp_directory_path() / ("intentscope-cli-gl-" + std::to_string(::getpid()) + ".png");
+  fs::remove(png);
+  const testing::CommandResult result =
+      Run("--open " + dir_->string() + " --screenshot " + png.string(),
+          std::string("MESA_GL_VERSION_OVERRIDE=3.0 INTENTSCOPE_GL_HOST=") + GetParam());
+  // 1 is the documented failure; a crash is -1 (a signal) or 128 + the signal from the shell.
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_NE(result.output.find("OpenGL 3.3 core is not available"), std::string::npos) << result.output;
+  EXPECT_FALSE(fs::exists(png));
+  fs::remove(png);
+}
+
+INSTANTIATE_TEST_SUITE_P(Hosts, CommandLineGlTest, ::testing::Values("window", "widget"));
 
 }  // namespace
 }  // namespace intentscope::widgets

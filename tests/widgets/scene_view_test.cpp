@@ -133,8 +133,9 @@ TEST(GlHostTest, AutoTakesTheWidgetUnlessTheRendererIsSoftwareAndTheVariableOver
   const QByteArray saved = qgetenv("INTENTSCOPE_GL_HOST");
   qunsetenv("INTENTSCOPE_GL_HOST");
   const QString renderer = probeGlRenderer();
-  const GlHost expected =
-      renderer.isEmpty() || isSoftwareRenderer(renderer) ? GlHost::kNativeWindow : GlHost::kWidget;
+  const GlHost expected = renderer.isEmpty()              ? GlHost::kNone
+                          : isSoftwareRenderer(renderer) ? GlHost::kNativeWindow
+                                                         : GlHost::kWidget;
   EXPECT_EQ(resolveGlHost(GlHost::kAuto), expected) << "renderer: " << renderer.toStdString();
   qputenv("INTENTSCOPE_GL_HOST", "widget");
   EXPECT_EQ(resolveGlHost(GlHost::kAuto), GlHost::kWidget);

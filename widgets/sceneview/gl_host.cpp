@@ -39,7 +39,8 @@ GlHost resolveGlHost(GlHost requested) {
   if (forced == "widget") return GlHost::kWidget;
   if (forced == "window") return GlHost::kNativeWindow;
   const QString renderer = probeGlRenderer();
-  return renderer.isEmpty() || isSoftwareRenderer(renderer) ? GlHost::kNativeWindow : GlHost::kWidget;
+  if (renderer.isEmpty()) return GlHost::kNone;
+  return isSoftwareRenderer(renderer) ? GlHost::kNativeWindow : GlHost::kWidget;
 }
 
 }  // namespace intentscope::widgets

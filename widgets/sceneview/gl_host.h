@@ -15,11 +15,16 @@ enum class GlHost {
   kAuto,          ///< kWidget, or kNativeWindow on a software rasterizer
   kWidget,        ///< QOpenGLWidget
   kNativeWindow,  ///< QOpenGLWindow in QWidget::createWindowContainer
+  /// No GL surface: not even the probe's context could be made. The view
+  /// reports the GL failure instead (a QOpenGLWindow without a context
+  /// crashes inside Qt on its first expose).
+  kNone,
 };
 
 /// `requested` unless it is kAuto; then INTENTSCOPE_GL_HOST (`widget` or
-/// `window`) when set, else kNativeWindow if probeGlRenderer() is a software
-/// rasterizer or no context could be made, else kWidget. Never kAuto.
+/// `window`) when set, else kNone if no context could be made,
+/// kNativeWindow if probeGlRenderer() is a software rasterizer, else
+/// kWidget. Never kAuto.
 GlHost resolveGlHost(GlHost requested);
 
 /// GL_RENDERER of a 3.3 core context made on an offscreen surface, probed

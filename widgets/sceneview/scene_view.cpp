@@ -130,12 +130,17 @@ SceneView::SceneView(QWidget* parent, GlHost host) : QWidget(parent), m_host(res
     connect(widget, &QOpenGLWidget::frameSwapped, this, &SceneView::frameSwapped);
     m_widget = widget;
     m_container = widget;
-  } else {
+  } else if (m_host == GlHost::kNativeWindow) {
     auto* window = new SceneSurface<QOpenGLWindow>(this);
     window->setFormat(format);
     connect(window, &QOpenGLWindow::frameSwapped, this, &SceneView::frameSwapped);
     m_window = window;
     m_container = QWidget::createWindowContainer(window, this);
+  } else {
+    // No OpenGL at all: a blank area, and the failure reported once the
+    // window is connected to it.
+    m_container = new QWidget(this);
+    QTimer::singleShot(0, this, [this] { fail(tr("OpenGL: cannot create a context for the 3D view")); });
   }
   m_container->setObjectName("sceneSurface");
   m_container->setFocusPolicy(Qt::ClickFocus);
@@ -169,7 +174,7 @@ void SceneView::showEvent(QShowEvent* event) {
   if (m_widget == nullptr) return;
   // A QOpenGLWidget whose context cannot be made only warns and never calls
   // initializeGL (a QOpenGLWindow calls it with the dead context, and
-  // initializeGl reports that): report it the same way.
+  // initializeGl reports that): report it the same way, in time.
   QTimer::singleShot(2000, this, [this] {
     if (m_glReady || m_glFailed || !isVisible()) return;
     if (m_widget->context() == nullptr || !m_widget->context()->isValid())
@@ -188,11 +193,13 @@ void SceneView::doneCurrent() {
 }
 
 QOpenGLContext* SceneView::glContext() const {
-  return m_widget != nullptr ? m_widget->context() : m_window->context();
+  if (m_widget != nullptr) return m_widget->context();
+  return m_window != nullptr ? m_window->context() : nullptr;
 }
 
 qreal SceneView::glPixelRatio() const {
-  return m_widget != nullptr ? m_widget->devicePixelRatioF() : m_window->devicePixelRatio();
+  if (m_widget != nullptr) return m_widget->devicePixelRatioF();
+  return m_window != nullptr ? m_window->devicePixelRatio() : devicePixelRatioF();
 }
 
 void SceneView::setStudy(std::shared_ptr<const study::Study> study) {
@@ -259,7 +266,15 @@ void SceneView::fail(const QString& message) {
 }
 
 void SceneView::initializeGl() {
-  const QSurfaceFormat actual = glContext()->format();
+  // A surface whose context could not be made still calls this (a
+  // QOpenGLWindow does): its format() is only the one asked for, and GL
+  // functions cannot be resolved without a current context.
+  QOpenGLContext* context = glContext();
+  if (context == nullptr || !context->isValid() || QOpenGLContext::currentContext() != context) {
+    fail(tr("OpenGL: cannot create a context for the 3D view"));
+    return;
+  }
+  const QSurfaceFormat actual = context->format();
   const bool core33 = actual.version() >= qMakePair(3, 3) && initializeOpenGLFunctions();
   if (!core33) {
     fail(tr("OpenGL 3.3 core is not available (got %1.%2)")
