@@ -7,13 +7,18 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QSignalSpy>
+#include <QDataStream>
+#include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QFile>
 #include <QLegend>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSlider>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTreeView>
 #include <gtest/gtest.h>
@@ -285,7 +290,101 @@ TEST_F(MainWindowTest, AMissingMeshIsReportedAndTheGripperKept) {
   EXPECT_FALSE(window->loadGripperMesh("/nonexistent/hand.stl"));
   EXPECT_TRUE(window->lastError().contains("/nonexistent/hand.stl"));
   EXPECT_EQ(window->sceneView()->gripperMesh().triangleCount(), triangles);
-  if (auto* dialog = window->findChild<QMessageBox*>("errorDialog")) dialog->close();
+  // reportError opens the dialog before loadGripperMesh returns: it is always there.
+  auto* dialog = window->findChild<QMessageBox*>("errorDialog");
+  ASSERT_NE(dialog, nullptr);
+  EXPECT_TRUE(dialog->text().contains("/nonexistent/hand.stl")) << dialog->text().toStdString();
+  dialog->close();
+}
+
+/// Writes a glTF 2.0 tetrahedron (unit legs along x, y and z) with its buffer
+/// embedded as a base64 data: URI, so the one file is the whole mesh.
+QString WriteTetrahedronGltf(const QString& dir) {
+  QByteArray buffer;
+  QDataStream out(&buffer, QIODevice::WriteOnly);
+  out.setByteOrder(QDataStream::LittleEndian);  // glTF buffers are little-endian
+  out.setFloatingPointPrecision(QDataStream::SinglePrecision);
+  for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}) out << v;  // 48 bytes
+  for (quint16 i : std::initializer_list<quint16>{0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3}) out << i;  // 24 bytes
+  const QString json = QStringLiteral(R"({
+  "asset": {"version": "2.0"},
+  "scene": 0,
+  "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1, "mode": 4}]}],
+  "buffers": [{"byteLength": %1, "uri": "data:application/octet-stream;base64,%2"}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48, "target": 34962},
+                  {"buffer": 0, "byteOffset": 48, "byteLength": 24, "target": 34963}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                 "min": [0, 0, 0], "max": [1, 1, 1]},
+                {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"}]
+})").arg(buffer.size()).arg(QString::fromLatin1(buffer.toBase64()));
+  const QString file = QDir(dir).filePath("tetrahedron.gltf");
+  QFile f(file);
+  EXPECT_TRUE(f.open(QIODevice::WriteOnly)) << file.toStdString();
+  f.write(json.toUtf8());
+  return file;
+}
+
+TEST_F(MainWindowTest, LoadsAGltfGripperMeshAndDrawsIt) {
+  INTENTSCOPE_REQUIRE_GL();
+  auto window = OpenWindow();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return window->sceneView()->glReady(); }, 5000))
+      << window->sceneView()->glError().toStdString();
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString file = WriteTetrahedronGltf(dir.path());
+  // The empty mesh draws no gripper: the reference for "the gripper shows".
+  window->sceneView()->setGripperMesh(Mesh{});
+  const QImage empty = window->sceneView()->grabFramebuffer();
+  // File → Load Gripper Mesh… and --gripper-mesh both end in loadGripperMesh.
+  ASSERT_TRUE(window->loadGripperMesh(file)) << window->lastError().toStdString();
+  const Mesh& mesh = window->sceneView()->gripperMesh();
+  EXPECT_EQ(mesh.triangleCount(), 4u);
+  // Fitted to the 0.14 m gripper box (the tetrahedron is 1 m along each axis).
+  const QVector3D extent = mesh.boundsMax() - mesh.boundsMin();
+  EXPECT_NEAR(extent.x(), 0.14f, 1e-5f);
+  EXPECT_NEAR(extent.z(), 0.14f, 1e-5f);
+  const QImage tetrahedron = window->sceneView()->grabFramebuffer();
+  int changed = 0;
+  for (int y = 0; y < empty.height(); ++y)
+    for (int x = 0; x < empty.width(); ++x) changed += empty.pixel(x, y) != tetrahedron.pixel(x, y);
+  EXPECT_GT(changed, 100) << "the glTF gripper did not show";
+}
+
+TEST_F(MainWindowTest, RestoresTheDockLayoutOnTheNextLaunch) {
+  QSettings().clear();  // no saved layout: both docks start docked and shown
+  MainWindow::Options persistent;
+  persistent.restoreSession = true;
+  persistent.reopenLastStudy = false;  // the layout alone; no study, no demo study
+  {
+    MainWindow first(persistent);
+    first.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&first));
+    auto* browser = first.findChild<QDockWidget*>("studyDock");
+    auto* timelines = first.findChild<QDockWidget*>("timelineDock");
+    ASSERT_NE(browser, nullptr);
+    ASSERT_NE(timelines, nullptr);
+    ASSERT_TRUE(browser->isVisible());
+    ASSERT_FALSE(timelines->isFloating());
+    browser->toggleViewAction()->trigger();  // View → Study
+    timelines->setFloating(true);
+    ASSERT_FALSE(browser->isVisible());
+    first.close();  // saves the layout
+  }
+  MainWindow second(persistent);
+  second.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&second));
+  auto* browser = second.findChild<QDockWidget*>("studyDock");
+  auto* timelines = second.findChild<QDockWidget*>("timelineDock");
+  ASSERT_NE(browser, nullptr);
+  ASSERT_NE(timelines, nullptr);
+  EXPECT_FALSE(browser->isVisible());
+  EXPECT_FALSE(browser->toggleViewAction()->isChecked());
+  EXPECT_TRUE(timelines->isFloating());
+  EXPECT_TRUE(timelines->isVisible());
+  second.close();
+  QSettings().clear();  // the hidden browser must not reach later tests
 }
 
 TEST_F(MainWindowTest, RestoresTheLastStudyTrialAndLayoutFromSettings) {

@@ -87,19 +87,19 @@ std::vector<fs::path> SharedMeshes() {
 TEST(MeshTest, FindsTheSharedGripperAndSceneMeshes) {
   INTENTSCOPE_REQUIRE_SHARED("assets");
   const std::vector<fs::path> files = SharedMeshes();
-  // 17 gripper parts and 3 scene objects when this was written; more may come.
-  EXPECT_GE(files.size(), 20u);
+  // 20 gripper parts and 3 scene objects when this was written; more may come.
+  EXPECT_GE(files.size(), 23u);
   const fs::path root = testing::SharedDir() / "assets";
   // The scene meshes, beside the grippers: the scan must reach them.
   for (const char* scene : {"scene/bullet3_table/table.obj", "scene/bullet3_table/table2.obj",
                             "scene/bullet3_toys/cylinder.obj"})
-    EXPECT_NE(std::find(files.begin(), files.end(), root / scene), files.end()) << scene;
+    EXPECT_TRUE(std::find(files.begin(), files.end(), root / scene) != files.end()) << "not found: " << scene;
 }
 
 TEST(MeshTest, LoadsEverySharedMesh) {
   INTENTSCOPE_REQUIRE_SHARED("assets");
   const std::vector<fs::path> files = SharedMeshes();
-  ASSERT_GE(files.size(), 20u);
+  ASSERT_GE(files.size(), 23u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     Mesh mesh;
@@ -142,7 +142,7 @@ TEST(MeshTest, RendersEverySharedMeshInTheSceneView) {
   const QImage builtin = view.grabFramebuffer();
   EXPECT_GT(ChangedPixels(empty, builtin), 100);
   const std::vector<fs::path> files = SharedMeshes();
-  ASSERT_GE(files.size(), 20u);
+  ASSERT_GE(files.size(), 23u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.string());
     Mesh mesh = loadMesh(file);
