@@ -1,16 +1,18 @@
 # Helpers that keep each folder's CMakeLists.txt to a few lines.
 #
-# intentscope_engine_module(<name> SOURCES ... [DEPENDS ...])
+# intentscope_engine_module(<name> SOURCES ... [DEPENDS ...] [PRIVATE_DEPENDS ...])
 #   A Qt-free engine module `intentscope_<name>` (alias intentscope::<name>),
-#   built from engine/<name>/, included as "engine/<name>/<file>.h". Every
-#   module is linked into the aggregate target intentscope_engine.
+#   built from engine/<name>/, included as "engine/<name>/<file>.h". DEPENDS
+#   are what its public headers include (PUBLIC), PRIVATE_DEPENDS what only
+#   its sources use. Every module is linked into the aggregate target
+#   intentscope_engine.
 function(intentscope_engine_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;PRIVATE_DEPENDS" ${ARGN})
   add_library(intentscope_${name} STATIC ${ARG_SOURCES})
   add_library(intentscope::${name} ALIAS intentscope_${name})
   target_include_directories(intentscope_${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_features(intentscope_${name} PUBLIC cxx_std_20)
-  target_link_libraries(intentscope_${name} PUBLIC Eigen3::Eigen ${ARG_DEPENDS})
+  target_link_libraries(intentscope_${name} PUBLIC Eigen3::Eigen ${ARG_DEPENDS} PRIVATE ${ARG_PRIVATE_DEPENDS})
   set_target_properties(intentscope_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   intentscope_set_warnings(intentscope_${name})
   set_property(GLOBAL APPEND PROPERTY INTENTSCOPE_ENGINE_MODULES intentscope_${name})

@@ -1,9 +1,12 @@
-# Qt widgets over the engine: views and models only, no algorithm.
-# Every .cpp under widgets/ belongs to the library (one folder per widget).
-file(GLOB_RECURSE _widget_sources CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
-add_library(intentscope_widgets STATIC ${_widget_sources})
+# Qt widgets over the engine: views and models only, no algorithm. One
+# library; each folder (one per widget) lists its files in its own
+# CMakeLists.txt.
+add_library(intentscope_widgets STATIC)
 add_library(intentscope::widgets ALIAS intentscope_widgets)
+foreach(folder intent mainwindow playback replay sceneview study timeline)
+  add_subdirectory(${folder})
+endforeach()
+get_target_property(_widget_sources intentscope_widgets SOURCES)  # for lupdate, below
 target_include_directories(intentscope_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(intentscope_widgets
   PUBLIC intentscope::engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL Qt6::Charts

@@ -1,4 +1,5 @@
 intentscope_engine_module(common
   SOURCES atomic_file.cpp input_error.cpp version.cpp
-  DEPENDS fmt::fmt Threads::Threads)
+  DEPENDS Threads::Threads  # parallel_for.h starts std::threads
+  PRIVATE_DEPENDS fmt::fmt)
 target_compile_definitions(intentscope_common PRIVATE INTENTSCOPE_VERSION="${PROJECT_VERSION}")

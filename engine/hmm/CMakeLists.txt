@@ -1,6 +1,7 @@
 intentscope_engine_module(hmm
   SOURCES gaussian_hmm.cpp gaussian_hmm_fit.cpp hmm_recursions.cpp kmeans.cpp hmm_json.cpp kernel_dispatch.cpp avx2_kernels.cpp
-  DEPENDS intentscope::common fmt::fmt nlohmann_json::nlohmann_json)
+  DEPENDS intentscope::common nlohmann_json::nlohmann_json  # hmm_json.h
+  PRIVATE_DEPENDS fmt::fmt)
 # No code here reads floating-point exception flags; without -ftrapping-math
 # GCC can if-convert the selects in vector_exp.h and vectorise it (values are
 # unchanged: this flag permits no value-changing transformation).

@@ -1,6 +1,7 @@
 intentscope_engine_module(motion
   SOURCES constant_velocity_kalman.cpp hobby_spline.cpp arc_length_avx2.cpp tpa_extractor.cpp
-  DEPENDS intentscope::scene intentscope::common)
+  DEPENDS intentscope::scene intentscope::common
+  PRIVATE_DEPENDS fmt::fmt)
 # The one file built for AVX2 (not FMA: fused operations would change the
 # rounding). hobby_spline.cpp calls into it only when the running CPU has
 # AVX2 (avx2::Available()); elsewhere it is empty.

@@ -2,7 +2,8 @@ intentscope_engine_module(sim
   SOURCES layout.cpp minimum_jerk.cpp participant_model.cpp trial_simulator.cpp trial_hands.cpp
           trial_gaze.cpp simulate.cpp
           demo_study.cpp
-  DEPENDS intentscope::study intentscope::scene intentscope::common fmt::fmt Threads::Threads)
+  DEPENDS intentscope::study intentscope::scene intentscope::common
+  PRIVATE_DEPENDS fmt::fmt)
 # Where DefaultScenePath() looks for resources/scenes/pick-place-12.json.
 include(GNUInstallDirs)
 target_compile_definitions(intentscope_sim PRIVATE

@@ -1,3 +1,4 @@
 intentscope_engine_module(study
   SOURCES study.cpp labels.cpp study_io.cpp csv_cells.cpp json_locate.cpp
-  DEPENDS intentscope::scene intentscope::common nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+  DEPENDS intentscope::scene intentscope::common
+  PRIVATE_DEPENDS nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,11 @@
+# The main window, its settings and languages.
+target_sources(intentscope_widgets PRIVATE
+  app_settings.cpp
+  app_settings.h
+  main_window.cpp
+  main_window.h
+  model_controller.cpp
+  model_controller.h
+  translations.cpp
+  translations.h
+)

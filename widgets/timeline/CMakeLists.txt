@@ -1,0 +1,13 @@
+# The timelines (Qt Charts) and their models.
+target_sources(intentscope_widgets PRIVATE
+  hand_selector.cpp
+  hand_selector.h
+  likelihood_model.cpp
+  likelihood_model.h
+  segment_model.cpp
+  segment_model.h
+  timeline_panel.cpp
+  timeline_panel.h
+  timeline_plot.cpp
+  timeline_plot.h
+)
