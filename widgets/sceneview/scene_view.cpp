@@ -596,7 +596,8 @@ void SceneView::drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& 
     std::vector<float> widths;
     for (const TargetPath& target : m_motion.targets) {
       paths.push_back(target.points);
-      widths.push_back(0.001f + 0.012f * static_cast<float>(std::clamp(target.tpa, 0.0, 1.0)));
+      // Proportional to the TPA (the paper's Fig. 1): a target the hand is not heading for fades out.
+      widths.push_back(0.013f * static_cast<float>(std::clamp(target.tpa, 0.0, 1.0)));
     }
     drawRibbons(paths, widths, kTargetPathColor);
   }
