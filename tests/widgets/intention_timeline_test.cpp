@@ -14,6 +14,7 @@
 
 #include "engine/features/feature_extractor.h"
 #include "engine/intent/window_classifier.h"
+#include "tests/support/gui_test.h"
 #include "tests/widgets/gui_test_support.h"
 #include "tests/widgets/simulated_study.h"
 #include "widgets/intent/model_files.h"
@@ -142,6 +143,7 @@ TEST_F(IntentionTimelineTest, AModelOfExactShapeAoisIsScoredOnExactShapeFeatures
 }
 
 TEST_F(IntentionTimelineTest, ABadModelFileIsReportedNamingFileAndFieldAndThePreviousModelKept) {
+  INTENTSCOPE_REQUIRE_GL();  // without OpenGL the 3D view's failure dialog comes first
   const testing::SimulatedStudy& sim = testing::TinySimulatedStudy();
   auto window = OpenWindow();
   ASSERT_TRUE(window->loadModel(QString::fromStdString(sim.modelFile.string())));

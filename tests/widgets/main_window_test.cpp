@@ -142,6 +142,7 @@ TEST_F(MainWindowTest, SelectingATrialInTheBrowserReplaysIt) {
 }
 
 TEST_F(MainWindowTest, PlaysInRealTimeAndKeepsEveryViewOnTheCursor) {
+  INTENTSCOPE_REQUIRE_GL();  // without OpenGL the 3D view's failure dialog comes first
   auto window = OpenWindow();
   PlaybackClock* clock = window->session()->clock();
   QElapsedTimer wall;
@@ -159,6 +160,7 @@ TEST_F(MainWindowTest, PlaysInRealTimeAndKeepsEveryViewOnTheCursor) {
 }
 
 TEST_F(MainWindowTest, KeysStepFramesHundredMillisecondsAndJumpToTheEnds) {
+  INTENTSCOPE_REQUIRE_GL();  // without OpenGL the 3D view's failure dialog comes first
   auto window = OpenWindow();
   PlaybackClock* clock = window->session()->clock();
   const study::Trial* trial = window->session()->trial();
@@ -222,6 +224,7 @@ TEST_F(MainWindowTest, ScreenshotShowsTheSceneInThe3dArea) {
 }
 
 TEST_F(MainWindowTest, LegendClicksToggleSeries) {
+  INTENTSCOPE_REQUIRE_GL();  // without OpenGL the 3D view's failure dialog comes first
   auto window = OpenWindow();
   TimelinePlot* plot = window->timelines()->plot(TimelinePanel::kLikelihood);
   // The likelihood plot's only series is the threshold, which has no legend entry.
@@ -254,6 +257,7 @@ TEST_F(MainWindowTest, ParticipantsEyeViewChangesTheCamera) {
 }
 
 TEST_F(MainWindowTest, AnUnreadableStudyIsReportedInADialogNamingIt) {
+  INTENTSCOPE_REQUIRE_GL();  // without OpenGL the 3D view's failure dialog comes first
   MainWindow window(TestOptions());
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
@@ -285,6 +289,7 @@ TEST_F(MainWindowTest, OpensAStudyOffTheGuiThread) {
 }
 
 TEST_F(MainWindowTest, AMissingMeshIsReportedAndTheGripperKept) {
+  INTENTSCOPE_REQUIRE_GL();  // without OpenGL the 3D view's failure dialog comes first
   auto window = OpenWindow();
   const std::size_t triangles = window->sceneView()->gripperMesh().triangleCount();
   EXPECT_FALSE(window->loadGripperMesh("/nonexistent/hand.stl"));
