@@ -4,7 +4,7 @@
 // comma-separated, one header row, one row per sample, LF or CRLF line ends,
 // no quoting (cells are numbers, 0/1 flags or plain ids); spaces around a
 // cell are ignored; a UTF-8 byte-order mark before the header is skipped.
-// Internal to engine/study (study_io.cpp); kept apart so that the cell rules
+// Internal to engine/study (the loaders and savers); kept apart so that the cell rules
 // can be tested on their own.
 //
 // Positions in errors: line 1 is the header; column is the 1-based CSV cell
