@@ -349,14 +349,20 @@ TEST(AoiRendererTest, SliverNarrowerThanASampleSpacingGetsItsMass) {
   EXPECT_NEAR(f.mass[0] + f.occluder_mass, cap.cap_mass(), 1e-12);
 }
 
+// The demo scene without the near-row cylinders: what the far row shows
+// when nothing stands in front of it.
+scene::Scene WithoutNearRow(const scene::Scene& demo) {
+  std::vector<scene::SceneObject> kept;
+  for (const scene::SceneObject& o : demo.objects()) {
+    if (o.id != "a1" && o.id != "a3" && o.id != "a5") kept.push_back(o);
+  }
+  return MakeScene(kept);
+}
+
 TEST(AoiRendererTest, FarRowCylinderIsPartlyHiddenByTheNearRow) {
   const scene::Scene demo = DemoScene();
-  std::vector<scene::SceneObject> far_only;
-  for (const scene::SceneObject& o : demo.objects()) {
-    if (o.id != "a1" && o.id != "a3" && o.id != "a5") far_only.push_back(o);
-  }
   AoiRenderer full(demo);
-  AoiRenderer without_near_row(MakeScene(far_only));
+  AoiRenderer without_near_row(WithoutNearRow(demo));
   const Eigen::Vector3d eye(0, -0.25, 0.45);
   const std::size_t a2 = *full.AoiIndexOf("a2");
   const std::size_t a3 = *full.AoiIndexOf("a3");
@@ -383,12 +389,8 @@ TEST(AoiRendererTest, FarRowCylinderIsPartlyHiddenByTheNearRow) {
 // the far row being shifted 4 cm to the right), a0 the least (≈ 0.6).
 TEST(AoiRendererTest, FarRowIsPartlyHiddenFromEachSimulatedParticipantsEye) {
   const scene::Scene demo = DemoScene();
-  std::vector<scene::SceneObject> far_only;
-  for (const scene::SceneObject& o : demo.objects()) {
-    if (o.id != "a1" && o.id != "a3" && o.id != "a5") far_only.push_back(o);
-  }
   AoiRenderer full(demo);
-  AoiRenderer without_near_row(MakeScene(far_only));
+  AoiRenderer without_near_row(WithoutNearRow(demo));
   const sim::SceneLayout layout = sim::AnalyzeScene(demo);
   std::map<std::string, double> mean;
   for (int participant = 0; participant < 10; ++participant) {
