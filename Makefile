@@ -31,7 +31,7 @@ test: build
 
 bench: build
 	@set -e; for b in $(BUILD)/bench/bench_*; do \
-	  [ -x "$$b" ] || continue; echo "== $$b"; \
+	  [ -f "$$b" ] && [ -x "$$b" ] || continue; echo "== $$b"; \
 	  xvfb-run -a -s "-screen 0 1600x1000x24" "$$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; \
 	done
 
