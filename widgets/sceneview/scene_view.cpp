@@ -7,6 +7,7 @@
 #include <QColor>
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFramebufferObject>
@@ -137,10 +138,14 @@ SceneView::SceneView(QWidget* parent, GlHost host) : QWidget(parent), m_host(res
     m_window = window;
     m_container = QWidget::createWindowContainer(window, this);
   } else {
-    // No OpenGL at all: a blank area, and the failure reported once the
-    // window is connected to it.
-    m_container = new QWidget(this);
-    QTimer::singleShot(0, this, [this] { fail(tr("OpenGL: cannot create a context for the 3D view")); });
+    // No OpenGL at all: the problem named in the view's place, and reported
+    // (the dialog) once the window is connected to the view.
+    const QString problem = tr("OpenGL: cannot create a context for the 3D view");
+    auto* label = new QLabel(problem, this);
+    label->setAlignment(Qt::AlignCenter);
+    label->setWordWrap(true);
+    m_container = label;
+    QTimer::singleShot(0, this, [this, problem] { fail(problem); });
   }
   m_container->setObjectName("sceneSurface");
   m_container->setFocusPolicy(Qt::ClickFocus);
