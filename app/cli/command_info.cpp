@@ -93,13 +93,13 @@ void PrintInfo(const std::string& dir, unsigned threads) {
 }  // namespace
 
 void AddInfoCommand(CLI::App& app) {
-  auto dir = std::make_shared<std::string>();
+  auto study = std::make_shared<std::string>();
   auto threads = std::make_shared<unsigned>(0);
   CLI::App* cmd = app.add_subcommand(
       "info", "Summarize a study: participants, trials per block, frames, median pick/place durations");
-  cmd->add_option("study", *dir, kStudyHelp)->required();
+  cmd->add_option("study", *study, kStudyHelp)->required();
   cmd->add_option("--threads", *threads, "Worker threads for loading (0 = all cores)");
-  cmd->callback([dir, threads] { PrintInfo(ResolveStudy(*dir).string(), *threads); });
+  cmd->callback([study, threads] { PrintInfo(ResolveStudy(*study).string(), *threads); });
 }
 
 }  // namespace intentscope::cli

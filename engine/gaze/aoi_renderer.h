@@ -40,9 +40,9 @@
 // (the held cylinder, the grippers); trial_poses.h does that from a recording.
 //
 // Cost: ≈ 4 µs per frame for the paper's scene (docs/PERFORMANCE.md, "AOI");
-// exact shapes ≈ 10 × that (recorded frames of the demo). No allocation in SetPose/Render (scratch is
-// sized in the constructor for up to kReservedCreaseShapes pairs of
-// interpenetrating objects). One renderer is not thread-safe; use one per
+// exact shapes ≈ 10 × that (recorded frames of the demo). No allocation in
+// SetPose/Render (scratch is sized in the constructor for up to
+// kReservedCreaseShapes pairs of interpenetrating objects). One renderer is not thread-safe; use one per
 // worker thread.
 
 #include <cstddef>

@@ -38,11 +38,9 @@ class ConvexShape {
   std::size_t max_face_size() const { return max_face_size_; }
   /// A prism's side count (its side face k spans the corner angles 2πk/n to
   /// 2π(k + 1)/n about the local z axis; the bottom and top faces follow),
-  /// 0 for any other shape; its corners' and its side faces' distance from
-  /// the axis.
+  /// 0 for any other shape; and its corners' distance from the axis.
   int prism_sides() const { return sides_; }
   double prism_corner_radius() const { return corner_radius_; }
-  double prism_apothem() const { return apothem_; }
 
   /// Entry distance t > 0 of the ray o + t d, or +∞ when it misses or
   /// starts inside. For a prism, O(1) faces are tested unless the ray's line
@@ -54,8 +52,8 @@ class ConvexShape {
   double EveryFaceEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d) const;
   bool PrismEntry(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double* entry) const;
   void AddFace(std::initializer_list<int> corners);
-  void FindEdgeFaces();
   void AddFace(const std::vector<int>& corners);
+  void FindEdgeFaces();
 
   std::vector<Eigen::Vector3d> vertices_;
   std::vector<std::pair<int, int>> edges_;
@@ -66,7 +64,7 @@ class ConvexShape {
   std::vector<std::size_t> face_begin_{0};
   std::size_t max_face_size_ = 0;
   int sides_ = 0;  // prism only
-  double corner_radius_ = 0.0, apothem_ = 0.0;
+  double corner_radius_ = 0.0, apothem_ = 0.0;  // apothem_: the side faces' distance from the axis
 };
 
 }  // namespace intentscope::gaze

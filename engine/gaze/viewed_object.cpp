@@ -113,22 +113,10 @@ void AppendCreases(const ViewedObject& a, const ViewedObject& b, std::vector<Cre
       points[n] = clipped.basis.transpose() * (shape.vertices()[static_cast<std::size_t>(v)] - clipped.origin);
       marks[n++] = -1;
     }
-    // A ball around the face: a plane it lies inside with room to spare
-    // cannot cut the face, nor any polygon that clipping makes from it
-    // (those stay in the face's convex hull), so the corners need no test.
-    // The margin is far above the rounding of the corner tests, so the
-    // every-corner test would find no cut either: the result is the same.
-    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < n; ++i) centre += points[i];
-    centre /= static_cast<double>(n);
-    double radius = 0.0;
-    for (std::size_t i = 0; i < n; ++i) radius = std::max(radius, (points[i] - centre).squaredNorm());
-    radius = std::sqrt(radius) + 1e-12;
     std::size_t in = 0, out = room;
     for (std::size_t g = 0; g < other.face_count() && n >= 3; ++g) {
       const Eigen::Vector3d normal = planes[g].head<3>();
       const double offset = planes[g].w();
-      if (normal.dot(centre) + radius <= offset - 1e-12) continue;
       bool cut = false;
       for (std::size_t i = 0; i < n && !cut; ++i) cut = normal.dot(points[in + i]) > offset;
       if (!cut) continue;  // the polygon lies inside this face's half-space
