@@ -3,7 +3,7 @@
 # CMakeLists.txt.
 add_library(intentscope_widgets STATIC)
 add_library(intentscope::widgets ALIAS intentscope_widgets)
-foreach(folder intent mainwindow playback replay sceneview study timeline)
+foreach(folder intent labeling mainwindow playback replay sceneview study timeline)
   add_subdirectory(${folder})
 endforeach()
 get_target_property(_widget_sources intentscope_widgets SOURCES)  # for lupdate, below

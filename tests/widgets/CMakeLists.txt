@@ -29,10 +29,21 @@ intentscope_add_gui_test(widgets_test
   main_window_test.cpp study_tree_model_test.cpp playback_clock_test.cpp mesh_test.cpp
   command_line_test.cpp trial_features_test.cpp intention_timeline_test.cpp hand_selection_test.cpp
   scene_view_test.cpp translation_test.cpp decision_path_test.cpp study_dock_test.cpp model_info_test.cpp
-  scene_framing_test.cpp timeline_readability_test.cpp)
+  scene_framing_test.cpp timeline_readability_test.cpp segment_track_test.cpp)
 target_link_libraries(widgets_test PRIVATE intentscope_widgets_test_study)
 # The command-line test runs the real program; the decision-path test the CLI.
 add_dependencies(widgets_test intentscope intentscope-cli)
 target_compile_definitions(widgets_test PRIVATE
   INTENTSCOPE_GUI_EXECUTABLE="$<TARGET_FILE:intentscope>"
   INTENTSCOPE_CLI="$<TARGET_FILE:intentscope-cli>")
+
+# Saving, autosave and recovery of the labels (issue 19): the test kills a
+# child process with SIGKILL mid-session and mid-save (label_crash_child.cpp).
+add_executable(label_crash_child label_crash_child.cpp)
+target_link_libraries(label_crash_child PRIVATE intentscope::widgets)
+intentscope_set_warnings(label_crash_child)
+intentscope_add_gui_test(labeling_store_test label_store_test.cpp)
+target_link_libraries(labeling_store_test PRIVATE intentscope_widgets_test_study)
+add_dependencies(labeling_store_test label_crash_child)
+target_compile_definitions(labeling_store_test PRIVATE
+  INTENTSCOPE_LABEL_CRASH_CHILD="$<TARGET_FILE:label_crash_child>")

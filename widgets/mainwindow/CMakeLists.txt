@@ -6,6 +6,8 @@ target_sources(intentscope_widgets PRIVATE
   main_window.h
   model_controller.cpp
   model_controller.h
+  shortcuts_dialog.cpp
+  shortcuts_dialog.h
   translations.cpp
   translations.h
 )

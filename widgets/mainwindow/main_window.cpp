@@ -15,11 +15,17 @@
 #include <QPainter>
 #include <QProgressDialog>
 #include <QStatusBar>
+#include <QUndoStack>
+#include <QUndoView>
 #include <QVBoxLayout>
 
 #include "engine/common/version.h"
 #include "engine/sim/demo_study.h"
+#include "widgets/labeling/label_document.h"
+#include "widgets/labeling/segment_actions.h"
+#include "widgets/labeling/segment_track.h"
 #include "widgets/mainwindow/model_controller.h"
+#include "widgets/mainwindow/shortcuts_dialog.h"
 #include "widgets/playback/playback_bar.h"
 #include "widgets/playback/playback_clock.h"
 #include "widgets/replay/feature_series.h"
@@ -85,12 +91,26 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   m_handSelector->setObjectName("handSelector");
   m_timelines = new TimelinePanel(m_session->segments(), m_session->likelihoods(), timelineBox);
   m_timelines->setObjectName("timelines");
+  m_segmentTrack = new SegmentTrack(m_session->labelDocument(), timelineBox);
+  m_segmentTrack->setObjectName("segmentTrack");
+  m_segmentTrack->alignWith(m_timelines->plot(TimelinePanel::kLikelihood));
   timelineLayout->addWidget(m_handSelector);
   timelineLayout->addWidget(m_timelines, 1);
+  timelineLayout->addWidget(m_segmentTrack);
   m_timelineDock = new QDockWidget(tr("Timelines"), this);
   m_timelineDock->setObjectName("timelineDock");
   m_timelineDock->setWidget(timelineBox);
   addDockWidget(Qt::RightDockWidgetArea, m_timelineDock);
+
+  auto* history = new QUndoView(m_session->labelDocument()->undoStack(), this);
+  history->setObjectName("undoView");
+  history->setEmptyLabel(tr("<labels as opened>"));
+  m_historyDock = new QDockWidget(tr("Edit History"), this);
+  m_historyDock->setObjectName("historyDock");
+  m_historyDock->setWidget(history);
+  addDockWidget(Qt::LeftDockWidgetArea, m_historyDock);
+  tabifyDockWidget(m_browserDock, m_historyDock);
+  m_browserDock->raise();
 
   connect(m_sceneView, &SceneView::glFailed, this,
           [this](const QString& message) { reportError(tr("3D view unavailable"), message); });
@@ -111,6 +131,9 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   connect(m_handSelector, &HandSelector::selectionChanged, this, &MainWindow::setHandSelection);
   connect(m_session->clock(), &PlaybackClock::timeChanged, this, &MainWindow::showTime);
   connect(m_timelines, &TimelinePanel::seekRequested, m_session->clock(), &PlaybackClock::seek);
+  connect(m_segmentTrack, &SegmentTrack::seekRequested, m_session->clock(), &PlaybackClock::seek);
+  connect(m_segmentTrack, &SegmentTrack::editRefused, this, [this](const QString& why) { showStatus(why, 10000); });
+  connect(m_session, &ReplaySession::shownHandChanged, m_segmentTrack, &SegmentTrack::setCurrentHand);
   connect(m_loader, &StudyLoader::loaded, this, &MainWindow::adoptStudy);
   connect(m_loader, &StudyLoader::failed, this, [this](const QString&, const QString& message) {
     m_openingDemo = false;
@@ -170,10 +193,13 @@ void MainWindow::createMenus() {
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
 
+  createEditMenus();
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->setObjectName("viewMenu");
   view->addAction(m_browserDock->toggleViewAction());
   view->addAction(m_timelineDock->toggleViewAction());
+  view->addAction(m_historyDock->toggleViewAction());
   view->addSeparator();
   QAction* eye = view->addAction(tr("&Participant's-Eye View"));
   eye->setObjectName("eyeViewAction");
@@ -200,12 +226,39 @@ void MainWindow::createMenus() {
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->setObjectName("helpMenu");
+  QAction* shortcuts = help->addAction(tr("&Keyboard Shortcuts"), this, [this] {
+    QDialog* dialog = createShortcutsDialog(this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->show();
+  });
+  shortcuts->setObjectName("keyboardShortcutsAction");
   help->addAction(tr("&About Intentscope"), this, [this] {
     QMessageBox::about(this, tr("About Intentscope"),
                        tr("Intentscope %1\nIntention estimation from gaze and hand motion.")
                            .arg(QString::fromUtf8(EngineVersion().data(),
                                                   static_cast<int>(EngineVersion().size()))));
   });
+}
+
+void MainWindow::createEditMenus() {
+  QUndoStack* undo = m_session->labelDocument()->undoStack();
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->setObjectName("editMenu");
+  QAction* undoAction = undo->createUndoAction(this, tr("&Undo"));
+  undoAction->setObjectName("undoAction");
+  undoAction->setShortcuts(QKeySequence::Undo);
+  QAction* redoAction = undo->createRedoAction(this, tr("&Redo"));
+  redoAction->setObjectName("redoAction");
+  redoAction->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+  edit->addAction(undoAction);
+  edit->addAction(redoAction);
+  addActions({undoAction, redoAction});
+
+  QMenu* labels = menuBar()->addMenu(tr("&Labels"));
+  labels->setObjectName("labelsMenu");
+  const QList<QAction*> segmentActions = createSegmentActions(m_segmentTrack);
+  labels->addActions(segmentActions);
+  addActions(segmentActions);  // window-wide shortcuts, also with the menu bar hidden
 }
 
 void MainWindow::createPlaybackActions(QMenu* menu) {
@@ -383,6 +436,7 @@ bool MainWindow::saveScreenshot(const QString& file) {
 void MainWindow::showTrial(const study::Trial* trial) {
   m_sceneView->setTrial(trial);
   m_timelines->setTrial(trial);
+  m_segmentTrack->setTrial(trial);
   showFeatures(false);
   if (trial != nullptr) m_settings.lastTrial = QString::fromStdString(trial->info.id);
   showTime(m_session->clock()->time());
@@ -392,6 +446,7 @@ void MainWindow::showFeatures(bool handPlotsOnly) {
   const study::Trial* trial = m_session->trial();
   const TrialFeatures* features = m_session->features();
   const Hand hand = m_session->shownHand();
+  m_segmentTrack->setFeatures(features);
   m_handSelector->setShownHand(hand);
   m_timelines->setShownHand(hand);
   if (trial != nullptr && features != nullptr) {
@@ -424,6 +479,7 @@ void MainWindow::showTime(double seconds) {
   m_sceneView->setTime(seconds);
   showOverlays();
   m_timelines->setCursorTime(seconds);
+  m_segmentTrack->setCursorTime(seconds);
 }
 
 void MainWindow::showOverlays() {

@@ -24,6 +24,7 @@ class HandSelector;
 class ModelController;
 class PlaybackBar;
 class ReplaySession;
+class SegmentTrack;
 class SceneView;
 class StudyBrowser;
 class StudyLoader;
@@ -97,6 +98,7 @@ class MainWindow : public QMainWindow {
   ReplaySession* session() const { return m_session; }
   SceneView* sceneView() const { return m_sceneView; }
   TimelinePanel* timelines() const { return m_timelines; }
+  SegmentTrack* segmentTrack() const { return m_segmentTrack; }
   PlaybackBar* playbackBar() const { return m_playbackBar; }
   StudyBrowser* studyBrowser() const { return m_browser; }
   StudyLoader* loader() const { return m_loader; }
@@ -115,6 +117,7 @@ class MainWindow : public QMainWindow {
  private:
   void createMenus();
   void createPlaybackActions(QMenu* menu);
+  void createEditMenus();
   void rebuildRecentMenu();
   void chooseStudy();
   void chooseGripperMesh();
@@ -140,6 +143,8 @@ class MainWindow : public QMainWindow {
   SceneView* m_sceneView = nullptr;
   PlaybackBar* m_playbackBar = nullptr;
   TimelinePanel* m_timelines = nullptr;
+  SegmentTrack* m_segmentTrack = nullptr;
+  QDockWidget* m_historyDock = nullptr;
   QDockWidget* m_browserDock = nullptr;
   QDockWidget* m_timelineDock = nullptr;
   QMenu* m_recentMenu = nullptr;

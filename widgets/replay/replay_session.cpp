@@ -1,5 +1,6 @@
 #include "widgets/replay/replay_session.h"
 
+#include "widgets/labeling/label_document.h"
 #include "widgets/playback/playback_clock.h"
 #include "widgets/replay/trial_features.h"
 #include "widgets/replay/trial_scores.h"
@@ -13,7 +14,15 @@ ReplaySession::ReplaySession(QObject* parent)
       m_clock(new PlaybackClock(this)),
       m_segments(new SegmentModel(this)),
       m_likelihoods(new LikelihoodModel(this)),
-      m_cache(new TrialAnalysisCache(this)) {
+      m_cache(new TrialAnalysisCache(this)),
+      m_labelDocument(new LabelDocument(this)) {
+  // An edit, undo or redo of the current trial's labels redraws its segments
+  // (and may change the acting hand); features and scores stay.
+  connect(m_labelDocument, &LabelDocument::changed, this, [this](const QString& trialId) {
+    if (m_trial == nullptr || (!trialId.isEmpty() && trialId.toStdString() != m_trial->info.id)) return;
+    m_segments->setTrial(m_labelDocument->labels(), QString::fromStdString(m_trial->info.id));
+    updateShownHand();
+  });
   connect(m_cache, &TrialAnalysisCache::ready, this, &ReplaySession::adoptAnalysis);
   connect(m_cache, &TrialAnalysisCache::failed, this, [this](const study::Trial* trial, const QString& message) {
     if (trial != m_trial) return;
@@ -29,6 +38,8 @@ ReplaySession::ReplaySession(QObject* parent)
 
 ReplaySession::~ReplaySession() = default;
 
+const study::Labels& ReplaySession::labels() const { return m_labelDocument->labels(); }
+
 void ReplaySession::setStudy(const QString& dir, std::shared_ptr<study::LoadedStudy> loaded) {
   m_trial = nullptr;
   m_state = AnalysisState::kNone;
@@ -37,9 +48,9 @@ void ReplaySession::setStudy(const QString& dir, std::shared_ptr<study::LoadedSt
   m_clock->setTrial(nullptr);
   m_segments->clear();
   m_directory = dir;
-  m_labels = std::move(loaded->labels);
   // The study is shared with the views and workers (which keep it alive); it stays immutable.
   m_study = std::shared_ptr<const study::Study>(loaded, &loaded->study);
+  m_labelDocument->reset(m_study, std::move(loaded->labels));
   m_cache->setStudy(m_study);
   refreshLikelihoods();
   emit studyChanged();
@@ -52,7 +63,7 @@ bool ReplaySession::selectTrial(const QString& id) {
   if (trial == nullptr) return false;
   if (trial == m_trial) return true;
   m_trial = trial;
-  m_segments->setTrial(m_labels, id);
+  m_segments->setTrial(m_labelDocument->labels(), id);
   m_clock->setTrial(trial);
   m_shownHand = widgets::shownHand(m_handSelection, m_trial, *m_segments, m_clock->time());
   requestAnalysis();

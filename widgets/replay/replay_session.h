@@ -12,13 +12,14 @@
 
 namespace intentscope::widgets {
 
+class LabelDocument;
 class LikelihoodModel;
 class PlaybackClock;
 class SegmentModel;
 class TrialFeatures;
 class TrialScores;
 
-/// What is open: the study, its labels, the trial being replayed and the
+/// What is open: the study, its labels (being edited: LabelDocument), the trial being replayed and the
 /// replay's clock, the intention model, the hand being shown, plus the
 /// per-concern models the views read (segments, log-likelihoods). The
 /// current trial's features and scores are computed off the GUI thread
@@ -41,7 +42,9 @@ class ReplaySession : public QObject {
 
   QString directory() const { return m_directory; }
   std::shared_ptr<const study::Study> study() const { return m_study; }
-  const study::Labels& labels() const { return m_labels; }
+  /// The labels as edited (the document's), which the segments and training use.
+  const study::Labels& labels() const;
+  LabelDocument* labelDocument() const { return m_labelDocument; }
   const study::Trial* trial() const { return m_trial; }
 
   AnalysisState analysisState() const { return m_state; }
@@ -88,7 +91,6 @@ class ReplaySession : public QObject {
 
   QString m_directory;
   std::shared_ptr<const study::Study> m_study;
-  study::Labels m_labels;
   const study::Trial* m_trial = nullptr;
   AnalysisState m_state = AnalysisState::kNone;
   TrialAnalysis m_analysis;
@@ -102,6 +104,7 @@ class ReplaySession : public QObject {
   SegmentModel* m_segments;
   LikelihoodModel* m_likelihoods;
   TrialAnalysisCache* m_cache;
+  LabelDocument* m_labelDocument;
 };
 
 }  // namespace intentscope::widgets

@@ -5,6 +5,7 @@ target_sources(intentscope_widgets PRIVATE
   likelihood_model.cpp
   likelihood_model.h
   segment_model.cpp
+  segment_colors.h
   segment_model.h
   timeline_legend.cpp
   timeline_legend.h

@@ -10,15 +10,13 @@
 
 #include "widgets/playback/trial_time.h"
 #include "widgets/timeline/likelihood_model.h"
+#include "widgets/timeline/segment_colors.h"
 #include "widgets/timeline/segment_model.h"
 #include "widgets/timeline/timeline_legend.h"
 #include "widgets/timeline/timeline_ticks.h"
 
 namespace intentscope::widgets {
 namespace {
-
-const QColor kPickColor(31, 119, 180);
-const QColor kPlaceColor(255, 127, 14);
 
 /// A qualitative palette for candidates whose target has no AOI curve.
 QColor candidateColor(int index) {
@@ -141,7 +139,7 @@ void TimelinePanel::refreshSegments() {
     const QString target = QString::fromStdString(s.target);
     const QString hand = s.hand == Hand::kLeft ? QStringLiteral("L") : QStringLiteral("R");
     const bool pick = s.phase == study::Phase::kPick;
-    bands.append({s.start, s.end, pick ? kPickColor : kPlaceColor,
+    bands.append({s.start, s.end, segmentColor(s.phase),
                   pick ? tr("pick %1 %2", "segment: target, L/R hand").arg(target, hand)
                        : tr("place %1 %2", "segment: target, L/R hand").arg(target, hand),
                   Qt::SolidPattern, QStringLiteral("%1 %2").arg(target, hand)});
