@@ -28,6 +28,7 @@ find_package(nlohmann_json 3.11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)  # libcrypto's SHA-256 (engine/common/sha256.h)
 
 add_subdirectory(engine)
 include(CheckEngineIsQtFree)

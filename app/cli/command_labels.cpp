@@ -3,8 +3,10 @@
 //   labels check STUDY [--labels FILE | --version V]   the rules of engine/study/label_rules.h;
 //                                                       exit 1 if any is broken
 //   labels diff STUDY A B                              segments added, removed, retargeted, moved
+//   labels versions STUDY                              the label versions in STUDY/labels (label_versions.h)
 // Each sub-subcommand is added by its own Add…(CLI::App* labels) below.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -15,6 +17,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -24,6 +27,7 @@
 #include "engine/common/atomic_file.h"
 #include "engine/study/eaf_io.h"
 #include "engine/study/label_rules.h"
+#include "engine/study/label_versions.h"
 #include "engine/study/study_io.h"
 
 namespace intentscope::cli {
@@ -43,7 +47,9 @@ study::Study LoadRecordings(const fs::path& dir) {
 // STUDY/labels/<name>.csv.
 fs::path ResolveLabelsArgument(const fs::path& dir, const std::string& argument) {
   if (fs::is_regular_file(argument)) return argument;
-  const fs::path version = dir / "labels" / (argument + ".csv");
+  if (const auto problem = study::LabelVersionNameProblem(argument))
+    throw std::runtime_error(fmt::format("no labels file '{}' (and no version: {})", argument, *problem));
+  const fs::path version = study::LabelVersionPath(dir, argument);
   if (fs::is_regular_file(version)) return version;
   throw std::runtime_error(fmt::format("no labels file '{}' (and no version {})", argument, version.string()));
 }
@@ -74,7 +80,7 @@ void RunCheck(const CheckArgs& args) {
   if (!args.labels.empty()) {
     file = study::ReadLabelsUnchecked(args.labels);
   } else if (!args.version.empty()) {
-    const fs::path path = dir / "labels" / (args.version + ".csv");
+    const fs::path path = study::LabelVersionPath(dir, args.version);
     if (!fs::is_regular_file(path))
       throw std::runtime_error(fmt::format("no label version '{}' ({} does not exist)", args.version, path.string()));
     file = study::ReadLabelsUnchecked(path);
@@ -178,6 +184,36 @@ void AddDiff(CLI::App* labels) {
   cmd->callback([args] { RunDiff(*args); });
 }
 
+void RunVersions(const std::string& argument) {
+  const fs::path dir = ResolveStudy(argument);
+  const std::vector<study::LabelVersion> versions = study::ListLabelVersions(dir);
+  if (versions.empty()) {
+    std::cout << fmt::format("no label versions in {}\n", (dir / study::kLabelVersionsDir).string());
+    return;
+  }
+  std::size_t name_width = 4, based_width = 8;
+  for (const study::LabelVersion& v : versions) {
+    name_width = std::max(name_width, v.name.size());
+    based_width = std::max(based_width, v.based_on.size());
+  }
+  const auto or_dash = [](const std::string& s) { return s.empty() ? std::string("-") : s; };
+  std::cout << fmt::format("{:<{}}  {:<20}  {:<{}}  {:>8}  {}\n", "name", name_width, "created", "based on",
+                           based_width, "segments", "sha256");
+  for (const study::LabelVersion& v : versions) {
+    std::cout << fmt::format("{:<{}}  {:<20}  {:<{}}  {:>8}  {}{}\n", v.name, name_width, or_dash(v.created),
+                             or_dash(v.based_on), based_width, v.segments ? std::to_string(*v.segments) : "?",
+                             v.sha256.substr(0, 12), v.listed ? "" : "  (not in the manifest)");
+  }
+}
+
+void AddVersions(CLI::App* labels) {
+  auto study = std::make_shared<std::string>();
+  CLI::App* cmd = labels->add_subcommand(
+      "versions", "List the label versions of a study (STUDY/labels/NAME.csv and labels/manifest.json): name, "
+                  "created, based on, segments, the first 12 hex digits of the file's SHA-256");
+  cmd->add_option("study", *study, kStudyHelp)->required();
+  cmd->callback([study] { RunVersions(*study); });
+}
 
 // The study and the labels a command starts from: --labels FILE, else the
 // study's own, as LoadStudy reads them (labels.csv, or the default labels).
@@ -289,10 +325,12 @@ void AddImport(CLI::App* labels) {
 }  // namespace
 
 void AddLabelsCommand(CLI::App& app) {
-  CLI::App* labels = app.add_subcommand("labels", "Check, compare, export and import a study's pick/place labels");
+  CLI::App* labels =
+      app.add_subcommand("labels", "Check, compare, list, export and import a study's pick/place labels");
   labels->require_subcommand(1);
   AddCheck(labels);
   AddDiff(labels);
+  AddVersions(labels);
   AddExport(labels);
   AddImport(labels);
 }

@@ -1,6 +1,8 @@
 // intentscope-cli train STUDY --features SET --window S --out MODEL.json:
 // fit the pick and place models on every labeled segment of the study (or of
-// the chosen participants / hand) and save them as one model file.
+// the chosen participants / hand) and save them as one model file, with the
+// labels it learned from (--labels FILE, --labels-version V, or the study's)
+// and their SHA-256 in its provenance.
 
 #include <algorithm>
 #include <iostream>
@@ -16,6 +18,7 @@
 #include "engine/eval/dataset.h"
 #include "engine/eval/segment_training.h"
 #include "engine/intent/training.h"
+#include "engine/study/label_versions.h"
 #include "engine/study/study_io.h"
 
 namespace intentscope::cli {
@@ -30,6 +33,8 @@ struct TrainArgs {
   double window = kTrainingDefaults.window_s;
   double threshold = kTrainingDefaults.threshold;
   std::string out;
+  std::string labels;          ///< --labels FILE
+  std::string labels_version;  ///< --labels-version V
   std::vector<std::string> participants;
   std::string hands = "both";
   unsigned threads = 0;
@@ -41,7 +46,19 @@ void Train(const TrainArgs& a) {
   const auto set = intent::ParseFeatureSet(a.features);
   if (!set) throw std::invalid_argument(fmt::format("--features: unknown feature set '{}'", a.features));
   const auto dir = ResolveStudy(a.study);
-  const study::LoadedStudy loaded = study::LoadStudy(dir, {a.threads});
+  // The labels: the file or version asked for, else the study's own (labels.csv or the default labels).
+  study::LoadOptions load;
+  load.threads = a.threads;
+  load.read_labels = a.labels.empty() && a.labels_version.empty();
+  study::LoadedStudy loaded = study::LoadStudy(dir, load);
+  study::LabelsProvenance labels_provenance;
+  if (!a.labels.empty()) {
+    loaded.labels = study::LoadLabels(a.labels, loaded.study);
+    labels_provenance = study::LabelsProvenanceOfFile(dir, a.labels);
+  } else {
+    if (!a.labels_version.empty()) loaded.labels = study::LoadLabelVersion(dir, a.labels_version, loaded.study);
+    labels_provenance = study::LabelsProvenanceOf(dir, a.labels_version);
+  }
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
   fopts.features.with_tpa = intent::UsesTpa(*set);
@@ -63,6 +80,7 @@ void Train(const TrainArgs& a) {
   options.fit.threads = a.threads;
   intent::Provenance provenance;
   provenance.hands = a.hands;
+  provenance.labels = labels_provenance;
   const eval::SegmentFilter keep = [&](const eval::EvaluationData& d, const eval::SegmentFrames& s) {
     return (chosen.empty() || chosen.count(eval::ParticipantOf(d, s))) &&
            (a.hands == "both" || ToString(s.segment->hand) == a.hands);
@@ -74,6 +92,13 @@ void Train(const TrainArgs& a) {
                            a.out, intent::ToString(model.feature_set), Dims(model.feature_set).size(), model.window_s,
                            model.provenance.pick.iterations, model.provenance.pick.converged ? ", converged" : "",
                            model.provenance.place.iterations, model.provenance.place.converged ? ", converged" : "");
+  const study::LabelsProvenance& l = model.provenance.labels;
+  if (l.version == "default") {
+    std::cout << "labels: the default labels (the study has no labels.csv)\n";
+  } else {
+    std::cout << fmt::format("labels: {}{} (sha256 {})\n", l.file,
+                             l.version.empty() ? "" : fmt::format(", version {}", l.version), l.sha256.substr(0, 12));
+  }
 }
 
 }  // namespace
@@ -88,6 +113,11 @@ void AddTrainCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threshold", args->threshold, "Log-likelihood threshold (stored in the model)");
   cmd->add_option("--out", args->out, "Model file to write (JSON)")->required();
+  auto* labels = cmd->add_option("--labels", args->labels,
+                                 "Labels CSV to train on (default: the study's labels.csv, or its default labels if "
+                                 "it has none)");
+  cmd->add_option("--labels-version", args->labels_version, "Train on the label version STUDY/labels/V.csv")
+      ->excludes(labels);
   cmd->add_option("--participants", args->participants, "Train only on these participants (default: all)")
       ->delimiter(',');
   cmd->add_option("--hands", args->hands, "Train only on this hand's segments: both, left, right")

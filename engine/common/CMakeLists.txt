@@ -1,5 +1,5 @@
 intentscope_engine_module(common
-  SOURCES atomic_file.cpp input_error.cpp utc_time.cpp version.cpp
+  SOURCES atomic_file.cpp input_error.cpp sha256.cpp utc_time.cpp version.cpp
   DEPENDS Threads::Threads  # parallel_for.h starts std::threads
-  PRIVATE_DEPENDS fmt::fmt)
+  PRIVATE_DEPENDS fmt::fmt OpenSSL::Crypto)
 target_compile_definitions(intentscope_common PRIVATE INTENTSCOPE_VERSION="${PROJECT_VERSION}")

@@ -153,6 +153,10 @@ void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& fi
         {"engine_version", p.engine_version},
         {"pick", SummaryToJson(p.pick)},
         {"place", SummaryToJson(p.place)}}}};
+  const study::LabelsProvenance& labels = p.labels;
+  if (!labels.version.empty() || !labels.file.empty())  // else unknown, as in files from before label versions
+    j["provenance"]["labels"] = {{"version", labels.version}, {"file", labels.file}, {"sha256", labels.sha256}};
+  if (labels.unsaved) j["provenance"]["labels"]["unsaved"] = true;
   j["window_start"] = WindowStartJson(m.pick_window_start, m.pick, m.place_window_start, m.place);
   j["scoring"] = std::string(ToString(m.scoring));
   j["aoi_shapes"] = std::string(gaze::ToString(m.aoi_shapes));
@@ -231,6 +235,16 @@ IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
   p.engine_version = r.String(prov, "provenance", "engine_version");
   p.pick = r.Summary(r.Get(prov, "provenance", "pick"), "provenance.pick");
   p.place = r.Summary(r.Get(prov, "provenance", "place"), "provenance.place");
+  if (prov.contains("labels")) {  // optional: models trained before label versions have none
+    const json& labels = r.Get(prov, "provenance", "labels");
+    p.labels.version = r.String(labels, "provenance.labels", "version");
+    p.labels.file = r.String(labels, "provenance.labels", "file");
+    p.labels.sha256 = r.String(labels, "provenance.labels", "sha256");
+    if (labels.contains("unsaved")) {
+      if (!labels["unsaved"].is_boolean()) r.Fail("provenance.labels.unsaved", "expected true or false");
+      p.labels.unsaved = labels["unsaved"].get<bool>();
+    }
+  }
   if (m.scoring == Scoring::kLikelihoodRatio) {
     const json& bg = r.Get(prov, "provenance", "background");
     p.background_pick = r.Summary(r.Get(bg, "provenance.background", "pick"), "provenance.background.pick");

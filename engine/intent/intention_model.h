@@ -14,6 +14,7 @@
 #include "engine/gaze/aoi_renderer.h"
 #include "engine/hmm/gaussian_hmm.h"
 #include "engine/intent/feature_set.h"
+#include "engine/study/label_versions.h"
 
 namespace intentscope::intent {
 
@@ -54,6 +55,9 @@ struct Provenance {
   FitSummary place;
   FitSummary background_pick;   ///< kLikelihoodRatio only
   FitSummary background_place;  ///< kLikelihoodRatio only
+  /// The labels it learned from (version, file, SHA-256); all "" = unknown
+  /// (not written; files from before label versions have none).
+  study::LabelsProvenance labels;
 };
 
 /// The "not the target" models of kLikelihoodRatio: each phase's HMM trained

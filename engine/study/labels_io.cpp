@@ -120,13 +120,13 @@ Labels LoadLabels(const fs::path& path, const Study& study) {
   return std::move(read.labels);
 }
 
-void SaveLabels(const Labels& labels, const fs::path& file) {
+std::string LabelsToCsv(const Labels& labels) {
   std::string out = "trial,hand,phase,start,end,target\n";
   for (const Segment& s : labels) {
     if (!UsableAsFileName(s.trial) || s.target.find_first_of(",\"\n\r") != std::string::npos ||
         !std::isfinite(s.start) || !std::isfinite(s.end)) {
       throw std::invalid_argument(
-          fmt::format("SaveLabels: segment of trial '{}' cannot be written as CSV", s.trial));
+          fmt::format("labels: segment of trial '{}' cannot be written as CSV", s.trial));
     }
     out += s.trial;
     (out += ',') += ToString(s.hand);
@@ -138,7 +138,9 @@ void SaveLabels(const Labels& labels, const fs::path& file) {
     (out += ',') += s.target;
     out += '\n';
   }
-  WriteFileAtomically(file, out);
+  return out;
 }
+
+void SaveLabels(const Labels& labels, const fs::path& file) { WriteFileAtomically(file, LabelsToCsv(labels)); }
 
 }  // namespace intentscope::study

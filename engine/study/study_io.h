@@ -26,6 +26,7 @@
 // timeline: a sample within 1 µs of a frame time is that frame's sample).
 
 #include <filesystem>
+#include <string>
 
 #include "engine/study/labels.h"
 #include "engine/study/study.h"
@@ -86,7 +87,10 @@ void SaveStudy(const Study& study, const Labels& labels, const std::filesystem::
 /// (to 1 µs). Throws InputError naming file, line, column and field.
 Labels LoadLabels(const std::filesystem::path& file, const Study& study);
 
-/// Writes labels as CSV with WriteFileAtomically; touches no recording.
+/// Writes labels as CSV (LabelsToCsv) with WriteFileAtomically; touches no recording.
 void SaveLabels(const Labels& labels, const std::filesystem::path& file);
+/// The bytes SaveLabels writes (so a hash of them is the saved file's hash).
+/// Throws std::invalid_argument for a segment that cannot be written as CSV.
+std::string LabelsToCsv(const Labels& labels);
 
 }  // namespace intentscope::study

@@ -12,6 +12,6 @@ intentscope_add_cli_test(cli_hmm_test intentscope::hmm nlohmann_json::nlohmann_j
 intentscope_add_cli_test(cli_info_test intentscope::study)
 intentscope_add_cli_test(cli_spline_test nlohmann_json::nlohmann_json)
 intentscope_add_cli_test(cli_features_test)
-intentscope_add_cli_test(cli_intent_test nlohmann_json::nlohmann_json)
+intentscope_add_cli_test(cli_intent_test intentscope::common nlohmann_json::nlohmann_json)
 intentscope_add_cli_test(cli_demo_test)
-intentscope_add_cli_test(cli_labels_test)
+intentscope_add_cli_test(cli_labels_test intentscope::study)

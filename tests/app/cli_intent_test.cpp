@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "engine/common/sha256.h"
 #include "tests/support/run_command.h"
 
 namespace intentscope {
@@ -53,6 +54,10 @@ TEST_F(CliIntentTest, TrainWritesAModelWithProvenanceAndPredictScoresEveryFrame)
   EXPECT_DOUBLE_EQ(m["window_s"].get<double>(), 0.3);
   EXPECT_EQ(m["pick"]["n_features"], 5);
   EXPECT_EQ(m["provenance"]["participants"].size(), 5u);
+  // The study's own labels.csv, by its digest (issue 19).
+  EXPECT_EQ(m["provenance"]["labels"]["version"], "");
+  EXPECT_EQ(m["provenance"]["labels"]["file"], "labels.csv");
+  EXPECT_EQ(m["provenance"]["labels"]["sha256"], Sha256OfFile(std::filesystem::path(Study()) / "labels.csv"));
 
   const auto pred = dir_ / "pred.csv";
   r = RunCommand(kCli + " predict " + Study() + " --model " + model.string() + " --out " + pred.string());
@@ -96,6 +101,54 @@ TEST_F(CliIntentTest, AModelKeepsItsAoiShapesAndPredictComputesThemAlike) {
   const std::string exact = Slurp(exact_pred), boxes = Slurp(boxes_pred);
   EXPECT_EQ(std::count(exact.begin(), exact.end(), '\n'), std::count(boxes.begin(), boxes.end(), '\n'));
   EXPECT_NE(exact, boxes);
+}
+
+// A label version: the model learns from it (fewer segments than labels.csv)
+// and records its name, file and SHA-256.
+TEST_F(CliIntentTest, TrainOnALabelVersionRecordsItInTheProvenance) {
+  const std::filesystem::path study = Study();
+  std::ifstream in(study / "labels.csv");
+  std::string header, row, kept;
+  std::getline(in, header);
+  int rows = 0, picks = 0, all_picks = 0;
+  for (; std::getline(in, row); ++rows) {
+    const bool pick = row.find(",pick,") != std::string::npos;
+    all_picks += pick;
+    if (rows / 2 % 2 == 0) {  // every other trial (two segments each: pick, place)
+      kept += row + "\n";
+      picks += pick;
+    }
+  }
+  std::filesystem::create_directories(study / "labels");
+  const auto version = study / "labels" / "half.csv";
+  std::ofstream(version) << header << "\n" << kept;
+
+  const auto model = dir_ / "model-half.json";
+  auto r = RunCommand(kCli + " train " + Study() + " --labels-version half --features aoi+gs --scoring likelihood --out " +
+                      model.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string sha = Sha256OfFile(version);
+  EXPECT_THAT(r.output, HasSubstr("labels: labels/half.csv, version half (sha256 " + sha.substr(0, 12) + ")"));
+  const nlohmann::json m = nlohmann::json::parse(Slurp(model));
+  EXPECT_EQ(m["provenance"]["labels"]["version"], "half");
+  EXPECT_EQ(m["provenance"]["labels"]["file"], "labels/half.csv");
+  EXPECT_EQ(m["provenance"]["labels"]["sha256"], sha);
+  EXPECT_EQ(m["provenance"]["pick"]["sequences"], picks) << "trained on the version's segments";
+  EXPECT_LT(picks, all_picks);
+
+  // The same file by path is recognized as the version; the two options exclude each other.
+  r = RunCommand(kCli + " train " + Study() + " --labels " + version.string() +
+                 " --features aoi+gs --scoring likelihood --out " + model.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(nlohmann::json::parse(Slurp(model))["provenance"]["labels"]["version"], "half");
+  r = RunCommand(kCli + " train " + Study() + " --labels " + version.string() + " --labels-version half --out " +
+                 model.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("excludes"));
+  r = RunCommand(kCli + " train " + Study() + " --labels-version nope --out " + model.string());
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr((study / "labels" / "nope.csv").string() + ": no label version 'nope' (versions: half)"));
+  std::filesystem::remove_all(study / "labels");
 }
 
 TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {

@@ -12,6 +12,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include "engine/study/label_rules.h"
+#include "engine/study/label_versions.h"
 #include "tests/support/run_command.h"
 
 namespace intentscope {
@@ -201,6 +203,39 @@ TEST_F(CliLabelsTest, DiffOfALabelSetWithItselfIsEmptyAndTakesVersionNames) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output, "0 added, 0 removed, 0 retargeted, 0 moved, 32 unchanged\n");
   std::filesystem::remove_all(dir_ / "study" / "labels");
+}
+
+// `labels versions`: the manifest's versions (saved through the engine, as the
+// desktop tool saves them), then a CSV dropped into labels/ by hand.
+TEST_F(CliLabelsTest, VersionsListsSavedAndHandMadeVersions) {
+  const std::filesystem::path study = Study();
+  auto r = RunCommand(kCli + " labels versions " + Study());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output, "no label versions in " + (study / "labels").string() + "\n");
+
+  const study::Labels labels = study::ReadLabelsUnchecked(study / "labels.csv").labels;
+  const study::LabelVersion v1 = study::SaveLabelVersion(study, "v1", labels, "labels.csv");
+  const study::LabelVersion fewer =
+      study::SaveLabelVersion(study, "fewer", study::Labels(labels.begin(), labels.begin() + 4), "v1");
+  Write("study/labels/by-hand.csv", labels_);
+  r = RunCommand(kCli + " labels versions " + Study());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const auto out = Lines(r.output);
+  ASSERT_EQ(out.size(), 4u) << r.output;
+  EXPECT_EQ(out[0], "name     created               based on    segments  sha256");
+  EXPECT_EQ(out[1], "v1       " + v1.created + "  labels.csv        32  " + v1.sha256.substr(0, 12));
+  EXPECT_EQ(out[2], "fewer    " + fewer.created + "  v1                 4  " + fewer.sha256.substr(0, 12));
+  EXPECT_THAT(out[3], ::testing::StartsWith("by-hand  -                     -                 32  "));
+  EXPECT_THAT(out[3], ::testing::EndsWith("  (not in the manifest)"));
+
+  // check and diff read versions by name through the same paths.
+  r = RunCommand(kCli + " labels diff " + Study() + " v1 fewer");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("0 added, 28 removed, 0 retargeted, 0 moved, 4 unchanged"));
+  r = RunCommand(kCli + " labels check " + Study() + " --version ../study/labels/v1");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("has '/'"));
+  std::filesystem::remove_all(study / "labels");
 }
 
 TEST_F(CliLabelsTest, LabelsNeedsASubcommand) {

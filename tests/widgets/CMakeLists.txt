@@ -29,7 +29,7 @@ intentscope_add_gui_test(widgets_test
   main_window_test.cpp study_tree_model_test.cpp playback_clock_test.cpp mesh_test.cpp
   command_line_test.cpp trial_features_test.cpp intention_timeline_test.cpp hand_selection_test.cpp
   scene_view_test.cpp translation_test.cpp decision_path_test.cpp study_dock_test.cpp model_info_test.cpp
-  scene_framing_test.cpp timeline_readability_test.cpp segment_track_test.cpp)
+  scene_framing_test.cpp timeline_readability_test.cpp segment_track_test.cpp label_files_test.cpp)
 target_link_libraries(widgets_test PRIVATE intentscope_widgets_test_study)
 # The command-line test runs the real program; the decision-path test the CLI.
 add_dependencies(widgets_test intentscope intentscope-cli)

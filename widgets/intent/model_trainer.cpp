@@ -19,7 +19,7 @@ ModelTrainer::~ModelTrainer() {
 }
 
 void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Labels labels, const QString& file,
-                         const QString& what) {
+                         const QString& what, const study::LabelsProvenance& labelsProvenance) {
   cancel();
   const int id = ++m_generation;
   m_running = id;
@@ -29,7 +29,7 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
       if (id == m_generation) call();
     }, Qt::QueuedConnection);
   };
-  QThread* worker = QThread::create([this, post, study, labels = std::move(labels), file, what,
+  QThread* worker = QThread::create([this, post, study, labels = std::move(labels), file, what, labelsProvenance,
                                      options = m_options, cancel = m_cancel]() mutable {
     try {
       features::StudyFeaturesOptions featureOptions;
@@ -46,6 +46,7 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
       post([this, total] { emit progress(total, total + 1, tr("fitting the pick and place models…")); });
       intent::Provenance provenance;
       provenance.hands = "both";
+      provenance.labels = labelsProvenance;
       options.fit.cancel = cancel.get();  // Cancel stops the fit at its next iteration
       const intent::IntentionModel model = eval::TrainOnSegments(*data, options, {}, std::move(provenance));
       if (cancel->load()) return;

@@ -11,6 +11,7 @@
 
 #include "engine/intent/intention_model.h"
 #include "engine/intent/training.h"
+#include "engine/study/label_versions.h"
 #include "engine/study/study.h"
 
 namespace intentscope::widgets {
@@ -37,9 +38,11 @@ class ModelTrainer : public QObject {
   void setOptions(const intent::TrainingOptions& options) { m_options = options; }
 
   /// Starts training on `study` with `labels`, saving to `file` (its folder
-  /// is created). `what` names the study in messages.
+  /// is created). `what` names the study in messages. `labelsProvenance`
+  /// says which labels these are (study::LabelsProvenanceOf) and goes into
+  /// the model's provenance; the default, all empty, records them as unknown.
   void train(std::shared_ptr<const study::Study> study, study::Labels labels, const QString& file,
-             const QString& what);
+             const QString& what, const study::LabelsProvenance& labelsProvenance = {});
   void cancel();
   bool isBusy() const { return m_running >= 0; }
 

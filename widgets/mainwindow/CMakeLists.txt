@@ -2,6 +2,8 @@
 target_sources(intentscope_widgets PRIVATE
   app_settings.cpp
   app_settings.h
+  label_controller.cpp
+  label_controller.h
   main_window.cpp
   main_window.h
   model_controller.cpp

@@ -13,6 +13,7 @@ constexpr auto kPlaybackSpeed = "playback/speed";
 constexpr auto kGripperMesh = "scene/gripperMesh";
 constexpr auto kModelFile = "model/file";
 constexpr auto kTimelineHand = "timelines/hand";
+constexpr auto kLabelVersions = "labels/versions";  // a map: study directory → version
 }  // namespace
 
 AppSettings AppSettings::load() {
@@ -27,6 +28,8 @@ AppSettings AppSettings::load() {
   s.gripperMesh = settings.value(kGripperMesh).toString();
   s.modelFile = settings.value(kModelFile).toString();
   s.timelineHand = settings.value(kTimelineHand, s.timelineHand).toString();
+  const QVariantMap versions = settings.value(kLabelVersions).toMap();
+  for (auto it = versions.begin(); it != versions.end(); ++it) s.labelVersions.insert(it.key(), it.value().toString());
   return s;
 }
 
@@ -41,6 +44,10 @@ void AppSettings::save() const {
   settings.setValue(kGripperMesh, gripperMesh);
   settings.setValue(kModelFile, modelFile);
   settings.setValue(kTimelineHand, timelineHand);
+  QVariantMap versions;
+  for (auto it = labelVersions.begin(); it != labelVersions.end(); ++it)
+    if (!it.value().isEmpty()) versions.insert(it.key(), it.value());
+  settings.setValue(kLabelVersions, versions);
 }
 
 void AppSettings::addRecentStudy(const QString& dir) {

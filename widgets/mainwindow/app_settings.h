@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QByteArray>
+#include <QMap>
 #include <QString>
 #include <QStringList>
 
@@ -22,6 +23,8 @@ struct AppSettings {
   QString gripperMesh;      ///< user-chosen gripper mesh file; empty = built-in
   QString modelFile;        ///< the intention model the researcher chose; empty = none (demo: automatic)
   QString timelineHand = QStringLiteral("acting");  ///< HandSelection: acting, left, right
+  /// Per study directory, the label version last edited there ("" or absent = labels.csv).
+  QMap<QString, QString> labelVersions;
 
   static AppSettings load();
   void save() const;

@@ -24,6 +24,7 @@
 #include "widgets/labeling/label_document.h"
 #include "widgets/labeling/segment_actions.h"
 #include "widgets/labeling/segment_track.h"
+#include "widgets/mainwindow/label_controller.h"
 #include "widgets/mainwindow/model_controller.h"
 #include "widgets/mainwindow/shortcuts_dialog.h"
 #include "widgets/playback/playback_bar.h"
@@ -120,10 +121,29 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   modelOptions.directory = m_options.modelDirectory;
   modelOptions.trainDemoModel = m_options.trainDemoModel;
   modelOptions.progressDialogs = m_options.errorDialogs;
+  modelOptions.labelsProvenance = [this] { return m_labels->provenance(); };
   m_models = new ModelController(m_session, this, modelOptions);
   connect(m_models, &ModelController::errorOccurred, this, &MainWindow::reportError);
   connect(m_models, &ModelController::statusMessage, this,
           [this](const QString& message, int timeoutMs) { showStatus(message, timeoutMs); });
+
+  LabelController::Options labelOptions;
+  labelOptions.dialogs = m_options.errorDialogs;
+  labelOptions.autosaveMs = m_options.labelAutosaveMs;
+  labelOptions.recovery = m_options.errorDialogs ? LabelController::Recovery::kAsk
+                          : m_options.labelRecovery == Options::LabelRecovery::kRestore ? LabelController::Recovery::kRestore
+                          : m_options.labelRecovery == Options::LabelRecovery::kDiscard ? LabelController::Recovery::kDiscard
+                                                                                         : LabelController::Recovery::kKeep;
+  m_labels = new LabelController(m_session, this, labelOptions);
+  connect(m_labels, &LabelController::errorOccurred, this, &MainWindow::reportError);
+  connect(m_labels, &LabelController::statusMessage, this,
+          [this](const QString& message, int timeoutMs) { showStatus(message, timeoutMs); });
+  connect(m_labels, &LabelController::versionsChanged, this, [this](const QStringList& versions, const QString& active) {
+    m_browser->setLabelVersions(versions, active);
+    if (!m_session->directory().isEmpty()) m_settings.labelVersions[m_session->directory()] = active;
+  });
+  connect(m_browser, &StudyBrowser::labelVersionChosen, m_labels, &LabelController::useVersion);
+  connect(m_session->labelDocument(), &LabelDocument::modifiedChanged, this, &QWidget::setWindowModified);
 
   connect(m_session, &ReplaySession::trialChanged, this, &MainWindow::showTrial);
   connect(m_session, &ReplaySession::analysisChanged, this, [this] { showFeatures(false); });
@@ -177,6 +197,8 @@ void MainWindow::createMenus() {
   m_recentMenu = file->addMenu(tr("Open &Recent"));
   m_recentMenu->setObjectName("recentMenu");
   connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  file->addSeparator();
+  m_labels->populateFileMenu(file);
   file->addSeparator();
   QAction* mesh = file->addAction(tr("Load &Gripper Mesh…"), this, &MainWindow::chooseGripperMesh);
   mesh->setObjectName("loadGripperMeshAction");
@@ -337,6 +359,7 @@ bool MainWindow::openDemoStudyNow() {
 }
 
 void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, const QString& what) {
+  if (!m_labels->confirmClose()) return;
   auto* progress = new QProgressDialog(tr("Loading %1…").arg(what), tr("Cancel"), 0, 0, this);
   progress->setObjectName("loadProgress");
   progress->setWindowModality(Qt::WindowModal);
@@ -350,6 +373,7 @@ void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, co
 
 bool MainWindow::openStudyNow(const QString& dir) {
   m_openingDemo = false;
+  if (!m_labels->confirmClose()) return false;
   try {
     adoptStudy(dir, StudyLoader::loadNow(dir));
     return true;
@@ -366,7 +390,9 @@ void MainWindow::adoptStudy(const QString& dir, std::shared_ptr<study::LoadedStu
   m_treeModel->setStudy(m_session->study());
   m_settings.lastStudy = absolute;
   m_settings.addRecentStudy(absolute);
-  setWindowTitle(tr("%1 — Intentscope").arg(QString::fromStdString(m_session->study()->name)));
+  setWindowTitle(tr("%1[*] — Intentscope").arg(QString::fromStdString(m_session->study()->name)));
+  setWindowModified(false);
+  m_labels->studyOpened(absolute, m_settings.labelVersions.value(absolute));
   // The demo study opened from its menu entry, or reopened from its directory
   // (sim::EnsureDemoStudy marks it with .intentscope-demo, demo_study.h).
   const bool isDemo = std::exchange(m_openingDemo, false) || absolute == demoStudyDirectory() ||
@@ -513,6 +539,10 @@ void MainWindow::reportError(const QString& title, const QString& message) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!m_labels->confirmClose()) {
+    event->ignore();
+    return;
+  }
   if (m_options.restoreSession) {
     m_settings.windowGeometry = saveGeometry();
     m_settings.windowState = saveState();

@@ -21,6 +21,7 @@ struct Trial;
 namespace intentscope::widgets {
 
 class HandSelector;
+class LabelController;
 class ModelController;
 class PlaybackBar;
 class ReplaySession;
@@ -60,6 +61,11 @@ class MainWindow : public QMainWindow {
     /// The 3D view's GL surface (kAuto: a QOpenGLWidget unless the driver is
     /// a software rasterizer; docs/GUI.md, "3D view").
     GlHost sceneHost = GlHost::kAuto;
+    /// What to do with autosaved labels a crashed session left, when no
+    /// dialog may ask (errorDialogs off); with dialogs the researcher is asked.
+    enum class LabelRecovery { kKeep, kRestore, kDiscard };
+    LabelRecovery labelRecovery = LabelRecovery::kKeep;
+    int labelAutosaveMs = 30000;  ///< docs/LABELING.md
   };
 
   MainWindow() : MainWindow(Options{}) {}
@@ -103,6 +109,7 @@ class MainWindow : public QMainWindow {
   StudyBrowser* studyBrowser() const { return m_browser; }
   StudyLoader* loader() const { return m_loader; }
   ModelController* models() const { return m_models; }
+  LabelController* labelController() const { return m_labels; }
   HandSelector* handSelector() const { return m_handSelector; }
   QString lastError() const { return m_lastError; }
 
@@ -149,6 +156,7 @@ class MainWindow : public QMainWindow {
   QDockWidget* m_timelineDock = nullptr;
   QMenu* m_recentMenu = nullptr;
   ModelController* m_models = nullptr;
+  LabelController* m_labels = nullptr;
   HandSelector* m_handSelector = nullptr;
   QString m_trialToRestore;
   bool m_openingDemo = false;  ///< the pending load is the demo study

@@ -122,7 +122,8 @@ void ModelController::studyOpened(bool isDemo) {
 void ModelController::startTraining(Training kind, const QString& file, const QString& what) {
   m_training = kind;
   m_trainingWhat = what;
-  m_trainer->train(m_session->study(), m_session->labels(), file, what);
+  m_trainer->train(m_session->study(), m_session->labels(), file, what,
+                   m_options.labelsProvenance ? m_options.labelsProvenance() : study::LabelsProvenance{});
   // The demo model trains quietly (first launch must not wait on a dialog);
   // an explicit training shows a dialog that does not block the replay.
   if (kind == Training::kStudy && m_options.progressDialogs) {
@@ -196,6 +197,17 @@ QString ModelController::modelInfo() const {
   lines << tr("Study: %1").arg(QString::fromStdString(p.study)) << tr("Participants: %1").arg(who)
         << tr("Hands: %1").arg(QString::fromStdString(p.hands))
         << tr("Trained: %1").arg(QString::fromStdString(p.created));
+  const study::LabelsProvenance& labels = p.labels;
+  if (labels.version.empty() && labels.file.empty()) {
+    lines << tr("Labels: not recorded");
+  } else if (labels.version == "default") {
+    lines << tr("Labels: the default labels (derived from the trigger)");
+  } else {
+    const QString version = labels.version.empty() ? QStringLiteral("labels.csv") : QString::fromStdString(labels.version);
+    lines << tr("Labels: %1 (%2), SHA-256 %3%4")
+                 .arg(version, QString::fromStdString(labels.file), QString::fromStdString(labels.sha256.substr(0, 16)),
+                      labels.unsaved ? tr(", with unsaved edits") : QString());
+  }
   lines << tr("Features: %1 · window %2 s · scoring %3 · AOI shapes %4")
                .arg(fromView(intent::ToString(model->feature_set)), locale.toString(model->window_s),
                     fromView(intent::ToString(model->scoring)), fromView(gaze::ToString(model->aoi_shapes)));

@@ -1,8 +1,12 @@
 #pragma once
 
+#include <functional>
+
 #include <QObject>
 #include <QPointer>
 #include <QString>
+
+#include "engine/study/label_versions.h"
 
 class QAction;
 class QMenu;
@@ -28,6 +32,8 @@ class ModelController : public QObject {
     QString directory;           ///< where trained models go; empty = defaultModelDirectory()
     bool trainDemoModel = true;  ///< train the demo study's model when it is not cached
     bool progressDialogs = true; ///< off for --screenshot runs
+    /// Which labels a training learns from (LabelController::provenance); stored in the model.
+    std::function<study::LabelsProvenance()> labelsProvenance;
   };
 
   ModelController(ReplaySession* session, QWidget* window, Options options);

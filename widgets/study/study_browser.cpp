@@ -1,9 +1,14 @@
 #include "widgets/study/study_browser.h"
 
+#include <algorithm>
+
+#include <QComboBox>
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLocale>
+#include <QSignalBlocker>
 #include <QTreeView>
 #include <QVBoxLayout>
 
@@ -31,10 +36,25 @@ StudyBrowser::StudyBrowser(StudyTreeModel* model, QWidget* parent)
   header->setMinimumSectionSize(24);
   header->setSectionResizeMode(QHeaderView::ResizeToContents);
   header->setSectionResizeMode(StudyTreeModel::kName, QHeaderView::Stretch);
+  m_versions = new QComboBox(this);
+  m_versions->setObjectName("labelVersionBox");
+  m_versions->setToolTip(tr("The label set being edited: the study's labels.csv or a version saved with "
+                            "File → Save Labels As Version… (labels/<name>.csv). Training records it."));
+  m_versions->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+  m_versions->setMinimumContentsLength(8);
+  auto* versionLabel = new QLabel(tr("&Labels:"), this);
+  versionLabel->setBuddy(m_versions);
+  auto* versionRow = new QHBoxLayout;
+  versionRow->addWidget(versionLabel);
+  versionRow->addWidget(m_versions, 1);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(m_summary);
+  layout->addLayout(versionRow);
   layout->addWidget(m_tree, 1);
+  setLabelVersions({QString()}, QString());
+  connect(m_versions, &QComboBox::activated, this,
+          [this](int index) { emit labelVersionChosen(m_versions->itemData(index).toString()); });
 
   connect(m_tree->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
           [this](const QModelIndex& current) {
@@ -54,6 +74,13 @@ bool StudyBrowser::selectTrial(const QString& id) {
       index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
   m_tree->scrollTo(index, QAbstractItemView::PositionAtCenter);  // with its neighbours in view
   return true;
+}
+
+void StudyBrowser::setLabelVersions(const QStringList& versions, const QString& active) {
+  const QSignalBlocker blocker(m_versions);
+  m_versions->clear();
+  for (const QString& v : versions) m_versions->addItem(v.isEmpty() ? QStringLiteral("labels.csv") : v, v);
+  m_versions->setCurrentIndex(std::max(0, m_versions->findData(active)));
 }
 
 void StudyBrowser::refresh() {

@@ -197,6 +197,34 @@ TEST_F(IntentionModelTest, LoadingNamesTheWrongField) {
   ExpectRejected([](auto& j) { j["other_hand_as_place_target"] = 1; }, *model_, "other_hand_as_place_target", "true or false");
 }
 
+// provenance.labels (issue 19): written when known, read back, optional on
+// read so that models saved before label versions still load.
+TEST_F(IntentionModelTest, LabelsProvenanceRoundTripsAndIsOptional) {
+  IntentionModel model = *model_;
+  model.provenance.labels = {"relabel-2", "labels/relabel-2.csv", std::string(64, 'c')};
+  fs::path file = SaveEdited(model, [](auto& j) {
+    EXPECT_EQ(j["provenance"]["labels"]["version"], "relabel-2");
+    EXPECT_EQ(j["provenance"]["labels"]["file"], "labels/relabel-2.csv");
+  }, "intentscope-model-labels");
+  const IntentionModel back = LoadIntentionModel(file);
+  EXPECT_EQ(back.provenance.labels.version, "relabel-2");
+  EXPECT_EQ(back.provenance.labels.file, "labels/relabel-2.csv");
+  EXPECT_EQ(back.provenance.labels.sha256, std::string(64, 'c'));
+  fs::remove(file);
+
+  file = SaveEdited(model, [](auto& j) { j["provenance"].erase("labels"); }, "intentscope-model-old");
+  const IntentionModel old = LoadIntentionModel(file);
+  EXPECT_EQ(old.provenance.labels.version, "");
+  EXPECT_EQ(old.provenance.labels.file, "");
+  fs::remove(file);
+  file = TempFile("intentscope-model-unknown-labels");
+  SaveIntentionModel(*model_, file);
+  EXPECT_FALSE(nlohmann::json::parse(std::ifstream(file))["provenance"].contains("labels")) << "unknown: not written";
+  fs::remove(file);
+  ExpectRejected([](auto& j) { j["provenance"]["labels"]["sha256"] = 7; }, model, "provenance.labels.sha256",
+                 "expected a string");
+}
+
 TEST_F(IntentionModelTest, WindowStartIsTheStateOccupancyAndRoundTrips) {
   for (const Eigen::VectorXd* p : {&model_->pick_window_start, &model_->place_window_start}) {
     ASSERT_EQ(p->size(), 4);

@@ -6,3 +6,8 @@ intentscope_add_test(study_model_test
 intentscope_add_test(study_eaf_test
   SOURCES eaf_io_test.cpp
   LIBS intentscope::study intentscope::sim intentscope_test_support)
+
+# Label versions beside a study (labels/<name>.csv and labels/manifest.json).
+intentscope_add_test(study_versions_test
+  SOURCES label_versions_test.cpp
+  LIBS intentscope::study intentscope_test_support nlohmann_json::nlohmann_json)
