@@ -7,9 +7,12 @@
 //   hmm fit --init M0.json --data D.json --n-iter N --tol T --out M.json
 //     starts from M0 as given (no re-initialisation), writes M.json and prints
 //     {"history": [...], "iterations": n, "converged": bool}
-// D.json is {"sequences": [[[x_0..x_{D-1}], ...], ...]}. A −inf log-likelihood
-// prints as null (JSON has no infinities).
+// D.json is {"sequences": [[[x_0..x_{D-1}], ...], ...]}. A log-likelihood
+// that is not a finite double (a sample so far from every state that its
+// density underflows to 0) is an error naming the sequence and sample: JSON
+// has no infinities, and a null score would read as a result.
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -37,6 +40,21 @@ std::vector<Eigen::MatrixXd> LoadData(const std::string& path, const hmm::Gaussi
   return seqs;
 }
 
+// A sequence whose log-likelihood is not finite: the first sample that no
+// state can explain (every log-density −inf) is what to look at.
+[[noreturn]] void ReportUnscorable(const std::string& path, std::size_t sequence, const hmm::GaussianHmm& model,
+                                   const Eigen::MatrixXd& X) {
+  const Eigen::MatrixXd log_b = model.LogEmissions(X);
+  for (Eigen::Index t = 0; t < log_b.rows(); ++t) {
+    if (!std::isfinite(log_b.row(t).maxCoeff()))
+      throw InputError(path, 0, 0, fmt::format("sequences[{}][{}]", sequence, t),
+                       "this sample lies so far from every state of the model that its density is 0 in double "
+                       "precision: the log-likelihood is not a finite number");
+  }
+  throw InputError(path, 0, 0, fmt::format("sequences[{}]", sequence),
+                   "the log-likelihood of this sequence is not a finite number in double precision");
+}
+
 struct ScoreArgs {
   std::string model, data;
   bool posteriors = false;
@@ -54,11 +72,13 @@ void RunScore(const ScoreArgs& a) {
   json scores = json::array(), logprobs = json::array(), paths = json::array(),
        posteriors = json::array();
   double total = 0.0;
-  for (const Eigen::MatrixXd& X : seqs) {
+  for (std::size_t i = 0; i < seqs.size(); ++i) {
+    const Eigen::MatrixXd& X = seqs[i];
     const double score = model.Score(X);
+    const hmm::ViterbiPath v = model.Decode(X);
+    if (!std::isfinite(score) || !std::isfinite(v.log_prob)) ReportUnscorable(a.data, i, model, X);
     total += score;
     scores.push_back(score);
-    const hmm::ViterbiPath v = model.Decode(X);
     logprobs.push_back(v.log_prob);
     paths.push_back(v.states);
     if (a.posteriors) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include <fmt/format.h>
@@ -28,7 +29,11 @@ struct PredictArgs {
   unsigned threads = 0;
 };
 
-std::string Score(double v) { return std::isfinite(v) ? fmt::format("{:.4f}", v) : (v > 0 ? "inf" : "-inf"); }
+// -inf is an impossible window; a NaN would be an engine bug, and is never written as a score.
+std::string Score(double v) {
+  if (std::isnan(v)) throw std::logic_error("predict: a window score is NaN (an engine bug: please report it)");
+  return std::isfinite(v) ? fmt::format("{:.4f}", v) : (v > 0 ? "inf" : "-inf");
+}
 
 void Predict(const PredictArgs& a) {
   const intent::IntentionModel model = intent::LoadIntentionModel(a.model);

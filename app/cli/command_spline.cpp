@@ -20,6 +20,7 @@
 
 #include "app/cli/commands.h"
 #include "engine/common/input_error.h"
+#include "engine/common/json_file.h"
 #include "engine/motion/hobby_spline.h"
 
 namespace intentscope::cli {
@@ -34,11 +35,11 @@ std::vector<double> ReadVector(const nlohmann::json& line, const char* field, st
   }
   const nlohmann::json& v = line.at(field);
   if (!v.is_array() || (v.size() != 2 && v.size() != 3)) {
-    throw InputError(kStdin, number, 0, field, fmt::format("expected an array of 2 or 3 numbers, got {}", v.dump()));
+    throw InputError(kStdin, number, 0, field, fmt::format("expected an array of 2 or 3 numbers, got {}", QuoteJson(v)));
   }
   std::vector<double> out;
   for (const nlohmann::json& x : v) {
-    if (!x.is_number()) throw InputError(kStdin, number, 0, field, fmt::format("expected numbers, got {}", v.dump()));
+    if (!x.is_number()) throw InputError(kStdin, number, 0, field, fmt::format("expected numbers, got {}", QuoteJson(v)));
     out.push_back(x.get<double>());
   }
   return out;
@@ -66,9 +67,9 @@ nlohmann::json Controls(const std::vector<double>& p0, const std::vector<double>
 nlohmann::json SolveLine(const std::string& text, std::size_t number) {
   nlohmann::json line;
   try {
-    line = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(kStdin, number, e.byte, "", fmt::format("not valid JSON ({})", e.what()));
+    line = ParseJson(text, kStdin);
+  } catch (const InputError& e) {  // its line is the text's, which is line `number` of stdin
+    throw InputError(kStdin, number, e.column(), e.field(), e.problem());
   }
   if (!line.is_object()) throw InputError(kStdin, number, 0, "", "expected a JSON object");
   const std::vector<double> p0 = ReadVector(line, "p0", number, true);
@@ -82,7 +83,7 @@ nlohmann::json SolveLine(const std::string& text, std::size_t number) {
   motion::HobbyTension tension;
   if (line.contains("tension")) {
     if (!line.at("tension").is_number()) {
-      throw InputError(kStdin, number, 0, "tension", fmt::format("expected a number, got {}", line.at("tension").dump()));
+      throw InputError(kStdin, number, 0, "tension", fmt::format("expected a number, got {}", QuoteJson(line.at("tension"))));
     }
     tension.start = tension.end = line.at("tension").get<double>();
   }

@@ -3,8 +3,17 @@
 #include <cstddef>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace intentscope {
+
+/// How much of a value read from a file an error message quotes.
+inline constexpr std::size_t kMaxQuotedChars = 80;
+
+/// `text` as an error message quotes it: unchanged if at most `max_chars`
+/// characters (UTF-8 code points), else its first `max_chars` followed by
+/// "…" — so a 10 MB cell or JSON string never ends up whole in a message.
+std::string Excerpt(std::string_view text, std::size_t max_chars = kMaxQuotedChars);
 
 /// Bad input from outside the program: a file that does not parse, a field
 /// that is missing or out of range. The message always names where the
@@ -12,7 +21,9 @@ namespace intentscope {
 /// expected, so a researcher can fix the file without reading our code.
 ///
 /// Loaders throw this and nothing else for bad input; they never return a
-/// half-loaded object.
+/// half-loaded object. Values from the file are quoted with Excerpt; as a
+/// backstop, the field is cut to kMaxQuotedChars and the problem to 1,000
+/// characters here.
 class InputError : public std::runtime_error {
  public:
   /// `line` and `column` are 1-based; 0 means "not applicable".

@@ -45,7 +45,7 @@ Eigen::MatrixXd GaussianHmm::DiagonalCovars() const {
   return v;
 }
 
-namespace {
+namespace internal {
 
 void CheckProbabilities(const Eigen::Ref<const Eigen::VectorXd>& p, const std::string& field) {
   for (Index i = 0; i < p.size(); ++i)
@@ -69,7 +69,7 @@ void CheckCovariance(const Eigen::MatrixXd& c, int D, const std::string& field) 
   if (llt.info() != Eigen::Success) Invalid(fmt::format("{}: not positive definite", field));
 }
 
-}  // namespace
+}  // namespace internal
 
 void GaussianHmm::SetStartprob(const Eigen::VectorXd& startprob) {
   if (startprob.size() != n_components_)

@@ -68,6 +68,13 @@ inline constexpr std::size_t kChunks = 64;
 
 [[noreturn]] inline void Invalid(const std::string& message) { throw std::invalid_argument(message); }
 
+// The setters' rules, also run by the JSON reader on each row and matrix so
+// that its errors name the entry (std::invalid_argument naming `field`):
+// entries in [0, 1] summing to 1 within 1e-8; a D × D finite, symmetric
+// (np.allclose) and positive-definite covariance.
+void CheckProbabilities(const Eigen::Ref<const Eigen::VectorXd>& p, const std::string& field);
+void CheckCovariance(const Eigen::MatrixXd& c, int D, const std::string& field);
+
 // hmmlearn's _hmmc logsumexp: −inf if the maximum is infinite.
 inline double LogSumExp(const double* v, Index n) {
   double max = *std::max_element(v, v + n);

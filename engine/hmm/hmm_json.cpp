@@ -1,8 +1,7 @@
 #include "engine/hmm/hmm_json.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -10,6 +9,8 @@
 
 #include "engine/common/atomic_file.h"
 #include "engine/common/input_error.h"
+#include "engine/common/json_file.h"
+#include "engine/hmm/hmm_internals.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -36,17 +37,39 @@ class Reader {
     return *it;
   }
 
-  int PositiveInt(const json& j, const std::string& field) const {
-    if (!j.is_number_integer() || j.get<long long>() < 1 || j.get<long long>() > 1'000'000)
-      Fail(field, fmt::format("expected a positive integer, got {}", j.dump()));
-    return j.get<int>();
+  // An integer in [1, max]; never wraps.
+  int Count(const json& j, const std::string& field, int max) const {
+    const std::optional<std::int64_t> v = JsonInteger(j);
+    if (!v || *v < 1 || *v > max)
+      Fail(field, fmt::format("expected an integer from 1 to {} (docs/HMM.md, \"Model JSON\"), got {}", max,
+                              QuoteJson(j)));
+    return static_cast<int>(*v);
   }
 
   double Number(const json& j, const std::string& field) const {
-    if (!j.is_number()) Fail(field, fmt::format("expected a number, got {}", j.dump()));
+    if (!j.is_number()) Fail(field, fmt::format("expected a number, got {}", QuoteJson(j)));
     const double v = j.get<double>();
     if (!std::isfinite(v)) Fail(field, "expected a finite number");
     return v;
+  }
+
+  // That `j` is nested arrays of the sizes `dims` (numbers not yet checked):
+  // run before anything of that size is allocated.
+  void Shape(const json& j, const std::string& field, std::initializer_list<int> dims) const {
+    const int n = *dims.begin();
+    const std::size_t left = dims.size();
+    if (!j.is_array() || static_cast<int>(j.size()) != n) {
+      const int* d = dims.begin();
+      Fail(field, left == 1   ? fmt::format("expected an array of {} numbers", n)
+                  : left == 2 ? fmt::format("expected {} rows of {} numbers", n, d[1])
+                              : fmt::format("expected {} matrices of {}x{}", n, d[1], d[2]));
+    }
+    if (left == 1) return;
+    for (int i = 0; i < n; ++i) {
+      const std::string at = fmt::format("{}[{}]", field, i);
+      if (left == 2) Shape(j[static_cast<std::size_t>(i)], at, {dims.begin()[1]});
+      else Shape(j[static_cast<std::size_t>(i)], at, {dims.begin()[1], dims.begin()[2]});
+    }
   }
 
   Eigen::VectorXd Vector(const json& j, const std::string& field, Eigen::Index n) const {
@@ -98,60 +121,69 @@ GaussianHmm HmmFromJson(const json& j, const std::string& source, const std::str
   Reader r(source, path);
   if (!j.is_object()) r.Fail(path, "expected a model object");
   if (auto it = j.find("schema_version"); it != j.end()) {
-    if (!it->is_number_integer() || it->get<long long>() != kHmmSchemaVersion)
-      r.Fail(r.Path("schema_version"),
-             fmt::format("unsupported HMM schema version {} (this build reads {})", it->dump(),
-                         kHmmSchemaVersion));
+    if (JsonInteger(*it) != kHmmSchemaVersion)
+      r.Fail(r.Path("schema_version"), fmt::format("unsupported HMM schema version {} (this build reads {})",
+                                                   QuoteJson(*it), kHmmSchemaVersion));
   }
-  const int K = r.PositiveInt(r.Field(j, "n_components"), r.Path("n_components"));
-  const int D = r.PositiveInt(r.Field(j, "n_features"), r.Path("n_features"));
+  const int K = r.Count(r.Field(j, "n_components"), r.Path("n_components"), kMaxFileComponents);
+  const int D = r.Count(r.Field(j, "n_features"), r.Path("n_features"), kMaxFileFeatures);
   const json& type_json = r.Field(j, "covariance_type");
-  const std::string type = type_json.is_string() ? type_json.get<std::string>() : type_json.dump();
+  const std::string type = type_json.is_string() ? type_json.get<std::string>() : QuoteJson(type_json);
   if (type != "full" && type != "diag")
-    r.Fail(r.Path("covariance_type"), fmt::format("expected \"full\" or \"diag\", got {}", type));
-  GaussianHmm model(K, D, type == "full" ? CovarianceType::kFull : CovarianceType::kDiag);
+    r.Fail(r.Path("covariance_type"), fmt::format("expected \"full\" or \"diag\", got {}", Excerpt(type)));
+  const bool full = type == "full";
 
   const std::string sp = r.Path("startprob"), tm = r.Path("transmat"), mu = r.Path("means"),
                     cv = r.Path("covars");
+  // Every array holds what K and D say before anything of their size is allocated.
+  r.Shape(r.Field(j, "startprob"), sp, {K});
+  r.Shape(r.Field(j, "transmat"), tm, {K, K});
+  r.Shape(r.Field(j, "means"), mu, {K, D});
+  if (full) r.Shape(r.Field(j, "covars"), cv, {K, D, D});
+  else r.Shape(r.Field(j, "covars"), cv, {K, D});
+
   const Eigen::VectorXd startprob = r.Vector(r.Field(j, "startprob"), sp, K);
-  r.Validate(sp, [&] { model.SetStartprob(startprob); });
+  r.Validate(sp, [&] { internal::CheckProbabilities(startprob, "startprob"); });
   const Eigen::MatrixXd transmat = r.Matrix(r.Field(j, "transmat"), tm, K, K);
   for (int i = 0; i < K; ++i) {
     const std::string row = fmt::format("{}[{}]", tm, i);
-    r.Validate(row, [&] {
-      Eigen::MatrixXd probe = Eigen::MatrixXd::Identity(K, K);
-      probe.row(i) = transmat.row(i);
-      model.SetTransmat(probe);
-    });
+    r.Validate(row, [&] { internal::CheckProbabilities(transmat.row(i).transpose(), fmt::format("transmat[{}]", i)); });
   }
-  r.Validate(tm, [&] { model.SetTransmat(transmat); });
   const Eigen::MatrixXd means = r.Matrix(r.Field(j, "means"), mu, K, D);
-  r.Validate(mu, [&] { model.SetMeans(means); });
+  for (int k = 0; k < K; ++k)
+    for (int i = 0; i < D; ++i)
+      if (!(std::abs(means(k, i)) <= kMaxFileMean))
+        r.Fail(fmt::format("{}[{}][{}]", mu, k, i),
+               fmt::format("mean {} is beyond ±{:g} (docs/HMM.md, \"Model JSON\")", means(k, i), kMaxFileMean));
+  std::vector<Eigen::MatrixXd> c(K);
   const json& covars = r.Field(j, "covars");
-  if (!covars.is_array() || static_cast<int>(covars.size()) != K)
-    r.Fail(cv, type == "full" ? fmt::format("expected {} matrices of {}x{}", K, D, D)
-                              : fmt::format("expected {} rows of {} variances", K, D));
-  if (type == "full") {
-    std::vector<Eigen::MatrixXd> c(K);
-    for (int k = 0; k < K; ++k) {
-      const std::string field = fmt::format("{}[{}]", cv, k);
-      c[k] = r.Matrix(covars[k], field, D, D);
-      r.Validate(field, [&] {
-        std::vector<Eigen::MatrixXd> probe(K, Eigen::MatrixXd::Identity(D, D));
-        probe[k] = c[k];
-        model.SetCovars(probe);
-      });
-    }
-    r.Validate(cv, [&] { model.SetCovars(c); });
-  } else {
-    const Eigen::MatrixXd v = r.Matrix(covars, cv, K, D);
-    for (int k = 0; k < K; ++k)
+  for (int k = 0; k < K; ++k) {
+    const std::string field = fmt::format("{}[{}]", cv, k);
+    if (full) {
+      c[k] = r.Matrix(covars[static_cast<std::size_t>(k)], field, D, D);
+    } else {
+      c[k] = r.Vector(covars[static_cast<std::size_t>(k)], field, D).asDiagonal();
       for (int i = 0; i < D; ++i)
-        if (!(v(k, i) > 0.0))
-          r.Fail(fmt::format("{}[{}][{}]", cv, k, i),
-                 fmt::format("expected a positive variance, got {}", v(k, i)));
-    r.Validate(cv, [&] { model.SetDiagCovars(v); });
+        if (!(c[k](i, i) > 0.0))
+          r.Fail(fmt::format("{}[{}]", field, i), fmt::format("expected a positive variance, got {}", c[k](i, i)));
+    }
+    r.Validate(field, [&] { internal::CheckCovariance(c[k], D, fmt::format("covars[{}]", k)); });
+    // Numerically degenerate: what no fit produces and no window can be scored with.
+    for (int i = 0; i < D; ++i)
+      if (!(c[k](i, i) >= kMinFileVariance && c[k](i, i) <= kMaxFileVariance))
+        r.Fail(field, fmt::format("variance {} of feature {} is outside {:g} … {:g} (docs/HMM.md, \"Model JSON\")",
+                                  c[k](i, i), i, kMinFileVariance, kMaxFileVariance));
+    Eigen::MatrixXd L;
+    if (!internal::Factor(c[k], L))
+      r.Fail(field, "numerically singular covariance (a Cholesky pivot L_ii² below 1e-12·Σ_ii: a feature is a "
+                    "linear combination of the others)");
   }
+
+  GaussianHmm model(K, D, full ? CovarianceType::kFull : CovarianceType::kDiag);
+  r.Validate(sp, [&] { model.SetStartprob(startprob); });
+  r.Validate(tm, [&] { model.SetTransmat(transmat); });
+  r.Validate(mu, [&] { model.SetMeans(means); });
+  r.Validate(cv, [&] { model.SetCovars(c); });
   return model;
 }
 
@@ -173,28 +205,6 @@ json HmmToJson(const GaussianHmm& model) {
           {"transmat", ToJson(model.transmat())},
           {"means", ToJson(model.means())},
           {"covars", covars}};
-}
-
-json ReadJsonFile(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string(), 0, 0, "", "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw InputError(file.string(), line, column, "", fmt::format("invalid JSON: {}", e.what()));
-  }
 }
 
 GaussianHmm LoadHmm(const std::filesystem::path& file) {

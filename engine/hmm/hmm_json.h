@@ -14,8 +14,9 @@
 //
 // All loaders throw intentscope::InputError naming the source, the JSON path
 // of the offending field (e.g. "transmat[2]", "covars[1]") and what was
-// expected; line and column for JSON syntax errors. Nothing half-loaded is
-// ever returned.
+// expected; line and column for JSON syntax errors. Files are read with
+// intentscope::ReadJsonFile (engine/common/json_file.h: size and nesting
+// limits). Nothing half-loaded is ever returned.
 
 #include <filesystem>
 #include <string>
@@ -30,9 +31,22 @@ namespace intentscope::hmm {
 
 inline constexpr int kHmmSchemaVersion = 1;
 
+/// Limits of a model read from a file (docs/HMM.md, "Model JSON"). The
+/// counts are checked, and every array's shape against them, before
+/// anything of their size is allocated; the value limits reject numerically
+/// degenerate models (whose densities overflow for ordinary data, and whose
+/// scores no decision can use) at load instead of at scoring.
+inline constexpr int kMaxFileComponents = 64;  ///< n_components
+inline constexpr int kMaxFileFeatures = 64;    ///< n_features (also the classifier's per-frame limit)
+inline constexpr double kMinFileVariance = 1e-12;
+inline constexpr double kMaxFileVariance = 1e12;
+inline constexpr double kMaxFileMean = 1e12;   ///< |μ|
+
 /// `source` names the file, `path` the JSON path of `json` inside it ("" at
-/// the top level), both for error messages. Validates shapes, stochastic
-/// rows (within 1e-8) and symmetric positive-definite covariances.
+/// the top level), both for error messages. Validates the limits above,
+/// shapes, stochastic rows (within 1e-8), symmetric positive-definite
+/// covariances that are numerically non-singular (every Cholesky pivot
+/// L_ii² ≥ 1e-12·Σ_ii, the rule Fit keeps) with variances within the limits.
 GaussianHmm HmmFromJson(const nlohmann::json& json, const std::string& source,
                         const std::string& path = "");
 nlohmann::json HmmToJson(const GaussianHmm& model);
@@ -46,8 +60,5 @@ void SaveHmm(const std::filesystem::path& file, const GaussianHmm& model);
 std::vector<Eigen::MatrixXd> SequencesFromJson(const nlohmann::json& json,
                                                const std::string& source);
 std::vector<Eigen::MatrixXd> LoadSequences(const std::filesystem::path& file);
-
-/// Reads and parses a JSON file; InputError with line and column on syntax errors.
-nlohmann::json ReadJsonFile(const std::filesystem::path& file);
 
 }  // namespace intentscope::hmm

@@ -1,7 +1,9 @@
 #include "engine/intent/intention_model.h"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <tuple>
 #include <utility>
@@ -11,6 +13,7 @@
 
 #include "engine/common/atomic_file.h"
 #include "engine/common/input_error.h"
+#include "engine/common/json_file.h"
 #include "engine/hmm/hmm_json.h"
 
 namespace intentscope::intent {
@@ -43,21 +46,23 @@ class Reader {
   double Number(const json& obj, const std::string& prefix, const char* key) const {
     const json& v = Get(obj, prefix, key);
     if (!v.is_number() || !std::isfinite(v.get<double>()))
-      Fail(prefix.empty() ? key : prefix + "." + key, fmt::format("expected a finite number, got {}", v.dump()));
+      Fail(prefix.empty() ? key : prefix + "." + key, fmt::format("expected a finite number, got {}", QuoteJson(v)));
     return v.get<double>();
   }
   std::string String(const json& obj, const std::string& prefix, const char* key) const {
     const json& v = Get(obj, prefix, key);
-    if (!v.is_string()) Fail(prefix.empty() ? key : prefix + "." + key, fmt::format("expected a string, got {}", v.dump()));
+    if (!v.is_string()) Fail(prefix.empty() ? key : prefix + "." + key, fmt::format("expected a string, got {}", QuoteJson(v)));
     return v.get<std::string>();
   }
   FitSummary Summary(const json& obj, const std::string& field) const {
     FitSummary s;
-    const json& iters = Get(obj, field, "iterations");
-    const json& seqs = Get(obj, field, "sequences");
-    if (!iters.is_number_integer() || !seqs.is_number_integer()) Fail(field, "iterations and sequences must be integers");
-    s.iterations = iters.get<int>();
-    s.sequences = seqs.get<int>();
+    const std::optional<std::int64_t> iters = JsonInteger(Get(obj, field, "iterations"));
+    const std::optional<std::int64_t> seqs = JsonInteger(Get(obj, field, "sequences"));
+    constexpr std::int64_t kMax = std::numeric_limits<int>::max();
+    if (!iters || !seqs || *iters < 0 || *seqs < 0 || *iters > kMax || *seqs > kMax)
+      Fail(field, "iterations and sequences must be integers from 0 to 2147483647");
+    s.iterations = static_cast<int>(*iters);
+    s.sequences = static_cast<int>(*seqs);
     const json& conv = Get(obj, field, "converged");
     if (!conv.is_boolean()) Fail(field + ".converged", "expected true or false");
     s.converged = conv.get<bool>();
@@ -75,7 +80,7 @@ class Reader {
     for (int k = 0; k < states; ++k) {
       const json& x = v[static_cast<std::size_t>(k)];
       if (!x.is_number() || !(x.get<double>() >= 0.0 && x.get<double>() <= 1.0))
-        Fail(fmt::format("{}[{}]", field, k), fmt::format("expected a probability in [0, 1], got {}", x.dump()));
+        Fail(fmt::format("{}[{}]", field, k), fmt::format("expected a probability in [0, 1], got {}", QuoteJson(x)));
       p[k] = x.get<double>();
     }
     if (std::abs(p.sum() - 1.0) > 1e-8) Fail(field, fmt::format("probabilities sum to {}, not 1", p.sum()));
@@ -173,41 +178,47 @@ void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& fi
 }
 
 IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
-  const json j = hmm::ReadJsonFile(file);
+  const json j = ReadJsonFile(file);
   const Reader r(file.string());
   if (r.String(j, "", "format") != kFormat)
     r.Fail("format", fmt::format("expected \"{}\" (is this an intention model file?)", kFormat));
-  const json& version = r.Get(j, "", "schema_version");
-  if (!version.is_number_integer() || version.get<int>() < 1 || version.get<int>() > kModelSchemaVersion)
+  const json& version_json = r.Get(j, "", "schema_version");
+  const std::optional<std::int64_t> version = JsonInteger(version_json);
+  if (!version || *version < 1 || *version > kModelSchemaVersion)
     r.Fail("schema_version", fmt::format("unsupported model schema version {} (this build reads 1 to {})",
-                                         version.dump(), kModelSchemaVersion));
+                                         QuoteJson(version_json), kModelSchemaVersion));
   IntentionModel m;
   const std::string set = r.String(j, "", "feature_set");
   const auto parsed = ParseFeatureSet(set);
-  if (!parsed) r.Fail("feature_set", fmt::format("unknown feature set '{}' (all, aoi+gs, tpa+gs, aoi+tpa)", set));
+  if (!parsed) r.Fail("feature_set", fmt::format("unknown feature set '{}' (all, aoi+gs, tpa+gs, aoi+tpa)", Excerpt(set)));
   m.feature_set = *parsed;
   m.window_s = r.Number(j, "", "window_s");
-  if (!(m.window_s > 0)) r.Fail("window_s", fmt::format("must be positive, got {}", m.window_s));
+  if (!(m.window_s > 0 && m.window_s <= kMaxWindowSeconds))
+    r.Fail("window_s", fmt::format("expected a positive window of at most {:g} s, got {}", kMaxWindowSeconds,
+                                   m.window_s));
   m.threshold = r.Number(j, "", "threshold");
+  if (!(std::abs(m.threshold) <= kMaxAbsThreshold))
+    r.Fail("threshold", fmt::format("expected a log-likelihood threshold from {:g} to {:g}, got {}", -kMaxAbsThreshold,
+                                    kMaxAbsThreshold, m.threshold));
   const json& other = r.Get(j, "", "other_hand_as_place_target");
   if (!other.is_boolean()) r.Fail("other_hand_as_place_target", "expected true or false");
   m.other_hand_as_place_target = other.get<bool>();
   std::tie(m.pick, m.place) = ReadPair(r, j, "", m.feature_set);
-  if (version.get<int>() >= 2) {
+  if (*version >= 2) {
     const json& ws = r.Get(j, "", "window_start");
     m.pick_window_start = r.Distribution(ws, "window_start", "pick", m.pick.n_components());
     m.place_window_start = r.Distribution(ws, "window_start", "place", m.place.n_components());
   }
-  if (version.get<int>() >= 3) {
+  if (*version >= 3) {
     const std::string scoring = r.String(j, "", "scoring");
     const auto parsed_scoring = ParseScoring(scoring);
-    if (!parsed_scoring) r.Fail("scoring", fmt::format("expected likelihood or likelihood-ratio, got '{}'", scoring));
+    if (!parsed_scoring) r.Fail("scoring", fmt::format("expected likelihood or likelihood-ratio, got '{}'", Excerpt(scoring)));
     m.scoring = *parsed_scoring;
   }
-  if (version.get<int>() >= 4) {
+  if (*version >= 4) {
     const std::string shapes = r.String(j, "", "aoi_shapes");
     const auto parsed_shapes = gaze::ParseAoiShapes(shapes);
-    if (!parsed_shapes) r.Fail("aoi_shapes", fmt::format("expected boxes or exact, got '{}'", shapes));
+    if (!parsed_shapes) r.Fail("aoi_shapes", fmt::format("expected boxes or exact, got '{}'", Excerpt(shapes)));
     m.aoi_shapes = *parsed_shapes;
   }
   if (m.scoring == Scoring::kLikelihoodRatio) {
@@ -230,7 +241,7 @@ IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
   }
   p.hands = r.String(prov, "provenance", "hands");
   if (p.hands != "both" && p.hands != "left" && p.hands != "right")
-    r.Fail("provenance.hands", fmt::format("expected both, left or right, got '{}'", p.hands));
+    r.Fail("provenance.hands", fmt::format("expected both, left or right, got '{}'", Excerpt(p.hands)));
   p.created = r.String(prov, "provenance", "created");
   p.engine_version = r.String(prov, "provenance", "engine_version");
   p.pick = r.Summary(r.Get(prov, "provenance", "pick"), "provenance.pick");

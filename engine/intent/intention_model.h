@@ -22,6 +22,12 @@ namespace intentscope::intent {
 /// older files still load (window_start empty, scoring kLikelihood, boxes).
 inline constexpr int kModelSchemaVersion = 4;
 
+/// Limits of a model file (docs/INTENT.md, "Model file"), beyond those of
+/// its HMMs (hmm_json.h): a longer window or a threshold further from 0 is
+/// no model anyone trained, and would only make every score useless.
+inline constexpr double kMaxWindowSeconds = 60.0;
+inline constexpr double kMaxAbsThreshold = 1e6;  ///< nats
+
 /// How a candidate's window is scored (docs/INTENT.md, "Scoring").
 enum class Scoring {
   /// The paper's rule: log p(window | the phase's model); predicted if it

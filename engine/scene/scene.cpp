@@ -50,22 +50,23 @@ Scene Scene::Create(std::string name, std::vector<SceneObject> objects, const st
       throw InputError(source, 0, 0, where + field, problem);
     };
     if (o.id.empty()) fail(".id", "object id must not be empty");
-    if (!ids.insert(o.id).second) fail(".id", fmt::format("duplicate object id '{}'", o.id));
-    if (!(o.shape.size.array() > 0).all() || !o.shape.size.allFinite())
-      fail(".shape", fmt::format("object '{}' needs positive, finite sizes", o.id));
+    if (!ids.insert(o.id).second) fail(".id", fmt::format("duplicate object id '{}'", Excerpt(o.id)));
+    if (!(o.shape.size.array() > 0).all() || !(o.shape.size.array() <= kMaxAbsCoordinate).all())
+      fail(".shape", fmt::format("object '{}' needs positive sizes of at most {:g} m", Excerpt(o.id), kMaxAbsCoordinate));
     if (o.shape.type == ShapeType::kCylinder && o.shape.size.x() != o.shape.size.y())
-      fail(".shape", fmt::format("cylinder '{}' must have equal x and y extents", o.id));
-    if (!o.pose.position.allFinite()) fail(".position", "position must be finite");
+      fail(".shape", fmt::format("cylinder '{}' must have equal x and y extents", Excerpt(o.id)));
+    if (!(o.pose.position.array().abs() <= kMaxAbsCoordinate).all())
+      fail(".position", fmt::format("position must lie within ±{:g} m of the origin", kMaxAbsCoordinate));
     const double norm = o.pose.orientation.norm();
     if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6)
-      fail(".orientation", fmt::format("quaternion of '{}' has norm {}, expected 1", o.id, norm));
+      fail(".orientation", fmt::format("quaternion of '{}' has norm {}, expected 1", Excerpt(o.id), norm));
     o.pose.orientation.normalize();
     if ((o.kind == ObjectKind::kHand) != o.hand.has_value())
       fail(".hand", fmt::format("'{}': a hand object needs \"hand\": \"left\"|\"right\", and only "
-                                "hand objects may have one", o.id));
+                                "hand objects may have one", Excerpt(o.id)));
     if (o.hand) {
       bool& seen = hand_seen[Index(*o.hand)];
-      if (seen) fail(".hand", fmt::format("second {} hand object '{}'", ToString(*o.hand), o.id));
+      if (seen) fail(".hand", fmt::format("second {} hand object '{}'", ToString(*o.hand), Excerpt(o.id)));
       seen = true;
     }
   }

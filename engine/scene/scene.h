@@ -21,6 +21,12 @@
 
 namespace intentscope::scene {
 
+/// The plausible range of a coordinate (m): scene positions and sizes, and
+/// every recorded position of a study, lie within ±1 km of the origin (a
+/// table-top task tracked in a room). Checked on load (docs/FORMAT.md,
+/// "Limits"), so that no absurd value reaches the geometry.
+inline constexpr double kMaxAbsCoordinate = 1000.0;
+
 /// A rigid pose: world_from_object. `position` is the object's geometric
 /// centre in metres (for a cylinder standing on the table, half its height
 /// above the top); `orientation` rotates object-local axes into the world.

@@ -1,12 +1,10 @@
 #include "engine/scene/scene_json.h"
 
-#include <fstream>
-#include <sstream>
-
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "engine/common/input_error.h"
+#include "engine/common/json_file.h"
 
 namespace intentscope::scene {
 namespace {
@@ -29,12 +27,12 @@ class Reader {
   }
 
   double Number(const json& j, const std::string& path) const {
-    if (!j.is_number()) Fail(path, fmt::format("expected a number, got {}", j.dump()));
+    if (!j.is_number()) Fail(path, fmt::format("expected a number, got {}", QuoteJson(j)));
     return j.get<double>();
   }
 
   std::string String(const json& j, const std::string& path) const {
-    if (!j.is_string()) Fail(path, fmt::format("expected a string, got {}", j.dump()));
+    if (!j.is_string()) Fail(path, fmt::format("expected a string, got {}", QuoteJson(j)));
     return j.get<std::string>();
   }
 
@@ -57,7 +55,7 @@ Shape ParseShape(const Reader& r, const json& j, const std::string& path) {
     return Shape::Cylinder(r.Number(r.Field(j, path, "radius"), path + ".radius"),
                            r.Number(r.Field(j, path, "height"), path + ".height"));
   }
-  r.Fail(path + ".type", fmt::format("unknown shape type '{}' (expected box, cylinder or disc)", type));
+  r.Fail(path + ".type", fmt::format("unknown shape type '{}' (expected box, cylinder or disc)", Excerpt(type)));
 }
 
 }  // namespace
@@ -65,9 +63,9 @@ Shape ParseShape(const Reader& r, const json& j, const std::string& path) {
 Scene SceneFromJson(const json& j, const std::string& source) {
   Reader r(source);
   const json& schema = r.Field(j, "", "schema_version");
-  if (!schema.is_number_integer() || schema.get<int>() != kSceneSchemaVersion)
+  if (JsonInteger(schema) != kSceneSchemaVersion)
     r.Fail("schema_version", fmt::format("unsupported scene schema version {} (this build reads {})",
-                                         schema.dump(), kSceneSchemaVersion));
+                                         QuoteJson(schema), kSceneSchemaVersion));
   std::string name = j.contains("name") ? r.String(j["name"], "name") : std::string();
   const json& objs = r.Field(j, "", "objects");
   if (!objs.is_array()) r.Fail("objects", "expected an array");
@@ -82,7 +80,7 @@ Scene SceneFromJson(const json& j, const std::string& source) {
     auto parsed = ParseObjectKind(kind);
     if (!parsed)
       r.Fail(path + ".kind", fmt::format("unknown kind '{}' (expected pickable, placeable, hand or "
-                                         "occluder)", kind));
+                                         "occluder)", Excerpt(kind)));
     obj.kind = *parsed;
     obj.shape = ParseShape(r, r.Field(o, path, "shape"), path + ".shape");
     obj.pose.position = r.Vector<3>(r.Field(o, path, "position"), path + ".position");
@@ -94,32 +92,14 @@ Scene SceneFromJson(const json& j, const std::string& source) {
     if (o.contains("hand")) {
       const std::string side = r.String(o["hand"], path + ".hand");
       obj.hand = ParseHand(side);
-      if (!obj.hand) r.Fail(path + ".hand", fmt::format("expected \"left\" or \"right\", got '{}'", side));
+      if (!obj.hand) r.Fail(path + ".hand", fmt::format("expected \"left\" or \"right\", got '{}'", Excerpt(side)));
     }
     objects.push_back(std::move(obj));
   }
   return Scene::Create(std::move(name), std::move(objects), source);
 }
 
-Scene LoadScene(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), 0, 0, "", "cannot open scene file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(buffer.str());
-  } catch (const json::parse_error& e) {
-    // nlohmann reports a byte offset; turn it into line and column.
-    const std::string text = buffer.str();
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
-      if (text[i] == '\n') { ++line; column = 1; } else { ++column; }
-    }
-    throw InputError(path.string(), line, column, "", fmt::format("invalid JSON: {}", e.what()));
-  }
-  return SceneFromJson(j, path.string());
-}
+Scene LoadScene(const std::filesystem::path& path) { return SceneFromJson(ReadJsonFile(path), path.string()); }
 
 json SceneToJson(const Scene& scene) {
   json objs = json::array();

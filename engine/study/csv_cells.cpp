@@ -35,6 +35,11 @@ void Split(std::string_view line, std::vector<std::string_view>& cells) {
   }
 }
 
+bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
+// Whether only blank lines remain from `p` on (the rows have ended).
+bool OnlyBlankLines(const char* p, const char* end) { return std::all_of(p, end, IsBlank); }
+
 bool EqualsIgnoringCase(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
            return (x | 0x20) == (y | 0x20);
@@ -97,6 +102,35 @@ const char* ParseSimpleDecimal(const char* p, const char* end, double& value) {
   return p;
 }
 
+// The plausible ranges (ColumnSpec::limit), in one pass over the parsed
+// values; NaN, an allowed empty or missing cell, passes. The cell of a
+// value beyond its range is found again in the text for the message: row r
+// is line r + 2, since only blank lines after the last row are skipped.
+void CheckLimits(const CsvTable& table, std::string_view text, std::size_t body) {
+  const std::vector<ColumnSpec>& layout = *table.columns;
+  const std::size_t n = layout.size();
+  std::vector<double> limit(n);
+  for (std::size_t k = 0; k < n; ++k) limit[k] = layout[k].kind == CellKind::kBool ? 1.0 : layout[k].limit;
+  for (std::size_t r = 0; r < table.rows; ++r) {
+    const double* row = &table.values[r * n];
+    bool beyond = false;
+    for (std::size_t k = 0; k < n; ++k) beyond |= std::abs(row[k]) > limit[k];
+    if (!beyond) continue;
+    std::size_t start = body;
+    for (std::size_t skip = 0; skip < r; ++skip) start = text.find('\n', start) + 1;
+    std::vector<std::string_view> cells;
+    Split(Chomp(text.substr(start, text.find('\n', start) - start)), cells);
+    for (std::size_t k = 0; k < n; ++k) {
+      if (!(std::abs(row[k]) > limit[k])) continue;
+      const std::size_t column = table.FileColumn(k);
+      throw InputError(table.file, r + 2, column, layout[k].name,
+                       fmt::format("{} is outside the plausible range -{:g} … {:g} of this column "
+                                   "(docs/FORMAT.md, \"Limits\")",
+                                   Excerpt(TrimCell(cells[column - 1])), limit[k], limit[k]));
+    }
+  }
+}
+
 }  // namespace
 
 CsvHeader ReadCsvHeader(const std::string& file, std::string_view text) {
@@ -120,7 +154,7 @@ CsvRows::CsvRows(std::string file, std::string_view text, std::size_t body, std:
     : file_(std::move(file)), text_(text), pos_(body), columns_(columns) {}
 
 bool CsvRows::Next(std::vector<std::string_view>& cells) {
-  if (pos_ >= text_.size()) return false;
+  if (pos_ >= text_.size() || OnlyBlankLines(text_.data() + pos_, text_.data() + text_.size())) return false;
   ++line_;
   const void* nl = std::memchr(text_.data() + pos_, '\n', text_.size() - pos_);
   const std::size_t eol =
@@ -151,9 +185,9 @@ std::string DescribeCellProblem(CellParse problem, std::string_view cell) {
   switch (problem) {
     case CellParse::kOk: return "ok";
     case CellParse::kEmpty: return "empty cell (expected a number)";
-    case CellParse::kNotNumber: return fmt::format("expected a number, got '{}' (non-numeric)", cell);
+    case CellParse::kNotNumber: return fmt::format("expected a number, got '{}' (non-numeric)", Excerpt(cell));
     case CellParse::kNotFinite:
-      return fmt::format("NaN/Inf or out-of-range value '{}' is not allowed here", cell);
+      return fmt::format("NaN/Inf or out-of-range value '{}' is not allowed here", Excerpt(cell));
   }
   return "bad cell";
 }
@@ -176,7 +210,7 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
       std::string expected;
       for (const ColumnSpec& s : layout) expected += (expected.empty() ? "" : ", ") + s.name;
       throw InputError(file, 1, c + 1, std::string(header.names[c]),
-                       fmt::format("unknown column '{}' (expected {})", header.names[c], expected));
+                       fmt::format("unknown column '{}' (expected {})", Excerpt(header.names[c]), expected));
     }
     const std::size_t k = static_cast<std::size_t>(it - layout.begin());
     if (table.file_columns[k] != 0)
@@ -235,6 +269,7 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
       p = q + 1;
     }
     if (!fast) {
+      if (OnlyBlankLines(row, text_end)) break;  // blank lines after the last row
       // The general path: trimming, words for flags, empty and NaN cells,
       // and every error with its line and column.
       SplitRow(file, line, std::string_view(row, static_cast<std::size_t>(line_end - row)), n_file, cells);
@@ -246,7 +281,7 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
         const int flag = ParseBoolCell(cell);
         if (flag < 0)
           throw InputError(file, line, validity_file_column + 1, layout[static_cast<std::size_t>(validity_column)].name,
-                           fmt::format("expected 0 or 1, got '{}'", cell));
+                           fmt::format("expected 0 or 1, got '{}'", Excerpt(cell)));
         row_valid = flag == 1;
       }
       for (std::size_t c = 0; c < n_file; ++c) {
@@ -256,7 +291,7 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
         if (spec.kind == CellKind::kBool) {
           const int flag = ParseBoolCell(cell);
           if (flag < 0)
-            throw InputError(file, line, c + 1, spec.name, fmt::format("expected 0 or 1, got '{}'", cell));
+            throw InputError(file, line, c + 1, spec.name, fmt::format("expected 0 or 1, got '{}'", Excerpt(cell)));
           out[k] = flag;
           continue;
         }
@@ -276,11 +311,11 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
         if (spec.kind == CellKind::kTime) {
           if (table.rows > 0 && v == previous_time)
             throw InputError(file, line, c + 1, spec.name,
-                             fmt::format("duplicate time {} (time must increase strictly)", cell));
+                             fmt::format("duplicate time {} (time must increase strictly)", Excerpt(cell)));
           if (table.rows > 0 && v < previous_time)
             throw InputError(file, line, c + 1, spec.name,
                              fmt::format("time {} is before the previous row's {} (non-monotonic; "
-                                         "time must increase strictly)", cell, previous_time));
+                                         "time must increase strictly)", Excerpt(cell), previous_time));
           previous_time = v;
         }
         out[k] = v;
@@ -291,6 +326,7 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
   }
   if (table.rows == 0)
     throw InputError(file, 2, 0, "", "no samples (expected at least one row after the header)");
+  CheckLimits(table, text, header.body);
 }
 
 void AppendDecimal(std::string& out, double value) {

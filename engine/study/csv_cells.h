@@ -12,6 +12,7 @@
 // missing from the header).
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,8 @@ enum class CellKind {
 struct ColumnSpec {
   std::string name;
   CellKind kind = CellKind::kNumber;
+  /// Largest |value| accepted: the plausible range (not for kBool).
+  double limit = std::numeric_limits<double>::infinity();
 };
 
 struct CsvHeader {
@@ -41,7 +44,9 @@ struct CsvHeader {
 CsvHeader ReadCsvHeader(const std::string& file, std::string_view text);
 
 /// Walks the rows after the header. Next() fills `cells` (untrimmed views)
-/// and returns false at the end of the text; a final line end is optional.
+/// and returns false at the end of the text; a final line end is optional,
+/// and blank lines (empty, or only spaces, tabs and CR) after the last row
+/// are ignored.
 /// Throws InputError at (line, cell) for a row with fewer cells than the
 /// header ("truncated row") or more, and for a quote character.
 class CsvRows {
@@ -83,11 +88,12 @@ struct CsvTable {
 };
 
 /// Parses a whole stream file whose header must hold exactly the columns of
-/// `layout` (any order). `validity_column` is the canonical index of the
+/// `layout` (any order); blank lines after the last row are ignored. `validity_column` is the canonical index of the
 /// kBool column that licenses empty kGazeDirection cells, or -1. The layout
 /// must outlive the table's use. Throws InputError (file, line, column,
 /// field) for unknown, duplicate or missing columns, truncated or long
-/// rows, bad cells, non-increasing time, and a file without rows.
+/// rows, bad cells, values outside a column's `limit`, non-increasing time,
+/// and a file without rows. Cells are quoted with Excerpt.
 void ParseCsv(const std::string& file, std::string_view text,
               const std::vector<ColumnSpec>& layout, int validity_column, CsvTable& table);
 

@@ -24,6 +24,7 @@
 #include <fmt/format.h>
 
 #include "engine/common/input_error.h"
+#include "engine/common/read_file.h"
 #include "engine/common/utc_time.h"
 #include "engine/study/csv_cells.h"
 #include "engine/study/study_files.h"
@@ -685,7 +686,7 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
 
 Labels LabelsFromEafFile(const std::filesystem::path& path, const Study& study, std::string_view trial) {
   std::string text;
-  detail::ReadWholeFile(path, text);
+  ReadRegularFile(path, text, kMaxTextFileBytes);
   return LabelsFromEaf(text, study, trial, path.string());
 }
 

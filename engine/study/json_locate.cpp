@@ -116,20 +116,6 @@ class Scanner {
 
 }  // namespace
 
-TextPosition PositionOfOffset(std::string_view text, std::size_t offset) {
-  offset = std::min(offset, text.size());
-  TextPosition p{1, 1};
-  for (std::size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++p.line;
-      p.column = 1;
-    } else {
-      ++p.column;
-    }
-  }
-  return p;
-}
-
 TextPosition LocateJsonPath(std::string_view text, std::string_view path) {
   Scanner scanner(text);
   return PositionOfOffset(text, scanner.Find(Tokenize(path), 0));

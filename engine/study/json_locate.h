@@ -8,15 +8,9 @@
 #include <cstddef>
 #include <string_view>
 
+#include "engine/common/json_file.h"  // TextPosition, PositionOfOffset
+
 namespace intentscope::study {
-
-struct TextPosition {
-  std::size_t line = 0;    ///< 1-based
-  std::size_t column = 0;  ///< 1-based, in bytes
-};
-
-/// Line and column of byte `offset` of `text` (clamped to its end).
-TextPosition PositionOfOffset(std::string_view text, std::size_t offset);
 
 /// Position of the value at `path` in `text`, a path as written in our error
 /// fields: keys joined by '.', array elements as "[i]", e.g.

@@ -14,6 +14,8 @@
 
 #include "engine/common/atomic_file.h"
 #include "engine/common/input_error.h"
+#include "engine/common/json_file.h"
+#include "engine/common/read_file.h"
 #include "engine/common/sha256.h"
 #include "engine/common/utc_time.h"
 #include "engine/study/json_locate.h"
@@ -51,7 +53,7 @@ class ManifestReader {
   }
   std::string String(const json& obj, const std::string& path, const char* key) const {
     const json& j = Field(obj, path, key);
-    if (!j.is_string()) Fail(Join(path, key), fmt::format("expected a string, got {}", j.dump()));
+    if (!j.is_string()) Fail(Join(path, key), fmt::format("expected a string, got {}", QuoteJson(j)));
     return j.get<std::string>();
   }
   static std::string Join(const std::string& path, const char* key) { return path.empty() ? key : path + "." + key; }
@@ -73,19 +75,13 @@ std::vector<LabelVersion> ReadManifest(const fs::path& studyDir) {
   if (!fs::exists(path)) return {};
   const std::string file = path.string();
   std::string text;
-  detail::ReadWholeFile(path, text);
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::parse_error& e) {
-    const TextPosition at = PositionOfOffset(text, e.byte == 0 ? 0 : e.byte - 1);
-    throw InputError(file, at.line, at.column, "", fmt::format("invalid JSON: {}", e.what()));
-  }
+  ReadRegularFile(path, text, kMaxJsonFileBytes);
+  const json j = ParseJson(text, file);
   const ManifestReader r(file, text);
   if (!j.is_object()) r.Fail("", "expected a JSON object");
   const json& schema = r.Field(j, "", "schema");
-  if (!schema.is_number_integer() || schema.get<long long>() != kLabelVersionsSchema)
-    r.Fail("schema", fmt::format("unknown schema {} (this build reads {})", schema.dump(), kLabelVersionsSchema));
+  if (JsonInteger(schema) != kLabelVersionsSchema)
+    r.Fail("schema", fmt::format("unknown schema {} (this build reads {})", QuoteJson(schema), kLabelVersionsSchema));
   const json& versions = r.Field(j, "", "versions");
   if (!versions.is_array()) r.Fail("versions", "expected an array");
   std::vector<LabelVersion> out;
@@ -98,12 +94,13 @@ std::vector<LabelVersion> ReadManifest(const fs::path& studyDir) {
     if (!names.insert(v.name).second) r.Fail(at + ".name", fmt::format("version '{}' is listed twice", v.name));
     v.file = r.String(versions[i], at, "file");
     if (v.file != RelativeFile(v.name))
-      r.Fail(at + ".file", fmt::format("expected \"{}\", got \"{}\"", RelativeFile(v.name), v.file));
+      r.Fail(at + ".file", fmt::format("expected \"{}\", got \"{}\"", RelativeFile(v.name), Excerpt(v.file)));
     v.created = r.String(versions[i], at, "created");
     v.based_on = r.String(versions[i], at, "based_on");
     const json& segments = r.Field(versions[i], at, "segments");
-    if (!segments.is_number_unsigned()) r.Fail(at + ".segments", fmt::format("expected a count ≥ 0, got {}", segments.dump()));
-    v.segments = segments.get<std::size_t>();
+    const std::optional<std::int64_t> count = JsonInteger(segments);
+    if (!count || *count < 0) r.Fail(at + ".segments", fmt::format("expected a count ≥ 0, got {}", QuoteJson(segments)));
+    v.segments = static_cast<std::size_t>(*count);
     v.sha256 = r.String(versions[i], at, "sha256");
     if (!IsSha256Hex(v.sha256)) r.Fail(at + ".sha256", "expected 64 lower-case hex digits");
     out.push_back(std::move(v));
@@ -135,15 +132,15 @@ std::string StudyRelative(const fs::path& studyDir, const fs::path& file) {
 std::optional<std::string> LabelVersionNameProblem(std::string_view name) {
   if (name.empty()) return "a label version needs a name";
   if (name.size() > kMaxNameLength)
-    return fmt::format("label version name '{}' is longer than {} characters", name, kMaxNameLength);
+    return fmt::format("label version name '{}' is longer than {} characters", Excerpt(name), kMaxNameLength);
   const auto bad = std::find_if_not(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_' ||
            c == '.';
   });
   if (bad != name.end())
-    return fmt::format("label version name '{}' has '{}' (allowed: letters, digits, '-', '_', '.')", name, *bad);
-  if (name.front() == '.') return fmt::format("label version name '{}' starts with '.'", name);
-  if (name == "manifest" || name == "default") return fmt::format("'{}' is reserved, not a label version name", name);
+    return fmt::format("label version name '{}' has '{}' (allowed: letters, digits, '-', '_', '.')", Excerpt(name), *bad);
+  if (name.front() == '.') return fmt::format("label version name '{}' starts with '.'", Excerpt(name));
+  if (name == "manifest" || name == "default") return fmt::format("'{}' is reserved, not a label version name", Excerpt(name));
   return std::nullopt;
 }
 

@@ -15,6 +15,7 @@
 
 #include "engine/common/atomic_file.h"
 #include "engine/common/input_error.h"
+#include "engine/common/read_file.h"
 #include "engine/study/csv_cells.h"
 #include "engine/study/label_rules.h"
 #include "engine/study/study_files.h"
@@ -22,7 +23,6 @@
 namespace intentscope::study {
 
 namespace fs = std::filesystem;
-using detail::ReadWholeFile;
 using detail::UsableAsFileName;
 
 namespace {
@@ -34,7 +34,7 @@ LabelsFile ReadLabelsUnchecked(const fs::path& path) {
   result.file = path.string();
   const std::string& file = result.file;
   std::string text;
-  ReadWholeFile(path, text);
+  ReadRegularFile(path, text, kMaxTableFileBytes);
   const CsvHeader csv_header = ReadCsvHeader(file, text);
   const std::vector<std::string_view>& header = csv_header.names;
   std::size_t col_of[6];
@@ -44,11 +44,11 @@ LabelsFile ReadLabelsUnchecked(const fs::path& path) {
     if (it == std::end(kLabelColumns))
       throw InputError(file, 1, c + 1, std::string(header[c]),
                        fmt::format("unknown column '{}' (expected trial, hand, phase, start, end, "
-                                   "target)", header[c]));
+                                   "target)", Excerpt(header[c])));
     std::size_t& slot = col_of[it - std::begin(kLabelColumns)];
     if (slot != std::size_t(-1))
       throw InputError(file, 1, c + 1, std::string(header[c]),
-                       fmt::format("duplicate column '{}'", header[c]));
+                       fmt::format("duplicate column '{}'", Excerpt(header[c])));
     slot = c;
   }
   for (int k = 0; k < 6; ++k)
@@ -68,10 +68,10 @@ LabelsFile ReadLabelsUnchecked(const fs::path& path) {
     s.trial = std::string(cell(0));
     if (s.trial.empty()) fail(0, "empty cell (expected a trial id)");
     const auto hand = ParseHand(cell(1));
-    if (!hand) fail(1, fmt::format("unknown hand '{}' (expected left or right)", cell(1)));
+    if (!hand) fail(1, fmt::format("unknown hand '{}' (expected left or right)", Excerpt(cell(1))));
     s.hand = *hand;
     const auto phase = ParsePhase(cell(2));
-    if (!phase) fail(2, fmt::format("unknown phase '{}' (expected pick or place)", cell(2)));
+    if (!phase) fail(2, fmt::format("unknown phase '{}' (expected pick or place)", Excerpt(cell(2))));
     s.phase = *phase;
     for (int k : {3, 4}) {
       double v = 0.0;
@@ -99,10 +99,10 @@ Labels LoadLabels(const fs::path& path, const Study& study) {
       throw InputError(read.file, read.lines[i], read.columns[static_cast<std::size_t>(k)], kLabelColumns[k], problem);
     };
     const auto trial_it = trials.find(s.trial);
-    if (trial_it == trials.end()) fail(0, fmt::format("no trial '{}' in the study", s.trial));
+    if (trial_it == trials.end()) fail(0, fmt::format("no trial '{}' in the study", Excerpt(s.trial)));
     const Trial& trial = *trial_it->second;
     if (!IsValidTarget(study.scene, s.target, s.hand, s.phase))
-      fail(5, fmt::format("unknown target '{}' (expected {})", s.target,
+      fail(5, fmt::format("unknown target '{}' (expected {})", Excerpt(s.target),
                           s.phase == Phase::kPick
                               ? "a pickable object of the scene"
                               : "a placeable object of the scene or the other hand's gripper"));
@@ -116,6 +116,16 @@ Labels LoadLabels(const fs::path& path, const Study& study) {
     if (!(s.start < s.end))
       fail(4, fmt::format("end {} is not after start {} (a segment needs start < end)", s.end,
                           s.start));
+  }
+  // The one rule left, as `labels check` reports it: duplicates and
+  // contradicting segments of one hand (two targets at once) overlap.
+  for (const LabelViolation& v : CheckLabels(study, read.labels)) {
+    if (v.rule != LabelRule::kNoOverlap) continue;
+    throw InputError(read.file, read.lines[v.index], read.columns[3], kLabelColumns[3],
+                     fmt::format("{} {}: {}: {} (this segment and line {}; `intentscope-cli labels check` lists "
+                                 "every broken rule)",
+                                 Excerpt(v.trial), ToString(v.hand), ToString(v.rule), v.detail,
+                                 read.lines[v.other]));
   }
   return std::move(read.labels);
 }

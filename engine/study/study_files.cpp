@@ -1,41 +1,34 @@
 #include "engine/study/study_files.h"
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdio>
 #include <system_error>
 
 #include <fmt/format.h>
 
 #include "engine/common/input_error.h"
+#include "engine/study/study_io.h"
 
 namespace intentscope::study::detail {
 
 namespace fs = std::filesystem;
 
-void ReadWholeFile(const fs::path& path, std::string& out) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (f == nullptr) {
-    throw InputError(path.string(), 0, 0, "",
-                     fmt::format("cannot open file: {}",
-                                 std::error_code(errno, std::generic_category()).message()));
-  }
-  // One read into a buffer of the file's size (reused across files).
-  out.clear();
-  if (std::fseek(f, 0, SEEK_END) == 0) {
-    const long size = std::ftell(f);
-    std::fseek(f, 0, SEEK_SET);
-    if (size > 0) {
-      out.resize(static_cast<std::size_t>(size));
-      out.resize(std::fread(out.data(), 1, out.size(), f));
-    }
-  }
-  char chunk[1 << 12];  // whatever the size did not cover (a growing or special file)
-  for (std::size_t n; (n = std::fread(chunk, 1, sizeof chunk, f)) > 0;) out.append(chunk, n);
-  const bool failed = std::ferror(f) != 0;
-  std::fclose(f);
-  if (failed) throw InputError(path.string(), 0, 0, "", "read error");
+std::optional<fs::path> InsideFolder(const fs::path& root, const fs::path& path) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(path, ec);
+  if (ec) return path;  // missing (or unreadable): reported when it is opened
+  const fs::path rel = real.lexically_relative(root);
+  if (rel.empty() || *rel.begin() == "..") return std::nullopt;
+  return path;
 }
+
+namespace {
+
+// x, y, z are positions; qw … qz a quaternion.
+ColumnSpec PoseColumn(std::string name, std::size_t suffix) {
+  return {std::move(name), CellKind::kNumber, suffix < 3 ? scene::kMaxAbsCoordinate : kMaxAbsUnitComponent};
+}
+
+}  // namespace
 
 std::vector<ColumnSpec> GazeLayout() {
   std::vector<ColumnSpec> c;
@@ -44,24 +37,25 @@ std::vector<ColumnSpec> GazeLayout() {
                           : i == 1 ? CellKind::kBool
                           : i >= 5 ? CellKind::kGazeDirection
                                    : CellKind::kNumber;
-    c.push_back({kGazeColumns[i], kind});
+    const double limit = i == 0 ? kMaxAbsTime : i >= 5 ? kMaxAbsUnitComponent : scene::kMaxAbsCoordinate;
+    c.push_back({kGazeColumns[i], kind, limit});
   }
   return c;
 }
 
 std::vector<ColumnSpec> HeadLayout() {
-  std::vector<ColumnSpec> c{{"t", CellKind::kTime}};
-  for (const char* s : kPoseSuffixes) c.push_back({s, CellKind::kNumber});
+  std::vector<ColumnSpec> c{{"t", CellKind::kTime, kMaxAbsTime}};
+  for (std::size_t k = 0; k < 7; ++k) c.push_back(PoseColumn(kPoseSuffixes[k], k));
   return c;
 }
 
 std::vector<ColumnSpec> HandsLayout() {
-  std::vector<ColumnSpec> c{{"t", CellKind::kTime}};
+  std::vector<ColumnSpec> c{{"t", CellKind::kTime, kMaxAbsTime}};
   for (Hand h : kBothHands) {
     const std::string p = std::string(ToString(h)) + "_";
     c.push_back({p + "valid", CellKind::kBool});
     c.push_back({p + "trigger", CellKind::kBool});
-    for (const char* s : kPoseSuffixes) c.push_back({p + s, CellKind::kNumber});
+    for (std::size_t k = 0; k < 7; ++k) c.push_back(PoseColumn(p + kPoseSuffixes[k], k));
   }
   return c;
 }
@@ -81,15 +75,15 @@ std::vector<ColumnSpec> ObjectsLayout(const std::vector<std::string_view>& heade
       throw InputError(file, 1, col + 1, std::string(name),
                        fmt::format("unknown column '{}' (expected t and <scene object id>_x, _y, "
                                    "_z, _qw, _qx, _qy, _qz)",
-                                   name));
+                                   Excerpt(name)));
     }
     const std::string id(name.substr(0, us));
     if (std::find(object_ids.begin(), object_ids.end(), id) == object_ids.end())
       object_ids.push_back(id);
   }
-  std::vector<ColumnSpec> c{{"t", CellKind::kTime}};
+  std::vector<ColumnSpec> c{{"t", CellKind::kTime, kMaxAbsTime}};
   for (const std::string& id : object_ids)
-    for (const char* s : kPoseSuffixes) c.push_back({id + "_" + s, CellKind::kNumber});
+    for (std::size_t k = 0; k < 7; ++k) c.push_back(PoseColumn(id + "_" + kPoseSuffixes[k], k));
   return c;
 }
 

@@ -2,10 +2,11 @@
 
 // The files of a study directory as the loader and the saver share them
 // (internal to engine/study; docs/FORMAT.md is the format): the manifest's
-// format name, the four stream files and their canonical column order, and
-// two helpers.
+// format name, the four stream files and their canonical column order (with
+// each column's plausible range), and two helpers.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,14 +29,21 @@ inline constexpr int kHandColumns = 9;  // valid, trigger, x, y, z, qw, qx, qy, 
 /// objects stream's depend on its header: t, then 7 columns per recorded
 /// object, "<id>_x" … "<id>_qz", objects in order of first appearance
 /// (their ids into `object_ids`); an unknown column throws InputError.
+/// Limits: times kMaxAbsTime, positions and gaze origins
+/// scene::kMaxAbsCoordinate, gaze directions and quaternions
+/// kMaxAbsUnitComponent (study_io.h).
 std::vector<ColumnSpec> GazeLayout();
 std::vector<ColumnSpec> HeadLayout();
 std::vector<ColumnSpec> HandsLayout();
 std::vector<ColumnSpec> ObjectsLayout(const std::vector<std::string_view>& header, const scene::Scene& scene,
                                       const std::string& file, std::vector<std::string>& object_ids);
 
-/// The whole file into `out` (reused across files). Throws InputError.
-void ReadWholeFile(const std::filesystem::path& path, std::string& out);
+/// `path` if, with every symlink resolved, it lies inside `root` (a
+/// canonical folder), or if it does not exist (opening it will say so);
+/// nullopt if it resolves to a file outside `root`. The resolved target is
+/// not read, so an error about it cannot quote what it holds.
+std::optional<std::filesystem::path> InsideFolder(const std::filesystem::path& root,
+                                                  const std::filesystem::path& path);
 
 /// Whether a trial id can name its folder (and a labels CSV cell).
 bool UsableAsFileName(const std::string& id);

@@ -25,6 +25,8 @@
 // (exactly, up to rounding, when the streams already sit on the frame
 // timeline: a sample within 1 µs of a frame time is that frame's sample).
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -36,6 +38,17 @@ namespace intentscope::study {
 /// Version of the manifest/stream/label layout written by SaveStudy; LoadStudy
 /// accepts exactly the versions it knows (currently only this one).
 inline constexpr int kStudySchemaVersion = 1;
+
+/// Limits checked on load (docs/FORMAT.md, "Limits"); positions are checked
+/// against scene::kMaxAbsCoordinate.
+inline constexpr double kMaxAbsTime = 1e6;            ///< s: |t| of every sample, start_time and frame
+inline constexpr double kMaxAbsUnitComponent = 1e3;   ///< a gaze direction's or quaternion's components
+inline constexpr double kMaxFrameRate = 1e4;          ///< Hz
+inline constexpr std::int64_t kMaxTrialFrames = 100'000'000;
+/// A trial may have at most this many frames per row of its longest stream
+/// (its frames are resampled from the streams; a frame count beyond this is
+/// a wrong manifest, and must not allocate gigabytes for a tiny study).
+inline constexpr std::size_t kMaxFramesPerSample = 16;
 
 /// File names inside a study directory.
 inline constexpr const char* kManifestFileName = "study.json";
@@ -66,25 +79,40 @@ struct LoadOptions {
 /// cell number; the character column in JSON; 0 = not applicable) and the
 /// field, for: a missing or
 /// unparsable manifest, an unknown schema version, a missing stream file,
-/// missing / unknown / duplicate columns, rows with fewer or more cells than
-/// the header, non-numeric cells, NaN/Inf anywhere except in the direction
-/// cells of an invalid gaze sample (where empty cells are allowed too),
+/// a stream path that resolves outside `dir` (symlinks followed; reported
+/// at the manifest's field, without reading the file), anything but a
+/// regular file, a file beyond the size limits (read_file.h), a stream file
+/// whose size or XXH64 differs from the manifest's `stream_checks` (edited,
+/// or from another save), more frames than kMaxFramesPerSample per row of
+/// the trial's longest stream, missing / unknown / duplicate columns, rows
+/// with fewer or more cells than the header, non-numeric cells, NaN/Inf
+/// anywhere except in the direction cells of an invalid gaze sample (where
+/// empty cells are allowed too), values beyond the limits above,
 /// non-monotonic or duplicate time, zero-length directions or quaternions,
 /// and invalid labels (see LoadLabels). Never returns a partial study.
 LoadedStudy LoadStudy(const std::filesystem::path& dir, const LoadOptions& options = {});
 
-/// Writes `study` and `labels` into `dir` (created if needed): the manifest,
-/// `trials/<trial id>/{gaze,head,hands,objects}.csv` and `labels.csv`, every
-/// file with WriteFileAtomically. Trial ids must be usable as file names
-/// (no '/', '\\', not "." or ".."); throws std::invalid_argument otherwise,
-/// std::runtime_error on I/O failure.
+/// Writes `study` and `labels` as the folder `dir`, whole or not at all: the
+/// manifest (with every stream file's size and XXH64 in `stream_checks`),
+/// `trials/<trial id>/{gaze,head,hands,objects}.csv` and `labels.csv` are
+/// written into a sibling staging folder that then replaces `dir` in one
+/// rename (DirectoryReplacement, atomic_file.h), so a kill leaves either
+/// the old study or the new one. Other entries of an existing `dir` (a
+/// `labels/` folder of versions, notes, …) are carried over as hard links;
+/// its old `trials/` is replaced. Refuses (std::runtime_error) to replace a
+/// folder that is not empty and holds no `study.json`. Trial ids must be
+/// usable as file names (no '/', '\\', not "." or ".."); throws
+/// std::invalid_argument otherwise, std::runtime_error on I/O failure.
 void SaveStudy(const Study& study, const Labels& labels, const std::filesystem::path& dir);
 
 /// Reads a labels CSV (columns trial,hand,phase,start,end,target) and checks
 /// every segment against `study`: the trial exists, the hand and phase are
 /// known, the target is a scene object (pickable for pick, placeable for
-/// place), start < end, and [start, end] lies within the trial's time range
-/// (to 1 µs). Throws InputError naming file, line, column and field.
+/// place), start < end, [start, end] lies within the trial's time range
+/// (to 1 µs), and no two segments of one hand in one trial overlap by more
+/// than 1 µs (CheckLabels' "no overlap": duplicates and contradicting
+/// targets; reported on the later segment with the other's line). Throws
+/// InputError naming file, line, column and field.
 Labels LoadLabels(const std::filesystem::path& file, const Study& study);
 
 /// Writes labels as CSV (LabelsToCsv) with WriteFileAtomically; touches no recording.

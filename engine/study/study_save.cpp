@@ -1,6 +1,7 @@
 #include "engine/study/study_io.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
@@ -13,6 +14,7 @@
 
 #include "engine/common/atomic_file.h"
 #include "engine/common/parallel_for.h"
+#include "engine/common/xxhash64.h"
 #include "engine/scene/scene_json.h"
 #include "engine/study/csv_cells.h"
 #include "engine/study/study_files.h"
@@ -23,6 +25,13 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
 using namespace detail;
+
+// The size and XXH64 of a stream file, recorded in the manifest.
+struct StreamCheck {
+  std::size_t bytes = 0;
+  std::string xxh64;
+};
+using StreamChecks = std::array<StreamCheck, kStreamCount>;
 
 // Formats the rows of one stream file; remembers whether any value was not
 // finite (a study holding one would not load back, so SaveStudy refuses it).
@@ -53,12 +62,14 @@ class RowWriter {
     Number(q.z());
   }
   void EndRow() { out_.push_back('\n'); }
-  void Write(const Trial& trial, const fs::path& path) const {
+  // Writes the file (into the staging folder) and returns what the manifest records of it.
+  StreamCheck Write(const Trial& trial, const fs::path& path) const {
     if (!finite_) {
       throw std::invalid_argument(fmt::format(
           "SaveStudy: trial '{}' has a non-finite value for {}", trial.info.id, path.string()));
     }
-    WriteFileAtomically(path, out_);
+    WriteNewFile(path, out_);
+    return {out_.size(), XxHash64Hex(out_)};
   }
 
  private:
@@ -66,7 +77,7 @@ class RowWriter {
   bool finite_ = true;
 };
 
-void WriteTrial(const Trial& trial, const fs::path& trial_dir, std::string& buffer) {
+StreamChecks WriteTrial(const Trial& trial, const fs::path& trial_dir, std::string& buffer) {
   const std::size_t n = trial.FrameCount();
   const std::size_t objects = trial.object_ids.size();
   if (n == 0) throw std::invalid_argument(fmt::format("SaveStudy: trial '{}' has no frames", trial.info.id));
@@ -76,7 +87,7 @@ void WriteTrial(const Trial& trial, const fs::path& trial_dir, std::string& buff
         fmt::format("SaveStudy: trial '{}' has streams of different lengths", trial.info.id));
   }
   fs::create_directories(trial_dir);
-
+  StreamChecks checks;
   {
     RowWriter w(buffer);
     w.out() += "t";
@@ -92,7 +103,7 @@ void WriteTrial(const Trial& trial, const fs::path& trial_dir, std::string& buff
       }
       w.EndRow();
     }
-    w.Write(trial, trial_dir / "gaze.csv");
+    checks[kGaze] = w.Write(trial, trial_dir / "gaze.csv");
   }
   {
     RowWriter w(buffer);
@@ -102,7 +113,7 @@ void WriteTrial(const Trial& trial, const fs::path& trial_dir, std::string& buff
       w.Pose(trial.head[i]);
       w.EndRow();
     }
-    w.Write(trial, trial_dir / "head.csv");
+    checks[kHead] = w.Write(trial, trial_dir / "head.csv");
   }
   {
     RowWriter w(buffer);
@@ -119,7 +130,7 @@ void WriteTrial(const Trial& trial, const fs::path& trial_dir, std::string& buff
       }
       w.EndRow();
     }
-    w.Write(trial, trial_dir / "hands.csv");
+    checks[kHands] = w.Write(trial, trial_dir / "hands.csv");
   }
   {
     RowWriter w(buffer);
@@ -132,8 +143,15 @@ void WriteTrial(const Trial& trial, const fs::path& trial_dir, std::string& buff
       for (std::size_t k = 0; k < objects; ++k) w.Pose(trial.ObjectPose(i, k));
       w.EndRow();
     }
-    w.Write(trial, trial_dir / "objects.csv");
+    checks[kObjects] = w.Write(trial, trial_dir / "objects.csv");
   }
+  return checks;
+}
+
+// The entries of a study folder that SaveStudy writes; anything else in a
+// folder it replaces is carried over.
+bool WrittenBySaveStudy(const fs::path& name) {
+  return name == kManifestFileName || name == kLabelsFileName || name == "trials";
 }
 
 }  // namespace
@@ -141,10 +159,33 @@ void WriteTrial(const Trial& trial, const fs::path& trial_dir, std::string& buff
 void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
   if (!(study.frame_rate > 0.0) || !std::isfinite(study.frame_rate))
     throw std::invalid_argument("SaveStudy: frame_rate must be positive");
+  std::vector<const Trial*> trials;
+  for (const Participant& part : study.participants)
+    for (const Block& block : part.blocks)
+      for (const Trial& t : block.trials) {
+        if (!UsableAsFileName(t.info.id))
+          throw std::invalid_argument(
+              fmt::format("SaveStudy: trial id '{}' cannot be used as a file name", t.info.id));
+        trials.push_back(&t);
+      }
+  if (fs::is_directory(dir) && !fs::is_empty(dir) && !fs::exists(dir / kManifestFileName))
+    throw std::runtime_error(fmt::format("SaveStudy: refusing to replace '{}': the folder is not empty and holds no {}",
+                                         dir.string(), kManifestFileName));
+
+  DirectoryReplacement replacement(dir);
+  const fs::path& out = replacement.staging();
+  fs::create_directories(out / "trials");
+  // Every file is fsynced: more writers than cores overlap the waits on the disk.
+  std::vector<std::string> buffers(std::max(DefaultThreadCount(), 8u));
+  std::vector<StreamChecks> checks(trials.size());
+  ParallelFor(trials.size(), static_cast<unsigned>(buffers.size()), [&](std::size_t i, unsigned worker) {
+    checks[i] = WriteTrial(*trials[i], out / "trials" / trials[i]->info.id, buffers[worker]);
+  });
+  WriteNewFile(out / kLabelsFileName, LabelsToCsv(labels));
+
   // The manifest, laid out for reading and diffing: one line per scene
   // object and per trial.
   auto str = [](const std::string& v) { return ordered_json(v).dump(); };
-  std::vector<const Trial*> trials;
   std::string m = "{\n";
   m += fmt::format("  \"format\": \"{}\",\n", kFormatName);
   m += fmt::format("  \"schema_version\": {},\n", kStudySchemaVersion);
@@ -159,18 +200,21 @@ void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
   for (std::size_t i = 0; i < scene_objects.size(); ++i)
     m += (i ? ",\n    " : "\n    ") + scene_objects[i].dump();
   m += "\n  ]},\n  \"participants\": [";
+  std::size_t next = 0;  // into trials and checks, in the same order
   for (std::size_t p = 0; p < study.participants.size(); ++p) {
     const Participant& part = study.participants[p];
     m += fmt::format("{}\n    {{\"id\": {}, \"blocks\": [", p ? "," : "", str(part.id));
     for (std::size_t bi = 0; bi < part.blocks.size(); ++bi) {
       const Block& block = part.blocks[bi];
       m += fmt::format("{}\n      {{\"type\": \"{}\", \"trials\": [", bi ? "," : "", ToString(block.type));
-      for (std::size_t ti = 0; ti < block.trials.size(); ++ti) {
+      for (std::size_t ti = 0; ti < block.trials.size(); ++ti, ++next) {
         const Trial& t = block.trials[ti];
-        if (!UsableAsFileName(t.info.id))
-          throw std::invalid_argument(
-              fmt::format("SaveStudy: trial id '{}' cannot be used as a file name", t.info.id));
         const std::string base = "trials/" + t.info.id + "/";
+        ordered_json streams, stream_checks;
+        for (int s = 0; s < kStreamCount; ++s) {
+          streams[kStreamNames[s]] = base + kStreamNames[s] + ".csv";
+          stream_checks[kStreamNames[s]] = {{"bytes", checks[next][s].bytes}, {"xxh64", checks[next][s].xxh64}};
+        }
         const ordered_json tj{{"id", t.info.id},
                               {"index", t.info.index},
                               {"pick_target", t.info.pick_target},
@@ -178,31 +222,30 @@ void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
                               {"cue_color", t.info.cue_color},
                               {"start_time", t.time.empty() ? 0.0 : t.time.front()},
                               {"frames", t.FrameCount()},
-                              {"streams",
-                               {{"gaze", base + "gaze.csv"},
-                                {"head", base + "head.csv"},
-                                {"hands", base + "hands.csv"},
-                                {"objects", base + "objects.csv"}}}};
+                              {"streams", streams},
+                              {"stream_checks", stream_checks}};
         m += (ti ? ",\n        " : "\n        ") + tj.dump();
-        trials.push_back(&t);
       }
       m += "\n      ]}";
     }
     m += "\n    ]}";
   }
   m += "\n  ]\n}\n";
+  WriteNewFile(out / kManifestFileName, m);
 
-  fs::create_directories(dir / "trials");
-  // Every file is fsynced (WriteFileAtomically): more writers than cores
-  // overlap the waits on the disk.
-  std::vector<std::string> buffers(std::max(DefaultThreadCount(), 8u));
-  ParallelFor(trials.size(), static_cast<unsigned>(buffers.size()),
-              [&](std::size_t i, unsigned worker) {
-                WriteTrial(*trials[i], dir / "trials" / trials[i]->info.id, buffers[worker]);
-              });
-  SaveLabels(labels, dir / kLabelsFileName);
-  // Last, so that a reader never sees a manifest whose streams are not yet written.
-  WriteFileAtomically(dir / kManifestFileName, m);
+  // What else the old folder holds stays (hard links: no copy of the data).
+  if (fs::is_directory(replacement.target())) {
+    for (const fs::directory_entry& e : fs::directory_iterator(replacement.target())) {
+      if (WrittenBySaveStudy(e.path().filename())) continue;
+      std::error_code ec;
+      fs::copy(e.path(), out / e.path().filename(),
+               fs::copy_options::recursive | fs::copy_options::create_hard_links | fs::copy_options::copy_symlinks, ec);
+      if (ec)
+        throw std::runtime_error(fmt::format("SaveStudy: cannot carry '{}' over into the new study: {}",
+                                             e.path().string(), ec.message()));
+    }
+  }
+  replacement.Commit();
 }
 
 }  // namespace intentscope::study

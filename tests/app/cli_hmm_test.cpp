@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/common/json_file.h"
 #include "engine/hmm/hmm_json.h"
 #include "tests/support/run_command.h"
 #include "tests/support/shared_data.h"
@@ -62,7 +63,7 @@ void ExpectRel(double actual, double expected, double rel) {
 
 TEST_F(CliHmmTest, ScoreMatchesHmmlearn) {
   INTENTSCOPE_REQUIRE_SHARED(kScoreCases);
-  const json cases = hmm::ReadJsonFile(testing::SharedDir() / kScoreCases)["cases"];
+  const json cases = ReadJsonFile(testing::SharedDir() / kScoreCases)["cases"];
   for (const json& c : cases) {
     json data = {{"sequences", json::array()}};
     for (const json& s : c["sequences"]) data["sequences"].push_back(s["X"]);
@@ -94,7 +95,7 @@ TEST_F(CliHmmTest, ScoreWithoutPosteriorsOmitsThem) {
 
 TEST_F(CliHmmTest, FitMatchesHmmlearnFromTheGivenStart) {
   INTENTSCOPE_REQUIRE_SHARED(kFitCases);
-  const json c = hmm::ReadJsonFile(testing::SharedDir() / kFitCases)["cases"][0];
+  const json c = ReadJsonFile(testing::SharedDir() / kFitCases)["cases"][0];
   json data = {{"sequences", json::array()}};
   std::size_t row = 0;
   for (std::size_t len : c["lengths"].get<std::vector<std::size_t>>()) {
@@ -127,6 +128,34 @@ TEST_F(CliHmmTest, FitMatchesHmmlearnFromTheGivenStart) {
                                       " --n-iter 50 --tol 1 --out " + out_path));
   EXPECT_EQ(early["converged"], true);
   EXPECT_LT(early["iterations"].get<int>(), 50);
+}
+
+TEST_F(CliHmmTest, ASequenceNoStateCanExplainIsAnErrorNotANullScore) {
+  // Finite data so far from every state that the density is 0: this printed
+  // {"scores":[null],…} with exit code 0.
+  const std::string m = Write("m.json", hmm::HmmToJson(hmm::GaussianHmm(2, 1)));
+  const auto r = RunCommand(kCli + " hmm score --model " + m + " --data " +
+                            Write("d.json", {{"sequences", {{{0.0}, {0.5}}, {{0.0}, {1e200}}}}}));
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("d.json (sequences[1][1])"));
+  EXPECT_THAT(r.output, HasSubstr("density is 0"));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("null")));
+}
+
+TEST_F(CliHmmTest, HostileJsonFailsWithItsPlaceInsteadOfCrashing) {
+  const std::string d = Write("d.json", {{"sequences", {{{0.0, 1.0}}}}});
+  const std::string deep = (dir_ / "deep.json").string();
+  std::ofstream(deep) << std::string(100'000, '[') << std::string(100'000, ']');  // was a stack overflow
+  auto r = RunCommand(kCli + " hmm score --model " + deep + " --data " + d);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("deep.json:1:65"));
+  EXPECT_THAT(r.output, HasSubstr("nested deeper than 64 levels"));
+
+  const std::string overflow = (dir_ / "overflow.json").string();
+  std::ofstream(overflow) << "{\"n_components\": 1e400}";  // was a bare [json.exception.out_of_range.406]
+  r = RunCommand(kCli + " hmm score --model " + overflow + " --data " + d);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("overflow.json:1:18 (n_components): invalid JSON: number 1e400 is out of the range"));
 }
 
 TEST_F(CliHmmTest, BadFilesFailNamingTheField) {

@@ -6,7 +6,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -69,15 +71,16 @@ class CliInfoTest : public ::testing::Test {
 TEST_F(CliInfoTest, PrintsCountsAndMedianDurationsFromTheLabels) {
   const study::Study s = MakeStudy();
   // P01 picks last 0.2, 0.3, 0.6, 0.5 s (median 0.4); places 0.2, 0.4, 0.45 (median 0.4).
-  // P02 has one place of 0.25 s and no pick.
+  // P02 has one place of 0.25 s and no pick. (Where a pick and a place
+  // overlap in time they are of different hands: one hand's may not.)
   const study::Labels labels = {
       {"P01-right-0", Hand::kRight, study::Phase::kPick, 0.0, 0.2, "a1"},
       {"P01-right-0", Hand::kRight, study::Phase::kPlace, 0.2, 0.4, "b3"},
       {"P01-right-1", Hand::kRight, study::Phase::kPick, 0.0, 0.3, "a1"},
       {"P01-right-2", Hand::kRight, study::Phase::kPick, 0.05, 0.65, "a1"},
-      {"P01-right-2", Hand::kRight, study::Phase::kPlace, 0.1, 0.5, "b3"},
+      {"P01-right-2", Hand::kLeft, study::Phase::kPlace, 0.1, 0.5, "b3"},
       {"P01-left-1", Hand::kLeft, study::Phase::kPick, 0.0, 0.5, "a1"},
-      {"P01-left-1", Hand::kLeft, study::Phase::kPlace, 0.1, 0.55, "b3"},
+      {"P01-left-1", Hand::kRight, study::Phase::kPlace, 0.1, 0.55, "b3"},
       {"P02-handover_lr-0", Hand::kRight, study::Phase::kPlace, 0.2, 0.45, "b3"},
   };
   study::SaveStudy(s, labels, dir_);
@@ -94,6 +97,33 @@ TEST_F(CliInfoTest, PrintsCountsAndMedianDurationsFromTheLabels) {
   EXPECT_THAT(r.output, HasSubstr("labels: 8 segments"));
   EXPECT_THAT(r.output, ContainsRegex("P01 +5 +348 +0\\.400 +0\\.400\n"));
   EXPECT_THAT(r.output, ContainsRegex("P02 +1 +60 +- +0\\.250\n"));
+}
+
+TEST_F(CliInfoTest, RefusesAStudyThatFeaturesWouldFailOnWhereTheCauseIs) {
+  // A cell of 1e308 passed `info` and failed later in `features` with
+  // "<hobby spline> (d1): expected a non-zero direction".
+  const study::Study s = MakeStudy();
+  study::SaveStudy(s, study::DefaultLabels(s), dir_);
+  const fs::path hands = dir_ / "trials" / "P01-right-0" / "hands.csv";
+  std::ifstream in(hands);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  const std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::vector<std::string> cells;
+  for (std::size_t start = 0, comma; ; start = comma + 1) {
+    comma = row.find(',', start);
+    cells.push_back(row.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+  }
+  cells[12] = "1e308";  // right_x
+  std::string edited;
+  for (std::size_t i = 0; i < cells.size(); ++i) edited += (i ? "," : "") + cells[i];
+  std::ofstream(hands) << header << "\n" << edited << "\n" << rest;
+  const auto r = RunCommand(kCli + " info " + dir_.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("hands.csv:2:13 (right_x): 1e308 is outside the plausible range"));
 }
 
 TEST_F(CliInfoTest, WithoutLabelsFileUsesTheTriggerDefaults) {

@@ -19,5 +19,18 @@ TEST(InputErrorTest, OmitsWhatIsNotKnown) {
   EXPECT_STREQ(InputError("", 0, 0, "", "empty").what(), "<input>: empty");
 }
 
+TEST(InputErrorTest, ExcerptShortensAtACharacterBoundary) {
+  EXPECT_EQ(Excerpt("short"), "short");
+  EXPECT_EQ(Excerpt(std::string(80, 'x')), std::string(80, 'x'));
+  EXPECT_EQ(Excerpt(std::string(81, 'x')), std::string(80, 'x') + "…");
+  EXPECT_EQ(Excerpt("ääää", 2), "ää…");  // two bytes each: never half a character
+}
+
+TEST(InputErrorTest, AHugeFieldOrProblemNeverEndsUpWhole) {
+  const InputError e("f.csv", 2, 3, std::string(10'000'000, 'c'), "bad: " + std::string(10'000'000, 'v'));
+  EXPECT_LT(std::string(e.what()).size(), 1200u);
+  EXPECT_EQ(e.field(), std::string(kMaxQuotedChars, 'c') + "…");
+}
+
 }  // namespace
 }  // namespace intentscope

@@ -92,6 +92,52 @@ TEST(HmmJsonTest, NamesTheOffendingField) {
   EXPECT_EQ(Error(j).first, "means[1][0]");
 }
 
+// A valid K-state, D-feature diag model (every array as big as it says).
+json DiagModel(int K, int D) {
+  json j = {{"n_components", K}, {"n_features", D}, {"covariance_type", "diag"}};
+  j["startprob"] = std::vector<double>(static_cast<std::size_t>(K), 1.0 / K);
+  j["transmat"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K), std::vector<double>(static_cast<std::size_t>(K), 1.0 / K));
+  j["means"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K), std::vector<double>(static_cast<std::size_t>(D), 0.0));
+  j["covars"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K), std::vector<double>(static_cast<std::size_t>(D), 1.0));
+  return j;
+}
+
+TEST(HmmJsonTest, CountsAreCheckedAgainstTheLimitsAndTheArraysBeforeAnyAllocation) {
+  EXPECT_NO_THROW(HmmFromJson(DiagModel(kMaxFileComponents, kMaxFileFeatures), "m.json"));
+  json j = Valid();
+  j["n_components"] = 30000;  // used to allocate 6.9 GB before failing
+  EXPECT_EQ(Error(j).first, "n_components");
+  EXPECT_THAT(Error(j).second, HasSubstr("expected an integer from 1 to 64"));
+  j = Valid();
+  j["n_features"] = 3000;  // used to take 13 s and 1 GB
+  EXPECT_EQ(Error(j).first, "n_features");
+  j = Valid();
+  j["n_components"] = 4294967298;  // would wrap to 2 as an int
+  EXPECT_EQ(Error(j).first, "n_components");
+  j = DiagModel(kMaxFileComponents, 2);
+  j["covars"][63] = {1.0};  // the last array is the short one
+  EXPECT_EQ(Error(j).first, "covars[63]");
+  EXPECT_THAT(Error(j).second, HasSubstr("expected an array of 2 numbers"));
+}
+
+TEST(HmmJsonTest, NumericallyDegenerateModelsAreRejected) {
+  // They loaded, and made `predict` run for minutes printing 300-digit scores.
+  json j = Valid();
+  j["covars"][1] = {{1e-300, 0.0}, {0.0, 1e-300}};
+  EXPECT_EQ(Error(j).first, "covars[1]");
+  EXPECT_THAT(Error(j).second, HasSubstr("variance 1e-300 of feature 0 is outside 1e-12 … 1e+12"));
+  j = Valid();
+  j["covars"][0] = {{1.0, 1.0 - 1e-15}, {1.0 - 1e-15, 1.0}};  // positive definite, but only just
+  EXPECT_EQ(Error(j).first, "covars[0]");
+  EXPECT_THAT(Error(j).second, HasSubstr("numerically singular"));
+  j = Valid();
+  j["means"][1][1] = 1e200;
+  EXPECT_EQ(Error(j).first, "means[1][1]");
+  j = DiagModel(2, 2);
+  j["covars"][1][0] = 1e300;
+  EXPECT_EQ(Error(j).first, "covars[1]");
+}
+
 TEST(HmmJsonTest, EmbeddedModelsReportTheirPath) {
   json j = Valid();
   j["transmat"][0] = {0.9, 0.2};

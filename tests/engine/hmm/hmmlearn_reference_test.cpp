@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/common/json_file.h"
 #include "engine/hmm/gaussian_hmm.h"
 #include "engine/hmm/hmm_json.h"
 #include "tests/support/shared_data.h"

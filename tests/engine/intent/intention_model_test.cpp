@@ -197,6 +197,35 @@ TEST_F(IntentionModelTest, LoadingNamesTheWrongField) {
   ExpectRejected([](auto& j) { j["other_hand_as_place_target"] = 1; }, *model_, "other_hand_as_place_target", "true or false");
 }
 
+TEST_F(IntentionModelTest, RefusesWrappedVersionsAndDegenerateNumbers) {
+  // Each of these loaded: the version read as an int wrapped to 1, and the
+  // others made `predict` run for minutes writing 300-digit scores.
+  ExpectRejected([](auto& j) { j["schema_version"] = 4294967297; }, *model_, "schema_version", "4294967297");
+  ExpectRejected([](auto& j) { j["threshold"] = 1e308; }, *model_, "threshold", "from -1e+06 to 1e+06");
+  ExpectRejected([](auto& j) { j["window_s"] = 1e9; }, *model_, "window_s", "at most 60 s");
+  ExpectRejected(
+      [](auto& j) {
+        for (auto& row : j["pick"]["covars"][0])
+          for (auto& x : row) x = x.template get<double>() * 1e-300;
+      },
+      *model_, "pick.covars[0]", "outside 1e-12");
+  ExpectRejected([](auto& j) { j["provenance"]["pick"]["iterations"] = 4294967297; }, *model_, "provenance.pick",
+                 "integers");
+}
+
+TEST_F(IntentionModelTest, ADeeplyNestedFieldIsRefusedWithoutExhaustingTheStack) {
+  const fs::path file = TempFile("intentscope-model-deep");
+  std::ofstream(file) << "{\"format\": " << std::string(100'000, '[') << std::string(100'000, ']') << "}";
+  try {
+    LoadIntentionModel(file);  // the "expected a string" message used to print the value
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("nested deeper than 64 levels"));
+    EXPECT_EQ(e.column(), 11u + 64u);
+  }
+  fs::remove(file);
+}
+
 // provenance.labels (issue 19): written when known, read back, optional on
 // read so that models saved before label versions still load.
 TEST_F(IntentionModelTest, LabelsProvenanceRoundTripsAndIsOptional) {

@@ -1,7 +1,10 @@
 #include "engine/scene/scene.h"
 
+#include <unistd.h>
+
 #include <fstream>
 
+#include <gmock/gmock.h>
 #include <nlohmann/json.hpp>
 #include <gtest/gtest.h>
 
@@ -101,6 +104,49 @@ TEST(SceneTest, RejectsBadFieldsByName) {
   j = Minimal();
   j["objects"][0]["kind"] = "hand";
   ExpectRejected(j, "objects[0].hand", "hand object needs");
+}
+
+TEST(SceneTest, RejectsWhatWouldWrapOrIsImplausible) {
+  json j = Minimal();
+  j["schema_version"] = 4294967297;  // was read as an int: 1
+  ExpectRejected(j, "schema_version", "unsupported scene schema version 4294967297");
+  j = Minimal();
+  j["objects"][0]["position"] = {0, 1e308, 0.1};
+  ExpectRejected(j, "objects[0].position", "within ±1000 m");
+  j = Minimal();
+  j["objects"][0]["shape"]["radius"] = 1e300;
+  ExpectRejected(j, "objects[0].shape", "at most 1000 m");
+}
+
+TEST(SceneTest, QuotesLargeValuesShortened) {
+  json j = Minimal();
+  j["objects"][0]["kind"] = std::string(10'000'000, 'k');
+  try {
+    SceneFromJson(j, "bad.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 300u);
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("kkk…"));
+  }
+  j = Minimal();
+  json big = json::array();
+  for (int i = 0; i < 100'000; ++i) big.push_back({{"k", i}});
+  j["objects"][0]["id"] = big;
+  ExpectRejected(j, "objects[0].id", "expected a string, got [{\"k\":0},{\"k\":1}");
+}
+
+TEST(SceneTest, ADeeplyNestedFileIsRefusedWithoutExhaustingTheStack) {
+  const auto path = std::filesystem::temp_directory_path() / ("intentscope-deep-scene-" + std::to_string(::getpid()) + ".json");
+  std::ofstream(path) << "{\"schema_version\": " << std::string(100'000, '[') << std::string(100'000, ']') << "}";
+  try {
+    LoadScene(path);  // the message about the schema version used to print the value: a stack overflow
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 1u);
+    EXPECT_EQ(e.column(), 19u + 64u);
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("nested deeper than 64 levels"));
+  }
+  std::filesystem::remove(path);
 }
 
 TEST(SceneTest, SyntaxErrorNamesLineAndColumn) {

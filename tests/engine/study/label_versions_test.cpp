@@ -203,7 +203,7 @@ TEST_F(LabelVersionsTest, ManifestErrorsNameFileLineAndField) {
     std::size_t line;
   };
   const Case cases[] = {
-      {"{\"schema\": 1,\n \"versions\": [\n", "", "invalid JSON", 3},
+      {"{\"schema\": 1,\n \"versions\": [\n", "versions[0]", "invalid JSON", 3},  // where the parser stopped
       {"{\"schema\": 2, \"versions\": []}", "schema", "unknown schema 2", 1},
       {"{\"schema\": 1}", "versions", "missing field 'versions'", 1},
       {"{\"schema\": 1,\n \"versions\": [\n  {\"name\": \"v1\", \"file\": \"labels/v1.csv\", \"created\": \"\",\n"

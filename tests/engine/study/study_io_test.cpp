@@ -1,12 +1,17 @@
 #include "engine/study/study_io.h"
 
+#include <sys/stat.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <unistd.h>
@@ -183,6 +188,14 @@ class StudyIoTest : public ::testing::Test {
   void SaveSmall() {
     study_ = MakeStudy();
     SaveStudy(study_, DefaultLabels(study_), dir_);
+  }
+  // Makes the saved study one written by hand (or by an older build): no
+  // stream_checks, so that its stream files may be edited and still load.
+  void ForgetStreamChecks() {
+    const fs::path f = dir_ / kManifestFileName;
+    static const std::regex kChecks(R"(,"stream_checks":\{("[a-z]+":\{"bytes":[0-9]+,"xxh64":"[0-9a-f]{16}"\},?){4}\})");
+    WriteText(f, std::regex_replace(ReadText(f), kChecks, ""));
+    ASSERT_EQ(ReadText(f).find("stream_checks"), std::string::npos);
   }
   fs::path TrialFile(const std::string& trial, const std::string& stream) const {
     return dir_ / "trials" / trial / (stream + ".csv");
@@ -384,6 +397,7 @@ TEST_F(StudyIoTest, EmptyStudyRoundTrips) {
 
 TEST_F(StudyIoTest, ObjectsStreamMayRecordNoObjectAndAcceptsSpacesAndABom) {
   SaveSmall();
+  ForgetStreamChecks();
   WriteText(TrialFile(kTrial, "objects"), "\xEF\xBB\xBFt\n0\n 0.1 \n");
   const LoadedStudy loaded = LoadStudy(dir_);
   const Trial& t = *loaded.study.FindTrial(kTrial);
@@ -411,6 +425,7 @@ class AlignmentTest : public StudyIoTest {
     p.blocks.push_back(std::move(b));
     study_.participants.push_back(std::move(p));
     SaveStudy(study_, {}, dir_);
+    ForgetStreamChecks();
   }
 };
 
@@ -580,6 +595,7 @@ TEST_F(StudyIoTest, RejectsNanDirectionOfAValidGazeSample) {
 
 TEST_F(StudyIoTest, AcceptsNanOrEmptyDirectionOfAnInvalidGazeSample) {
   SaveSmall();
+  ForgetStreamChecks();
   const fs::path f = TrialFile(kTrial, "gaze");
   SetCell(f, 9, 6, "NaN");  // frame 7: invalid; the other direction cells are empty
   SetCell(f, 9, 7, "nan");
@@ -673,6 +689,229 @@ TEST_F(StudyIoTest, RejectsManifestFieldOfTheWrongType) {
                   {"participants[0].blocks[0].trials[0].frames", "expected an integer"});
 }
 
+// ---------------------------------------------------------------------------
+// Hostile and broken studies (issue 22): each refused with its place, none
+// read outside the study, none allocating more than its files hold.
+
+TEST_F(StudyIoTest, RefusesADeeplyNestedManifestWithoutExhaustingTheStack) {
+  SaveSmall();
+  const fs::path f = dir_ / kManifestFileName;
+  std::string text = ReadText(f);
+  const std::string key = "\"name\": ";
+  const std::size_t at = text.find(key) + key.size();
+  text.replace(at, text.find(',', at) - at, std::string(100'000, '[') + std::string(100'000, ']'));
+  WriteText(f, text);
+  const TextPosition pos = PositionOfOffset(text, at + 63);  // the 65th level; the manifest object is the 1st
+  ExpectLoadError(f, pos.line, pos.column, {"invalid JSON", "nested deeper than 64 levels"});
+}
+
+TEST_F(StudyIoTest, RefusesANumberBeyondTheDoublesAtItsField) {
+  SaveSmall();
+  const fs::path f = dir_ / kManifestFileName;
+  std::string text = ReadText(f);
+  const std::string key = "\"frame_rate\": ";
+  const std::size_t at = text.find(key) + key.size();
+  text.replace(at, text.find(',', at) - at, "1e400");
+  WriteText(f, text);
+  const TextPosition pos = PositionOfOffset(text, at);
+  ExpectLoadError(f, pos.line, pos.column, {"(frame_rate)", "1e400 is out of the range of a double"});
+}
+
+TEST_F(StudyIoTest, RefusesImplausibleManifestNumbers) {
+  SaveSmall();
+  const fs::path f = dir_ / kManifestFileName;
+  const std::string saved = ReadText(f);
+  const std::string field = "participants[0].blocks[0].trials[0]";
+  for (const auto& [from, to, where] : {std::tuple{"\"start_time\":0.0", "\"start_time\":1e308", ".start_time"},
+                                        std::tuple{"\"index\":0", "\"index\":4294967297", ".index"}}) {
+    std::string text = saved;
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, std::string(from).size(), to);
+    WriteText(f, text);
+    const TextPosition pos = PositionOfOffset(text, at + std::string(from).find(':') + 1);
+    ExpectLoadError(f, pos.line, pos.column, {field + where, "expected a"});
+  }
+}
+
+TEST_F(StudyIoTest, RefusesMoreFramesThanItsStreamsHoldBeforeAllocatingThem) {
+  SaveSmall();
+  const fs::path f = dir_ / kManifestFileName;
+  std::string text = ReadText(f);
+  const std::string key = "\"frames\":40";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, key.size(), "\"frames\":641");  // 40 rows per stream: at most 640 frames
+  WriteText(f, text);
+  const TextPosition pos = PositionOfOffset(text, at + 9);
+  ExpectLoadError(f, pos.line, pos.column, {"trials[0].frames", "641 frames", "40 rows", "16 frames per row"});
+}
+
+TEST_F(StudyIoTest, ReadsNothingOutsideTheStudyFolder) {
+  SaveSmall();
+  const fs::path outside = dir_.string() + "-outside";
+  fs::create_directories(outside);
+  WriteText(outside / "gaze.csv", "root:x:0:0:SECRET:/root:/bin/bash\n");
+  const fs::path f = dir_ / kManifestFileName;
+  std::string text = ReadText(f);
+  const std::string key = "\"gaze\":\"trials/" + kTrial + "/gaze.csv\"";
+  const std::size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos);
+  const std::string escape = "\"gaze\":\"trials/../../" + outside.filename().string() + "/gaze.csv\"";
+  text.replace(at, key.size(), escape);
+  WriteText(f, text);
+  const TextPosition pos = PositionOfOffset(text, at + 7);
+  const std::string field = "participants[0].blocks[0].trials[0].streams.gaze";
+  ExpectLoadError(f, pos.line, pos.column, {field, "outside the study folder"});
+  try {
+    LoadStudy(dir_);
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::Not(HasSubstr("SECRET")));
+  }
+
+  // A symlink inside that leads outside is refused the same way.
+  SaveSmall();
+  fs::remove(TrialFile(kTrial, "gaze"));
+  fs::create_symlink(outside / "gaze.csv", TrialFile(kTrial, "gaze"));
+  const std::string saved = ReadText(f);
+  const TextPosition link = PositionOfOffset(saved, saved.find("\"gaze\":\"trials/" + kTrial) + 7);
+  ExpectLoadError(f, link.line, link.column, {field, "'trials/" + kTrial + "/gaze.csv' lies outside"});
+  fs::remove_all(outside);
+}
+
+TEST_F(StudyIoTest, ReadsOnlyRegularFiles) {
+  SaveSmall();
+  const fs::path gaze = TrialFile(kTrial, "gaze");
+  fs::remove(gaze);
+  fs::create_directory(gaze);  // was a bare std::bad_alloc
+  ExpectLoadError(gaze, 0, 0, {"a directory (expected a regular file)"});
+  fs::remove(gaze);
+  ASSERT_EQ(::mkfifo(gaze.c_str(), 0600), 0);  // used to wait for a writer forever
+  ExpectLoadError(gaze, 0, 0, {"a FIFO (expected a regular file)"});
+  fs::remove(gaze);
+  fs::create_symlink("/dev/zero", gaze);  // used to read 4.3 GB
+  const std::string manifest = ReadText(dir_ / kManifestFileName);
+  const TextPosition pos = PositionOfOffset(manifest, manifest.find("\"gaze\":\"trials/" + kTrial) + 7);
+  ExpectLoadError(dir_ / kManifestFileName, pos.line, pos.column, {"outside the study folder"});
+}
+
+TEST_F(StudyIoTest, RefusesAStreamBeyondTheSizeLimitWithoutReadingIt) {
+  SaveSmall();
+  const fs::path head = TrialFile(kTrial, "head");
+  fs::resize_file(head, (std::uintmax_t{256} << 20) + 1);  // sparse
+  ExpectLoadError(head, 0, 0, {"larger than the limit of 256 MiB"});
+}
+
+TEST_F(StudyIoTest, QuotesAHugeBadCellShortened) {
+  SaveSmall();
+  const fs::path f = TrialFile(kTrial, "hands");
+  SetCell(f, 4, 5, std::string(10'000'000, '7') + "x");
+  ExpectLoadError(f, 4, 5, {"left_y", "out-of-range value '7777", "…"});
+  try {
+    LoadStudy(dir_);
+  } catch (const InputError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 400u);  // was 10.5 MB
+  }
+}
+
+TEST_F(StudyIoTest, RefusesImplausibleValuesAtTheirCell) {
+  // What `info` accepted and `features` then failed on, far from the cause.
+  SaveSmall();
+  const fs::path hands = TrialFile(kTrial, "hands");
+  SetCell(hands, 5, 13, "1e308");  // right_x
+  ExpectLoadError(hands, 5, 13, {"right_x", "1e308 is outside the plausible range -1000 … 1000"});
+  SaveSmall();
+  const fs::path head = TrialFile(kTrial, "head");
+  SetCell(head, 3, 5, "1e300");  // qw
+  ExpectLoadError(head, 3, 5, {"qw", "plausible range"});
+  SaveSmall();
+  const fs::path gaze = TrialFile(kTrial, "gaze");
+  SetCell(gaze, 2, 1, "-2e6");  // t
+  ExpectLoadError(gaze, 2, 1, {"(t)", "plausible range -1e+06 … 1e+06"});
+}
+
+TEST_F(StudyIoTest, AcceptsBlankLinesAfterTheLastRowOnly) {
+  SaveSmall();
+  ForgetStreamChecks();
+  const fs::path gaze = TrialFile(kTrial, "gaze");
+  const std::string text = ReadText(gaze);
+  WriteText(gaze, text + "\n\n  \r\n");
+  WriteText(dir_ / kLabelsFileName, ReadText(dir_ / kLabelsFileName) + "\r\n\n");
+  EXPECT_NO_THROW(LoadStudy(dir_));
+  std::vector<std::string> lines = Lines(text);
+  lines.insert(lines.begin() + 5, "");
+  WriteText(gaze, Unlines(lines));
+  ExpectLoadError(gaze, 6, 2, {"truncated row"});
+}
+
+TEST_F(StudyIoTest, ReportsAStreamFileEditedOrTakenFromAnotherSaveByName) {
+  // `simulate` killed while saving over a study used to leave one that mixed
+  // two saves' trials and loaded without a word.
+  SaveSmall();
+  Study other = MakeStudy();
+  other.participants[0].blocks[0].trials[0].head[5].position.x() += 0.01;
+  const fs::path other_dir = dir_.string() + "-other";
+  SaveStudy(other, DefaultLabels(other), other_dir);
+  fs::copy_file(other_dir / "trials" / kTrial / "head.csv", TrialFile(kTrial, "head"),
+                fs::copy_options::overwrite_existing);
+  fs::remove_all(other_dir);
+  ExpectLoadError(TrialFile(kTrial, "head"), 0, 0,
+                  {"not the one the manifest recorded", "edited, or comes from another save", "stream_checks"});
+  SaveSmall();
+  SetCell(TrialFile(kTrial, "gaze"), 5, 3, "0.5");  // a plausible edit by hand
+  ExpectLoadError(TrialFile(kTrial, "gaze"), 0, 0, {"not the one the manifest recorded"});
+  ForgetStreamChecks();  // as in a study from before the checks: it loads
+  EXPECT_DOUBLE_EQ(LoadStudy(dir_).study.FindTrial(kTrial)->gaze[3].origin.x(), 0.5);
+}
+
+// Every file of `dir` (relative path → contents).
+std::map<std::string, std::string> Snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadText(e.path());
+  return files;
+}
+
+TEST_F(StudyIoTest, ASaveThatFailsLeavesTheOldStudyWhole) {
+  SaveSmall();
+  const auto before = Snapshot(dir_);
+  Study changed = MakeStudy();
+  for (Participant& p : changed.participants)
+    for (Block& b : p.blocks)
+      for (Trial& t : b.trials) t.head[0].position.x() += 0.25;
+  changed.participants.back().blocks.back().trials.back().head[3].position.x() = std::nan("");
+  EXPECT_THROW(SaveStudy(changed, DefaultLabels(changed), dir_), std::invalid_argument);
+  EXPECT_EQ(Snapshot(dir_), before);  // was: the trials written before the bad one replaced
+  for (const auto& e : fs::directory_iterator(dir_.parent_path()))
+    EXPECT_EQ(e.path().filename().string().find(dir_.filename().string() + ".tmp-"), std::string::npos)
+        << "staging folder left: " << e.path();
+}
+
+TEST_F(StudyIoTest, SavingOverAStudyKeepsWhatElseItsFolderHoldsAndReplacesItsTrials) {
+  SaveSmall();
+  fs::create_directories(dir_ / "labels");
+  WriteText(dir_ / "labels" / "v1.csv", "trial,hand,phase,start,end,target\n");
+  WriteText(dir_ / "notes.txt", "participant 2 sneezed");
+  fs::create_directories(dir_ / "trials" / "OLD");
+  WriteText(dir_ / "trials" / "OLD" / "gaze.csv", "t\n");
+  Study one = MakeStudy(1, 1, 30);
+  SaveStudy(one, DefaultLabels(one), dir_);
+  EXPECT_EQ(ReadText(dir_ / "labels" / "v1.csv"), "trial,hand,phase,start,end,target\n");
+  EXPECT_EQ(ReadText(dir_ / "notes.txt"), "participant 2 sneezed");
+  EXPECT_FALSE(fs::exists(dir_ / "trials" / "OLD"));  // a trial of no study
+  EXPECT_FALSE(fs::exists(dir_ / "trials" / "P02-right-0"));
+  EXPECT_EQ(LoadStudy(dir_).study.TrialCount(), 2u);
+}
+
+TEST_F(StudyIoTest, SaveRefusesToReplaceAFolderThatIsNotAStudy) {
+  fs::create_directories(dir_);
+  WriteText(dir_ / "thesis.tex", "\\documentclass{book}");
+  const Study s = MakeStudy(1, 1, 20);
+  EXPECT_THROW(SaveStudy(s, DefaultLabels(s), dir_), std::runtime_error);
+  EXPECT_EQ(ReadText(dir_ / "thesis.tex"), "\\documentclass{book}");
+  EXPECT_FALSE(fs::exists(dir_ / kManifestFileName));
+}
+
 // Labels -------------------------------------------------------------------
 
 class LabelsIoTest : public StudyIoTest {
@@ -687,6 +926,17 @@ class LabelsIoTest : public StudyIoTest {
   }
   fs::path file_;
 };
+
+TEST_F(LabelsIoTest, RejectsOverlappingAndDuplicateSegmentsAsLabelsCheckDoes) {
+  WriteLabel(kTrial + ",right,pick,0.05,0.2,a2");  // contradicts nothing but overlaps line 2
+  ExpectLoadError(file_, 3, 4, {"start", "no overlap", "overlaps the pick a2", "line 2", "labels check"});
+  WriteLabel(kTrial + ",right,pick,0,0.1,a2");  // a duplicate
+  ExpectLoadError(file_, 3, 4, {"no overlap"});
+  WriteLabel(kTrial + ",left,pick,0,0.1,a2");  // the other hand: fine
+  EXPECT_NO_THROW(LoadStudy(dir_));
+  WriteLabel(kTrial + ",right,place,0.1,0.2,b4");  // touching: fine
+  EXPECT_NO_THROW(LoadStudy(dir_));
+}
 
 TEST_F(LabelsIoTest, RejectsLabelOfAMissingTrial) {
   WriteLabel("P09-right-0,right,pick,0,0.1,a2");
