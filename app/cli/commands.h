@@ -21,6 +21,7 @@ void AddTrainCommand(CLI::App& app);
 void AddPredictCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddLabelsCommand(CLI::App& app);
+void AddImportCommand(CLI::App& app);
 
 /// --aoi-shapes of the commands that compute features (features, evaluate,
 /// train; predict takes the model's): boxes or exact, into `value`; `extra`

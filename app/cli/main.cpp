@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   intentscope::cli::AddPredictCommand(app);
   intentscope::cli::AddEvaluateCommand(app);
   intentscope::cli::AddLabelsCommand(app);
+  intentscope::cli::AddImportCommand(app);
 
   try {
     app.parse(argc, argv);

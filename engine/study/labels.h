@@ -41,7 +41,8 @@ bool IsValidTarget(const scene::Scene& scene, std::string_view target, Hand hand
 /// → first press of the picking hand; place = that press → release of the
 /// placing hand (in handover trials: the receiving hand's press → its
 /// release). A trial whose trigger never shows the expected edges gets no
-/// segment for the missing phase.
+/// segment for the missing phase, nor does a phase whose target is empty
+/// (an imported trial without a pick or place target, TrialInfo).
 Labels DefaultLabels(const Study& study);
 Labels DefaultLabels(const Trial& trial);
 

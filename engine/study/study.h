@@ -59,8 +59,8 @@ struct TrialInfo {
   std::string participant;   ///< participant id
   BlockType block = BlockType::kRight;
   int index = 0;             ///< 0-based position in its block
-  std::string pick_target;   ///< scene object id (pickable)
-  std::string place_target;  ///< scene object id (placeable)
+  std::string pick_target;   ///< scene object id (pickable); "" = none (an imported recording)
+  std::string place_target;  ///< scene object id (placeable); "" = none (e.g. a scene without placeables)
   std::string cue_color;     ///< the colour word shown before the trial
 };
 
