@@ -35,6 +35,361 @@
     </message>
 </context>
 <context>
+    <name>ShortcutsDialog</name>
+    <message>
+        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+48"/>
+        <source>Keyboard Shortcuts</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Menu</source>
+        <translation>Menü</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Command</source>
+        <translation>Befehl</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Shortcut</source>
+        <translation>Tastenkürzel</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::AnalysisController</name>
+    <message>
+        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+26"/>
+        <source>Analysis</source>
+        <translation>Analyse</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Evaluation finished: results in the Analysis dock</source>
+        <translation>Auswertung abgeschlossen: Ergebnisse im Bereich „Analyse“</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Cannot evaluate the study</source>
+        <translation>Die Studie kann nicht ausgewertet werden</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Evaluation cancelled</source>
+        <translation>Auswertung abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>the labels changed since</source>
+        <translation>die Labels haben sich seitdem geändert</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>&amp;Evaluate Study…</source>
+        <translation>&amp;Studie auswerten…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Cancel Evaluation</source>
+        <translation>Auswertung &amp;abbrechen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Cannot evaluate</source>
+        <translation>Auswertung nicht möglich</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Open a study first (File → Open Study…).</source>
+        <translation>Öffnen Sie zuerst eine Studie (Datei → Studie öffnen…).</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Evaluating…</source>
+        <translation>Auswertung läuft…</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Evaluate Study</source>
+        <translation>Studie auswerten</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Evaluating %1…</source>
+        <translation>%1 wird ausgewertet…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Evaluating: %1</source>
+        <translation>Auswertung: %1</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Evaluating: %1 (%2 %)</source>
+        <translation>Auswertung: %1 (%2 %)</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>users fold %1 of the evaluation (tested %2)</source>
+        <translation>users-Fold %1 der Auswertung (getestet: %2)</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::AnalysisPanel</name>
+    <message>
+        <location filename="../widgets/analysis/analysis_panel.cpp" line="+24"/>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+    <message>
+        <location line="+31"/>
+        <source>Click a cell to list the samples behind it; double-click a sample to replay it.</source>
+        <translation>Klicken Sie auf eine Zelle, um die zugehörigen Samples aufzulisten; ein Doppelklick auf ein Sample spielt es ab.</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Trial / hand</source>
+        <translation>Durchgang / Hand</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Time span [s]</source>
+        <translation>Zeitspanne [s]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Frames</source>
+        <translation>Bilder</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Best score</source>
+        <translation>Beste Bewertung</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Confusion matrix</source>
+        <translation>Konfusionsmatrix</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>Per class</source>
+        <translation>Je Klasse</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Window size</source>
+        <translation>Fenstergröße</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Earliness</source>
+        <translation>Frühzeitigkeit</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Ablation</source>
+        <translation>Ablation</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Hand-over</source>
+        <translation>Übergabe</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>No evaluation yet: Analysis → Evaluate Study…</source>
+        <translation>Noch keine Auswertung: Analyse → Studie auswerten…</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: %2 participants, %3 trials, %4 segments; Δt %5 s, %6 rule; evaluated in %7 s</source>
+        <translation>%1: %2 Versuchspersonen, %3 Durchgänge, %4 Segmente; Δt %5 s, Regel %6; ausgewertet in %7 s</translation>
+    </message>
+    <message>
+        <location line="+23"/>
+        <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — evaluate again for current results. %2</source>
+        <translation>&lt;b&gt;Veraltet:&lt;/b&gt; %1 — werten Sie erneut aus, um aktuelle Ergebnisse zu erhalten. %2</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>true %1 → predicted %2: %3 samples, %4 % of the predicted samples of %1</source>
+        <translation>tatsächlich %1 → vorhergesagt %2: %3 Samples, %4 % der vorhergesagten Samples von %1</translation>
+    </message>
+    <message>
+        <location line="+65"/>
+        <source>Features</source>
+        <translation>Merkmale</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Validation</source>
+        <translation>Validierung</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>F1 likelihood</source>
+        <translation>F1 Likelihood</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pred. likelihood</source>
+        <translation>Vorh. Likelihood</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>F1 ratio</source>
+        <translation>F1 Quotient</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pred. ratio</source>
+        <translation>Vorh. Quotient</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pick↔place (ratio)</source>
+        <translation>Greifen↔Ablegen (Quotient)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>&lt;p&gt;&lt;b&gt;Hand-over detection&lt;/b&gt; (all features, users folds): %1 of %2 hand-over trials detected (%3 %) — a correct Hand Over from the giving to the receiving hand before the transfer.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;&lt;b&gt;Übergabe-Erkennung&lt;/b&gt; (alle Merkmale, users-Folds): %1 von %2 Übergabe-Durchgängen erkannt (%3 %) — eine korrekt vorhergesagte Übergabe von der gebenden an die empfangende Hand, bevor das Objekt die Hand wechselt.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&lt;p&gt;Lead before the transfer: median %1 s over the detected trials (range %2 – %3 s).&lt;/p&gt;</source>
+        <translation>&lt;p&gt;Vorlauf vor dem Handwechsel: Median %1 s über die erkannten Durchgänge (Spanne %2 – %3 s).&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::EvaluateDialog</name>
+    <message>
+        <location filename="../widgets/analysis/evaluate_dialog.cpp" line="+23"/>
+        <source>Evaluate Study</source>
+        <translation>Studie auswerten</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Always evaluated: the confusion matrix, per-class scores, window sweep, earliness and hand-over come from all features with users folds</source>
+        <translation>Wird immer ausgewertet: Konfusionsmatrix, Kennzahlen je Klasse, Variation der Fenstergröße, Frühzeitigkeit und Übergabe stammen aus allen Merkmalen mit users-Folds</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Feature sets:</source>
+        <translation>Merkmalssätze:</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>users and hands</source>
+        <translation>users und hands</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>users (%1 folds across participants)</source>
+        <translation>users (%1 Folds über die Versuchspersonen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>hands (train on one, test on the other)</source>
+        <translation>hands (auf einer Hand trainieren, auf der anderen testen)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Validation:</source>
+        <translation>Validierung:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Window Δt:</source>
+        <translation>Fenster Δt:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Log-likelihood threshold:</source>
+        <translation>Log-Likelihood-Schwelle:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The rule the results lead with; the ablation shows both</source>
+        <translation>Die Regel der Hauptergebnisse; die Ablation zeigt beide</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scoring rule:</source>
+        <translation>Bewertungsregel:</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>AOI geometry:</source>
+        <translation>AOI-Geometrie:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Window-size sweep (0.15–1.2 s)</source>
+        <translation>Variation der Fenstergröße (0,15–1,2 s)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Evaluate</source>
+        <translation>Auswerten</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Runs what intentscope-cli evaluate runs, on the labels as edited.</source>
+        <translation>Führt dasselbe aus wie intentscope-cli evaluate, mit den Labels im aktuellen Bearbeitungsstand.</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::FigureView</name>
+    <message>
+        <location filename="../widgets/analysis/figure_view.cpp" line="+20"/>
+        <source>Export Figure…</source>
+        <translation>Abbildung exportieren…</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>There is no figure to export.</source>
+        <translation>Es gibt keine Abbildung zum Exportieren.</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>%1: choose a file ending in .svg, .png or .pdf</source>
+        <translation>%1: Wählen Sie eine Datei mit der Endung .svg, .png oder .pdf</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Export figure</source>
+        <translation>Abbildung exportieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF, vector (*.pdf);;SVG (*.svg);;PNG, 300 dpi (*.png)</source>
+        <translation>PDF, Vektorgrafik (*.pdf);;SVG (*.svg);;PNG, 300 dpi (*.png)</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cannot export the figure</source>
+        <translation>Abbildung kann nicht exportiert werden</translation>
+    </message>
+</context>
+<context>
     <name>intentscope::widgets::HandSelector</name>
     <message>
         <location filename="../widgets/timeline/hand_selector.cpp" line="+17"/>
@@ -73,9 +428,275 @@
     </message>
 </context>
 <context>
+    <name>intentscope::widgets::ImportDialog</name>
+    <message>
+        <location filename="../widgets/study/import_dialog.cpp" line="+25"/>
+        <source>Import Recording</source>
+        <translation>Aufzeichnung importieren</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>HOT3D / Project Aria recording (folder)</source>
+        <translation>HOT3D-/Project-Aria-Aufzeichnung (Ordner)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV logs through a mapping file (JSON)</source>
+        <translation>CSV-Protokolle über eine Zuordnungsdatei (JSON)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>DVT-S (default)</source>
+        <translation>DVT-S (Standard)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>DVT-L</source>
+        <translation>DVT-L</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Replace an existing study there</source>
+        <translation>Eine dort vorhandene Studie ersetzen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Format:</source>
+        <translation>Format:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Source:</source>
+        <translation>Quelle:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Study folder to write:</source>
+        <translation>Ziel-Studienordner:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Aria device (HOT3D):</source>
+        <translation>Aria-Gerät (HOT3D):</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Import</source>
+        <translation>Importieren</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>HOT3D recording folder</source>
+        <translation>HOT3D-Aufzeichnungsordner</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mapping file</source>
+        <translation>Zuordnungsdatei</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Mapping (*.json)</source>
+        <translation>Zuordnung (*.json)</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Study folder to write</source>
+        <translation>Ziel-Studienordner</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::LabelController</name>
+    <message>
+        <location filename="../widgets/mainwindow/label_controller.cpp" line="+38"/>
+        <location line="+139"/>
+        <source>Cannot save labels</source>
+        <translation>Labels können nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <location line="-134"/>
+        <source>&amp;Save Labels</source>
+        <translation>Labels &amp;speichern</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save Labels &amp;As…</source>
+        <translation>Labels speichern &amp;unter…</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Save Labels As &amp;Version…</source>
+        <translation>Labels als &amp;Version speichern…</translation>
+    </message>
+    <message>
+        <location line="+52"/>
+        <source>Cannot open label version</source>
+        <translation>Label-Version kann nicht geöffnet werden</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Editing the labels of %1</source>
+        <translation>Die Labels von %1 werden bearbeitet</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+18"/>
+        <source>Cannot restore autosaved labels</source>
+        <translation>Automatisch gesicherte Labels können nicht wiederhergestellt werden</translation>
+    </message>
+    <message>
+        <location line="-14"/>
+        <source>Restore autosaved labels?</source>
+        <translation>Automatisch gesicherte Labels wiederherstellen?</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Labels of this study were autosaved at %1 but never saved — Intentscope may have stopped unexpectedly. Restore them (you can still undo), or discard them?</source>
+        <translation>Labels dieser Studie wurden am %1 automatisch gesichert, aber nie gespeichert — Intentscope wurde möglicherweise unerwartet beendet. Möchten Sie sie wiederherstellen (das lässt sich rückgängig machen) oder verwerfen?</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Restore</source>
+        <translation>Wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Discard</source>
+        <translation>Verwerfen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Restored the autosaved labels (%1)</source>
+        <translation>Automatisch gesicherte Labels wiederhergestellt (%1)</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Unsaved labels</source>
+        <translation>Ungespeicherte Labels</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>The labels have unsaved changes. Save them first?</source>
+        <translation>Die Labels enthalten ungespeicherte Änderungen. Möchten Sie sie zuerst speichern?</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>The study&apos;s folder is read-only: choose where to save the labels</source>
+        <translation>Der Ordner der Studie ist schreibgeschützt: Wählen Sie, wo die Labels gespeichert werden sollen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 is in a read-only folder; use File → Save Labels As…</source>
+        <translation>%1 liegt in einem schreibgeschützten Ordner; verwenden Sie Datei → Labels speichern unter…</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+7"/>
+        <source>Labels saved to %1</source>
+        <translation>Labels in %1 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Save labels as</source>
+        <translation>Labels speichern unter</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Labels CSV (*.csv)</source>
+        <translation>Labels-CSV (*.csv)</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <location line="+8"/>
+        <source>Cannot save label version</source>
+        <translation>Label-Version kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <location line="-7"/>
+        <source>&quot;%1&quot; cannot name a version: %2</source>
+        <translation>„%1“ ist kein gültiger Versionsname: %2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Labels saved as version %1 (%2)</source>
+        <translation>Labels als Version %1 gespeichert (%2)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Save labels as version</source>
+        <translation>Labels als Version speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Version name (letters, digits, - _ .):</source>
+        <translation>Versionsname (Buchstaben, Ziffern, - _ .):</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::LabelDocument</name>
+    <message>
+        <location filename="../widgets/labeling/label_document.cpp" line="+35"/>
+        <source>%1 %2 %3: %4 — %5</source>
+        <translation>%1 %2 %3: %4 — %5</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>no study is open</source>
+        <translation>keine Studie geöffnet</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::LabelStore</name>
+    <message>
+        <location filename="../widgets/labeling/label_store.cpp" line="+92"/>
+        <source>No study is open, so there are no labels to save.</source>
+        <translation>Keine Studie geöffnet, daher gibt es keine Labels zu speichern.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>No file was given to save the labels to.</source>
+        <translation>Es wurde keine Datei angegeben, in der die Labels gespeichert werden sollen.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Cannot save the labels to %1: %2</source>
+        <translation>Die Labels können nicht in %1 gespeichert werden: %2</translation>
+    </message>
+    <message>
+        <location line="+43"/>
+        <source>Cannot autosave the labels to %1: %2</source>
+        <translation>Die Labels können nicht automatisch in %1 gesichert werden: %2</translation>
+    </message>
+    <message>
+        <location line="+30"/>
+        <source>The autosaved labels %1 cannot be checked: no study is open.</source>
+        <translation>Die automatisch gesicherten Labels %1 können nicht geprüft werden: keine Studie geöffnet.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>The autosaved labels %1 cannot be restored: %2</source>
+        <translation>Die automatisch gesicherten Labels %1 können nicht wiederhergestellt werden: %2</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>There are no autosaved labels to restore.</source>
+        <translation>Es gibt keine automatisch gesicherten Labels zum Wiederherstellen.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Restore Autosaved Labels</source>
+        <translation>Automatisch gesicherte Labels wiederherstellen</translation>
+    </message>
+</context>
+<context>
     <name>intentscope::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+52"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+61"/>
         <source>Intentscope</source>
         <translation>Intentscope</translation>
     </message>
@@ -85,24 +706,34 @@
         <translation>Studie</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+19"/>
         <source>Timelines</source>
         <translation>Zeitverläufe</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
+        <source>&lt;labels as opened&gt;</source>
+        <translation>&lt;Labels beim Öffnen&gt;</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Edit History</source>
+        <translation>Bearbeitungsverlauf</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>3D view unavailable</source>
         <translation>3D-Ansicht nicht verfügbar</translation>
     </message>
     <message>
-        <location line="+21"/>
-        <location line="+163"/>
-        <location line="+24"/>
+        <location line="+59"/>
+        <location line="+210"/>
+        <location line="+28"/>
         <source>Cannot open study</source>
         <translation>Studie kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-179"/>
+        <location line="-230"/>
         <source>Open a study with File → Open Study…</source>
         <translation>Öffnen Sie eine Studie mit Datei → Studie öffnen…</translation>
     </message>
@@ -123,11 +754,16 @@
     </message>
     <message>
         <location line="+2"/>
+        <source>&amp;Import Recording…</source>
+        <translation>&amp;Aufzeichnung importieren…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Open &amp;Recent</source>
         <translation>&amp;Zuletzt geöffnet</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+6"/>
         <source>Load &amp;Gripper Mesh…</source>
         <translation>&amp;Greifer-Mesh laden…</translation>
     </message>
@@ -139,7 +775,7 @@
     <message>
         <location line="+4"/>
         <source>Save &amp;Screenshot…</source>
-        <translation>&amp;Bildschirmfoto speichern…</translation>
+        <translation>B&amp;ildschirmfoto speichern…</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -157,12 +793,12 @@
         <translation>&amp;Beenden</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+5"/>
         <source>&amp;View</source>
         <translation>&amp;Ansicht</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>&amp;Participant&apos;s-Eye View</source>
         <translation>Sicht der &amp;Versuchsperson</translation>
     </message>
@@ -183,6 +819,11 @@
     </message>
     <message>
         <location line="+4"/>
+        <source>&amp;Analysis</source>
+        <translation>A&amp;nalyse</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>&amp;Playback</source>
         <translation>&amp;Wiedergabe</translation>
     </message>
@@ -193,6 +834,11 @@
     </message>
     <message>
         <location line="+2"/>
+        <source>&amp;Keyboard Shortcuts</source>
+        <translation>&amp;Tastenkürzel</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>&amp;About Intentscope</source>
         <translation>&amp;Über Intentscope</translation>
     </message>
@@ -209,7 +855,27 @@ Intention estimation from gaze and hand motion.</source>
 Intentionsschätzung aus Blick und Handbewegung.</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+8"/>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;Undo</source>
+        <translation>&amp;Rückgängig</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Redo</source>
+        <translation>&amp;Wiederherstellen</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>&amp;Labels</source>
+        <translation>&amp;Labels</translation>
+    </message>
+    <message>
+        <location line="+19"/>
         <source>Play / Pause</source>
         <translation>Wiedergabe / Pause</translation>
     </message>
@@ -280,12 +946,17 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
     </message>
     <message>
         <location line="+15"/>
+        <source>the import of %1</source>
+        <translation>%1 (Import)</translation>
+    </message>
+    <message>
+        <location line="+9"/>
         <location line="+9"/>
         <source>the demo study</source>
         <translation>die Demo-Studie</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+9"/>
         <source>Loading %1…</source>
         <translation>%1 wird geladen…</translation>
     </message>
@@ -295,12 +966,12 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+29"/>
-        <source>%1 — Intentscope</source>
-        <translation>%1 — Intentscope</translation>
+        <location line="+31"/>
+        <source>%1[*] — Intentscope</source>
+        <translation>%1[*] — Intentscope</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Opened %1 (%2 trials)</source>
         <translation>%1 geöffnet (%2 Durchgänge)</translation>
     </message>
@@ -335,13 +1006,9 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Das Bild %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+28"/>
+        <location line="+30"/>
         <source>computing features of %1…</source>
         <translation>Merkmale von %1 werden berechnet…</translation>
-    </message>
-    <message>
-        <source>computing features</source>
-        <translation type="vanished">Merkmale werden berechnet</translation>
     </message>
 </context>
 <context>
@@ -393,6 +1060,21 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
     </message>
     <message>
         <location line="+2"/>
+        <source>&amp;Save Model As…</source>
+        <translation>Modell &amp;speichern unter…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Save intention model</source>
+        <translation>Intentionsmodell speichern</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Intention model (*.json)</source>
+        <translation>Intentionsmodell (*.json)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>&amp;Unload Model</source>
         <translation>Modell &amp;entladen</translation>
     </message>
@@ -407,7 +1089,12 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Intentionsmodell kann nicht geladen werden</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
+        <source>Scores of %1</source>
+        <translation>Bewertungen: %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Cannot train a model</source>
         <translation>Kein Modell trainierbar</translation>
     </message>
@@ -427,7 +1114,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>die Demo-Studie</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Training</source>
         <translation>Training</translation>
     </message>
@@ -463,12 +1150,33 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Training abgebrochen</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+6"/>
+        <location line="+6"/>
+        <source>Cannot save the model</source>
+        <translation>Modell kann nicht gespeichert werden</translation>
+    </message>
+    <message>
+        <location line="-6"/>
+        <source>No intention model is loaded.</source>
+        <translation>Es ist kein Intentionsmodell geladen.</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>Intention model saved to %1</source>
+        <translation>Intentionsmodell in %1 gespeichert</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>No intention model. Load one (Model → Load Model…) or train one on the open study (Model → Train on This Study).</source>
         <translation>Kein Intentionsmodell. Laden Sie eines (Modell → Modell laden…) oder trainieren Sie eines auf der offenen Studie (Modell → Auf dieser Studie trainieren).</translation>
     </message>
     <message>
         <location line="+4"/>
+        <source>Model: %1</source>
+        <translation>Modell: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
         <source>File: %1</source>
         <translation>Datei: %1</translation>
     </message>
@@ -486,6 +1194,11 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <location line="+1"/>
         <source>Source: the demo study&apos;s model, trained once and kept in this file</source>
         <translation>Herkunft: das Modell der Demo-Studie, einmal trainiert und in dieser Datei aufbewahrt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Source: a fold of the evaluation in the Analysis dock (not saved)</source>
+        <translation>Herkunft: ein Fold der Auswertung im Bereich „Analyse“ (nicht gespeichert)</translation>
     </message>
     <message>
         <location line="+11"/>
@@ -508,7 +1221,27 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Trainiert: %1</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
+        <source>Labels: not recorded</source>
+        <translation>Labels: nicht erfasst</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Labels: the default labels (derived from the trigger)</source>
+        <translation>Labels: die Standard-Labels (aus dem Trigger abgeleitet)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Labels: %1 (%2), SHA-256 %3%4</source>
+        <translation>Labels: %1 (%2), SHA-256 %3%4</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>, with unsaved edits</source>
+        <translation>, mit ungespeicherten Änderungen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>Features: %1 · window %2 s · scoring %3 · AOI shapes %4</source>
         <translation>Merkmale: %1 · Fenster %2 s · Bewertung %3 · AOI-Formen %4</translation>
     </message>
@@ -546,17 +1279,17 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::ModelTrainer</name>
     <message>
-        <location filename="../widgets/intent/model_trainer.cpp" line="+39"/>
+        <location filename="../widgets/intent/model_trainer.cpp" line="+43"/>
         <source>computing features: %1 of %2 trials</source>
         <translation>Merkmale werden berechnet: %1 von %2 Durchgängen</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+16"/>
         <source>fitting the pick and place models…</source>
         <translation>Greif- und Ablegemodelle werden angepasst…</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>Cannot train a model on %1:
 %2</source>
         <translation>Auf %1 kann kein Modell trainiert werden:
@@ -589,7 +1322,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::ReplaySession</name>
     <message>
-        <location filename="../widgets/replay/replay_session.cpp" line="+123"/>
+        <location filename="../widgets/replay/replay_session.cpp" line="+134"/>
         <source>no trial selected</source>
         <translation>kein Durchgang ausgewählt</translation>
     </message>
@@ -663,9 +1396,220 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
     </message>
 </context>
 <context>
+    <name>intentscope::widgets::SegmentTrack</name>
+    <message>
+        <location filename="../widgets/labeling/segment_actions.cpp" line="+25"/>
+        <source>Next Segment</source>
+        <translation>Nächstes Segment</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Previous Segment</source>
+        <translation>Vorheriges Segment</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Mark Start of New Segment</source>
+        <translation>Anfang eines neuen Segments markieren</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Mark End and Create Segment</source>
+        <translation>Ende markieren und Segment anlegen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move Start to Cursor</source>
+        <translation>Anfang zum Zeitcursor verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move End to Cursor</source>
+        <translation>Ende zum Zeitcursor verschieben</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Change Target…</source>
+        <translation>Ziel ändern…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Switch Pick / Place</source>
+        <translation>Greifen / Ablegen umschalten</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Move to Other Hand</source>
+        <translation>Zur anderen Hand verschieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Split at Cursor</source>
+        <translation>Am Zeitcursor teilen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Merge with Neighbour</source>
+        <translation>Mit Nachbarsegment zusammenführen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Delete Segment</source>
+        <translation>Segment löschen</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Cancel Drag or Mark</source>
+        <translation>Ziehen oder Markierung abbrechen</translation>
+    </message>
+    <message>
+        <location filename="../widgets/labeling/segment_track.cpp" line="+33"/>
+        <source>frame</source>
+        <translation>Bild</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>trigger press</source>
+        <translation>Trigger gedrückt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>trigger release</source>
+        <translation>Trigger losgelassen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>gaze on target</source>
+        <translation>Blick auf Ziel</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>pick</source>
+        <translation>Greifen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>place</source>
+        <translation>Ablegen</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <source>Labeled segments: drag a boundary or a segment, drag on an empty stretch to create one (hold Shift to snap to frames only); right click for the edits</source>
+        <translation>Markierte Segmente: eine Grenze oder ein Segment ziehen, auf einer leeren Strecke ziehen, um ein Segment anzulegen (mit gedrückter Umschalttaste nur am Bildraster einrasten); Rechtsklick für die Bearbeitungsbefehle</translation>
+    </message>
+    <message>
+        <location line="+144"/>
+        <source>%1: not possible here</source>
+        <translation>%1: hier nicht möglich</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1 refused: %2</source>
+        <translation>„%1“ abgelehnt: %2</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Select a segment first (click it, or Tab)</source>
+        <translation>Wählen Sie zuerst ein Segment aus (anklicken oder Tab)</translation>
+    </message>
+    <message>
+        <location line="+37"/>
+        <source>Delete segment</source>
+        <translation>Segment löschen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Split refused: the cursor (%1 s) is not inside the selected segment</source>
+        <translation>Teilen abgelehnt: Der Zeitcursor (%1 s) liegt nicht im ausgewählten Segment</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Split segment</source>
+        <translation>Segment teilen</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Merge refused: the selected segment&apos;s hand has no other segment</source>
+        <translation>Zusammenführen abgelehnt: Die Hand des ausgewählten Segments hat kein weiteres Segment</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Merge segments</source>
+        <translation>Segmente zusammenführen</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Change phase</source>
+        <translation>Phase wechseln</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Move segment to the other hand</source>
+        <translation>Segment zur anderen Hand verschieben</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>Change target</source>
+        <translation>Ziel ändern</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Target of the %1</source>
+        <translation>Ziel beim %1</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>Mark the start with I first</source>
+        <translation>Markieren Sie zuerst den Anfang mit I</translation>
+    </message>
+    <message>
+        <location line="+11"/>
+        <location line="+151"/>
+        <source>Create segment</source>
+        <translation>Segment anlegen</translation>
+    </message>
+    <message>
+        <location line="-144"/>
+        <location line="+7"/>
+        <location line="+142"/>
+        <source>Move boundary</source>
+        <translation>Grenze verschieben</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Move segment</source>
+        <translation>Segment verschieben</translation>
+    </message>
+    <message>
+        <location line="+33"/>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+    <message>
+        <location line="+39"/>
+        <source>in</source>
+        <translation>Anfang</translation>
+    </message>
+</context>
+<context>
     <name>intentscope::widgets::StudyBrowser</name>
     <message>
-        <location filename="../widgets/study/study_browser.cpp" line="+62"/>
+        <location filename="../widgets/study/study_browser.cpp" line="+41"/>
+        <source>The label set being edited: the study&apos;s labels.csv or a version saved with File → Save Labels As Version… (labels/&lt;name&gt;.csv). Training records it.</source>
+        <translation>Der Label-Satz, der bearbeitet wird: die labels.csv der Studie oder eine mit Datei → Labels als Version speichern… gespeicherte Version (labels/&lt;name&gt;.csv). Das Training hält fest, welcher es ist.</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>&amp;Labels:</source>
+        <translation>Lab&amp;els:</translation>
+    </message>
+    <message>
+        <location line="+44"/>
         <source>No study open (File → Open Study…)</source>
         <translation>Keine Studie geöffnet (Datei → Studie öffnen…)</translation>
     </message>
@@ -673,6 +1617,11 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <location line="+3"/>
         <source>&lt;b&gt;%1&lt;/b&gt;: %2 participants, %3 trials, %4 Hz</source>
         <translation>&lt;b&gt;%1&lt;/b&gt;: %2 Versuchspersonen, %3 Durchgänge, %4 Hz</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&lt;br&gt;&lt;i&gt;No placeable object in the scene: place intentions are not estimated.&lt;/i&gt;</source>
+        <translation>&lt;br&gt;&lt;i&gt;Kein Ablageort in der Szene: Ablegeintentionen werden nicht geschätzt.&lt;/i&gt;</translation>
     </message>
 </context>
 <context>
@@ -753,20 +1702,6 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <source>Length of the recording, in seconds</source>
         <translation>Länge der Aufzeichnung in Sekunden</translation>
     </message>
-    <message numerus="yes">
-        <source>%n block(s)</source>
-        <translation type="vanished">
-            <numerusform>%n Block</numerusform>
-            <numerusform>%n Blöcke</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>%n trial(s)</source>
-        <translation type="vanished">
-            <numerusform>%n Durchgang</numerusform>
-            <numerusform>%n Durchgänge</numerusform>
-        </translation>
-    </message>
     <message>
         <location line="-34"/>
         <source>%1: pick %2, place %3, cue %4</source>
@@ -776,10 +1711,6 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <location line="+22"/>
         <source>Trial</source>
         <translation>Durchgang</translation>
-    </message>
-    <message>
-        <source>Block</source>
-        <translation type="vanished">Block</translation>
     </message>
     <message>
         <location line="+1"/>
@@ -813,7 +1744,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::TimelinePanel</name>
     <message>
-        <location filename="../widgets/timeline/timeline_panel.cpp" line="+49"/>
+        <location filename="../widgets/timeline/timeline_panel.cpp" line="+47"/>
         <source>AOI per object</source>
         <translation>AOI je Objekt</translation>
     </message>
@@ -990,10 +1921,6 @@ Die Linie markiert die Schwelle, %2.</translation>
         <location filename="../app/gui/main.cpp" line="+80"/>
         <source>Replay and analyse pick/place intention studies.</source>
         <translation>Greif- und Ablege-Intentionsstudien abspielen und analysieren.</translation>
-    </message>
-    <message>
-        <source>Open the study in &lt;dir&gt;.</source>
-        <translation type="vanished">Die Studie in &lt;dir&gt; öffnen.</translation>
     </message>
     <message>
         <location line="+4"/>

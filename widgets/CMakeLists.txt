@@ -1,16 +1,23 @@
 # Qt widgets over the engine: views and models only, no algorithm. One
 # library; each folder (one per widget) lists its files in its own
 # CMakeLists.txt.
+# SVG → PNG/PDF of the report's figures: Qt Gui and Svg only, also for the CLI.
+add_library(intentscope_figures STATIC figures/svg_raster.cpp figures/svg_raster.h)
+add_library(intentscope::figures ALIAS intentscope_figures)
+target_include_directories(intentscope_figures PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(intentscope_figures PRIVATE Qt6::Gui Qt6::Svg)
+intentscope_set_warnings(intentscope_figures)
+
 add_library(intentscope_widgets STATIC)
 add_library(intentscope::widgets ALIAS intentscope_widgets)
-foreach(folder intent labeling mainwindow playback replay sceneview study timeline)
+foreach(folder analysis intent labeling mainwindow playback replay sceneview study timeline)
   add_subdirectory(${folder})
 endforeach()
 get_target_property(_widget_sources intentscope_widgets SOURCES)  # for lupdate, below
 target_include_directories(intentscope_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(intentscope_widgets
   PUBLIC intentscope::engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL Qt6::Charts
-  PRIVATE Qt6::Svg assimp::assimp fmt::fmt)
+  PRIVATE intentscope::figures Qt6::Svg assimp::assimp fmt::fmt)
 target_compile_definitions(intentscope_widgets PRIVATE
   INTENTSCOPE_RESOURCE_DIR="${PROJECT_SOURCE_DIR}/resources")
 intentscope_set_warnings(intentscope_widgets)

@@ -7,6 +7,6 @@ intentscope_set_warnings(intentscope-cli)
 install(TARGETS intentscope-cli RUNTIME DESTINATION bin)
 if(INTENTSCOPE_BUILD_GUI)
   # Only to rasterize the evaluation report's SVG figures to PNG.
-  target_link_libraries(intentscope-cli PRIVATE Qt6::Gui Qt6::Svg)
+  target_link_libraries(intentscope-cli PRIVATE intentscope::figures)
   target_compile_definitions(intentscope-cli PRIVATE INTENTSCOPE_CLI_PNG)
 endif()

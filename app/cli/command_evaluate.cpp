@@ -14,7 +14,9 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/study_argument.h"
-#include "app/cli/svg_raster.h"
+#ifdef INTENTSCOPE_CLI_PNG
+#include "widgets/figures/svg_raster.h"
+#endif
 #include "engine/eval/dataset.h"
 #include "engine/eval/evaluation.h"
 #include "engine/eval/folds.h"
@@ -35,6 +37,7 @@ struct EvaluateArgs {
   std::string scoring{intent::ToString(kEvaluationDefaults.training.scoring)};
   std::string aoi_shapes{gaze::ToString(features::StudyFeaturesOptions{}.features.aoi.shapes)};
   bool png = true;
+  bool cache = true;
 };
 
 // On a terminal one line, rewritten in place and only when it changes. Into
@@ -71,28 +74,29 @@ void Evaluate(const EvaluateArgs& a) {
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
   fopts.features.aoi.shapes = *gaze::ParseAoiShapes(a.aoi_shapes);
-  // Features take about a fifth of the run; report them as the first fifth.
-  auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, [](std::size_t done, std::size_t total) {
-    ProgressLine(0.2 * static_cast<double>(done) / static_cast<double>(total), "features");
-  }, nullptr, eval::FeatureHands::kLabeled);
   options.seed = a.seed;
   options.threads = a.threads;
   options.training.fit.threads = a.threads;
   options.training.scoring = *intent::ParseScoring(a.scoring);
-  options.progress = [](double f, const std::string& stage) { ProgressLine(0.2 + 0.8 * f, stage); };
-  const eval::Report report = eval::Evaluate(*data, options);
+  options.progress = [](double f, const std::string& stage) {
+    ProgressLine(f, stage.rfind("features", 0) == 0 ? "features" : stage);  // not one line per trial in a log
+  };
+  const eval::Report report = eval::EvaluateStudy(loaded.study, loaded.labels, options, fopts,
+                                                  a.cache ? features::DefaultFeatureCacheDir() : std::filesystem::path());
   if (::isatty(STDERR_FILENO)) std::cerr << "\n";
   std::vector<std::filesystem::path> written = eval::WriteReport(report, a.out);
-  if (a.png && CanRasterize()) {
+#ifdef INTENTSCOPE_CLI_PNG
+  if (a.png) {
     for (const eval::Figure& f : eval::ReportFigures(report)) {
       const auto png = std::filesystem::path(a.out) / (f.name + ".png");
-      SvgToPng(f.svg, png);
+      figures::SvgToPng(f.svg, png);
       written.push_back(png);
       const auto pdf = std::filesystem::path(a.out) / (f.name + ".pdf");
-      SvgToPdf(f.svg, pdf);
+      figures::SvgToPdf(f.svg, pdf);
       written.push_back(pdf);
     }
   }
+#endif
   for (const eval::Finding& f : eval::CheckFindings(report))
     std::cout << fmt::format("{} [{}] {} ({})\n", f.holds ? "holds:" : "FAILS:", intent::ToString(f.rule), f.claim,
                              f.detail);
@@ -115,6 +119,8 @@ void AddEvaluateCommand(CLI::App& app) {
       ->check(CLI::IsMember({"likelihood-ratio", "likelihood"}));
   AddAoiShapesOption(cmd, args->aoi_shapes);
   cmd->add_flag("!--no-png", args->png, "Write SVG figures only (no PNG at 300 dpi, no PDF)");
+  cmd->add_flag("!--no-cache", args->cache,
+                "Compute the features without the feature cache ($XDG_CACHE_HOME/intentscope/features)");
   cmd->callback([args] { Evaluate(*args); });
 }
 

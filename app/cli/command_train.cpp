@@ -40,6 +40,7 @@ struct TrainArgs {
   unsigned threads = 0;
   std::string scoring{intent::ToString(kTrainingDefaults.scoring)};
   std::string aoi_shapes{gaze::ToString(features::StudyFeaturesOptions{}.features.aoi.shapes)};
+  bool cache = true;
 };
 
 void Train(const TrainArgs& a) {
@@ -64,7 +65,13 @@ void Train(const TrainArgs& a) {
   fopts.features.with_tpa = intent::UsesTpa(*set);
   fopts.features.aoi.shapes = *gaze::ParseAoiShapes(a.aoi_shapes);  // stored in the model
   std::cerr << fmt::format("computing features of {} trials…\n", loaded.study.TrialCount());
-  auto data = eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, {}, nullptr, eval::FeatureHands::kLabeled);
+  // Relabeling changes no feature: with the cache, a retrain costs only the fits.
+  features::CacheOutcome cache = features::CacheOutcome::kDisabled;
+  auto data = a.cache ? eval::CachedEvaluationData(loaded.study, loaded.labels, fopts, features::DefaultFeatureCacheDir(),
+                                                   {}, nullptr, &cache)
+                      : eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, {}, nullptr,
+                                                  eval::FeatureHands::kLabeled);
+  if (a.cache) std::cerr << "features: " << features::ToString(cache) << "\n";
 
   const std::set<std::string> chosen(a.participants.begin(), a.participants.end());
   for (const std::string& p : chosen) {
@@ -113,6 +120,9 @@ void AddTrainCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->add_option("--threshold", args->threshold, "Log-likelihood threshold (stored in the model)");
   cmd->add_option("--out", args->out, "Model file to write (JSON)")->required();
+  cmd->add_flag("!--no-cache", args->cache,
+                "Compute the features without the feature cache (default: read or write it under "
+                "$XDG_CACHE_HOME/intentscope/features; docs/FORMAT.md \"Feature cache\")");
   auto* labels = cmd->add_option("--labels", args->labels,
                                  "Labels CSV to train on (default: the study's labels.csv, or its default labels if "
                                  "it has none)");

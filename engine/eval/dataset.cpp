@@ -1,6 +1,7 @@
 #include "engine/eval/dataset.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace intentscope::eval {
 namespace {
@@ -61,6 +62,35 @@ std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, stu
   }
   data.ResolveSegments();
   return std::optional<EvaluationData>(std::move(data));
+}
+
+EvaluationData EvaluationDataFromTables(const study::Study& study, study::Labels labels,
+                                        const features::StudyFeatureTables& tables, gaze::AoiShapes shapes) {
+  EvaluationData data;
+  data.study = &study;
+  data.aoi_shapes = shapes;
+  data.labels = std::move(labels);
+  data.columns = tables.columns;
+  const std::vector<const study::Trial*> trials = features::TrialsInOrder(study);
+  if (trials.size() != tables.values.size())
+    throw std::invalid_argument("EvaluationDataFromTables: the feature tables are not of this study");
+  data.trials.resize(trials.size());
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    data.trials[i].trial = trials[i];
+    data.trials[i].features = tables.values[i];
+  }
+  data.ResolveSegments();
+  return data;
+}
+
+std::optional<EvaluationData> CachedEvaluationData(const study::Study& study, study::Labels labels,
+                                                   const features::StudyFeaturesOptions& options,
+                                                   const std::filesystem::path& cacheDir,
+                                                   const features::ProgressCallback& progress,
+                                                   const std::atomic<bool>* cancel, features::CacheOutcome* outcome) {
+  const auto tables = features::LoadOrComputeStudyFeatures(study, options, cacheDir, progress, cancel, outcome);
+  if (!tables) return std::nullopt;
+  return EvaluationDataFromTables(study, std::move(labels), *tables, options.features.aoi.shapes);
 }
 
 }  // namespace intentscope::eval

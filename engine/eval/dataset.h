@@ -5,6 +5,7 @@
 // CSV"), plus the bookkeeping that maps a labeled segment to frames.
 
 #include <array>
+#include <filesystem>
 #include <optional>
 #include <atomic>
 #include <functional>
@@ -14,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include "engine/features/feature_cache.h"
 #include "engine/features/study_features.h"
 #include "engine/study/labels.h"
 #include "engine/study/study.h"
@@ -71,5 +73,23 @@ std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, stu
                                                   const features::ProgressCallback& progress = {},
                                                   const std::atomic<bool>* cancel = nullptr,
                                                   FeatureHands hands = FeatureHands::kBoth);
+
+/// The evaluation data from precomputed tables of both hands of every trial
+/// (features::LoadOrComputeStudyFeatures, the feature cache): the same data
+/// BuildEvaluationData computes, without the feature pass. `tables` must be
+/// of `study` (same trials in study order).
+EvaluationData EvaluationDataFromTables(const study::Study& study, study::Labels labels,
+                                        const features::StudyFeatureTables& tables, gaze::AoiShapes shapes);
+
+/// BuildEvaluationData through the feature cache: the tables of both hands
+/// of every trial, read from `cacheDir` or computed and written there
+/// (features::LoadOrComputeStudyFeatures; an empty `cacheDir` computes
+/// without caching). nullopt when cancelled. `outcome` may be null.
+std::optional<EvaluationData> CachedEvaluationData(const study::Study& study, study::Labels labels,
+                                                   const features::StudyFeaturesOptions& options,
+                                                   const std::filesystem::path& cacheDir,
+                                                   const features::ProgressCallback& progress = {},
+                                                   const std::atomic<bool>* cancel = nullptr,
+                                                   features::CacheOutcome* outcome = nullptr);
 
 }  // namespace intentscope::eval

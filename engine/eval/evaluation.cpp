@@ -7,6 +7,7 @@
 #include <mutex>
 #include <set>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -68,6 +69,7 @@ class Evaluation {
   TestResult TestBaseline(int window_frames);
   HandoverDetection DetectHandovers(const std::vector<IntentionModel>& models, const std::vector<Fold>& folds);
   AblationRow Row(FeatureSet set, bool users, const TestResult& pooled) const;
+  void KeepSamples(const std::vector<ScoredOutcome>& outcomes, Report& report) const;
 
   const EvaluationData& data_;
   const EvaluationOptions& options_;
@@ -225,6 +227,22 @@ AblationRow Evaluation::Row(FeatureSet set, bool users, const TestResult& pooled
   return row;
 }
 
+void Evaluation::KeepSamples(const std::vector<ScoredOutcome>& outcomes, Report& report) const {
+  report.trial_ids.clear();
+  for (const TrialFeatures& t : data_.trials) report.trial_ids.push_back(t.trial->info.id);
+  report.samples.clear();
+  report.samples.reserve(outcomes.size());
+  for (const ScoredOutcome& o : outcomes) {
+    const SegmentFrames& s = data_.segments.at(static_cast<std::size_t>(o.segment));
+    const std::vector<double>& time = data_.trials[static_cast<std::size_t>(s.trial)].trial->time;
+    report.samples.push_back({s.trial, s.segment->hand, o.frame, time[static_cast<std::size_t>(o.frame)], o.truth,
+                              o.predicted, o.score});
+  }
+  std::sort(report.samples.begin(), report.samples.end(), [](const SampleOutcome& a, const SampleOutcome& b) {
+    return std::tie(a.trial, a.hand, a.frame) < std::tie(b.trial, b.hand, b.frame);
+  });
+}
+
 std::vector<EarlinessPoint> ToEarliness(const EarlinessCounts& c) {
   std::vector<EarlinessPoint> out;
   for (int k = 0; k < kEarlinessSteps; ++k) {
@@ -244,8 +262,17 @@ Report Evaluation::Run() {
   const std::vector<Fold> user_folds = UserFolds(participants, options_.user_folds, options_.seed);
   const std::vector<Fold> hand_folds = HandFolds();
   const int base_window = intent::WindowFrames(options_.training.window_s, frame_rate_);
-  total_ = static_cast<double>(intent::kAllFeatureSets.size() * (user_folds.size() + hand_folds.size()) +
-                               options_.window_sweep_s.size() + 2);
+  // The ablation's runs: the asked sets and validations, and always all × users.
+  std::vector<std::pair<FeatureSet, bool>> runs;  // (set, users)
+  for (FeatureSet set : intent::kAllFeatureSets) {
+    const bool asked_set =
+        std::find(options_.feature_sets.begin(), options_.feature_sets.end(), set) != options_.feature_sets.end();
+    if ((asked_set && options_.users_validation) || set == FeatureSet::kAll) runs.push_back({set, true});
+    if (asked_set && options_.hands_validation) runs.push_back({set, false});
+  }
+  double units = static_cast<double>(options_.window_sweep_s.size() + 2);
+  for (const auto& [set, users] : runs) units += static_cast<double>((users ? user_folds : hand_folds).size());
+  total_ = units;
 
   Report report;
   report.study = data_.study->name;
@@ -265,9 +292,9 @@ Report Evaluation::Run() {
     report.rules[rule].scoring = rule == 0 ? intent::Scoring::kLikelihood : intent::Scoring::kLikelihoodRatio;
   std::vector<IntentionModel> all_user_models;
   RuleTests main_pooled = EmptyRuleTests(classes_);  // all features, users CV
-  for (FeatureSet set : intent::kAllFeatureSets) {
-    for (const auto* folds : {&user_folds, &hand_folds}) {
-      const bool users = folds == &user_folds;
+  for (const auto& [set, users] : runs) {
+    {
+      const std::vector<Fold>* folds = users ? &user_folds : &hand_folds;
       const bool main_run = users && set == FeatureSet::kAll;
       RuleTests pooled = EmptyRuleTests(classes_);
       std::vector<ConfusionMatrix> per_fold;  // the asked rule's
@@ -300,6 +327,12 @@ Report Evaluation::Run() {
         }
         report.per_class.push_back(std::move(cs));
       }
+      if (options_.keep_samples) {
+        KeepSamples(pooled[asked].outcomes, report);
+        for (const IntentionModel& m : all_user_models)
+          report.fold_models.push_back(options_.training.scoring == intent::Scoring::kLikelihood ? intent::WithoutBackground(m) : m);
+        for (const Fold& fold : *folds) report.fold_test_participants.push_back(fold.test_participants);
+      }
       main_pooled = std::move(pooled);
     }
   }
@@ -307,7 +340,9 @@ Report Evaluation::Run() {
   for (double w : options_.window_sweep_s) {
     const int frames = intent::WindowFrames(w, frame_rate_);
     if (frames == base_window) {  // the models' own window: the ablation's all/users row, every frame
-      const AblationRow& main_row = report.ablation().front();
+      const auto main_row = *std::find_if(report.ablation().begin(), report.ablation().end(), [](const AblationRow& row) {
+        return row.features == FeatureSet::kAll && row.validation == "users";
+      });
       report.window_sweep.push_back({w, main_row.f1, main_row.predictability});
       Progress(fmt::format("window {:.2f} s", w));
       continue;
@@ -338,8 +373,36 @@ Report Evaluation::Run() {
 
 }  // namespace
 
+std::vector<int> ConfusionRows(const Report& report) {
+  std::vector<int> rows;
+  for (std::size_t c = 0; c < report.per_class.size(); ++c)
+    if (!report.per_class[c].predictability_per_fold.empty()) rows.push_back(static_cast<int>(c));
+  return rows;
+}
+
 Report Evaluate(const EvaluationData& data, const EvaluationOptions& options) {
   return Evaluation(data, options).Run();
+}
+
+Report EvaluateStudy(const study::Study& study, study::Labels labels, const EvaluationOptions& options,
+                     const features::StudyFeaturesOptions& features, const std::filesystem::path& featureCacheDir) {
+  constexpr double kFeatureShare = 0.2;  // the features take about a fifth of a run
+  const auto progress = [&](double fraction, const std::string& stage) {
+    if (options.progress) options.progress(fraction, stage);
+  };
+  const features::ProgressCallback onFeatures = [&](std::size_t done, std::size_t total) {
+    progress(kFeatureShare * static_cast<double>(done) / static_cast<double>(total),
+             fmt::format("features {}/{}", done, total));
+  };
+  auto data = featureCacheDir.empty()
+                  ? BuildEvaluationData(study, std::move(labels), features, onFeatures, options.cancel,
+                                        FeatureHands::kLabeled)
+                  : CachedEvaluationData(study, std::move(labels), features, featureCacheDir, onFeatures,
+                                         options.cancel);
+  if (!data) throw Cancelled();
+  EvaluationOptions rest = options;
+  rest.progress = [&](double f, const std::string& stage) { progress(kFeatureShare + (1 - kFeatureShare) * f, stage); };
+  return Evaluate(*data, rest);
 }
 
 }  // namespace intentscope::eval

@@ -38,6 +38,15 @@ struct EvaluationOptions {
   /// training.scoring is the rule the report leads with; the models are
   /// always trained with background models, so both rules are computed.
   intent::TrainingOptions training;
+  /// The ablation's feature sets and validations. All features × users always
+  /// runs: the confusion matrix, per-class scores, the sweep, earliness, the
+  /// baseline comparison and hand-over detection are its.
+  std::vector<intent::FeatureSet> feature_sets{intent::kAllFeatureSets.begin(), intent::kAllFeatureSets.end()};
+  bool users_validation = true;
+  bool hands_validation = true;
+  /// Keep every sample of the main run (Report::samples), for finding the
+  /// moment behind a confusion (the desktop tool).
+  bool keep_samples = false;
   unsigned threads = 0;  ///< 0 = all cores
   /// Called with the overall fraction done in [0, 1] and the current stage.
   std::function<void(double, const std::string&)> progress;
@@ -102,6 +111,18 @@ struct RuleResults {
   BaselineComparison baseline;
 };
 
+/// One sample of the main run (all features, users CV, the asked rule) — a
+/// frame of a labeled segment with what the rule decided there.
+struct SampleOutcome {
+  int trial = 0;  ///< index into Report::trial_ids
+  Hand hand = Hand::kRight;
+  int frame = 0;
+  double time = 0;     ///< s, trial time of `frame`
+  int truth = 0;       ///< class (Report::class_labels)
+  int predicted = -1;  ///< class, or -1: no prediction
+  double score = 0;    ///< the winner's score (0 without a prediction)
+};
+
 struct Report {
   std::string study;
   int participants = 0;
@@ -129,11 +150,34 @@ struct Report {
   const BaselineComparison& baseline() const { return rules[RuleIndex(scoring)].baseline; }
   HandoverDetection handover;
   double seconds = 0;  ///< wall time of Evaluate
+  /// With EvaluationOptions::keep_samples: the main run's samples sorted by
+  /// trial, hand and frame, and the trial ids they index (study order).
+  std::vector<std::string> trial_ids;
+  std::vector<SampleOutcome> samples;
+  /// With keep_samples: the main run's fold models and the participants each
+  /// tested, so a sample can be replayed with the scores that decided it.
+  std::vector<intent::IntentionModel> fold_models;
+  std::vector<std::vector<std::string>> fold_test_participants;
 };
+
+/// The classes that are the truth of some sample of the main run (the rows of
+/// the confusion matrix figure: "other hand" never is), in class order.
+std::vector<int> ConfusionRows(const Report& report);
 
 /// Runs everything. Throws Cancelled when options.cancel is set, and
 /// std::invalid_argument when the data cannot be cross-validated (fewer
 /// participants than folds, a fold without training segments).
 Report Evaluate(const EvaluationData& data, const EvaluationOptions& options);
+
+/// The whole run `intentscope-cli evaluate` and the desktop tool make on a
+/// study: the features of every labeled hand (BuildEvaluationData with
+/// `features`; the first fifth of options.progress, stage "features k/n"),
+/// then Evaluate (the rest). options.cancel stops either (throws Cancelled).
+///
+/// With a `featureCacheDir` the features come from (or go to) the feature
+/// cache (features::LoadOrComputeStudyFeatures): both hands of every trial.
+Report EvaluateStudy(const study::Study& study, study::Labels labels, const EvaluationOptions& options,
+                     const features::StudyFeaturesOptions& features = {},
+                     const std::filesystem::path& featureCacheDir = {});
 
 }  // namespace intentscope::eval

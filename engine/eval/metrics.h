@@ -64,6 +64,8 @@ struct ScoredOutcome {
   int truth = 0;
   int predicted = kNoPrediction;
   double score = 0;
+  int segment = -1;  ///< index into the tested EvaluationData::segments (-1: unknown)
+  int frame = -1;    ///< frame of the segment's trial
 };
 
 /// A point of a classifier's F1–predictability curve.

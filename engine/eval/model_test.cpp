@@ -85,7 +85,8 @@ RuleOutcomes TestModel(const EvaluationData& data, const intent::IntentionModel&
         out.confusion.Add(truth, predicted);
         if (options.outcomes)
           out.outcomes.push_back(
-              {truth, predicted, predicted == intent::kNoCandidate ? 0.0 : d.scores(static_cast<Eigen::Index>(r), predicted)});
+              {truth, predicted, predicted == intent::kNoCandidate ? 0.0 : d.scores(static_cast<Eigen::Index>(r), predicted),
+               static_cast<int>(&s - data.segments.data()), frames[r]});
         if (predicted != intent::kNoCandidate && (predicted < layout.pick_count()) != (phase == 0))
           ++out.pick_place_confusions;
         for (int k = 0; k < kEarlinessSteps; ++k) {

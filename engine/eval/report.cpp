@@ -168,9 +168,7 @@ Heatmap ConfusionMap(const Report& r) {
   m.colorbar_title = "share of the true class [%]";
   m.col_labels = r.class_labels;
   // Rows only for classes that occur as the truth ("other hand" never does).
-  std::vector<Eigen::Index> true_rows;
-  for (std::size_t c = 0; c < r.per_class.size(); ++c)
-    if (!r.per_class[c].predictability_per_fold.empty()) true_rows.push_back(static_cast<Eigen::Index>(c));
+  const std::vector<int> true_rows = ConfusionRows(r);
   m.values = Eigen::MatrixXd(static_cast<Eigen::Index>(true_rows.size()), r.confusion.cols());
   for (std::size_t i = 0; i < true_rows.size(); ++i) {
     m.values.row(static_cast<Eigen::Index>(i)) = r.confusion.row(true_rows[i]);

@@ -15,7 +15,8 @@ function(intentscope_add_gui_test name)
   # a window another test process maps takes the activation, so our window's
   # shortcuts (Space = play/pause) stop reaching it mid-test.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                       DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK display)
+                       DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gui TIMEOUT 600 RESOURCE_LOCK display
+                       ENVIRONMENT "XDG_CACHE_HOME=${PROJECT_BINARY_DIR}/test-cache")
 endfunction()
 
 # The closed-form test study every widget test replays (test_study.h).
@@ -29,7 +30,7 @@ intentscope_add_gui_test(widgets_test
   main_window_test.cpp study_tree_model_test.cpp playback_clock_test.cpp mesh_test.cpp
   command_line_test.cpp trial_features_test.cpp intention_timeline_test.cpp hand_selection_test.cpp
   scene_view_test.cpp translation_test.cpp decision_path_test.cpp study_dock_test.cpp model_info_test.cpp
-  scene_framing_test.cpp timeline_readability_test.cpp segment_track_test.cpp label_files_test.cpp)
+  scene_framing_test.cpp timeline_readability_test.cpp segment_track_test.cpp label_files_test.cpp analysis_test.cpp import_test.cpp)
 target_link_libraries(widgets_test PRIVATE intentscope_widgets_test_study)
 # The command-line test runs the real program; the decision-path test the CLI.
 add_dependencies(widgets_test intentscope intentscope-cli)

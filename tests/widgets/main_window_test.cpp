@@ -92,7 +92,7 @@ TEST_F(MainWindowTest, HasMenusDocksA3dViewTimelinesAndAPlaybackBar) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   QStringList menus;
   for (QAction* a : window.menuBar()->actions()) menus << a->text().remove('&');
-  EXPECT_EQ(menus, QStringList({"File", "Edit", "Labels", "View", "Model", "Playback", "Help"}));
+  EXPECT_EQ(menus, QStringList({"File", "Edit", "Labels", "View", "Model", "Analysis", "Playback", "Help"}));
   EXPECT_TRUE(window.sceneView()->isVisible());
   EXPECT_TRUE(window.timelines()->isVisible());
   EXPECT_TRUE(window.studyBrowser()->isVisible());

@@ -29,19 +29,32 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
       if (id == m_generation) call();
     }, Qt::QueuedConnection);
   };
+  const bool withTpa = intent::UsesTpa(m_options.feature_set);
+  std::shared_ptr<const features::StudyFeatureTables> known =
+      m_tablesStudy.lock() == study && m_tablesWithTpa == withTpa ? m_tables : nullptr;
   QThread* worker = QThread::create([this, post, study, labels = std::move(labels), file, what, labelsProvenance,
-                                     options = m_options, cancel = m_cancel]() mutable {
+                                     options = m_options, cancel = m_cancel, known, withTpa,
+                                     cacheDir = m_cacheDir]() mutable {
     try {
       features::StudyFeaturesOptions featureOptions;
-      featureOptions.features.with_tpa = intent::UsesTpa(options.feature_set);
+      featureOptions.features.with_tpa = withTpa;
       const auto onProgress = [&](std::size_t done, std::size_t total) {
         const int d = static_cast<int>(done), t = static_cast<int>(total);
         post([this, d, t] { emit progress(d, t + 1, tr("computing features: %1 of %2 trials").arg(d).arg(t)); });
       };
-      std::optional<eval::EvaluationData> data =
-          eval::BuildEvaluationData(*study, std::move(labels), featureOptions, onProgress, cancel.get(),
-                                    eval::FeatureHands::kLabeled);
-      if (!data || cancel->load()) return;
+      features::CacheOutcome outcome = features::CacheOutcome::kHit;
+      std::shared_ptr<const features::StudyFeatureTables> tables = known;
+      if (!tables) tables = features::LoadOrComputeStudyFeatures(*study, featureOptions, cacheDir, onProgress,
+                                                                 cancel.get(), &outcome);
+      if (!tables || cancel->load()) return;
+      post([this, tables, outcome, weak = std::weak_ptr<const study::Study>(study), withTpa] {
+        m_tables = tables;
+        m_tablesStudy = weak;
+        m_tablesWithTpa = withTpa;
+        m_lastOutcome = outcome;
+      });
+      std::optional<eval::EvaluationData> data = eval::EvaluationDataFromTables(
+          *study, std::move(labels), *tables, featureOptions.features.aoi.shapes);
       const int total = static_cast<int>(data->trials.size());
       post([this, total] { emit progress(total, total + 1, tr("fitting the pick and place models…")); });
       intent::Provenance provenance;

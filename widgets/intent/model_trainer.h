@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <filesystem>
 #include <memory>
 
 #include <QList>
@@ -10,6 +11,7 @@
 #include <QThread>
 
 #include "engine/intent/intention_model.h"
+#include "engine/features/feature_cache.h"
 #include "engine/intent/training.h"
 #include "engine/study/label_versions.h"
 #include "engine/study/study.h"
@@ -18,8 +20,9 @@ namespace intentscope::widgets {
 
 /// Trains an intention model on a study off the GUI thread, exactly as
 /// `intentscope-cli train STUDY --out FILE` does with its defaults:
-/// eval::BuildEvaluationData (the features of every hand with labeled
-/// segments, in parallel) then eval::TrainOnSegments on every labeled segment, then
+/// eval::CachedEvaluationData (the features from the feature cache, or
+/// computed in parallel and cached; kept in memory for the next training of
+/// the same study) then eval::TrainOnSegments on every labeled segment, then
 /// intent::SaveIntentionModel (atomic) into the given file.
 ///
 /// One training at a time; train() while one runs supersedes it. cancel()
@@ -36,6 +39,11 @@ class ModelTrainer : public QObject {
 
   /// The training options (tests use fewer EM iterations); default: the CLI's.
   void setOptions(const intent::TrainingOptions& options) { m_options = options; }
+  /// Where the feature cache lives (features::LoadOrComputeStudyFeatures);
+  /// default the CLI's, features::DefaultFeatureCacheDir(); empty: none.
+  void setFeatureCacheDir(const std::filesystem::path& dir) { m_cacheDir = dir; }
+  /// How the last training got its features (in memory counts as kHit).
+  features::CacheOutcome lastCacheOutcome() const { return m_lastOutcome; }
 
   /// Starts training on `study` with `labels`, saving to `file` (its folder
   /// is created). `what` names the study in messages. `labelsProvenance`
@@ -54,6 +62,13 @@ class ModelTrainer : public QObject {
 
  private:
   intent::TrainingOptions m_options;
+  std::filesystem::path m_cacheDir = features::DefaultFeatureCacheDir();
+  /// The last study's feature tables, kept so that a retrain after a relabel
+  /// costs only the fits (the study is immutable while open).
+  std::shared_ptr<const features::StudyFeatureTables> m_tables;
+  std::weak_ptr<const study::Study> m_tablesStudy;  ///< expires with the study: never mistaken for the next
+  bool m_tablesWithTpa = true;
+  features::CacheOutcome m_lastOutcome = features::CacheOutcome::kDisabled;
   int m_generation = 0;
   int m_running = -1;
   std::shared_ptr<std::atomic<bool>> m_cancel;

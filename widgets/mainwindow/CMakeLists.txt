@@ -2,6 +2,8 @@
 target_sources(intentscope_widgets PRIVATE
   app_settings.cpp
   app_settings.h
+  analysis_controller.cpp
+  analysis_controller.h
   label_controller.cpp
   label_controller.h
   main_window.cpp

@@ -14,6 +14,7 @@ constexpr auto kGripperMesh = "scene/gripperMesh";
 constexpr auto kModelFile = "model/file";
 constexpr auto kTimelineHand = "timelines/hand";
 constexpr auto kLabelVersions = "labels/versions";  // a map: study directory → version
+constexpr auto kEvaluateOptions = "analysis/evaluateOptions";
 }  // namespace
 
 AppSettings AppSettings::load() {
@@ -30,6 +31,7 @@ AppSettings AppSettings::load() {
   s.timelineHand = settings.value(kTimelineHand, s.timelineHand).toString();
   const QVariantMap versions = settings.value(kLabelVersions).toMap();
   for (auto it = versions.begin(); it != versions.end(); ++it) s.labelVersions.insert(it.key(), it.value().toString());
+  s.evaluateOptions = settings.value(kEvaluateOptions).toMap();
   return s;
 }
 
@@ -48,6 +50,7 @@ void AppSettings::save() const {
   for (auto it = labelVersions.begin(); it != labelVersions.end(); ++it)
     if (!it.value().isEmpty()) versions.insert(it.key(), it.value());
   settings.setValue(kLabelVersions, versions);
+  settings.setValue(kEvaluateOptions, evaluateOptions);
 }
 
 void AppSettings::addRecentStudy(const QString& dir) {

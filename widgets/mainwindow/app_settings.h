@@ -2,6 +2,7 @@
 
 #include <QByteArray>
 #include <QMap>
+#include <QVariantMap>
 #include <QString>
 #include <QStringList>
 
@@ -25,6 +26,8 @@ struct AppSettings {
   QString timelineHand = QStringLiteral("acting");  ///< HandSelection: acting, left, right
   /// Per study directory, the label version last edited there ("" or absent = labels.csv).
   QMap<QString, QString> labelVersions;
+  /// Analysis → Evaluate Study…'s last options (EvaluateDialog::toMap).
+  QVariantMap evaluateOptions;
 
   static AppSettings load();
   void save() const;

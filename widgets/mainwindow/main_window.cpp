@@ -24,6 +24,7 @@
 #include "widgets/labeling/label_document.h"
 #include "widgets/labeling/segment_actions.h"
 #include "widgets/labeling/segment_track.h"
+#include "widgets/mainwindow/analysis_controller.h"
 #include "widgets/mainwindow/label_controller.h"
 #include "widgets/mainwindow/model_controller.h"
 #include "widgets/mainwindow/shortcuts_dialog.h"
@@ -34,6 +35,7 @@
 #include "widgets/replay/trial_features.h"
 #include "widgets/sceneview/mesh.h"
 #include "widgets/sceneview/scene_view.h"
+#include "widgets/study/import_dialog.h"
 #include "widgets/study/study_browser.h"
 #include "widgets/study/study_loader.h"
 #include "widgets/study/study_tree_model.h"
@@ -127,6 +129,22 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   connect(m_models, &ModelController::statusMessage, this,
           [this](const QString& message, int timeoutMs) { showStatus(message, timeoutMs); });
 
+  AnalysisController::Options analysisOptions;
+  analysisOptions.dialogs = m_options.errorDialogs;
+  analysisOptions.lastOptions = &m_settings.evaluateOptions;
+  m_analysis = new AnalysisController(m_session, m_models, this, analysisOptions);
+  addDockWidget(Qt::BottomDockWidgetArea, m_analysis->dock());
+  connect(m_analysis, &AnalysisController::errorOccurred, this, &MainWindow::reportError);
+  connect(m_analysis, &AnalysisController::statusMessage, this,
+          [this](const QString& message, int timeoutMs) { showStatus(message, timeoutMs); });
+  connect(m_analysis, &AnalysisController::replayRequested, this, [this](const QString& trial, double seconds, int hand) {
+    if (!selectTrial(trial)) return;
+    setHandSelection(hand == Index(Hand::kLeft) ? HandSelection::kLeft : HandSelection::kRight);
+    seek(seconds);
+    m_timelineDock->show();
+    m_timelineDock->raise();
+  });
+
   LabelController::Options labelOptions;
   labelOptions.dialogs = m_options.errorDialogs;
   labelOptions.autosaveMs = m_options.labelAutosaveMs;
@@ -194,6 +212,8 @@ void MainWindow::createMenus() {
   open->setShortcut(QKeySequence::Open);
   QAction* demo = file->addAction(tr("Open &Demo Study"), this, &MainWindow::openDemoStudy);
   demo->setObjectName("openDemoAction");
+  QAction* import = file->addAction(tr("&Import Recording…"), this, &MainWindow::chooseImport);
+  import->setObjectName("importRecordingAction");
   m_recentMenu = file->addMenu(tr("Open &Recent"));
   m_recentMenu->setObjectName("recentMenu");
   connect(m_recentMenu, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
@@ -241,6 +261,10 @@ void MainWindow::createMenus() {
   QMenu* model = menuBar()->addMenu(tr("&Model"));
   model->setObjectName("modelMenu");
   m_models->populateMenu(model);
+
+  QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
+  analysis->setObjectName("analysisMenu");
+  m_analysis->populateMenu(analysis);
 
   QMenu* playback = menuBar()->addMenu(tr("&Playback"));
   playback->setObjectName("playbackMenu");
@@ -337,6 +361,15 @@ void MainWindow::openStudy(const QString& dir) {
   openPrepared([dir] { return std::filesystem::path(dir.toStdString()); }, dir);
 }
 
+void MainWindow::chooseImport() {
+  ImportDialog dialog(this);
+  if (dialog.exec() != QDialog::Accepted || dialog.source().isEmpty() || dialog.output().isEmpty()) return;
+  auto cancel = std::make_shared<std::atomic<bool>>(false);
+  m_openingDemo = false;
+  openPrepared([run = dialog.importer(), cancel] { return run(cancel.get()); },
+               tr("the import of %1").arg(dialog.source()), cancel);
+}
+
 std::function<std::filesystem::path()> MainWindow::demoStudyPreparer() const {
   if (m_options.demoStudy) return m_options.demoStudy;
   return [] { return sim::EnsureDemoStudy(); };
@@ -358,7 +391,8 @@ bool MainWindow::openDemoStudyNow() {
   return openStudyNow(QString::fromStdString(dir.string()));
 }
 
-void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, const QString& what) {
+void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, const QString& what,
+                              std::shared_ptr<std::atomic<bool>> cancel) {
   if (!m_labels->confirmClose()) return;
   auto* progress = new QProgressDialog(tr("Loading %1…").arg(what), tr("Cancel"), 0, 0, this);
   progress->setObjectName("loadProgress");
@@ -366,6 +400,7 @@ void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, co
   progress->setMinimumDuration(300);
   progress->setAttribute(Qt::WA_DeleteOnClose);
   connect(progress, &QProgressDialog::canceled, m_loader, &StudyLoader::cancel);
+  if (cancel) connect(progress, &QProgressDialog::canceled, this, [cancel] { cancel->store(true); });
   connect(m_loader, &StudyLoader::loaded, progress, &QWidget::close);
   connect(m_loader, &StudyLoader::failed, progress, &QWidget::close);
   m_loader->loadPrepared(std::move(prepare), what);

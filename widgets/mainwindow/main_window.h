@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -20,6 +21,7 @@ struct Trial;
 
 namespace intentscope::widgets {
 
+class AnalysisController;
 class HandSelector;
 class LabelController;
 class ModelController;
@@ -76,7 +78,13 @@ class MainWindow : public QMainWindow {
   void openStudy(const QString& dir);
   /// Runs `prepare` (which returns a study directory) and opens the result,
   /// both off the GUI thread, with a progress dialog that can cancel.
-  void openPrepared(std::function<std::filesystem::path()> prepare, const QString& what);
+  /// `cancel` (may be null) is set when the progress dialog is cancelled, for a
+  /// `prepare` that can stop (an import).
+  void openPrepared(std::function<std::filesystem::path()> prepare, const QString& what,
+                    std::shared_ptr<std::atomic<bool>> cancel = nullptr);
+  /// File → Import Recording…: the import dialog, then the import and the
+  /// imported study's opening off the GUI thread (progress, Cancel).
+  void chooseImport();
   /// Opens the simulated demo study, generating it on first use (off the GUI
   /// thread; engine/sim/demo_study.h says where it lives).
   void openDemoStudy();
@@ -110,6 +118,7 @@ class MainWindow : public QMainWindow {
   StudyLoader* loader() const { return m_loader; }
   ModelController* models() const { return m_models; }
   LabelController* labelController() const { return m_labels; }
+  AnalysisController* analysis() const { return m_analysis; }
   HandSelector* handSelector() const { return m_handSelector; }
   QString lastError() const { return m_lastError; }
 
@@ -157,6 +166,7 @@ class MainWindow : public QMainWindow {
   QMenu* m_recentMenu = nullptr;
   ModelController* m_models = nullptr;
   LabelController* m_labels = nullptr;
+  AnalysisController* m_analysis = nullptr;
   HandSelector* m_handSelector = nullptr;
   QString m_trialToRestore;
   bool m_openingDemo = false;  ///< the pending load is the demo study

@@ -64,6 +64,12 @@ void ModelController::populateMenu(QMenu* menu) {
   menu->addSeparator();
   QAction* info = menu->addAction(tr("Model &Info…"), this, &ModelController::showModelInfo);
   info->setObjectName("modelInfoAction");
+  m_saveAsAction = menu->addAction(tr("&Save Model As…"), this, [this] {
+    const QString file = QFileDialog::getSaveFileName(m_window, tr("Save intention model"), m_options.directory,
+                                                      tr("Intention model (*.json)"));
+    if (!file.isEmpty()) saveModelAs(file);
+  });
+  m_saveAsAction->setObjectName("saveModelAsAction");
   m_unloadAction = menu->addAction(tr("&Unload Model"), this, &ModelController::unloadModel);
   m_unloadAction->setObjectName("unloadModelAction");
   updateActions();
@@ -82,6 +88,14 @@ bool ModelController::loadModel(const QString& file) {
     emit errorOccurred(tr("Cannot load intention model"), describeModelError(e, file));
     return false;
   }
+}
+
+void ModelController::useEvaluationModel(std::shared_ptr<const intent::IntentionModel> model, const QString& what) {
+  m_chosenFile.clear();
+  m_origin = Origin::kEvaluation;
+  m_session->setModel(std::move(model), what);
+  updateActions();
+  emit statusMessage(tr("Scores of %1").arg(what), 0);
 }
 
 void ModelController::trainOnStudy() {
@@ -164,6 +178,22 @@ void ModelController::cancelTraining() {
   emit statusMessage(tr("Training cancelled"), kTransientStatusMs);
 }
 
+bool ModelController::saveModelAs(const QString& file) {
+  const auto model = m_session->model();
+  if (!model) {
+    emit errorOccurred(tr("Cannot save the model"), tr("No intention model is loaded."));
+    return false;
+  }
+  try {
+    intent::SaveIntentionModel(*model, file.toStdString());  // atomic
+  } catch (const std::exception& e) {
+    emit errorOccurred(tr("Cannot save the model"), QString::fromUtf8(e.what()));
+    return false;
+  }
+  emit statusMessage(tr("Intention model saved to %1").arg(file), 8000);
+  return true;
+}
+
 void ModelController::unloadModel() {
   m_chosenFile.clear();
   m_origin = Origin::kNone;
@@ -179,11 +209,13 @@ QString ModelController::modelInfo() const {
               "(Model → Train on This Study).");
   const QLocale locale;
   QStringList lines;
-  lines << tr("File: %1").arg(QDir::toNativeSeparators(m_session->modelSource()));
+  lines << (m_origin == Origin::kEvaluation ? tr("Model: %1").arg(m_session->modelSource())
+                                            : tr("File: %1").arg(QDir::toNativeSeparators(m_session->modelSource())));
   switch (m_origin) {
     case Origin::kTrained: lines << tr("Source: trained here (Model → Train on This Study)"); break;
     case Origin::kLoaded: lines << tr("Source: loaded from this file"); break;
     case Origin::kDemo: lines << tr("Source: the demo study's model, trained once and kept in this file"); break;
+    case Origin::kEvaluation: lines << tr("Source: a fold of the evaluation in the Analysis dock (not saved)"); break;
     case Origin::kNone: break;
   }
   const intent::Provenance& p = model->provenance;
@@ -243,6 +275,7 @@ void ModelController::updateActions() {
   if (m_trainAction != nullptr) m_trainAction->setEnabled(m_session->study() != nullptr);
   if (m_cancelAction != nullptr) m_cancelAction->setEnabled(m_training != Training::kNone);
   if (m_unloadAction != nullptr) m_unloadAction->setEnabled(m_session->model() != nullptr);
+  if (m_saveAsAction != nullptr) m_saveAsAction->setEnabled(m_session->model() != nullptr);
 }
 
 }  // namespace intentscope::widgets

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 
 #include <QObject>
 #include <QPointer>
 #include <QString>
 
+#include "engine/intent/intention_model.h"
 #include "engine/study/label_versions.h"
 
 class QAction;
@@ -50,6 +52,12 @@ class ModelController : public QObject {
   void trainOnStudy();
   void cancelTraining();
   void unloadModel();
+  /// Writes the session's model (atomically) to `file`; reports and returns false on error.
+  bool saveModelAs(const QString& file);
+  /// Scores with a model of an evaluation's fold (Analysis: a sample replayed
+  /// with the scores that decided it); `what` names it ("fold users-2 …").
+  /// Not remembered as the researcher's choice.
+  void useEvaluationModel(std::shared_ptr<const intent::IntentionModel> model, const QString& what);
   /// What Model → Model Info… says: the model's file, where it came from
   /// (loaded, trained here, the demo study's cache), what it was trained on
   /// and how it scores; or how to get one.
@@ -75,7 +83,7 @@ class ModelController : public QObject {
  private:
   enum class Training { kNone, kStudy, kDemo };
   /// Where the session's model came from (modelInfo()).
-  enum class Origin { kNone, kLoaded, kTrained, kDemo };
+  enum class Origin { kNone, kLoaded, kTrained, kDemo, kEvaluation };
 
   void startTraining(Training kind, const QString& file, const QString& what);
   void showProgress(int done, int total, const QString& stage);
@@ -94,6 +102,7 @@ class ModelController : public QObject {
   QAction* m_trainAction = nullptr;
   QAction* m_cancelAction = nullptr;
   QAction* m_unloadAction = nullptr;
+  QAction* m_saveAsAction = nullptr;
 };
 
 }  // namespace intentscope::widgets

@@ -93,7 +93,10 @@ void StudyBrowser::refresh() {
                          .arg(QString::fromStdString(study->name).toHtmlEscaped())
                          .arg(study->participants.size())
                          .arg(study->TrialCount())
-                         .arg(QLocale().toString(study->frame_rate)));
+                         .arg(QLocale().toString(study->frame_rate)) +
+                     (study->scene.placeables().empty()
+                          ? tr("<br><i>No placeable object in the scene: place intentions are not estimated.</i>")
+                          : QString()));
   // Participants and blocks name themselves across the whole row.
   for (int p = 0; p < m_model->rowCount(); ++p) {
     const QModelIndex participant = m_model->index(p, 0);

@@ -1,11 +1,10 @@
-#include "app/cli/svg_raster.h"
+#include "widgets/figures/svg_raster.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <stdexcept>
 
-#ifdef INTENTSCOPE_CLI_PNG
 #include <QByteArray>
 #include <QGuiApplication>
 #include <QImage>
@@ -14,16 +13,12 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QSvgRenderer>
-#endif
 
-namespace intentscope::cli {
-
-#ifdef INTENTSCOPE_CLI_PNG
-
+namespace intentscope::figures {
 namespace {
 
 // Text rendering needs a QGuiApplication; the CLI has none of its own, so one
-// is created on first use, on the offscreen platform (no display needed).
+// is created on first use (the desktop tool has its QApplication), on the offscreen platform (no display needed).
 void EnsureGuiApplication() {
   if (QGuiApplication::instance() != nullptr) return;
   if (std::getenv("QT_QPA_PLATFORM") == nullptr) setenv("QT_QPA_PLATFORM", "offscreen", 1);
@@ -40,8 +35,6 @@ QSizeF FigureSizePt(const QSvgRenderer& renderer) {
 }
 
 }  // namespace
-
-bool CanRasterize() { return true; }
 
 void SvgToPng(const std::string& svg, const std::filesystem::path& png, double dpi) {
   EnsureGuiApplication();
@@ -87,20 +80,4 @@ void SvgToPdf(const std::string& svg, const std::filesystem::path& pdf) {
   std::filesystem::rename(tmp, pdf);
 }
 
-#else
-
-bool CanRasterize() { return false; }
-
-void SvgToPdf(const std::string&, const std::filesystem::path& pdf) {
-  throw std::runtime_error("this build of intentscope-cli cannot write PDF (" + pdf.string() +
-                           "): configure with INTENTSCOPE_BUILD_GUI=ON");
-}
-
-void SvgToPng(const std::string&, const std::filesystem::path& png, double) {
-  throw std::runtime_error("this build of intentscope-cli cannot write PNG (" + png.string() +
-                           "): configure with INTENTSCOPE_BUILD_GUI=ON");
-}
-
-#endif
-
-}  // namespace intentscope::cli
+}  // namespace intentscope::figures

@@ -1,16 +1,14 @@
 #pragma once
 
-// Rasterizes the report's SVG figures to PNG with QtSvg (the engine writes
-// SVG only; Qt stays out of the engine). Available when the GUI libraries
-// are built (INTENTSCOPE_CLI_PNG); otherwise only SVGs are written.
+// Rasterizes the report's SVG figures to PNG and PDF with QtSvg (the engine
+// writes SVG only; Qt stays out of the engine): one implementation for
+// `intentscope-cli evaluate` and the desktop tool's figure export. Its own
+// library (Qt Gui and Svg, no widgets), so the CLI links it without QtWidgets.
 
 #include <filesystem>
 #include <string>
 
-namespace intentscope::cli {
-
-/// Whether this build can write PNG figures.
-bool CanRasterize();
+namespace intentscope::figures {
 
 /// Resolution of the report's PNG figures: what journals ask of line art
 /// with grey levels (IEEE: 300 dpi and more).
@@ -29,4 +27,4 @@ void SvgToPng(const std::string& svg, const std::filesystem::path& png, double d
 /// std::runtime_error naming the file on failure.
 void SvgToPdf(const std::string& svg, const std::filesystem::path& pdf);
 
-}  // namespace intentscope::cli
+}  // namespace intentscope::figures

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <memory>
+
+#include <QList>
+#include <QObject>
+#include <QPointer>
+#include <QString>
+#include <QThread>
+
+#include "engine/eval/evaluation.h"
+#include "engine/features/feature_cache.h"
+#include "engine/features/study_features.h"
+
+namespace intentscope::widgets {
+
+/// What Analysis → Evaluate Study… asks for: the engine's options (their
+/// defaults are the CLI's) and the features' AOI geometry.
+struct EvaluationSettings {
+  eval::EvaluationOptions evaluation;
+  features::StudyFeaturesOptions features;
+  /// The CLI's feature cache (features::DefaultFeatureCacheDir()); empty: none.
+  std::filesystem::path featureCacheDir = features::DefaultFeatureCacheDir();
+};
+
+/// Runs eval::EvaluateStudy — what `intentscope-cli evaluate` runs — on the
+/// open study and its labels as edited, off the GUI thread, keeping every
+/// sample of the main run (for the confusion matrix's drill-down). One run at
+/// a time; cancel() stops it at the next trial, fold, segment or EM
+/// iteration, and nothing of it is delivered.
+class EvaluationRunner : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit EvaluationRunner(QObject* parent = nullptr);
+  ~EvaluationRunner() override;
+
+  void run(std::shared_ptr<const study::Study> study, study::Labels labels, EvaluationSettings settings);
+  void cancel();
+  bool isBusy() const { return m_busy; }
+  /// Whether a worker thread is still running (a cancelled one ends at its next check).
+  bool hasRunningWorker() const;
+
+ signals:
+  /// Permille done (0–1000) and the stage ("features 12/36", "all / users: users-2", …).
+  void progress(int permille, const QString& stage);
+  void finished(std::shared_ptr<const intentscope::eval::Report> report);
+  void failed(const QString& message);
+  void cancelled();
+
+ private:
+  int m_generation = 0;
+  bool m_busy = false;
+  std::shared_ptr<std::atomic<bool>> m_cancel;
+  QList<QPointer<QThread>> m_workers;
+};
+
+}  // namespace intentscope::widgets

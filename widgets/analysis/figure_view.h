@@ -1,0 +1,63 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <QHash>
+#include <QRectF>
+#include <QStringList>
+#include <QWidget>
+
+class QSvgRenderer;
+
+namespace intentscope::widgets {
+
+/// One of the report's figures (engine/eval/svg_figure.h — the one figure
+/// implementation, so the window shows what a report contains), drawn at the
+/// largest size that fits with its aspect ratio kept. The figure's marks
+/// carry ids; setHitIds() names those a pointer may hit, and elementAt()
+/// says which one is under a point (hover and clicks of the views above it).
+class FigureView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit FigureView(QWidget* parent = nullptr);
+
+  void setSvg(const std::string& svg, const QString& name);
+  const std::string& svg() const { return m_svg; }
+  QString name() const { return m_name; }
+  /// The marks a pointer may hit, e.g. "cell-0-3" (their bounds are measured once).
+  void setHitIds(const QStringList& ids);
+  /// The hit id under `pos` (widget pixels), or an empty string.
+  QString elementAt(QPointF pos) const;
+  /// Where mark `id` is drawn, in widget pixels (empty if unknown).
+  QRectF elementRect(const QString& id) const;
+  /// Writes the figure as the file's suffix says: .svg (the report's bytes),
+  /// .png (300 dpi, the figure's physical size) or .pdf (vector, text as
+  /// text) — what `intentscope-cli evaluate` writes. Returns the error, or
+  /// nothing on success.
+  std::optional<QString> exportTo(const QString& file) const;
+  /// Asks for a file (File dialog) and exports; the context menu's "Export Figure…".
+  void chooseExport();
+
+ signals:
+  void hovered(const QString& id, QPoint globalPos);
+  void clicked(const QString& id);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  QSize sizeHint() const override;
+
+ private:
+  QRectF target() const;  ///< where the figure is drawn
+
+  QSvgRenderer* m_renderer;
+  std::string m_svg;
+  QString m_name;
+  QHash<QString, QRectF> m_hits;  ///< in the figure's viewBox coordinates
+  QString m_hovered;
+};
+
+}  // namespace intentscope::widgets

@@ -1,0 +1,139 @@
+#include "widgets/mainwindow/analysis_controller.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QMainWindow>
+#include <QMenu>
+#include <QProgressDialog>
+
+#include "widgets/analysis/analysis_panel.h"
+#include "widgets/analysis/evaluate_dialog.h"
+#include "widgets/analysis/evaluation_runner.h"
+#include "widgets/labeling/label_document.h"
+#include "widgets/mainwindow/model_controller.h"
+#include "widgets/replay/replay_session.h"
+
+namespace intentscope::widgets {
+
+AnalysisController::AnalysisController(ReplaySession* session, ModelController* models, QMainWindow* window,
+                                       Options options)
+    : QObject(window),
+      m_session(session),
+      m_models(models),
+      m_window(window),
+      m_options(options),
+      m_panel(new AnalysisPanel(window)),
+      m_dock(new QDockWidget(tr("Analysis"), window)),
+      m_runner(new EvaluationRunner(this)) {
+  m_panel->setObjectName("analysisPanel");
+  m_dock->setObjectName("analysisDock");
+  m_dock->setWidget(m_panel);
+  m_dock->hide();  // shown with the first results
+  connect(m_runner, &EvaluationRunner::progress, this, &AnalysisController::progress);
+  connect(m_runner, &EvaluationRunner::finished, this, [this](std::shared_ptr<const eval::Report> report) {
+    ended();
+    m_panel->setReport(std::move(report));
+    m_dock->show();
+    m_dock->raise();
+    emit statusMessage(tr("Evaluation finished: results in the Analysis dock"), 8000);
+  });
+  connect(m_runner, &EvaluationRunner::failed, this, [this](const QString& message) {
+    ended();
+    emit errorOccurred(tr("Cannot evaluate the study"), message);
+  });
+  connect(m_runner, &EvaluationRunner::cancelled, this, [this] {
+    ended();
+    emit statusMessage(tr("Evaluation cancelled"), 8000);
+  });
+  connect(m_panel, &AnalysisPanel::jumpRequested, this,
+          [this](const QString& trial, double seconds, Hand hand) { jump(trial, seconds, Index(hand)); });
+  // Results are of the labels they were computed on; a relabel makes them stale.
+  connect(m_session->labelDocument(), &LabelDocument::changed, this,
+          [this] { m_panel->setStale(tr("the labels changed since")); });
+  connect(m_session, &ReplaySession::studyChanged, this, [this] {
+    cancel();
+    m_panel->setReport(nullptr);
+  });
+}
+
+void AnalysisController::populateMenu(QMenu* menu) {
+  m_evaluateAction = menu->addAction(tr("&Evaluate Study…"), this, &AnalysisController::chooseAndEvaluate);
+  m_evaluateAction->setObjectName("evaluateStudyAction");
+  m_cancelAction = menu->addAction(tr("&Cancel Evaluation"), this, &AnalysisController::cancel);
+  m_cancelAction->setObjectName("cancelEvaluationAction");
+  m_cancelAction->setEnabled(false);
+  menu->addSeparator();
+  menu->addAction(m_dock->toggleViewAction());
+}
+
+void AnalysisController::chooseAndEvaluate() {
+  if (!m_session->study()) {
+    emit errorOccurred(tr("Cannot evaluate"), tr("Open a study first (File → Open Study…)."));
+    return;
+  }
+  EvaluateDialog dialog(m_window);
+  if (m_options.lastOptions != nullptr) dialog.fromMap(*m_options.lastOptions);
+  if (dialog.exec() != QDialog::Accepted) return;
+  if (m_options.lastOptions != nullptr) *m_options.lastOptions = dialog.toMap();
+  evaluate(dialog.settings());
+}
+
+void AnalysisController::evaluate(const EvaluationSettings& settings) {
+  if (!m_session->study()) return;
+  m_runner->run(m_session->study(), m_session->labels(), settings);
+  m_evaluateAction->setEnabled(false);
+  m_cancelAction->setEnabled(true);
+  if (m_options.dialogs) {
+    m_progress = new QProgressDialog(tr("Evaluating…"), tr("Cancel"), 0, 1000, m_window);
+    m_progress->setObjectName("evaluateProgress");
+    m_progress->setWindowTitle(tr("Evaluate Study"));
+    m_progress->setWindowModality(Qt::NonModal);  // the replay stays usable
+    m_progress->setAutoClose(false);
+    m_progress->setAutoReset(false);
+    m_progress->setMinimumDuration(0);
+    m_progress->setAttribute(Qt::WA_DeleteOnClose);
+    connect(m_progress, &QProgressDialog::canceled, this, &AnalysisController::cancel);
+    m_progress->show();
+  }
+  emit statusMessage(tr("Evaluating %1…").arg(QString::fromStdString(m_session->study()->name)), 0);
+}
+
+void AnalysisController::progress(int permille, const QString& stage) {
+  if (m_progress) {
+    m_progress->setValue(permille);
+    m_progress->setLabelText(tr("Evaluating: %1").arg(stage));
+  }
+  if (stage != m_lastStage) {
+    m_lastStage = stage;
+    emit statusMessage(tr("Evaluating: %1 (%2 %)").arg(stage).arg(permille / 10), 0);
+  }
+}
+
+void AnalysisController::cancel() { m_runner->cancel(); }
+
+void AnalysisController::ended() {
+  if (m_progress) m_progress->close();
+  if (m_evaluateAction != nullptr) m_evaluateAction->setEnabled(true);
+  if (m_cancelAction != nullptr) m_cancelAction->setEnabled(false);
+  m_lastStage.clear();
+}
+
+void AnalysisController::jump(const QString& trialId, double seconds, int hand) {
+  const auto report = m_panel->report();
+  const auto study = m_session->study();
+  if (!report || !study) return;
+  // The scores that decided the sample: the model of the users fold that tested its participant.
+  if (const study::Trial* trial = study->FindTrial(trialId.toStdString())) {
+    for (std::size_t k = 0; k < report->fold_test_participants.size() && k < report->fold_models.size(); ++k) {
+      const auto& tested = report->fold_test_participants[k];
+      if (std::find(tested.begin(), tested.end(), trial->info.participant) == tested.end()) continue;
+      m_models->useEvaluationModel(std::make_shared<const intent::IntentionModel>(report->fold_models[k]),
+                                   tr("users fold %1 of the evaluation (tested %2)").arg(k + 1).arg(
+                                       QString::fromStdString(trial->info.participant)));
+      break;
+    }
+  }
+  emit replayRequested(trialId, seconds, hand);
+}
+
+}  // namespace intentscope::widgets

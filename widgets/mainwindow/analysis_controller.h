@@ -1,0 +1,74 @@
+#pragma once
+
+#include <QObject>
+#include <QPointer>
+#include <QString>
+#include <QVariantMap>
+
+class QAction;
+class QDockWidget;
+class QMainWindow;
+class QMenu;
+class QProgressDialog;
+
+namespace intentscope::widgets {
+
+class AnalysisPanel;
+class EvaluationRunner;
+class ModelController;
+class ReplaySession;
+struct EvaluationSettings;
+
+/// The Analysis menu and dock (issue 20): Evaluate Study… runs the CLI's
+/// evaluation on the open study and its labels as edited off the GUI thread
+/// (progress: stage and share; Cancel), the results fill the Analysis dock,
+/// which is marked stale when the labels change; a sample double-clicked in
+/// it replays its trial and time with the scores of the fold model that
+/// tested it.
+class AnalysisController : public QObject {
+  Q_OBJECT
+
+ public:
+  struct Options {
+    bool dialogs = true;  ///< option and progress dialogs; off: status bar only
+    /// The dialog's last options (AppSettings::evaluateOptions); may be null.
+    QVariantMap* lastOptions = nullptr;
+  };
+
+  AnalysisController(ReplaySession* session, ModelController* models, QMainWindow* window, Options options);
+
+  void populateMenu(QMenu* menu);
+  QDockWidget* dock() const { return m_dock; }
+  AnalysisPanel* panel() const { return m_panel; }
+  EvaluationRunner* runner() const { return m_runner; }
+
+  /// Asks for the options (a dialog), then evaluate().
+  void chooseAndEvaluate();
+  void evaluate(const EvaluationSettings& settings);
+  void cancel();
+
+ signals:
+  void statusMessage(const QString& message, int timeoutMs);
+  void errorOccurred(const QString& title, const QString& message);
+  /// Replay `trialId` at `seconds` showing `hand` (MainWindow selects and seeks).
+  void replayRequested(const QString& trialId, double seconds, int hand);
+
+ private:
+  void jump(const QString& trialId, double seconds, int hand);
+  void progress(int permille, const QString& stage);
+  void ended();
+
+  ReplaySession* m_session;
+  ModelController* m_models;
+  QMainWindow* m_window;
+  Options m_options;
+  AnalysisPanel* m_panel;
+  QDockWidget* m_dock;
+  EvaluationRunner* m_runner;
+  QPointer<QProgressDialog> m_progress;
+  QAction* m_evaluateAction = nullptr;
+  QAction* m_cancelAction = nullptr;
+  QString m_lastStage;
+};
+
+}  // namespace intentscope::widgets
