@@ -13,8 +13,11 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 #include <fmt/format.h>
+
+#include "engine/common/parallel_for.h"
 
 namespace intentscope {
 namespace {
@@ -60,6 +63,34 @@ void WriteAll(int fd, const fs::path& path, std::string_view contents) {
   if (::fsync(fd) != 0) Fail(path, "fsync", errno);
 }
 
+// Workers for the per-folder disk waits of a DirectoryReplacement: fsyncs,
+// and unlinking files that are on disk (≈ 3 ms each on an ext4 mounted with
+// online discard), overlap as the writers' fsyncs do.
+constexpr unsigned kDiskWorkers = 8;
+
+// `root` and every folder below it (symlinks not followed).
+std::vector<fs::path> FoldersOf(const fs::path& root) {
+  std::vector<fs::path> folders{root};
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root))
+    if (e.is_directory() && !e.is_symlink()) folders.push_back(e.path());
+  return folders;
+}
+
+// Removes a folder tree, best effort (never throws): the files of its
+// folders in parallel, then the emptied folders.
+void RemoveTree(const fs::path& root) noexcept {
+  try {
+    const std::vector<fs::path> folders = FoldersOf(root);
+    ParallelFor(folders.size(), kDiskWorkers, [&](std::size_t i, unsigned) {
+      for (const fs::directory_entry& e : fs::directory_iterator(folders[i]))
+        if (e.is_symlink() || !e.is_directory()) fs::remove(e.path());
+    });
+  } catch (const std::exception&) {  // what is left, remove_all takes
+  }
+  std::error_code ignore;
+  fs::remove_all(root, ignore);
+}
+
 // "<stem>.tmp-XXXXXX", X from mkstemp's alphabet; any stem when `stem` is empty.
 bool IsTemporaryName(std::string_view name, std::string_view stem) {
   constexpr std::string_view kTag = ".tmp-";
@@ -93,7 +124,8 @@ void RemoveStaleTemporaries(const fs::path& folder, std::string_view stem, bool 
     if (fd < 0) continue;
     if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
       std::error_code ignore;
-      fs::remove_all(entry, ignore);
+      if (directories) RemoveTree(entry);
+      else fs::remove(entry, ignore);
     }
     ::close(fd);
   }
@@ -151,17 +183,13 @@ DirectoryReplacement::DirectoryReplacement(const fs::path& dir) : target_(fs::we
 }
 
 DirectoryReplacement::~DirectoryReplacement() {
-  if (!committed_) {
-    std::error_code ignore;
-    fs::remove_all(staging_, ignore);
-  }
+  if (!committed_) RemoveTree(staging_);
   if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
 void DirectoryReplacement::Commit() {
-  for (const fs::directory_entry& e : fs::recursive_directory_iterator(staging_))
-    if (e.is_directory() && !e.is_symlink()) SyncDirectory(e.path());
-  SyncDirectory(staging_);
+  const std::vector<fs::path> folders = FoldersOf(staging_);
+  ParallelFor(folders.size(), kDiskWorkers, [&](std::size_t i, unsigned) { SyncDirectory(folders[i]); });
   const fs::path parent = target_.parent_path();
   fs::path old;  // where the old version ends up, if there was one
   if (!fs::exists(fs::symlink_status(target_))) {
@@ -179,10 +207,7 @@ void DirectoryReplacement::Commit() {
   }
   committed_ = true;
   SyncDirectory(parent);
-  if (!old.empty()) {
-    std::error_code ignore;
-    fs::remove_all(old, ignore);
-  }
+  if (!old.empty()) RemoveTree(old);
 }
 
 }  // namespace intentscope

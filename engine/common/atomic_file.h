@@ -44,7 +44,9 @@ void WriteNewFile(const std::filesystem::path& path, std::string_view contents);
 /// Commit fsyncs every folder in the staging tree (files are expected to be
 /// fsynced by their writer, e.g. WriteNewFile), then exchanges it with an
 /// existing `dir` (Linux renameat2 RENAME_EXCHANGE) or renames it onto a
-/// missing one, fsyncs the parent and removes the old version. Where the
+/// missing one, fsyncs the parent and removes the old version (the folder
+/// fsyncs and the unlinking, which wait on the disk, eight folders at a
+/// time). Where the
 /// file system cannot exchange, `dir` is first renamed aside to
 /// `<dir>.old-XXXXXX`, so a kill at that instant leaves the old version
 /// there, and the new one in the staging folder. A symlink `dir` is

@@ -12,13 +12,25 @@ namespace intentscope::study::detail {
 
 namespace fs = std::filesystem;
 
-std::optional<fs::path> InsideFolder(const fs::path& root, const fs::path& path) {
+bool InsideFolder(const fs::path& root, const fs::path& relative) {
+  // Walking down from `root` component by component costs a few lstat calls;
+  // only a path through a symlink or ".." needs resolving whole.
   std::error_code ec;
-  const fs::path real = fs::canonical(path, ec);
-  if (ec) return path;  // missing (or unreadable): reported when it is opened
+  fs::path at = root;
+  bool plain = !relative.is_absolute();
+  for (const fs::path& part : relative) {
+    if (!plain) break;
+    if (part == "." || part.empty()) continue;
+    at /= part;
+    const fs::file_status st = fs::symlink_status(at, ec);
+    if (ec || !fs::exists(st)) return true;  // missing: reported when it is opened
+    plain = part != ".." && !fs::is_symlink(st);
+  }
+  if (plain) return true;
+  const fs::path real = fs::canonical(root / relative, ec);
+  if (ec) return true;
   const fs::path rel = real.lexically_relative(root);
-  if (rel.empty() || *rel.begin() == "..") return std::nullopt;
-  return path;
+  return !rel.empty() && *rel.begin() != "..";
 }
 
 namespace {

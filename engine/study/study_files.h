@@ -6,7 +6,6 @@
 // each column's plausible range), and two helpers.
 
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,12 +37,11 @@ std::vector<ColumnSpec> HandsLayout();
 std::vector<ColumnSpec> ObjectsLayout(const std::vector<std::string_view>& header, const scene::Scene& scene,
                                       const std::string& file, std::vector<std::string>& object_ids);
 
-/// `path` if, with every symlink resolved, it lies inside `root` (a
-/// canonical folder), or if it does not exist (opening it will say so);
-/// nullopt if it resolves to a file outside `root`. The resolved target is
-/// not read, so an error about it cannot quote what it holds.
-std::optional<std::filesystem::path> InsideFolder(const std::filesystem::path& root,
-                                                  const std::filesystem::path& path);
+/// Whether `root / relative`, with every symlink and ".." resolved, lies
+/// inside `root` (a canonical folder); true also if it does not exist
+/// (opening it will say so). Nothing is read, so an error about a file
+/// outside cannot quote what it holds.
+bool InsideFolder(const std::filesystem::path& root, const std::filesystem::path& relative);
 
 /// Whether a trial id can name its folder (and a labels CSV cell).
 bool UsableAsFileName(const std::string& id);

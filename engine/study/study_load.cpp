@@ -243,7 +243,7 @@ void LoadTrialStreams(const TrialPlan& plan, const LoadContext& c, Scratch& s) {
   for (int k = 0; k < kStreamCount; ++k) {
     const fs::path& path = plan.streams[k];
     const std::string file = path.string();
-    if (!InsideFolder(c.root, path)) {
+    if (!InsideFolder(c.root, plan.relative[k])) {
       c.manifest.Fail(fmt::format("{}.streams.{}", plan.path, kStreamNames[k]),
                       fmt::format("'{}' lies outside the study folder {} (following symlinks); a study may only "
                                   "name files inside its folder",
@@ -325,7 +325,7 @@ LoadedStudy LoadStudy(const fs::path& dir, const LoadOptions& options) {
   }
   const fs::path labels_path = dir / kLabelsFileName;
   if (options.read_labels && fs::exists(labels_path)) {
-    if (!InsideFolder(root, labels_path))
+    if (!InsideFolder(root, kLabelsFileName))
       throw InputError(labels_path.string(), 0, 0, "",
                        fmt::format("lies outside the study folder {} (following symlinks); a study may only use "
                                    "files inside its folder",
