@@ -60,12 +60,12 @@
 <context>
     <name>intentscope::widgets::AnalysisController</name>
     <message>
-        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+26"/>
+        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+28"/>
         <source>Analysis</source>
         <translation>Analyse</translation>
     </message>
     <message>
-        <location line="+12"/>
+        <location line="+13"/>
         <source>Evaluation finished: results in the Analysis dock</source>
         <translation>Auswertung abgeschlossen: Ergebnisse im Bereich „Analyse“</translation>
     </message>
@@ -85,7 +85,7 @@
         <translation>die Labels haben sich seitdem geändert</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>&amp;Evaluate Study…</source>
         <translation>&amp;Studie auswerten…</translation>
     </message>
@@ -95,7 +95,22 @@
         <translation>Auswertung &amp;abbrechen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+3"/>
+        <source>E&amp;xport Report…</source>
+        <translation>Bericht e&amp;xportieren…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Export the report into</source>
+        <translation>Bericht exportieren nach</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cannot export the report</source>
+        <translation>Der Bericht kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>Cannot evaluate</source>
         <translation>Auswertung nicht möglich</translation>
     </message>
@@ -135,7 +150,17 @@
         <translation>Auswertung: %1 (%2 %)</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+8"/>
+        <source>There are no results to export: Analysis → Evaluate Study… first.</source>
+        <translation>Es gibt keine Ergebnisse zum Exportieren: zuerst Analyse → Studie auswerten….</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Wrote %1 files to %2</source>
+        <translation>%1 Dateien nach %2 geschrieben</translation>
+    </message>
+    <message>
+        <location line="+24"/>
         <source>users fold %1 of the evaluation (tested %2)</source>
         <translation>users-Fold %1 der Auswertung (getestet: %2)</translation>
     </message>

@@ -1,11 +1,13 @@
 # Qt widgets over the engine: views and models only, no algorithm. One
 # library; each folder (one per widget) lists its files in its own
 # CMakeLists.txt.
-# SVG → PNG/PDF of the report's figures: Qt Gui and Svg only, also for the CLI.
-add_library(intentscope_figures STATIC figures/svg_raster.cpp figures/svg_raster.h)
+# SVG → PNG/PDF of the report's figures and the report's files: Qt Gui and
+# Svg only (no widgets), also for the CLI.
+add_library(intentscope_figures STATIC figures/svg_raster.cpp figures/svg_raster.h
+            figures/report_files.cpp figures/report_files.h)
 add_library(intentscope::figures ALIAS intentscope_figures)
 target_include_directories(intentscope_figures PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(intentscope_figures PRIVATE Qt6::Gui Qt6::Svg)
+target_link_libraries(intentscope_figures PUBLIC intentscope::engine PRIVATE Qt6::Gui Qt6::Svg)
 intentscope_set_warnings(intentscope_figures)
 
 add_library(intentscope_widgets STATIC)

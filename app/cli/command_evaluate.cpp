@@ -15,7 +15,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/study_argument.h"
 #ifdef INTENTSCOPE_CLI_PNG
-#include "widgets/figures/svg_raster.h"
+#include "widgets/figures/report_files.h"
 #endif
 #include "engine/eval/dataset.h"
 #include "engine/eval/evaluation.h"
@@ -84,18 +84,10 @@ void Evaluate(const EvaluateArgs& a) {
   const eval::Report report = eval::EvaluateStudy(loaded.study, loaded.labels, options, fopts,
                                                   a.cache ? features::DefaultFeatureCacheDir() : std::filesystem::path());
   if (::isatty(STDERR_FILENO)) std::cerr << "\n";
-  std::vector<std::filesystem::path> written = eval::WriteReport(report, a.out);
 #ifdef INTENTSCOPE_CLI_PNG
-  if (a.png) {
-    for (const eval::Figure& f : eval::ReportFigures(report)) {
-      const auto png = std::filesystem::path(a.out) / (f.name + ".png");
-      figures::SvgToPng(f.svg, png);
-      written.push_back(png);
-      const auto pdf = std::filesystem::path(a.out) / (f.name + ".pdf");
-      figures::SvgToPdf(f.svg, pdf);
-      written.push_back(pdf);
-    }
-  }
+  const std::vector<std::filesystem::path> written = figures::WriteReportFiles(report, a.out, a.png);
+#else
+  const std::vector<std::filesystem::path> written = eval::WriteReport(report, a.out);
 #endif
   for (const eval::Finding& f : eval::CheckFindings(report))
     std::cout << fmt::format("{} [{}] {} ({})\n", f.holds ? "holds:" : "FAILS:", intent::ToString(f.rule), f.claim,

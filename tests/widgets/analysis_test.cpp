@@ -178,6 +178,16 @@ TEST_F(AnalysisTest, AnEvaluationFillsTheDockAndACellLeadsToTheMomentItCounts) {
   EXPECT_EQ(head, "%PDF-");
   EXPECT_TRUE(matrix->exportTo("/nonexistent-dir/x.png").has_value()) << "an unwritable path is an error, not a crash";
 
+  // Analysis → Export Report… writes what `evaluate --out` writes for this run.
+  const fs::path reportDir = *dir_ / "report";
+  ASSERT_FALSE(analysis->exportReport(QString::fromStdString(reportDir.string())));
+  std::ifstream reportJson(reportDir / "report.json");
+  const std::string reportText((std::istreambuf_iterator<char>(reportJson)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(reportText, eval::ReportToJson(*report).dump(1) + "\n");
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(reportDir)) ++files;
+  EXPECT_EQ(files, 2 + 3 * eval::ReportFigures(*report).size()) << "report.json, report.md, and SVG, PNG, PDF per figure";
+
   // Double-click the first span: its trial, time and hand are replayed with its fold's model.
   QTreeWidgetItem* span = samples->topLevelItem(0)->child(0);
   const QString trial = samples->topLevelItem(0)->text(0);

@@ -2,6 +2,7 @@
 
 #include <QAction>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QMainWindow>
 #include <QMenu>
 #include <QProgressDialog>
@@ -9,6 +10,7 @@
 #include "widgets/analysis/analysis_panel.h"
 #include "widgets/analysis/evaluate_dialog.h"
 #include "widgets/analysis/evaluation_runner.h"
+#include "widgets/figures/report_files.h"
 #include "widgets/labeling/label_document.h"
 #include "widgets/mainwindow/model_controller.h"
 #include "widgets/replay/replay_session.h"
@@ -33,6 +35,7 @@ AnalysisController::AnalysisController(ReplaySession* session, ModelController* 
   connect(m_runner, &EvaluationRunner::finished, this, [this](std::shared_ptr<const eval::Report> report) {
     ended();
     m_panel->setReport(std::move(report));
+    if (m_exportAction != nullptr) m_exportAction->setEnabled(true);
     m_dock->show();
     m_dock->raise();
     emit statusMessage(tr("Evaluation finished: results in the Analysis dock"), 8000);
@@ -53,6 +56,7 @@ AnalysisController::AnalysisController(ReplaySession* session, ModelController* 
   connect(m_session, &ReplaySession::studyChanged, this, [this] {
     cancel();
     m_panel->setReport(nullptr);
+    if (m_exportAction != nullptr) m_exportAction->setEnabled(false);
   });
 }
 
@@ -62,6 +66,13 @@ void AnalysisController::populateMenu(QMenu* menu) {
   m_cancelAction = menu->addAction(tr("&Cancel Evaluation"), this, &AnalysisController::cancel);
   m_cancelAction->setObjectName("cancelEvaluationAction");
   m_cancelAction->setEnabled(false);
+  m_exportAction = menu->addAction(tr("E&xport Report…"), this, [this] {
+    const QString dir = QFileDialog::getExistingDirectory(m_window, tr("Export the report into"));
+    if (dir.isEmpty()) return;
+    if (const auto error = exportReport(dir)) emit errorOccurred(tr("Cannot export the report"), *error);
+  });
+  m_exportAction->setObjectName("exportReportAction");
+  m_exportAction->setEnabled(false);
   menu->addSeparator();
   menu->addAction(m_dock->toggleViewAction());
 }
@@ -110,6 +121,18 @@ void AnalysisController::progress(int permille, const QString& stage) {
 }
 
 void AnalysisController::cancel() { m_runner->cancel(); }
+
+std::optional<QString> AnalysisController::exportReport(const QString& dir) {
+  const auto report = m_panel->report();
+  if (!report) return tr("There are no results to export: Analysis → Evaluate Study… first.");
+  try {
+    const auto written = figures::WriteReportFiles(*report, dir.toStdString());
+    emit statusMessage(tr("Wrote %1 files to %2").arg(written.size()).arg(dir), 8000);
+  } catch (const std::exception& e) {
+    return QString::fromUtf8(e.what());
+  }
+  return std::nullopt;
+}
 
 void AnalysisController::ended() {
   if (m_progress) m_progress->close();

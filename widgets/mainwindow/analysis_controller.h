@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+
 #include <QObject>
 #include <QPointer>
 #include <QString>
@@ -46,6 +48,9 @@ class AnalysisController : public QObject {
   void chooseAndEvaluate();
   void evaluate(const EvaluationSettings& settings);
   void cancel();
+  /// Writes the shown results as `intentscope-cli evaluate --out DIR` does
+  /// (figures::WriteReportFiles); returns the error, or nothing.
+  std::optional<QString> exportReport(const QString& dir);
 
  signals:
   void statusMessage(const QString& message, int timeoutMs);
@@ -68,6 +73,7 @@ class AnalysisController : public QObject {
   QPointer<QProgressDialog> m_progress;
   QAction* m_evaluateAction = nullptr;
   QAction* m_cancelAction = nullptr;
+  QAction* m_exportAction = nullptr;
   QString m_lastStage;
 };
 
