@@ -221,26 +221,26 @@ void SegmentTrack::select(std::optional<std::size_t> index) {
   emit selectionChanged();
 }
 
-void SegmentTrack::selectNext() {
-  if (m_segments.empty()) return;
+std::vector<std::size_t> SegmentTrack::timeOrder() const {
   std::vector<std::size_t> order(m_segments.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const study::Segment &x = m_segments[a], &y = m_segments[b];
     return x.start != y.start ? x.start < y.start : x.hand < y.hand;
   });
+  return order;
+}
+
+void SegmentTrack::selectNext() {
+  if (m_segments.empty()) return;
+  const std::vector<std::size_t> order = timeOrder();
   const auto at = m_selected ? std::find(order.begin(), order.end(), *m_selected) : order.end();
   select(at == order.end() || at + 1 == order.end() ? order.front() : *(at + 1));
 }
 
 void SegmentTrack::selectPrevious() {
   if (m_segments.empty()) return;
-  std::vector<std::size_t> order(m_segments.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const study::Segment &x = m_segments[a], &y = m_segments[b];
-    return x.start != y.start ? x.start < y.start : x.hand < y.hand;
-  });
+  const std::vector<std::size_t> order = timeOrder();
   const auto at = m_selected ? std::find(order.begin(), order.end(), *m_selected) : order.end();
   select(at == order.end() || at == order.begin() ? order.back() : *(at - 1));
 }

@@ -115,6 +115,8 @@ class SegmentTrack : public QWidget {
               const QString& text);
   bool requireSelection();
   void select(std::optional<std::size_t> index);
+  /// Indices of the segments by start time, then hand (Tab's order).
+  std::vector<std::size_t> timeOrder() const;
   std::optional<std::size_t> hit(QPoint pos, DragMode* mode) const;
   std::optional<Hand> laneAt(int y) const;
   /// A boundary dragged to `t`: snapped for `segment`'s hand and target.
