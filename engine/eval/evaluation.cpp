@@ -230,17 +230,7 @@ AblationRow Evaluation::Row(FeatureSet set, bool users, const TestResult& pooled
 void Evaluation::KeepSamples(const std::vector<ScoredOutcome>& outcomes, Report& report) const {
   report.trial_ids.clear();
   for (const TrialFeatures& t : data_.trials) report.trial_ids.push_back(t.trial->info.id);
-  report.samples.clear();
-  report.samples.reserve(outcomes.size());
-  for (const ScoredOutcome& o : outcomes) {
-    const SegmentFrames& s = data_.segments.at(static_cast<std::size_t>(o.segment));
-    const std::vector<double>& time = data_.trials[static_cast<std::size_t>(s.trial)].trial->time;
-    report.samples.push_back({s.trial, s.segment->hand, o.frame, time[static_cast<std::size_t>(o.frame)], o.truth,
-                              o.predicted, o.score});
-  }
-  std::sort(report.samples.begin(), report.samples.end(), [](const SampleOutcome& a, const SampleOutcome& b) {
-    return std::tie(a.trial, a.hand, a.frame) < std::tie(b.trial, b.hand, b.frame);
-  });
+  report.samples = SamplesOf(data_, outcomes);
 }
 
 std::vector<EarlinessPoint> ToEarliness(const EarlinessCounts& c) {
@@ -284,8 +274,8 @@ Report Evaluation::Run() {
   report.threshold = options_.training.threshold;
   report.scoring = options_.training.scoring;
   report.aoi_shapes = data_.aoi_shapes;
-  for (const auto& c : layouts_[Index(Hand::kRight)].candidates())
-    report.class_labels.push_back(c.phase == Phase::kPlace && c.id.rfind("hand_", 0) == 0 ? "other hand" : c.id);
+  report.class_labels = ClassLabels(data_, options_.training.other_hand_as_place_target);
+  report.class_colors = ClassColors(*data_.study, report.class_labels);
 
   const int asked = RuleIndex(options_.training.scoring);
   for (int rule = 0; rule < 2; ++rule)

@@ -111,31 +111,20 @@ struct RuleResults {
   BaselineComparison baseline;
 };
 
-/// One sample of the main run (all features, users CV, the asked rule) — a
-/// frame of a labeled segment with what the rule decided there.
-struct SampleOutcome {
-  int trial = 0;  ///< index into Report::trial_ids
-  Hand hand = Hand::kRight;
-  int frame = 0;
-  double time = 0;     ///< s, trial time of `frame`
-  int truth = 0;       ///< class (Report::class_labels)
-  int predicted = -1;  ///< class, or -1: no prediction
-  double score = 0;    ///< the winner's score (0 without a prediction)
-};
-
 struct Report {
   std::string study;
   int participants = 0;
   int trials = 0;
   int segments = 0;
   std::uint64_t seed = 0;
-  double window_s = 0.45;
+  double window_s = intent::kDefaultWindowS;
   double threshold = 0;
   /// The rule the run was asked for: `ablation`, `baseline`, `per_class`,
   /// the confusion matrix, the sweep, earliness and hand-over are its.
   intent::Scoring scoring = intent::Scoring::kLikelihoodRatio;
   gaze::AoiShapes aoi_shapes = gaze::AoiShapes::kBoundingBoxes;  ///< of the features evaluated
   std::vector<std::string> class_labels;
+  std::vector<std::string> class_colors;  ///< the scene's colour of each class, "" where none
   std::vector<ClassScores> per_class;  ///< users CV, all features
   Eigen::MatrixXd confusion_counts;    ///< users CV, all features (truth × predicted)
   Eigen::MatrixXd confusion;           ///< row-normalized

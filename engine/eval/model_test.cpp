@@ -1,6 +1,8 @@
 #include "engine/eval/model_test.h"
 
+#include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "engine/common/parallel_for.h"
 #include "engine/eval/segment_training.h"
@@ -22,6 +24,40 @@ void RuleOutcome::Merge(const RuleOutcome& o) {
   for (int p = 0; p < 2; ++p) earliness[p].Merge(o.earliness[p]);
   threshold = o.threshold;
   outcomes.insert(outcomes.end(), o.outcomes.begin(), o.outcomes.end());
+}
+
+std::vector<std::string> ClassLabels(const EvaluationData& data, bool other_hand_as_place_target) {
+  const auto layout =
+      intent::CandidateLayout::Create(data.study->scene, Hand::kRight, data.columns, other_hand_as_place_target);
+  std::vector<std::string> labels;
+  for (const intent::Candidate& c : layout.candidates())
+    labels.push_back(c.phase == study::Phase::kPlace && c.id.rfind("hand_", 0) == 0 ? "other hand" : c.id);
+  return labels;
+}
+
+std::vector<std::string> ClassColors(const study::Study& study, const std::vector<std::string>& class_labels) {
+  std::vector<std::string> colors;
+  for (const std::string& label : class_labels) {
+    const auto& objects = study.scene.objects();
+    const auto it = std::find_if(objects.begin(), objects.end(), [&](const scene::SceneObject& o) { return o.id == label; });
+    colors.push_back(it != objects.end() ? it->color : std::string());
+  }
+  return colors;
+}
+
+std::vector<SampleOutcome> SamplesOf(const EvaluationData& data, const std::vector<ScoredOutcome>& outcomes) {
+  std::vector<SampleOutcome> samples;
+  samples.reserve(outcomes.size());
+  for (const ScoredOutcome& o : outcomes) {
+    const SegmentFrames& s = data.segments.at(static_cast<std::size_t>(o.segment));
+    const std::vector<double>& time = data.trials[static_cast<std::size_t>(s.trial)].trial->time;
+    samples.push_back({s.trial, s.segment->hand, o.frame, time[static_cast<std::size_t>(o.frame)], o.truth,
+                       o.predicted, o.score});
+  }
+  std::sort(samples.begin(), samples.end(), [](const SampleOutcome& a, const SampleOutcome& b) {
+    return std::tie(a.trial, a.hand, a.frame) < std::tie(b.trial, b.hand, b.frame);
+  });
+  return samples;
 }
 
 RuleOutcomes TestModel(const EvaluationData& data, const intent::IntentionModel& model, const Fold& fold,

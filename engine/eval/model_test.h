@@ -10,6 +10,7 @@
 #include <atomic>
 #include <optional>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "engine/eval/dataset.h"
@@ -60,6 +61,31 @@ struct ModelTestOptions {
 /// decided by both from one scoring pass; a likelihood model only by the
 /// likelihood rule ([1] empty).
 using RuleOutcomes = std::array<std::optional<RuleOutcome>, 2>;
+
+/// One tested sample — a frame of a labeled segment — with what the rule
+/// decided there (Report::samples: the main run's, all features, users CV).
+struct SampleOutcome {
+  int trial = 0;  ///< index into Report::trial_ids
+  Hand hand = Hand::kRight;
+  int frame = 0;
+  double time = 0;     ///< s, trial time of `frame`
+  int truth = 0;       ///< class (Report::class_labels)
+  int predicted = -1;  ///< class, or -1: no prediction
+  double score = 0;    ///< the winner's score (0 without a prediction)
+};
+
+/// The class names of `data`'s candidates (intent::CandidateLayout, right
+/// hand — both hands' layouts name the same classes): the target ids, and
+/// "other hand" for the hand-over place target.
+std::vector<std::string> ClassLabels(const EvaluationData& data, bool other_hand_as_place_target);
+
+/// Each class's colour in the study's scene ("#rrggbb"), "" for a class
+/// without one ("other hand", an object the scene does not colour).
+std::vector<std::string> ClassColors(const study::Study& study, const std::vector<std::string>& class_labels);
+
+/// A test's outcomes (ModelTestOptions::outcomes) as located samples — trial,
+/// hand, frame, time — sorted by trial, hand and frame.
+std::vector<SampleOutcome> SamplesOf(const EvaluationData& data, const std::vector<ScoredOutcome>& outcomes);
 
 /// Tests `model` on the segments of `data` that `fold` tests (a default Fold
 /// tests all) and whose target is a candidate of the model's layout.

@@ -167,12 +167,15 @@ Heatmap ConfusionMap(const Report& r) {
   m.subtitle = MainRowSubtitle(r) + "; rows normalized";
   m.colorbar_title = "share of the true class [%]";
   m.col_labels = r.class_labels;
+  m.col_colors = r.class_colors;
   // Rows only for classes that occur as the truth ("other hand" never does).
   const std::vector<int> true_rows = ConfusionRows(r);
   m.values = Eigen::MatrixXd(static_cast<Eigen::Index>(true_rows.size()), r.confusion.cols());
   for (std::size_t i = 0; i < true_rows.size(); ++i) {
     m.values.row(static_cast<Eigen::Index>(i)) = r.confusion.row(true_rows[i]);
     m.row_labels.push_back(r.class_labels[static_cast<std::size_t>(true_rows[i])]);
+    if (static_cast<std::size_t>(true_rows[i]) < r.class_colors.size())
+      m.row_colors.push_back(r.class_colors[static_cast<std::size_t>(true_rows[i])]);
   }
   return m;
 }
@@ -274,6 +277,7 @@ json ReportToJson(const Report& r) {
           {"aoi_shapes", std::string(gaze::ToString(r.aoi_shapes))},
           {"seconds", r.seconds},
           {"classes", r.class_labels},
+          {"class_colors", r.class_colors},
           {"ablation", ablation},
           {"baseline", BaselineToJson(r.baseline())},
           {"rules", rules},
@@ -446,18 +450,24 @@ std::string ReportToMarkdown(const Report& r) {
   return md;
 }
 
-std::vector<Figure> ReportFigures(const Report& r) {
+std::vector<NamedChart> ReportCharts(const Report& r) {
   FigureStyle one_column;  // IEEE 3.5 in
   FigureStyle two_columns;
   two_columns.width_in = kTwoColumnIn;
-  return {{"per_class_f1", RenderSvg(PerClassPlot(r, true), one_column)},
-          {"per_class_predictability", RenderSvg(PerClassPlot(r, false), one_column)},
-          {"confusion_matrix", RenderSvg(ConfusionMap(r), one_column)},
-          {"window_size", RenderSvg(WindowChart(r), one_column)},
-          {"earliness_pick", RenderSvg(EarlinessChart(r, r.earliness_pick, "pick"), one_column)},
-          {"earliness_place", RenderSvg(EarlinessChart(r, r.earliness_place, "place"), one_column)},
-          {"ablation_f1", RenderSvg(AblationChart(r, true), two_columns)},
-          {"ablation_predictability", RenderSvg(AblationChart(r, false), two_columns)}};
+  return {{"per_class_f1", PerClassPlot(r, true), one_column},
+          {"per_class_predictability", PerClassPlot(r, false), one_column},
+          {"confusion_matrix", ConfusionMap(r), one_column},
+          {"window_size", WindowChart(r), one_column},
+          {"earliness_pick", EarlinessChart(r, r.earliness_pick, "pick"), one_column},
+          {"earliness_place", EarlinessChart(r, r.earliness_place, "place"), one_column},
+          {"ablation_f1", AblationChart(r, true), two_columns},
+          {"ablation_predictability", AblationChart(r, false), two_columns}};
+}
+
+std::vector<Figure> ReportFigures(const Report& r) {
+  std::vector<Figure> figures;
+  for (const NamedChart& c : ReportCharts(r)) figures.push_back({c.name, RenderSvg(c.chart, c.style)});
+  return figures;
 }
 
 std::vector<std::filesystem::path> WriteReport(const Report& r, const std::filesystem::path& dir) {

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "engine/eval/chart.h"
 #include "engine/eval/evaluation.h"
 
 namespace intentscope::eval {
@@ -23,6 +24,9 @@ struct Figure {
   std::string svg;
 };
 std::vector<Figure> ReportFigures(const Report& report);
+/// The same figures as data, to draw at another size or write as CSV
+/// (chart.h); ReportFigures renders these at their default sizes.
+std::vector<NamedChart> ReportCharts(const Report& report);
 
 /// One of the paper's findings (SPEC §9), checked on this report under one
 /// scoring rule.

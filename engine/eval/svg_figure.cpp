@@ -452,6 +452,31 @@ std::string Hex(const std::array<double, 3>& rgb) {
                      static_cast<int>(std::lround(rgb[1])), static_cast<int>(std::lround(rgb[2])));
 }
 
+// WCAG 2 relative luminance (sRGB linearized), for the contrast of text.
+double WcagLuminance(const std::array<double, 3>& rgb) {
+  const auto lin = [](double c) {
+    c /= 255;
+    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+  };
+  return 0.2126 * lin(rgb[0]) + 0.7152 * lin(rgb[1]) + 0.0722 * lin(rgb[2]);
+}
+
+// `hex` darkened (its hue kept) until text in it has a contrast of at least
+// 4.5:1 on white (WCAG AA): a yellow cylinder's name stays readable.
+std::string LegibleOnWhite(const std::string& hex) {
+  if (hex.size() != 7 || hex[0] != '#') return "#000000";
+  std::array<double, 3> rgb{};
+  for (int k = 0; k < 3; ++k) rgb[k] = std::stoi(hex.substr(1 + 2 * k, 2), nullptr, 16);
+  constexpr double kMaxLuminance = 1.05 / 4.5 - 0.05;
+  for (int step = 0; step < 40 && WcagLuminance(rgb) > kMaxLuminance; ++step)
+    for (double& c : rgb) c *= 0.92;
+  return Hex(rgb);
+}
+
+bool AnyColor(const std::vector<std::string>& colors) {
+  return std::any_of(colors.begin(), colors.end(), [](const std::string& c) { return !c.empty(); });
+}
+
 }  // namespace
 
 double TextWidth(std::string_view utf8, double size_pt, bool bold) {
@@ -703,7 +728,15 @@ std::string RenderSvg(const Heatmap& m, const FigureStyle& st) {
   const auto rows = static_cast<double>(m.values.rows()), cols = static_cast<double>(m.values.cols());
   double row_label_width = 0;
   for (const std::string& l : m.row_labels) row_label_width = std::max(row_label_width, TextWidth(l, st.small_pt));
-  const double left = kPad + (m.row_title.empty() ? 0 : TextHeight(st.text_pt) + 3) + row_label_width + 3;
+  // Scene colours: a swatch between each label and the matrix.
+  const double swatch = 0.75 * st.small_pt, swatch_gap = 2;
+  const double row_swatch = AnyColor(m.row_colors) ? swatch + swatch_gap : 0;
+  const double col_swatch = AnyColor(m.col_colors) ? swatch + swatch_gap : 0;
+  const auto color_of = [](const std::vector<std::string>& colors, Eigen::Index i) {
+    return static_cast<std::size_t>(i) < colors.size() ? colors[static_cast<std::size_t>(i)] : std::string();
+  };
+  const double left =
+      kPad + (m.row_title.empty() ? 0 : TextHeight(st.text_pt) + 3) + row_label_width + 3 + row_swatch;
   const double bar_gap = 8, bar_width = 7;
   const double right = kPad + (m.colorbar_title.empty() ? 0 : TextHeight(st.text_pt) + 3) +
                        TextWidth("100", st.small_pt) + 2 + kTick + bar_width + bar_gap;
@@ -714,7 +747,7 @@ std::string RenderSvg(const Heatmap& m, const FigureStyle& st) {
   for (const std::string& l : m.col_labels) col_label_width = std::max(col_label_width, TextWidth(l, st.small_pt));
   const auto below = [&](double cell_size) {
     const bool vertical = col_label_width > cell_size - 1;
-    return 3 + (vertical ? col_label_width : TextHeight(st.small_pt)) +
+    return 3 + col_swatch + (vertical ? col_label_width : TextHeight(st.small_pt)) +
            (m.col_title.empty() ? 0 : 3 + TextHeight(st.text_pt)) + kPad;
   };
   double height = top + cell * rows + below(cell);
@@ -745,18 +778,25 @@ std::string RenderSvg(const Heatmap& m, const FigureStyle& st) {
                Anchor::kMiddle, false, false, Luminance(rgb) < 0.5 ? "#ffffff" : "#000000");
       }
     }
+    const std::string color = color_of(m.row_colors, r);
+    const double cy = top + cell * (static_cast<double>(r) + 0.5);
+    if (!color.empty()) c.Rect(left - 3 - swatch, cy - swatch / 2, swatch, swatch, color, "#333333", 0.3);
     if (static_cast<std::size_t>(r) < m.row_labels.size())
-      c.Text(left - 3, top + cell * (static_cast<double>(r) + 0.5) + kCentre * st.small_pt, st.small_pt,
-             m.row_labels[static_cast<std::size_t>(r)], Anchor::kEnd);
+      c.Text(left - 3 - row_swatch, cy + kCentre * st.small_pt, st.small_pt, m.row_labels[static_cast<std::size_t>(r)],
+             Anchor::kEnd, false, false, color.empty() ? std::string() : LegibleOnWhite(color));
   }
   c.Rect(left, top, matrix_right - left, matrix_bottom - top, "none", "#333333", 0.6);
   for (Eigen::Index k = 0; k < m.values.cols() && static_cast<std::size_t>(k) < m.col_labels.size(); ++k) {
     const double cx = left + cell * (static_cast<double>(k) + 0.5);
     const std::string& label = m.col_labels[static_cast<std::size_t>(k)];
+    const std::string color = color_of(m.col_colors, k);
+    if (!color.empty()) c.Rect(cx - swatch / 2, matrix_bottom + 3, swatch, swatch, color, "#333333", 0.3);
+    const std::string ink = color.empty() ? std::string() : LegibleOnWhite(color);
+    const double label_top = matrix_bottom + 3 + col_swatch;
     if (vertical_cols)
-      c.Text(cx + kCentre * st.small_pt, matrix_bottom + 3, st.small_pt, label, Anchor::kEnd, false, true);
+      c.Text(cx + kCentre * st.small_pt, label_top, st.small_pt, label, Anchor::kEnd, false, true, ink);
     else
-      c.Text(cx, matrix_bottom + 3 + kAscent * st.small_pt, st.small_pt, label, Anchor::kMiddle);
+      c.Text(cx, label_top + kAscent * st.small_pt, st.small_pt, label, Anchor::kMiddle, false, false, ink);
   }
   if (!m.row_title.empty())
     c.Text(kPad + kAscent * st.text_pt, (top + matrix_bottom) / 2, st.text_pt, m.row_title, Anchor::kMiddle, false,

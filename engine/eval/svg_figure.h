@@ -148,6 +148,10 @@ struct Heatmap {
   std::string colorbar_title = "share of the row [%]";
   std::vector<std::string> row_labels;
   std::vector<std::string> col_labels;
+  /// Optional "#rrggbb" per row / column (e.g. the scene's object colours): a
+  /// swatch of it beside the label, and the label set in it, darkened where
+  /// needed to stay legible on white (contrast ≥ 4.5:1, WCAG AA).
+  std::vector<std::string> row_colors, col_colors;
   Eigen::MatrixXd values;  ///< rows × cols, in [0, 1] (clamped)
 };
 
