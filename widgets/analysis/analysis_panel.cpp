@@ -133,8 +133,8 @@ void AnalysisPanel::setReport(std::shared_ptr<const eval::Report> report) {
                         .arg(QLocale().toString(r.window_s, 'f', 2), QString::fromUtf8(intent::ToString(r.scoring).data()),
                              QLocale().toString(r.seconds, 'f', 1)));
   m_rows = eval::ConfusionRows(r);
-  for (const eval::Figure& f : eval::ReportFigures(r))
-    if (FigureView* view = m_figures.value(QString::fromStdString(f.name))) view->setSvg(f.svg, QString::fromStdString(f.name));
+  for (const eval::NamedChart& chart : eval::ReportCharts(r))
+    if (FigureView* view = m_figures.value(QString::fromStdString(chart.name))) view->setChart(chart);
   QStringList cells;
   for (std::size_t row = 0; row < m_rows.size(); ++row)
     for (std::size_t col = 0; col < r.class_labels.size(); ++col) cells << QStringLiteral("cell-%1-%2").arg(row).arg(col);
@@ -143,6 +143,27 @@ void AnalysisPanel::setReport(std::shared_ptr<const eval::Report> report) {
                         !r.window_sweep.empty());
   fillAblation();
   fillHandover();
+}
+
+QList<FigureSource> AnalysisPanel::figureSources(int* current) const {
+  QList<FigureSource> sources;
+  if (current != nullptr) *current = -1;
+  if (!m_report) return sources;
+  for (int t = 0; t < m_tabs->count(); ++t) {
+    if (!m_tabs->isTabEnabled(t)) continue;
+    QList<FigureView*> views = m_tabs->widget(t)->findChildren<FigureView*>();
+    std::stable_sort(views.begin(), views.end(), [](const FigureView* a, const FigureView* b) {
+      return a->mapToGlobal(QPoint()).y() < b->mapToGlobal(QPoint()).y();
+    });
+    for (const FigureView* view : views) {
+      if (view->svg().empty()) continue;
+      if (current != nullptr && *current < 0 && t == m_tabs->currentIndex()) *current = static_cast<int>(sources.size());
+      FigureSource source = view->source();
+      source.title = tr("Analysis: %1").arg(source.title);
+      sources << source;
+    }
+  }
+  return sources;
 }
 
 void AnalysisPanel::setStale(const QString& why) {

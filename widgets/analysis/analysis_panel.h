@@ -7,6 +7,7 @@
 
 #include "engine/common/hand.h"
 #include "engine/eval/evaluation.h"
+#include "widgets/export/figure_export.h"
 
 class QLabel;
 class QTabWidget;
@@ -40,6 +41,9 @@ class AnalysisPanel : public QWidget {
   /// The figure view of report figure `name` (eval::ReportFigures), if shown.
   FigureView* figure(const QString& name) const { return m_figures.value(name); }
   QTreeWidget* sampleList() const { return m_samples; }
+  /// Every figure shown, in tab order, for File → Export Figure…; `current`
+  /// receives the index of the current tab's first figure.
+  QList<FigureSource> figureSources(int* current = nullptr) const;
   /// Lists the samples of confusion cell (truth, predicted) — class indices.
   void showCell(int truth, int predicted);
   /// The tooltip of a confusion cell.

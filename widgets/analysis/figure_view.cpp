@@ -1,15 +1,11 @@
 #include "widgets/analysis/figure_view.h"
 
 #include <QAction>
-#include <QFileDialog>
-#include <QFileInfo>
-#include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QSvgRenderer>
 
-#include "engine/common/atomic_file.h"
-#include "widgets/figures/svg_raster.h"
+#include "widgets/export/figure_export_dialog.h"
 
 namespace intentscope::widgets {
 
@@ -24,34 +20,29 @@ FigureView::FigureView(QWidget* parent) : QWidget(parent), m_renderer(new QSvgRe
   setContextMenuPolicy(Qt::ActionsContextMenu);
 }
 
-std::optional<QString> FigureView::exportTo(const QString& file) const {
+FigureSource FigureView::source() const {
+  return ChartSource(m_chart, QString::fromStdString(eval::ChartTitle(m_chart.chart)));
+}
+
+std::optional<QString> FigureView::exportTo(const QString& file, std::optional<ExportOptions> options) const {
   if (m_svg.empty()) return tr("There is no figure to export.");
-  const QString suffix = QFileInfo(file).suffix().toLower();
-  try {
-    const std::filesystem::path path = file.toStdString();
-    if (suffix == QLatin1String("svg")) WriteFileAtomically(path, m_svg);
-    else if (suffix == QLatin1String("png")) figures::SvgToPng(m_svg, path);
-    else if (suffix == QLatin1String("pdf")) figures::SvgToPdf(m_svg, path);
-    else return tr("%1: choose a file ending in .svg, .png or .pdf").arg(file);
-  } catch (const std::exception& e) {
-    return QString::fromUtf8(e.what());
-  }
-  return std::nullopt;
+  ExportOptions o;
+  o.widthMm = m_chart.style.width_in * 25.4;  // the report's own size: the report's bytes
+  o.heightMm = m_chart.style.height_in * 25.4;
+  return ExportFigure(source(), file, options.value_or(o));
 }
 
 void FigureView::chooseExport() {
-  QString selected;
-  const QString file = QFileDialog::getSaveFileName(
-      this, tr("Export figure"), m_name + QStringLiteral(".pdf"),
-      tr("PDF, vector (*.pdf);;SVG (*.svg);;PNG, 300 dpi (*.png)"), &selected);
-  if (file.isEmpty()) return;
-  if (const auto error = exportTo(file)) QMessageBox::warning(this, tr("Cannot export the figure"), *error);
+  if (m_svg.empty()) return;
+  FigureExportDialog dialog({source()}, 0, this);
+  dialog.exec();
 }
 
-void FigureView::setSvg(const std::string& svg, const QString& name) {
-  m_svg = svg;
-  m_name = name;
-  m_renderer->load(QByteArray::fromStdString(svg));
+void FigureView::setChart(const eval::NamedChart& chart) {
+  m_chart = chart;
+  m_svg = eval::RenderSvg(chart.chart, chart.style);
+  m_name = QString::fromStdString(chart.name);
+  m_renderer->load(QByteArray::fromStdString(m_svg));
   m_hits.clear();
   m_hovered.clear();
   updateGeometry();

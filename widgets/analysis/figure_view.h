@@ -8,6 +8,9 @@
 #include <QStringList>
 #include <QWidget>
 
+#include "engine/eval/chart.h"
+#include "widgets/export/figure_export.h"
+
 class QSvgRenderer;
 
 namespace intentscope::widgets {
@@ -23,7 +26,9 @@ class FigureView : public QWidget {
  public:
   explicit FigureView(QWidget* parent = nullptr);
 
-  void setSvg(const std::string& svg, const QString& name);
+  /// Shows `chart` at its default size — the report's SVG, byte for byte.
+  void setChart(const eval::NamedChart& chart);
+  const eval::NamedChart& chart() const { return m_chart; }
   const std::string& svg() const { return m_svg; }
   QString name() const { return m_name; }
   /// The marks a pointer may hit, e.g. "cell-0-3" (their bounds are measured once).
@@ -32,12 +37,14 @@ class FigureView : public QWidget {
   QString elementAt(QPointF pos) const;
   /// Where mark `id` is drawn, in widget pixels (empty if unknown).
   QRectF elementRect(const QString& id) const;
-  /// Writes the figure as the file's suffix says: .svg (the report's bytes),
-  /// .png (300 dpi, the figure's physical size) or .pdf (vector, text as
-  /// text) — what `intentscope-cli evaluate` writes. Returns the error, or
-  /// nothing on success.
-  std::optional<QString> exportTo(const QString& file) const;
-  /// Asks for a file (File dialog) and exports; the context menu's "Export Figure…".
+  /// Writes the figure as the file's suffix says (.svg, .png, .pdf), laid
+  /// out at `options`' size; by default at the report's size, so .svg is the
+  /// report's bytes and .png/.pdf what `intentscope-cli evaluate` writes.
+  /// Returns the error, or nothing on success.
+  std::optional<QString> exportTo(const QString& file, std::optional<ExportOptions> options = {}) const;
+  /// What File → Export Figure… lists for this figure.
+  FigureSource source() const;
+  /// The Export Figure dialog for this figure; the context menu's "Export Figure…".
   void chooseExport();
 
  signals:
@@ -54,6 +61,7 @@ class FigureView : public QWidget {
   QRectF target() const;  ///< where the figure is drawn
 
   QSvgRenderer* m_renderer;
+  eval::NamedChart m_chart;
   std::string m_svg;
   QString m_name;
   QHash<QString, QRectF> m_hits;  ///< in the figure's viewBox coordinates

@@ -517,19 +517,30 @@ void SceneView::paintGl() {
 }
 
 QImage SceneView::grabFramebuffer() {
+  const qreal dpr = glPixelRatio();
+  QImage image = renderImage((QSizeF(size()) * dpr).toSize().width());
+  image.setDevicePixelRatio(dpr);
+  return image;
+}
+
+QImage SceneView::renderImage(int widthPx) {
   // The first frame may still be on its way (the window initializes when exposed).
   QElapsedTimer timer;
   timer.start();
   while (!m_glReady && !m_glFailed && isVisible() && timer.elapsed() < 5000)
     QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-  if (!m_glReady) return {};
+  if (!m_glReady || widthPx < 1 || width() < 1) return {};
+  // The camera's aspect is the view's: the image keeps it, so what is
+  // exported is what the view frames.
+  const QSize pixels(widthPx, std::max(1, static_cast<int>(std::lround(static_cast<double>(widthPx) * height() / width()))));
   makeCurrent();
-  const qreal dpr = glPixelRatio();
-  const QSize pixels = (QSizeF(size()) * dpr).toSize();
   QOpenGLFramebufferObject target(pixels, QOpenGLFramebufferObject::CombinedDepthStencil);
+  if (!target.isValid()) {
+    doneCurrent();
+    return {};
+  }
   renderFrame(target.handle(), pixels);
   QImage image = target.toImage();
-  image.setDevicePixelRatio(dpr);
   doneCurrent();
   return image;
 }

@@ -124,6 +124,10 @@ class SceneView : public QWidget, protected QOpenGLFunctions_3_3_Core {
   /// Renders the current state (labels included) off screen and returns it;
   /// null before GL is ready. Waits up to 5 s for the first initialization.
   QImage grabFramebuffer();
+  /// The same, `widthPx` wide at the view's aspect ratio (a figure's
+  /// resolution; the labels scale with it). Null before GL is ready or when
+  /// the size exceeds what the GL driver can render.
+  QImage renderImage(int widthPx);
   /// The view's GL context made current / released (e.g. to glFinish).
   void makeCurrent();
   void doneCurrent();
