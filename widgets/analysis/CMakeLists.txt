@@ -3,6 +3,12 @@
 target_sources(intentscope_widgets PRIVATE
   analysis_panel.cpp
   analysis_panel.h
+  compare_dialog.cpp
+  compare_dialog.h
+  compare_panel.cpp
+  compare_panel.h
+  compare_runner.cpp
+  compare_runner.h
   evaluate_dialog.cpp
   evaluate_dialog.h
   evaluation_runner.cpp

@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 
 #include "engine/eval/report.h"
+#include "widgets/analysis/compare_panel.h"
 #include "widgets/analysis/figure_view.h"
 
 namespace intentscope::widgets {
@@ -104,6 +105,9 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   m_handover->setTextInteractionFlags(Qt::TextSelectableByMouse);
   handover->layout()->addWidget(m_handover);
   m_tabs->addTab(handover, tr("Hand-over"));
+  m_compare = new ComparePanel(m_tabs);
+  m_compare->setObjectName("comparePanel");
+  m_tabs->addTab(m_compare, tr("Compare"));
   setReport(nullptr);
 }
 
@@ -119,7 +123,9 @@ void AnalysisPanel::setReport(std::shared_ptr<const eval::Report> report) {
   m_report = std::move(report);
   m_stale = false;
   m_samples->clear();
-  m_tabs->setEnabled(m_report != nullptr);
+  // The evaluation's tabs; Compare stands on its own.
+  for (int t = 0; t < m_tabs->count(); ++t)
+    if (m_tabs->widget(t) != m_compare) m_tabs->setTabEnabled(t, m_report != nullptr);
   if (!m_report) {
     m_banner->setText(tr("No evaluation yet: Analysis → Evaluate Study…"));
     return;
@@ -148,7 +154,6 @@ void AnalysisPanel::setReport(std::shared_ptr<const eval::Report> report) {
 QList<FigureSource> AnalysisPanel::figureSources(int* current) const {
   QList<FigureSource> sources;
   if (current != nullptr) *current = -1;
-  if (!m_report) return sources;
   for (int t = 0; t < m_tabs->count(); ++t) {
     if (!m_tabs->isTabEnabled(t)) continue;
     QList<FigureView*> views = m_tabs->widget(t)->findChildren<FigureView*>();

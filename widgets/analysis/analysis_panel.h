@@ -17,6 +17,7 @@ class QTreeWidgetItem;
 
 namespace intentscope::widgets {
 
+class ComparePanel;
 class FigureView;
 
 /// The Analysis dock (issue 20): an evaluation's results, in tabs — the
@@ -38,6 +39,8 @@ class AnalysisPanel : public QWidget {
   bool isStale() const { return m_stale; }
 
   QTabWidget* tabs() const { return m_tabs; }
+  /// The Compare tab (Analysis → Compare…), usable without an evaluation.
+  ComparePanel* comparePanel() const { return m_compare; }
   /// The figure view of report figure `name` (eval::ReportFigures), if shown.
   FigureView* figure(const QString& name) const { return m_figures.value(name); }
   QTreeWidget* sampleList() const { return m_samples; }
@@ -69,6 +72,7 @@ class AnalysisPanel : public QWidget {
   QLabel* m_cellTitle;
   QTableWidget* m_ablation;
   QLabel* m_handover;
+  ComparePanel* m_compare;
 };
 
 }  // namespace intentscope::widgets

@@ -16,7 +16,10 @@ class QProgressDialog;
 namespace intentscope::widgets {
 
 class AnalysisPanel;
+class CompareRunner;
 class EvaluationRunner;
+struct CompareChoice;
+struct CompareSide;
 class ModelController;
 class ReplaySession;
 struct EvaluationSettings;
@@ -48,6 +51,16 @@ class AnalysisController : public QObject {
   void chooseAndEvaluate();
   void evaluate(const EvaluationSettings& settings);
   void cancel();
+  /// Analysis → Compare…: asks for the two sides (CompareDialog), then compare().
+  void chooseAndCompare();
+  /// Runs the comparison off the GUI thread (progress, Cancel); the results
+  /// fill the Analysis dock's Compare tab.
+  void compare(CompareSide a, CompareSide b);
+  /// The side a dialog choice names (loading a model file or label version);
+  /// nothing, with the error reported, when that fails.
+  std::optional<CompareSide> resolve(const CompareChoice& choice, const QString& letter);
+  CompareRunner* compareRunner() const { return m_compareRunner; }
+
   /// Writes the shown results as `intentscope-cli evaluate --out DIR` does
   /// (figures::WriteReportFiles); returns the error, or nothing.
   std::optional<QString> exportReport(const QString& dir);
@@ -60,6 +73,8 @@ class AnalysisController : public QObject {
 
  private:
   void jump(const QString& trialId, double seconds, int hand);
+  void compareJump(const QString& trialId, double seconds, int hand);
+  void showProgress(const QString& title);
   void progress(int permille, const QString& stage);
   void ended();
 
@@ -70,11 +85,14 @@ class AnalysisController : public QObject {
   AnalysisPanel* m_panel;
   QDockWidget* m_dock;
   EvaluationRunner* m_runner;
+  CompareRunner* m_compareRunner;
   QPointer<QProgressDialog> m_progress;
   QAction* m_evaluateAction = nullptr;
   QAction* m_cancelAction = nullptr;
   QAction* m_exportAction = nullptr;
+  QAction* m_compareAction = nullptr;
   QString m_lastStage;
+  QString m_progressTitle;
 };
 
 }  // namespace intentscope::widgets

@@ -37,7 +37,7 @@ ModelController::ModelController(ReplaySession* session, QWidget* window, Option
             if (kind == Training::kDemo && m_session->model()) return;
             if (kind == Training::kStudy) m_chosenFile = file;
             m_origin = kind == Training::kStudy ? Origin::kTrained : Origin::kDemo;
-            m_session->setModel(std::move(model), file);
+            adopt(std::move(model), file);
             updateActions();
             emit statusMessage(tr("Intention model trained and saved as %1").arg(file), 0);
           });
@@ -80,7 +80,7 @@ bool ModelController::loadModel(const QString& file) {
     std::shared_ptr<const intent::IntentionModel> model = loadModelFile(file);
     m_chosenFile = QFileInfo(file).absoluteFilePath();
     m_origin = Origin::kLoaded;
-    m_session->setModel(std::move(model), m_chosenFile);
+    adopt(std::move(model), m_chosenFile);
     updateActions();
     emit statusMessage(tr("Intention model: %1").arg(m_chosenFile), 0);
     return true;
@@ -88,6 +88,12 @@ bool ModelController::loadModel(const QString& file) {
     emit errorOccurred(tr("Cannot load intention model"), describeModelError(e, file));
     return false;
   }
+}
+
+void ModelController::adopt(std::shared_ptr<const intent::IntentionModel> model, const QString& source) {
+  if (m_current.model && m_current.model != model) m_previous = m_current;
+  m_current = {model, source};
+  m_session->setModel(std::move(model), source);
 }
 
 void ModelController::useEvaluationModel(std::shared_ptr<const intent::IntentionModel> model, const QString& what) {
@@ -118,7 +124,7 @@ void ModelController::studyOpened(bool isDemo) {
   const QString file = demoModelFile(m_options.directory);
   if (QFileInfo::exists(file)) {
     try {
-      m_session->setModel(loadModelFile(file), file);
+      adopt(loadModelFile(file), file);
       m_origin = Origin::kDemo;
       updateActions();
       return;
@@ -197,6 +203,8 @@ bool ModelController::saveModelAs(const QString& file) {
 void ModelController::unloadModel() {
   m_chosenFile.clear();
   m_origin = Origin::kNone;
+  if (m_current.model) m_previous = m_current;
+  m_current = {};
   m_session->setModel(nullptr, {});
   m_session->setModelStatus({});
   updateActions();

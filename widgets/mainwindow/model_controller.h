@@ -69,6 +69,17 @@ class ModelController : public QObject {
   /// demo model is used (or trained).
   void studyOpened(bool isDemo);
 
+  /// A model and where it came from (its file, or what it is).
+  struct NamedModel {
+    std::shared_ptr<const intent::IntentionModel> model;
+    QString source;
+  };
+  /// The researcher's model (loaded, trained or the demo's; not an
+  /// evaluation's fold model shown for a sample), and the one before it —
+  /// what Analysis → Compare… offers.
+  NamedModel currentModel() const { return m_current; }
+  NamedModel previousModel() const { return m_previous; }
+
   /// The model file the researcher chose (loaded or trained), remembered in
   /// the settings; empty for none or the automatic demo model.
   QString chosenFile() const { return m_chosenFile; }
@@ -85,6 +96,8 @@ class ModelController : public QObject {
   /// Where the session's model came from (modelInfo()).
   enum class Origin { kNone, kLoaded, kTrained, kDemo, kEvaluation };
 
+  /// Makes `model` the session's and the researcher's current model.
+  void adopt(std::shared_ptr<const intent::IntentionModel> model, const QString& source);
   void startTraining(Training kind, const QString& file, const QString& what);
   void showProgress(int done, int total, const QString& stage);
   void trainingEnded();
@@ -95,6 +108,7 @@ class ModelController : public QObject {
   Options m_options;
   ModelTrainer* m_trainer;
   QString m_chosenFile;
+  NamedModel m_current, m_previous;
   Origin m_origin = Origin::kNone;
   Training m_training = Training::kNone;
   QString m_trainingWhat;
