@@ -35,7 +35,7 @@ struct EvaluateArgs {
   std::uint64_t seed = kEvaluationDefaults.seed;
   unsigned threads = 0;
   std::string scoring{intent::ToString(kEvaluationDefaults.training.scoring)};
-  std::string aoi_shapes{gaze::ToString(features::StudyFeaturesOptions{}.features.aoi.shapes)};
+  gaze::AoiShapes aoi_shapes = features::StudyFeaturesOptions{}.features.aoi.shapes;
   bool png = true;
   bool cache = true;
 };
@@ -73,7 +73,7 @@ void Evaluate(const EvaluateArgs& a) {
   eval::UserFolds(participants, options.user_folds, a.seed);
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
-  fopts.features.aoi.shapes = *gaze::ParseAoiShapes(a.aoi_shapes);
+  fopts.features.aoi.shapes = a.aoi_shapes;
   options.seed = a.seed;
   options.threads = a.threads;
   options.training.fit.threads = a.threads;

@@ -23,7 +23,7 @@ struct FeaturesArgs {
   std::string study;
   std::string out;
   std::string hand = "acting";
-  std::string aoi_shapes{gaze::ToString(features::StudyFeaturesOptions{}.features.aoi.shapes)};  // the engine's default
+  gaze::AoiShapes aoi_shapes = features::StudyFeaturesOptions{}.features.aoi.shapes;  // the engine's default
   unsigned threads = 0;
 };
 
@@ -46,7 +46,7 @@ void AddFeaturesCommand(CLI::App& app) {
     const study::LoadedStudy loaded = study::LoadStudy(ResolveStudy(args->study), {args->threads});
     features::StudyFeaturesOptions options;
     options.threads = args->threads;
-    options.features.aoi.shapes = *gaze::ParseAoiShapes(args->aoi_shapes);
+    options.features.aoi.shapes = args->aoi_shapes;
     const features::StudyFeatures result = features::ComputeStudyFeatures(
         loaded.study, *features::ParseHandChoice(args->hand), &loaded.labels, options);
     features::WriteFeatureCsv(result.tables, args->out);

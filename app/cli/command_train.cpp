@@ -39,7 +39,7 @@ struct TrainArgs {
   std::string hands = "both";
   unsigned threads = 0;
   std::string scoring{intent::ToString(kTrainingDefaults.scoring)};
-  std::string aoi_shapes{gaze::ToString(features::StudyFeaturesOptions{}.features.aoi.shapes)};
+  gaze::AoiShapes aoi_shapes = features::StudyFeaturesOptions{}.features.aoi.shapes;
   bool cache = true;
 };
 
@@ -63,7 +63,7 @@ void Train(const TrainArgs& a) {
   features::StudyFeaturesOptions fopts;
   fopts.threads = a.threads;
   fopts.features.with_tpa = intent::UsesTpa(*set);
-  fopts.features.aoi.shapes = *gaze::ParseAoiShapes(a.aoi_shapes);  // stored in the model
+  fopts.features.aoi.shapes = a.aoi_shapes;  // stored in the model
   std::cerr << fmt::format("computing features of {} trials…\n", loaded.study.TrialCount());
   // Relabeling changes no feature: with the cache, a retrain costs only the fits.
   features::CacheOutcome cache = features::CacheOutcome::kDisabled;

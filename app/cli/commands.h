@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "engine/gaze/aoi_renderer.h"
+
 namespace intentscope::cli {
 
 void AddSceneCommand(CLI::App& app);
@@ -24,14 +26,23 @@ void AddLabelsCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
 
 /// --aoi-shapes of the commands that compute features (features, evaluate,
-/// train; predict takes the model's): boxes or exact, into `value`; `extra`
+/// train; predict takes the model's), parsed by the engine's ParseAoiShapes
+/// into `value`, whose value on entry is the default --help shows; `extra`
 /// ends the help text.
-inline CLI::Option* AddAoiShapesOption(CLI::App* cmd, std::string& value, const std::string& extra = {}) {
+inline CLI::Option* AddAoiShapesOption(CLI::App* cmd, gaze::AoiShapes& value, const std::string& extra = {}) {
+  std::string names;
+  for (gaze::AoiShapes s : gaze::kAllAoiShapes) names += (names.empty() ? "" : " or ") + std::string(gaze::ToString(s));
   return cmd
-      ->add_option("--aoi-shapes", value,
-                   "AOI geometry: boxes (oriented bounding boxes, the paper's) or exact (cylinders and discs as "
-                   "128-sided prisms; about 10x the AOI time; docs/AOI.md)" + extra)
-      ->check(CLI::IsMember({"boxes", "exact"}));
+      ->add_option_function<std::string>(
+          "--aoi-shapes",
+          [&value, names](const std::string& text) {
+            const auto shapes = gaze::ParseAoiShapes(text);
+            if (!shapes) throw CLI::ValidationError("--aoi-shapes", "expected " + names + ", got '" + text + "'");
+            value = *shapes;
+          },
+          "AOI geometry: boxes (oriented bounding boxes, the paper's) or exact (cylinders and discs as "
+          "128-sided prisms; about 10x the AOI time; docs/AOI.md)" + extra)
+      ->default_str(std::string(gaze::ToString(value)));
 }
 
 }  // namespace intentscope::cli

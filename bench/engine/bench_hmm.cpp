@@ -5,8 +5,8 @@
 // 1440 sequences with lengths uniform in [60, 300] (≈262k samples).
 //   BM_EmIteration/threads: 20 EM iterations from fixed initial parameters
 //     (tol = −inf); the counter is seconds per EM iteration.
-//   BM_ScoreWindow: 1440 windows of 54 samples (the first 54 of each
-//     sequence, each a contiguous matrix), one core; counter = s per window.
+//   BM_WindowScore: Score of 1440 windows of 54 samples (the first 54 of
+//     each sequence, each a contiguous matrix), one core; counter = s per window.
 //   BM_Posteriors: ScoreSamples (forward-backward posteriors) of all 1440
 //     sequences under the generating model, one core; counter = s per sample.
 //   BM_KMeans: the k-means++ initialisation of a fit on the same ≈262k
@@ -126,29 +126,28 @@ void BM_EmIterationGeneric(benchmark::State& state) {
 }
 BENCHMARK(BM_EmIterationGeneric)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_ScoreWindow(benchmark::State& state) {
+void BM_WindowScore(benchmark::State& state) {
   const Workload& w = GetWorkload();
-  ScoreWorkspace ws(kWindow, kStates, kFeatures);
   // Each window is its own contiguous 54 × 8 matrix, as the classifier builds it.
   std::vector<Eigen::MatrixXd> windows;
   for (Eigen::Index s = 0, row = 0; s < kSequences; row += w.lengths[s], ++s)
     windows.push_back(w.stacked.middleRows(row, kWindow));
   for (auto _ : state) {
     double total = 0.0;
-    for (const Eigen::MatrixXd& X : windows) total += w.truth.ScoreWindow(X, ws);
+    for (const Eigen::MatrixXd& X : windows) total += w.truth.Score(X);
     benchmark::DoNotOptimize(total);
   }
   state.counters["s_per_window"] = benchmark::Counter(
       static_cast<double>(state.iterations() * kSequences),
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_ScoreWindow)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WindowScore)->Unit(benchmark::kMillisecond);
 
-void BM_ScoreWindowGeneric(benchmark::State& state) {
+void BM_WindowScoreGeneric(benchmark::State& state) {
   const GenericKernels generic;
-  BM_ScoreWindow(state);
+  BM_WindowScore(state);
 }
-BENCHMARK(BM_ScoreWindowGeneric)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WindowScoreGeneric)->Unit(benchmark::kMillisecond);
 
 void BM_Posteriors(benchmark::State& state) {
   const Workload& w = GetWorkload();

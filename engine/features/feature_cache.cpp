@@ -25,6 +25,10 @@ namespace {
 
 constexpr std::string_view kMagic = "INTENTSCOPE-FEATURE-CACHE\n";
 constexpr std::uint32_t kFormatVersion = 1;
+// Part of the key: raised whenever the same inputs give other features, so a
+// table computed by the old rule is not read (the engine version need not
+// change between such commits). 2: the invalid-gaze hold counts frames.
+constexpr int kRulesRevision = 2;
 
 // Every field the features depend on; a new option must be added here (the
 // size checks fail to remind whoever adds one).
@@ -208,6 +212,7 @@ std::string_view ToString(CacheOutcome outcome) {
 std::string FeatureCacheKey(const study::Study& study, const FeatureOptions& options) {
   Bytes b;
   b.Add(EngineVersion());
+  b.Add(kRulesRevision);
   b.Add(study.frame_rate);
   b.Add(scene::SceneToJson(study.scene).dump());
   AddOptions(b, options);

@@ -23,8 +23,8 @@ double ActingSwitchTime(const study::Trial& trial, const study::Labels* labels) 
   return std::numeric_limits<double>::infinity();
 }
 
-FeatureExtractor::FeatureExtractor(const scene::Scene& scene, const FeatureOptions& options)
-    : options_(options), frame_(scene, options) {}
+FeatureExtractor::FeatureExtractor(const scene::Scene& scene, double frame_rate, const FeatureOptions& options)
+    : options_(options), frame_(scene, frame_rate, options) {}
 
 namespace {
 

@@ -43,9 +43,10 @@ namespace intentscope::features {
 
 class FeatureExtractor {
  public:
-  /// `scene` must outlive the extractor. Throws intentscope::InputError for
-  /// invalid options (AOI, hold or TPA parameters, field named).
-  explicit FeatureExtractor(const scene::Scene& scene, const FeatureOptions& options = {});
+  /// `scene` must outlive the extractor; `frame_rate` (Hz) is the trials'
+  /// (study::Study::frame_rate). Throws intentscope::InputError for invalid
+  /// options (AOI, hold or TPA parameters, field named) or frame rate.
+  FeatureExtractor(const scene::Scene& scene, double frame_rate, const FeatureOptions& options = {});
 
   const FeatureColumns& columns() const { return frame_.columns(); }
   const FeatureOptions& options() const { return options_; }

@@ -32,12 +32,12 @@ FrameInput InputAt(const study::Trial& trial, std::size_t frame) {
   return in;
 }
 
-FrameFeatures::FrameFeatures(const scene::Scene& scene, const FeatureOptions& options)
+FrameFeatures::FrameFeatures(const scene::Scene& scene, double frame_rate, const FeatureOptions& options)
     : scene_(&scene),
       options_(options),
       columns_(scene, options.with_tpa),
       renderer_(scene, options.aoi),
-      tracker_(&renderer_, options.invalid_gaze_hold),
+      tracker_(&renderer_, frame_rate, options.invalid_gaze_hold),
       poses_(scene) {
   for (Hand h : kBothHands) rows_[Index(h)] = Eigen::RowVectorXd::Zero(columns_.size());
   if (!options.with_tpa) return;
@@ -67,7 +67,7 @@ void FrameFeatures::Reset(std::span<const std::string> object_ids, std::array<bo
 
 void FrameFeatures::Update(const FrameInput& frame) {
   poses_.ApplyFrame(frame.object_poses, frame.hands, &renderer_);
-  const std::span<const double> aoi = tracker_.Update(frame.time, frame.gaze);
+  const std::span<const double> aoi = tracker_.Update(frame.gaze);
   for (Hand h : kBothHands) {
     Eigen::RowVectorXd& row = rows_[Index(h)];
     row[FeatureColumns::kTimeColumn] = frame.time;

@@ -55,8 +55,10 @@ FrameInput InputAt(const study::Trial& trial, std::size_t frame);
 
 class FrameFeatures {
  public:
-  /// `scene` must outlive this. Throws InputError for invalid options.
-  FrameFeatures(const scene::Scene& scene, const FeatureOptions& options);
+  /// `scene` must outlive this; `frame_rate` (Hz) is the frames' (the
+  /// invalid-gaze hold is counted in frames). Throws InputError for invalid
+  /// options or frame rate.
+  FrameFeatures(const scene::Scene& scene, double frame_rate, const FeatureOptions& options);
 
   const FeatureColumns& columns() const { return columns_; }
 
@@ -64,8 +66,9 @@ class FrameFeatures {
   /// `hands` selects whose TPA is computed (the other's stays 0).
   void Reset(std::span<const std::string> object_ids, std::array<bool, 2> hands = {true, true});
 
-  /// Computes both rows for one frame. Throws what the AOI renderer and TPA
-  /// extractor throw (non-finite input, time not increasing).
+  /// Computes both rows for the next frame (every frame of the trial, in
+  /// order). Throws what the AOI renderer and TPA extractor throw
+  /// (non-finite input, time not increasing).
   void Update(const FrameInput& frame);
 
   /// The last frame's raw row of `hand` (FeatureColumns order; "time" included).

@@ -30,7 +30,7 @@ bool ForEachTrial(const study::Study& study, const StudyFeaturesOptions& options
   // Built up front on this thread, so option errors surface before any work.
   std::vector<std::unique_ptr<FeatureExtractor>> extractors;
   for (std::size_t w = 0; w < workers; ++w) {
-    extractors.push_back(std::make_unique<FeatureExtractor>(study.scene, options.features));
+    extractors.push_back(std::make_unique<FeatureExtractor>(study.scene, study.frame_rate, options.features));
   }
   tables.resize(trials.size());
   std::mutex progress_mutex;

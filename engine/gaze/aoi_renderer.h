@@ -69,6 +69,8 @@ enum class AoiShapes {
   kExact,          ///< cylinders/discs as 128-sided prisms, boxes as boxes
 };
 
+inline constexpr AoiShapes kAllAoiShapes[] = {AoiShapes::kBoundingBoxes, AoiShapes::kExact};
+
 /// "boxes" / "exact" (the CLI's --aoi-shapes, report.json's aoi_shapes).
 std::string_view ToString(AoiShapes shapes);
 std::optional<AoiShapes> ParseAoiShapes(std::string_view text);

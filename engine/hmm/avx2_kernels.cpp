@@ -7,10 +7,10 @@
 // Two layouts. Emissions (any K, used by EM, Score, Decode): a sequence is
 // column-major, so four consecutive samples of one feature are contiguous and
 // a register holds feature i of four samples; constants are broadcast.
-// ScoreWindow4 (K ≤ 4): a register holds the four states of one sample, so
-// each constant is a plain memory operand, the max over states and the exp
-// take one register per sample, and the result is already the forward
-// recursion's vector; no transposition, no masked tail.
+// EmitForward4 and ScaledEmission4 (K ≤ 4): a register holds the four states
+// of one sample, so each constant is a plain memory operand, the max over
+// states and the exp take one register per sample, and the result is already
+// the forward recursion's vector; no transposition, no masked tail.
 
 #include "engine/hmm/avx2_kernels.h"
 
@@ -193,85 +193,6 @@ inline V LogDensities(const double* lanes, const double* x, Index ld, V& bad) {
   return _mm256_fnmadd_pd(Set(0.5), sum, _mm256_loadu_pd(lanes + 20));
 }
 
-struct Forward {
-  V a[4];          // row i of A
-  V alpha;         // α̂, unnormalised within a block of four samples
-  V max_sum = _mm256_setzero_pd();  // Σ_t max_k log b_k(t), in every lane
-  V bad = _mm256_setzero_pd();      // LogDensities' flag
-  LogScales scales;
-  bool started = false;
-
-  // exp(log b(t) − max_k log b_k(t)) of one sample; the max in every lane.
-  // Unless `bad`, the real states' log b are finite, so is the max.
-  template <int D>
-  V Scaled(const double* lanes, const double* x, Index ld) {
-    const V lb = LogDensities<D>(lanes, x, ld, bad);
-    const V mx = LaneMax(lb);
-    max_sum = _mm256_add_pd(max_sum, mx);
-    return ExpNonPositive(_mm256_sub_pd(lb, mx));
-  }
-
-  // α ← (αA) ∘ e; A ∘ e is formed first so only four products and three sums
-  // sit on the recursion's dependency chain.
-  void Step(V e) {
-    if (!started) {
-      alpha = _mm256_mul_pd(alpha, e);
-      started = true;
-      return;
-    }
-    const V ae0 = _mm256_mul_pd(a[0], e), ae1 = _mm256_mul_pd(a[1], e);
-    const V ae2 = _mm256_mul_pd(a[2], e), ae3 = _mm256_mul_pd(a[3], e);
-    const V s01 = _mm256_fmadd_pd(_mm256_permute4x64_pd(alpha, 0x55), ae1,
-                                  _mm256_mul_pd(_mm256_permute4x64_pd(alpha, 0x00), ae0));
-    const V s23 = _mm256_fmadd_pd(_mm256_permute4x64_pd(alpha, 0xFF), ae3,
-                                  _mm256_mul_pd(_mm256_permute4x64_pd(alpha, 0xAA), ae2));
-    alpha = _mm256_add_pd(s01, s23);
-  }
-
-  // Renormalise; false if the block's scale fell below min_scale. Within a
-  // block Σα cannot grow (e ≤ 1, rows of A sum to 1), so no intermediate sum
-  // was smaller than this one.
-  bool Normalise(double min_scale) {
-    const double c = HorizontalSum(alpha);
-    if (!(c >= min_scale)) return false;
-    alpha = _mm256_mul_pd(alpha, Set(1.0 / c));
-    scales.Add(c);
-    return true;
-  }
-};
-
-template <int D>
-double ScoreWindow4D(const double* lanes, const double* x, Index ld, Index T, double min_scale,
-                     double max_deficit) {
-  Forward f;
-  f.alpha = _mm256_loadu_pd(lanes);
-  for (int i = 0; i < 4; ++i) f.a[i] = _mm256_loadu_pd(lanes + 4 + 4 * i);
-  // Software-pipelined: block b + 1's emissions come before block b's
-  // recursion in program order, so the out-of-order core overlaps the
-  // recursion's dependency chain with independent arithmetic.
-  V cur[4] = {}, next[4] = {};
-  for (Index s = 0; s < 4 && s < T; ++s) cur[s] = f.Scaled<D>(lanes, x + s, ld);
-  for (Index t0 = 0; t0 < T; t0 += 4) {
-    const Index t1 = t0 + 4;
-    if (t1 + 4 <= T) {
-      for (int s = 0; s < 4; ++s) next[s] = f.Scaled<D>(lanes, x + t1 + s, ld);
-    } else {
-      for (Index s = 0; t1 + s < T; ++s) next[s] = f.Scaled<D>(lanes, x + t1 + s, ld);
-    }
-    if (t0 + 4 <= T) {
-      for (int s = 0; s < 4; ++s) f.Step(cur[s]);
-    } else {
-      for (Index s = 0; t0 + s < T; ++s) f.Step(cur[s]);
-    }
-    if (!f.Normalise(min_scale)) return __builtin_nan("");
-    for (int s = 0; s < 4; ++s) cur[s] = next[s];
-  }
-  if (_mm256_movemask_pd(f.bad) != 0) return __builtin_nan("");
-  const double log_scales = f.scales.Total();
-  if (!(-log_scales <= max_deficit)) return __builtin_nan("");
-  return log_scales + _mm256_cvtsd_f64(f.max_sum);
-}
-
 }  // namespace
 
 void Emissions(const EmissionParams& p, const double* x, Index ld, Index T, double* out,
@@ -425,13 +346,6 @@ void ExpOfDifference(const double* a, const double* b, double* out, Index n) {
     const V d = _mm256_sub_pd(_mm256_maskload_pd(a + i, mask), _mm256_maskload_pd(b + i, mask));
     _mm256_maskstore_pd(out + i, mask, ExpNonPositive(d));
   }
-}
-
-double ScoreWindow4(const double* lanes, int D, const double* x, Index ld, Index T,
-                    double min_scale, double max_deficit) {
-  return WithFeatures(D, [&](auto d) {
-    return ScoreWindow4D<decltype(d)::value>(lanes, x, ld, T, min_scale, max_deficit);
-  });
 }
 
 namespace {
@@ -782,9 +696,6 @@ bool Backward4(const double*, const double*, const double*, std::ptrdiff_t, cons
 }
 double EmitForward4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double, double*, std::ptrdiff_t,
                     double*, double*, double*) {
-  __builtin_trap();
-}
-double ScoreWindow4(const double*, int, const double*, std::ptrdiff_t, std::ptrdiff_t, double, double) {
   __builtin_trap();
 }
 bool NearestOf4(const double*, std::ptrdiff_t, std::ptrdiff_t, int, const double*, unsigned char*, double*) {

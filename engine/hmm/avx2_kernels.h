@@ -59,23 +59,12 @@ double EmitForward4(const double* lanes, int D, const double* x, std::ptrdiff_t 
 bool Backward4(const double* transmat, const double* alpha, const double* e, std::ptrdiff_t ld, const double* scale,
                std::ptrdiff_t T, double max_beta, double* gamma, std::ptrdiff_t ldg, double* xi);
 
-/// ScoreWindow's constants for K ≤ 4, states across the four lanes of a
+/// The window lanes: constants for K ≤ 4, states across the four lanes of a
 /// register (state k in lane k), as GaussianHmm::RefreshCache packs them:
 ///   [0, 4) startprob; [4, 20) A, row i at 4 + 4i; [20, 24) log_norm; then
 ///   for each feature i: μ_i, 1/L_ii, and L_ij/L_ii for j < i, four each.
 /// Lanes k ≥ K are an impossible state: startprob, A, μ and L_ij 0, 1/L_ii 1,
 /// log_norm −inf. 24 + 4(2D + D(D − 1)/2) doubles in all.
-
-/// ScoreWindow for K ≤ 4, D ≤ kMaxFeatures in one pass: per sample the K
-/// log densities in one register, exp(log b − max), and the scaled forward
-/// recursion (α renormalised every four samples). x is T × D, column stride
-/// ld. Returns log p(x), or NaN when the generic path must decide: x is not
-/// finite, some sample has every emission −inf, α's sum fell below
-/// min_scale, or the scale deficit −Σ log c exceeds max_deficit (the
-/// log-space fallback; hmm_internals.h says why). The data need not be
-/// checked first.
-double ScoreWindow4(const double* lanes, int D, const double* x, std::ptrdiff_t ld,
-                    std::ptrdiff_t T, double min_scale, double max_deficit);
 
 /// One sample's scaled emissions for K ≤ 4 (the window lanes above, x the D
 /// features contiguous): log_b[k] = log N(x | μ_k, Σ_k) (−inf where the

@@ -15,18 +15,6 @@ namespace intentscope::hmm {
 
 using namespace internal;
 
-void ScoreWorkspace::Reserve(int max_length, int n_components, int n_features) {
-  if (max_length <= capacity_ && log_b_.size() >= static_cast<Index>(max_length) * n_components &&
-      y_.size() >= static_cast<Index>(kBlock) * n_features && alpha_.size() >= 2 * n_components)
-    return;
-  capacity_ = std::max(capacity_, max_length);
-  log_b_.resize(static_cast<Index>(capacity_) * n_components);
-  e_.resize(static_cast<Index>(capacity_) * n_components);
-  y_.resize(kBlock * n_features);
-  max_.resize(capacity_);
-  alpha_.resize(2 * n_components);
-}
-
 GaussianHmm::GaussianHmm(int n_components, int n_features, CovarianceType type)
     : n_components_(n_components), n_features_(n_features), type_(type) {
   if (n_components < 1 || n_features < 1)
@@ -213,37 +201,6 @@ Eigen::VectorXd GaussianHmm::ScorePerSequence(const SequenceRef& X, std::span<co
 Eigen::VectorXd GaussianHmm::ScorePerSequence(std::span<const Eigen::MatrixXd> sequences,
                                               unsigned threads) const {
   return ScoreAll(*this, Split(sequences, n_features_, "Score"), threads);
-}
-
-double GaussianHmm::ScoreWindow(const SequenceRef& window, ScoreWorkspace& ws) const {
-  const int K = n_components_;
-  const Index T = window.rows();
-  if (window.cols() != n_features_)
-    Invalid(fmt::format("ScoreWindow: expected {} feature columns, got {}", n_features_,
-                        window.cols()));
-  if (T == 0) return 0.0;
-  // The AVX2 kernel returns NaN on non-finite data, so it runs before the check.
-  if (window_lanes_.size() > 0 && ActiveKernel() == Kernel::kAvx2Fma) {
-    const double ll = avx2::ScoreWindow4(window_lanes_.data(), n_features_, window.data(),
-                                         window.outerStride(), T, kMinScale,
-                                         dense_transitions_ ? kInf : kMaxScaleDeficit);
-    if (!std::isnan(ll)) return ll;
-  }
-  // x·0 is 0 for finite x and NaN otherwise; the sum is a vectorised
-  // reduction, unlike allFinite()'s early-exit loop.
-  if (std::isnan((window.array() * 0.0).sum())) Invalid("ScoreWindow: data has non-finite entries");
-  ws.Reserve(static_cast<int>(T), K, n_features_);
-  const Index ld = ws.capacity_;
-  double* log_b = ws.log_b_.data();
-  HmmInternals::Emissions(*this, View(window), ws.y_.data(), log_b, ld);
-  if (HmmInternals::ScaleEmissions(K, T, log_b, ld, ws.e_.data(), ws.max_.data())) {
-    const double ll = HmmInternals::ForwardScaled(*this, T, ws.e_.data(), ld, ws.max_.data(),
-                                                  nullptr, nullptr, ws.alpha_.data());
-    if (HmmInternals::ScaledTrusted(*this, ll, T, ws.max_.data())) return ll;
-  }
-  // Rare (the scaling underflowed or may have lost a state): log space, its
-  // lattice in the scaled emissions' place.
-  return HmmInternals::ForwardLogNormalised(*this, T, log_b, ld, ws.e_.data(), ld);
 }
 
 void GaussianHmm::ScaledEmissions(const double* x, double* log_b, double* b, double& shift) const {

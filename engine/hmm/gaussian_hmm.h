@@ -136,22 +136,6 @@ struct SampleResult {
   std::vector<int> states;
 };
 
-/// Scratch memory for ScoreWindow. Reserve once; a call with T ≤ the
-/// reserved length does not allocate. One per thread.
-class ScoreWorkspace {
- public:
-  ScoreWorkspace() = default;
-  ScoreWorkspace(int max_length, int n_components, int n_features) {
-    Reserve(max_length, n_components, n_features);
-  }
-  void Reserve(int max_length, int n_components, int n_features);
-
- private:
-  friend class GaussianHmm;
-  Eigen::VectorXd log_b_, e_, y_, max_, alpha_;
-  int capacity_ = 0;
-};
-
 /// State with total responsibility below this (expected samples) is "starved".
 inline constexpr double kStarvedPosterior = 1e-8;
 
@@ -194,12 +178,6 @@ class GaussianHmm {
                                    unsigned threads = 1) const;
   Eigen::VectorXd ScorePerSequence(std::span<const Eigen::MatrixXd> sequences,
                                    unsigned threads = 1) const;
-
-  /// The online entry point: log p(window) for one (T × D) column-major
-  /// window, no allocation once `workspace` holds T samples (it grows
-  /// otherwise). Same value as Score. Throws std::invalid_argument on a
-  /// shape mismatch or non-finite data.
-  double ScoreWindow(const SequenceRef& window, ScoreWorkspace& workspace) const;
 
   /// One sample's emissions, allocation-free (the online classifier's
   /// per-frame step): log_b[k] = log N(x | μ_k, Σ_k), shift = max_k log_b[k]
@@ -265,7 +243,7 @@ class GaussianHmm {
   Eigen::MatrixXd chol_;             // D × (K·D): L_k in columns [kD, kD + D)
   Eigen::MatrixXd inv_diag_;         // D × K: 1 / L_k(i, i)
   Eigen::MatrixXd unit_chol_;        // D × (K·D): L_k(i, j) / L_k(i, i) (the AVX2 kernel's)
-  Eigen::VectorXd window_lanes_;     // K ≤ 4, D ≤ 8: AVX2 ScoreWindow's (avx2_kernels.h), else empty
+  Eigen::VectorXd window_lanes_;     // K ≤ 4, D ≤ 8: the AVX2 window lanes (avx2_kernels.h), else empty
   Eigen::VectorXd log_norm_;         // K: −½(D log 2π + log det Σ_k)
   bool dense_transitions_ = true;    // every transmat entry ≥ kMinDenseTransition (hmm_internals.h)
 };

@@ -226,8 +226,8 @@ bool HmmInternals::ScaledTrusted(const GaussianHmm& m, double ll, Index T, const
 
 namespace {
 
-// K doubles of scratch without an allocation for the usual K (ScoreWindow's
-// fallback runs on the online path).
+// K doubles of scratch without an allocation for the usual K (the log-space
+// fallback is rare, but it is per sequence, often a short one).
 class SmallBuffer {
  public:
   explicit SmallBuffer(int n) {

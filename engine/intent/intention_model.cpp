@@ -178,8 +178,11 @@ void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& fi
 }
 
 IntentionModel LoadIntentionModel(const std::filesystem::path& file) {
-  const json j = ReadJsonFile(file);
-  const Reader r(file.string());
+  return IntentionModelFromJson(ReadJsonFile(file), file.string());
+}
+
+IntentionModel IntentionModelFromJson(const nlohmann::json& j, const std::string& source) {
+  const Reader r(source);
   if (r.String(j, "", "format") != kFormat)
     r.Fail("format", fmt::format("expected \"{}\" (is this an intention model file?)", kFormat));
   const json& version_json = r.Get(j, "", "schema_version");

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "engine/gaze/aoi_renderer.h"
 #include "engine/hmm/gaussian_hmm.h"
 #include "engine/intent/feature_set.h"
@@ -75,9 +77,13 @@ struct BackgroundModels {
   Eigen::VectorXd pick_window_start, place_window_start;  ///< as IntentionModel's
 };
 
+/// Δt of the scoring window (s) unless a caller chooses one: the training
+/// options', the evaluation's, a model's and a report's default.
+inline constexpr double kDefaultWindowS = 0.45;
+
 struct IntentionModel {
   FeatureSet feature_set = FeatureSet::kAll;
-  double window_s = 0.45;  ///< Δt of the scoring window
+  double window_s = kDefaultWindowS;  ///< Δt of the scoring window
   double threshold = 0.0;  ///< a candidate is predicted only if its score exceeds this
   /// Whether the other hand's gripper is a place candidate (SPEC §10).
   bool other_hand_as_place_target = true;
@@ -112,5 +118,8 @@ void SaveIntentionModel(const IntentionModel& model, const std::filesystem::path
 /// Reads and validates a model file. Throws intentscope::InputError naming the
 /// file and the offending field (e.g. "pick.transmat[2]", "window_s").
 IntentionModel LoadIntentionModel(const std::filesystem::path& file);
+/// LoadIntentionModel's checks on a model already parsed (ParseJson), with
+/// `source` naming it in errors; for input that is not a file (the fuzzer's).
+IntentionModel IntentionModelFromJson(const nlohmann::json& json, const std::string& source);
 
 }  // namespace intentscope::intent

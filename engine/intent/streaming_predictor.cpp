@@ -10,7 +10,7 @@ namespace intentscope::intent {
 
 StreamingPredictor::StreamingPredictor(const IntentionModel& model, const scene::Scene& scene, double frame_rate,
                                        const features::FeatureOptions& options)
-    : features_(scene, options),
+    : features_(scene, frame_rate, options),
       feature_set_(model.feature_set),
       model_threshold_(model.threshold),
       threshold_(DecisionThreshold(model)),

@@ -18,7 +18,7 @@ namespace intentscope::intent {
 
 struct TrainingOptions {
   FeatureSet feature_set = FeatureSet::kAll;
-  double window_s = 0.45;
+  double window_s = kDefaultWindowS;
   double threshold = 0.0;
   bool other_hand_as_place_target = true;
   int n_states = 4;  ///< paper §IV

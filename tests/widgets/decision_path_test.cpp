@@ -89,7 +89,7 @@ class DecisionPathTest : public ::testing::Test {
     for (const auto& p : loaded.study.participants)
       for (const auto& b : p.blocks)
         for (const auto& trial : b.trials) {
-          const std::optional<TrialFeatures> features = TrialFeatures::compute(scene, trial, nullptr, model.aoi_shapes);
+          const std::optional<TrialFeatures> features = TrialFeatures::compute(scene, loaded.study.frame_rate, trial, nullptr, model.aoi_shapes);
           ASSERT_TRUE(features);
           const TrialScores gui = TrialScores::compute(model, scene, loaded.study.frame_rate, *features);
           for (Hand h : kBothHands) {

@@ -9,9 +9,9 @@
 #include "tests/widgets/simulated_study.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/playback/playback_clock.h"
+#include "widgets/replay/hand_selector.h"
 #include "widgets/replay/trial_features.h"
 #include "widgets/sceneview/scene_view.h"
-#include "widgets/timeline/hand_selector.h"
 #include "widgets/timeline/segment_model.h"
 #include "widgets/timeline/timeline_panel.h"
 

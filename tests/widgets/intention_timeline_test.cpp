@@ -46,7 +46,7 @@ class IntentionTimelineTest : public ::testing::Test {
                                       const study::Trial& trial, Hand hand) {
     features::FeatureOptions options;
     options.aoi.shapes = model.aoi_shapes;
-    features::FeatureExtractor extractor(study.scene, options);
+    features::FeatureExtractor extractor(study.scene, study.frame_rate, options);
     const std::array<features::FeatureTable, 2> tables = extractor.ComputeBothHands(trial);
     const intent::CandidateLayout layout = intent::CandidateLayout::Create(
         study.scene, hand, tables[Index(hand)].columns, model.other_hand_as_place_target);

@@ -15,6 +15,7 @@
 #include "tests/widgets/simulated_study.h"
 #include "tests/widgets/test_study.h"
 #include "widgets/mainwindow/main_window.h"
+#include "widgets/timeline/feature_curves_model.h"
 #include "widgets/timeline/likelihood_model.h"
 #include "widgets/timeline/segment_model.h"
 #include "widgets/timeline/timeline_legend.h"
@@ -316,13 +317,14 @@ TEST(TimelineStyleTest, LegendGroupsPickablesPlaceablesAndHands) {
 TEST(TimelineStyleTest, LegendClicksToggleCurvesAndKeepTheirEntry) {
   SegmentModel segments;
   LikelihoodModel likelihoods;
-  TimelinePanel panel(&segments, &likelihoods);
+  FeatureCurvesModel curves;
+  TimelinePanel panel(&segments, &likelihoods, &curves);
   panel.resize(560, 900);
   panel.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&panel));
   TimelinePlot* plot = panel.plot(TimelinePanel::kAoi);
-  panel.setFeatureSeries(TimelinePanel::kAoi, {Curve("one", Qt::red, {{0.0, 0.1}, {1.0, 0.9}}),
-                                               Curve("two", Qt::blue, {{0.0, 0.9}, {1.0, 0.1}})});
+  curves.setCurves(FeatureCurvesModel::kAoi,
+                   {Curve("one", Qt::red, {{0.0, 0.1}, {1.0, 0.9}}), Curve("two", Qt::blue, {{0.0, 0.9}, {1.0, 0.1}})});
   TimelineLegend* legend = panel.legend(TimelinePanel::kAoi);
   ASSERT_EQ(legend->entryCount(), 2);
   QTest::mouseClick(legend, Qt::LeftButton, {}, legend->entryRect(0).center());
@@ -331,7 +333,8 @@ TEST(TimelineStyleTest, LegendClicksToggleCurvesAndKeepTheirEntry) {
   EXPECT_EQ(legend->entryCount(), 2);  // still there to switch it back on, dimmed
   EXPECT_FALSE(plot->legendEntries()[0].shown);
   // New curves (another trial) keep the choice by name.
-  panel.setFeatureSeries(TimelinePanel::kAoi, {Curve("two", Qt::blue, {{0.0, 0.5}}), Curve("one", Qt::red, {{0.0, 0.5}})});
+  curves.setCurves(FeatureCurvesModel::kAoi,
+                   {Curve("two", Qt::blue, {{0.0, 0.5}}), Curve("one", Qt::red, {{0.0, 0.5}})});
   EXPECT_TRUE(plot->lineSeries()[0]->isVisible());
   EXPECT_FALSE(plot->lineSeries()[1]->isVisible());
   QTest::mouseClick(legend, Qt::LeftButton, {}, legend->entryRect(1).center());
@@ -346,7 +349,7 @@ TEST(TimelineStyleTest, LegendClicksToggleCurvesAndKeepTheirEntry) {
 class TimelinePanelTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    m_panel = std::make_unique<TimelinePanel>(&m_segments, &m_likelihoods);
+    m_panel = std::make_unique<TimelinePanel>(&m_segments, &m_likelihoods, &m_curves);
     m_panel->resize(560, 900);
     m_panel->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(m_panel.get()));
@@ -362,6 +365,7 @@ class TimelinePanelTest : public ::testing::Test {
 
   SegmentModel m_segments;
   LikelihoodModel m_likelihoods;
+  FeatureCurvesModel m_curves;
   std::unique_ptr<TimelinePanel> m_panel;
 };
 
@@ -395,10 +399,9 @@ TEST_F(TimelinePanelTest, ScoresNearTheThresholdGetASmallSymmetricRangeAndNoMark
 }
 
 TEST_F(TimelinePanelTest, ScoreCurvesTakeTheirTargetsColourAndStyle) {
-  m_panel->setFeatureSeries(
-      TimelinePanel::kAoi,
-      {Curve("a0", QColor("#d62728"), {{0.0, 0.5}}, Qt::SolidLine, TimelineSeries::Kind::kPickable),
-       Curve("b0", QColor("#d62728"), {{0.0, 0.5}}, Qt::DashLine, TimelineSeries::Kind::kPlaceable)});
+  m_curves.setCurves(FeatureCurvesModel::kAoi,
+                     {Curve("a0", QColor("#d62728"), {{0.0, 0.5}}, Qt::SolidLine, TimelineSeries::Kind::kPickable),
+                      Curve("b0", QColor("#d62728"), {{0.0, 0.5}}, Qt::DashLine, TimelineSeries::Kind::kPlaceable)});
   SetScores({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
   const QList<TimelinePlot::LegendEntry> entries = scores()->legendEntries();
   ASSERT_EQ(entries.size(), 3);
@@ -417,8 +420,8 @@ TEST_F(TimelinePanelTest, SegmentNamesStayInTheirStripAboveCurvesAtTheTop) {
                        {"T", Hand::kRight, study::Phase::kPlace, 0.5, 1.0, "b1"}},
                       "T");
   const QList<TimelineSeries> top = {Curve("a1", Qt::green, {{0.0, 1.0}, {1.0, 1.0}})};
-  m_panel->setFeatureSeries(TimelinePanel::kAoi, top);
-  m_panel->setFeatureSeries(TimelinePanel::kGs, top);
+  m_curves.setCurves(FeatureCurvesModel::kAoi, top);
+  m_curves.setCurves(FeatureCurvesModel::kGs, top);
   SetScores({500, 500, 500, 500, 500, 500, 500, 500, 500, 500, 500}, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
   for (TimelinePlot* plot : m_panel->plots()) {
     SCOPED_TRACE(plot->objectName().toStdString());

@@ -15,9 +15,9 @@ namespace {
 // The GUI must show the numbers the CLI writes: `intentscope-cli features`
 // computes its tables with features::FeatureExtractor. Equality is exact.
 void ExpectSameAsTheEngine(const study::Study& study, const study::Trial& trial) {
-  const std::optional<TrialFeatures> gui = TrialFeatures::compute(study.scene, trial);
+  const std::optional<TrialFeatures> gui = TrialFeatures::compute(study.scene, study.frame_rate, trial);
   ASSERT_TRUE(gui.has_value());
-  features::FeatureExtractor extractor(study.scene);
+  features::FeatureExtractor extractor(study.scene, study.frame_rate);
   const std::array<features::FeatureTable, 2> both = extractor.ComputeBothHands(trial);
   for (Hand h : kBothHands) {
     EXPECT_EQ(gui->columns().names(), both[Index(h)].columns);
@@ -43,7 +43,7 @@ TEST(TrialFeaturesTest, OverlaysCarryTheTableValues) {
   const testing::SimulatedStudy& simulated = testing::TinySimulatedStudy();
   const study::Study& study = simulated.loaded.study;
   const study::Trial& trial = *study.FindTrial("P01-right-00");
-  const TrialFeatures features = *TrialFeatures::compute(study.scene, trial);
+  const TrialFeatures features = *TrialFeatures::compute(study.scene, study.frame_rate, trial);
   const features::FeatureColumns& columns = features.columns();
   int drawn = 0;
   for (std::size_t f = 0; f < features.frameCount(); f += 7) {
@@ -77,12 +77,12 @@ TEST(TrialFeaturesTest, StopsWhenCancelledAndRejectsInconsistentStreams) {
   const study::LoadedStudy loaded = testing::MakeTestStudy();
   const study::Trial& trial = *loaded.study.FindTrial(testing::kFirstTestTrial);
   const std::atomic<bool> cancelled{true};
-  EXPECT_FALSE(TrialFeatures::compute(loaded.study.scene, trial, &cancelled).has_value());
+  EXPECT_FALSE(TrialFeatures::compute(loaded.study.scene, loaded.study.frame_rate, trial, &cancelled).has_value());
 
   study::Trial broken = trial;
   broken.gaze.pop_back();
   try {
-    (void)TrialFeatures::compute(loaded.study.scene, broken);
+    (void)TrialFeatures::compute(loaded.study.scene, loaded.study.frame_rate, broken);
     FAIL() << "a gaze stream one sample short was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "gaze");

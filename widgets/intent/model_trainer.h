@@ -1,20 +1,17 @@
 #pragma once
 
-#include <atomic>
 #include <filesystem>
 #include <memory>
 
-#include <QList>
 #include <QObject>
-#include <QPointer>
 #include <QString>
-#include <QThread>
 
 #include "engine/intent/intention_model.h"
 #include "engine/features/feature_cache.h"
 #include "engine/intent/training.h"
 #include "engine/study/label_versions.h"
 #include "engine/study/study.h"
+#include "widgets/common/background_job.h"
 
 namespace intentscope::widgets {
 
@@ -51,8 +48,8 @@ class ModelTrainer : public QObject {
   /// the model's provenance; the default, all empty, records them as unknown.
   void train(std::shared_ptr<const study::Study> study, study::Labels labels, const QString& file,
              const QString& what, const study::LabelsProvenance& labelsProvenance = {});
-  void cancel();
-  bool isBusy() const { return m_running >= 0; }
+  void cancel() { m_job.cancel(); }
+  bool isBusy() const { return m_job.isBusy(); }
 
  signals:
   /// `done` of `total` steps; `stage` says which ("features 12/36", "fitting…").
@@ -69,10 +66,7 @@ class ModelTrainer : public QObject {
   std::weak_ptr<const study::Study> m_tablesStudy;  ///< expires with the study: never mistaken for the next
   bool m_tablesWithTpa = true;
   features::CacheOutcome m_lastOutcome = features::CacheOutcome::kDisabled;
-  int m_generation = 0;
-  int m_running = -1;
-  std::shared_ptr<std::atomic<bool>> m_cancel;
-  QList<QPointer<QThread>> m_workers;
+  BackgroundJob m_job{this};
 };
 
 }  // namespace intentscope::widgets

@@ -2,8 +2,10 @@
 
 #include "widgets/labeling/label_document.h"
 #include "widgets/playback/playback_clock.h"
+#include "widgets/replay/feature_series.h"
 #include "widgets/replay/trial_features.h"
 #include "widgets/replay/trial_scores.h"
+#include "widgets/timeline/feature_curves_model.h"
 #include "widgets/timeline/likelihood_model.h"
 #include "widgets/timeline/segment_model.h"
 
@@ -13,6 +15,7 @@ ReplaySession::ReplaySession(QObject* parent)
     : QObject(parent),
       m_clock(new PlaybackClock(this)),
       m_segments(new SegmentModel(this)),
+      m_featureCurves(new FeatureCurvesModel(this)),
       m_likelihoods(new LikelihoodModel(this)),
       m_cache(new TrialAnalysisCache(this)),
       m_labelDocument(new LabelDocument(this)) {
@@ -28,6 +31,7 @@ ReplaySession::ReplaySession(QObject* parent)
     if (trial != m_trial) return;
     m_state = AnalysisState::kFailed;
     m_analysisError = message;
+    refreshFeatureCurves(false);
     refreshLikelihoods();
     emit analysisChanged();
   });
@@ -52,6 +56,7 @@ void ReplaySession::setStudy(const QString& dir, std::shared_ptr<study::LoadedSt
   m_study = std::shared_ptr<const study::Study>(loaded, &loaded->study);
   m_labelDocument->reset(m_study, std::move(loaded->labels));
   m_cache->setStudy(m_study);
+  refreshFeatureCurves(false);
   refreshLikelihoods();
   emit studyChanged();
   emit trialChanged(nullptr);
@@ -80,6 +85,7 @@ void ReplaySession::requestAnalysis() {
   // Features cached for another model stay on screen while only the scores are computed.
   m_analysis = {m_cache->cachedFeatures(m_trial), nullptr, {}};
   m_state = m_trial != nullptr ? AnalysisState::kComputing : AnalysisState::kNone;
+  refreshFeatureCurves(false);
   refreshLikelihoods();
   emit analysisChanged();
 }
@@ -89,6 +95,7 @@ void ReplaySession::adoptAnalysis(const study::Trial* trial, const TrialAnalysis
   m_analysis = analysis;
   m_state = AnalysisState::kReady;
   m_analysisError = analysis.scoreError;
+  refreshFeatureCurves(false);
   refreshLikelihoods();
   emit analysisChanged();
 }
@@ -102,6 +109,7 @@ void ReplaySession::updateShownHand() {
   const Hand hand = widgets::shownHand(m_handSelection, m_trial, *m_segments, m_clock->time());
   if (hand == m_shownHand) return;
   m_shownHand = hand;
+  refreshFeatureCurves(true);
   refreshLikelihoods();
   emit shownHandChanged(hand);
 }
@@ -118,6 +126,24 @@ void ReplaySession::setModel(std::shared_ptr<const intent::IntentionModel> model
 void ReplaySession::setModelStatus(const QString& text) {
   m_modelStatus = text;
   refreshLikelihoods();
+}
+
+void ReplaySession::refreshFeatureCurves(bool handPlotsOnly) {
+  const TrialFeatures* features = m_analysis.features.get();
+  if (m_trial != nullptr && features != nullptr) {
+    const scene::Scene& scene = m_study->scene;
+    if (!handPlotsOnly) m_featureCurves->setCurves(FeatureCurvesModel::kAoi, aoiSeries(*features, *m_trial, scene));
+    m_featureCurves->setCurves(FeatureCurvesModel::kTpa, tpaSeries(*features, m_shownHand, *m_trial, scene));
+    m_featureCurves->setCurves(FeatureCurvesModel::kGs, gsSeries(*features, m_shownHand, *m_trial));
+    return;
+  }
+  if (handPlotsOnly) return;  // nothing shown: nothing of the hand's to change
+  QString why;
+  if (isAnalysisPending())
+    why = tr("computing features of %1…").arg(QString::fromStdString(m_trial->info.id));
+  else if (m_trial != nullptr)
+    why = m_analysisError;
+  m_featureCurves->clear(why);
 }
 
 void ReplaySession::refreshLikelihoods() {

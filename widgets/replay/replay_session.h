@@ -12,6 +12,7 @@
 
 namespace intentscope::widgets {
 
+class FeatureCurvesModel;
 class LabelDocument;
 class LikelihoodModel;
 class PlaybackClock;
@@ -21,7 +22,7 @@ class TrialScores;
 
 /// What is open: the study, its labels (being edited: LabelDocument), the trial being replayed and the
 /// replay's clock, the intention model, the hand being shown, plus the
-/// per-concern models the views read (segments, log-likelihoods). The
+/// per-concern models the views read (segments, feature curves, log-likelihoods). The
 /// current trial's features and scores are computed off the GUI thread
 /// (TrialAnalysisCache); until they arrive analysisState() is kComputing.
 /// MainWindow connects the views to it; it holds no widget.
@@ -72,6 +73,8 @@ class ReplaySession : public QObject {
 
   PlaybackClock* clock() const { return m_clock; }
   SegmentModel* segments() const { return m_segments; }
+  /// The current trial's AOI, TPA and GS curves (of the shown hand), or why there are none.
+  FeatureCurvesModel* featureCurves() const { return m_featureCurves; }
   LikelihoodModel* likelihoods() const { return m_likelihoods; }
   TrialAnalysisCache* analysisCache() const { return m_cache; }
 
@@ -87,6 +90,8 @@ class ReplaySession : public QObject {
   void adoptAnalysis(const study::Trial* trial, const TrialAnalysis& analysis);
   void requestAnalysis();
   void updateShownHand();
+  /// The three feature plots' curves, or only those of the shown hand (TPA, GS).
+  void refreshFeatureCurves(bool handPlotsOnly);
   void refreshLikelihoods();
 
   QString m_directory;
@@ -102,6 +107,7 @@ class ReplaySession : public QObject {
   QString m_modelStatus;
   PlaybackClock* m_clock;
   SegmentModel* m_segments;
+  FeatureCurvesModel* m_featureCurves;
   LikelihoodModel* m_likelihoods;
   TrialAnalysisCache* m_cache;
   LabelDocument* m_labelDocument;

@@ -1,7 +1,5 @@
 #include "widgets/replay/trial_analysis_cache.h"
 
-#include <QMetaObject>
-
 #include "widgets/replay/trial_features.h"
 #include "widgets/replay/trial_scores.h"
 
@@ -9,15 +7,10 @@ namespace intentscope::widgets {
 
 TrialAnalysisCache::TrialAnalysisCache(QObject* parent) : QObject(parent) {}
 
-TrialAnalysisCache::~TrialAnalysisCache() {
-  // A worker posts its result to this object: stop it and let it finish first.
-  cancelRunning();
-  for (const QPointer<QThread>& worker : m_workers)
-    if (worker) worker->wait();
-}
+TrialAnalysisCache::~TrialAnalysisCache() = default;
 
 void TrialAnalysisCache::setStudy(std::shared_ptr<const study::Study> study) {
-  cancelRunning();
+  m_job.cancel();
   m_entries.clear();
   m_study = std::move(study);
 }
@@ -44,19 +37,15 @@ std::optional<TrialAnalysis> TrialAnalysisCache::request(const study::Trial* tri
     break;
   }
 
-  cancelRunning();
-  const int id = ++m_generation;
-  m_running = id;
-  m_cancel = std::make_shared<std::atomic<bool>>(false);
-  QThread* worker = QThread::create([this, id, trial, features, shapes, study = m_study, model = m_model,
-                                     cancel = m_cancel] {
+  m_job.start([this, trial, features, shapes, study = m_study, model = m_model](const BackgroundJob::Context& job) {
     std::optional<TrialAnalysis> result;
     QString error;
     try {
       TrialAnalysis analysis;
       analysis.features = features;
       if (!analysis.features) {
-        if (std::optional<TrialFeatures> computed = TrialFeatures::compute(study->scene, *trial, cancel.get(), shapes))
+        if (std::optional<TrialFeatures> computed =
+                TrialFeatures::compute(study->scene, study->frame_rate, *trial, job.cancelFlag(), shapes))
           analysis.features = std::make_shared<const TrialFeatures>(std::move(*computed));
       }
       if (analysis.features && model) {
@@ -67,19 +56,13 @@ std::optional<TrialAnalysis> TrialAnalysisCache::request(const study::Trial* tri
           analysis.scoreError = tr("The intention model cannot score this trial: %1").arg(QString::fromUtf8(e.what()));
         }
       }
-      if (analysis.features && !cancel->load()) result = std::move(analysis);
+      if (analysis.features && !job.cancelled()) result = std::move(analysis);
     } catch (const std::exception& e) {
       error = tr("Features of %1 unavailable: %2")
                   .arg(QString::fromStdString(trial->info.id), QString::fromUtf8(e.what()));
     }
-    QMetaObject::invokeMethod(
-        this, [this, id, trial, result, model, error] { finish(id, trial, result, model, error); },
-        Qt::QueuedConnection);
+    job.deliver([this, trial, result, model, error] { finish(trial, result, model, error); });
   });
-  connect(worker, &QThread::finished, worker, &QObject::deleteLater);
-  m_workers.removeAll(nullptr);
-  m_workers.append(worker);
-  worker->start(QThread::LowPriority);
   return std::nullopt;
 }
 
@@ -89,21 +72,14 @@ std::shared_ptr<const TrialFeatures> TrialAnalysisCache::cachedFeatures(const st
   return nullptr;
 }
 
-void TrialAnalysisCache::finish(int id, const study::Trial* trial, std::optional<TrialAnalysis> analysis,
+void TrialAnalysisCache::finish(const study::Trial* trial, std::optional<TrialAnalysis> analysis,
                                 std::shared_ptr<const intent::IntentionModel> model, const QString& error) {
-  if (m_running != id) return;  // cancelled or superseded
-  m_running.reset();
   if (analysis) {
     remember({trial, *analysis, std::move(model)});
     emit ready(trial, *analysis);
   } else if (!error.isEmpty()) {
     emit failed(trial, error);
   }
-}
-
-void TrialAnalysisCache::cancelRunning() {
-  if (m_cancel) m_cancel->store(true);
-  m_running.reset();
 }
 
 void TrialAnalysisCache::remember(Entry entry) {

@@ -1,18 +1,15 @@
 #pragma once
 
-#include <atomic>
 #include <list>
 #include <memory>
 #include <optional>
 
-#include <QList>
 #include <QObject>
-#include <QPointer>
 #include <QString>
-#include <QThread>
 
 #include "engine/intent/intention_model.h"
 #include "engine/study/study.h"
+#include "widgets/common/background_job.h"
 
 namespace intentscope::widgets {
 
@@ -54,7 +51,7 @@ class TrialAnalysisCache : public QObject {
   std::optional<TrialAnalysis> request(const study::Trial* trial);
   /// The cached features of `trial` whatever model scored them (null if none).
   std::shared_ptr<const TrialFeatures> cachedFeatures(const study::Trial* trial) const;
-  bool isBusy() const { return m_running.has_value(); }
+  bool isBusy() const { return m_job.isBusy(); }
 
  signals:
   void ready(const intentscope::study::Trial* trial, const intentscope::widgets::TrialAnalysis& analysis);
@@ -67,18 +64,14 @@ class TrialAnalysisCache : public QObject {
     std::shared_ptr<const intent::IntentionModel> scoredWith;
   };
 
-  void finish(int id, const study::Trial* trial, std::optional<TrialAnalysis> analysis,
+  void finish(const study::Trial* trial, std::optional<TrialAnalysis> analysis,
               std::shared_ptr<const intent::IntentionModel> model, const QString& error);
-  void cancelRunning();
   void remember(Entry entry);
 
   std::shared_ptr<const study::Study> m_study;
   std::shared_ptr<const intent::IntentionModel> m_model;
   std::list<Entry> m_entries;  ///< most recently used first
-  int m_generation = 0;
-  std::optional<int> m_running;  ///< id of the request in flight
-  std::shared_ptr<std::atomic<bool>> m_cancel;
-  QList<QPointer<QThread>> m_workers;
+  BackgroundJob m_job{this};
 };
 
 }  // namespace intentscope::widgets

@@ -14,12 +14,13 @@ QVector3D toQt(const Eigen::Vector3d& v) {
 
 }  // namespace
 
-std::optional<TrialFeatures> TrialFeatures::compute(const scene::Scene& scene, const study::Trial& trial,
-                                                    const std::atomic<bool>* cancel, gaze::AoiShapes shapes) {
+std::optional<TrialFeatures> TrialFeatures::compute(const scene::Scene& scene, double frame_rate,
+                                                    const study::Trial& trial, const std::atomic<bool>* cancel,
+                                                    gaze::AoiShapes shapes) {
   features::CheckStreams(trial);  // InputAt indexes every stream by frame
   features::FeatureOptions options;
   options.aoi.shapes = shapes;
-  features::FrameFeatures step(scene, options);
+  features::FrameFeatures step(scene, frame_rate, options);
   TrialFeatures result(trial.info.id, step.columns(), shapes);
   const std::size_t frames = trial.FrameCount();
   for (Hand h : kBothHands) {

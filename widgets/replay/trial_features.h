@@ -30,12 +30,13 @@ namespace intentscope::widgets {
 /// seeking is a lookup. Immutable once computed.
 class TrialFeatures {
  public:
-  /// Runs the step over every frame of `trial`. Returns nothing if `cancel`
+  /// Runs the step over every frame of `trial`, recorded at `frame_rate` Hz
+  /// (study::Study::frame_rate). Returns nothing if `cancel`
   /// (may be null) becomes true meanwhile. Throws intentscope::InputError for
   /// streams that are not FrameCount() long and what the step throws
   /// (non-finite input, time not increasing).
-  static std::optional<TrialFeatures> compute(const scene::Scene& scene, const study::Trial& trial,
-                                              const std::atomic<bool>* cancel = nullptr,
+  static std::optional<TrialFeatures> compute(const scene::Scene& scene, double frame_rate,
+                                              const study::Trial& trial, const std::atomic<bool>* cancel = nullptr,
                                               gaze::AoiShapes shapes = gaze::AoiShapes::kBoundingBoxes);
 
   const std::string& trialId() const { return m_trialId; }

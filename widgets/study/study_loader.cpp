@@ -1,9 +1,5 @@
 #include "widgets/study/study_loader.h"
 
-#include <QMetaObject>
-#include <QPointer>
-#include <QThread>
-
 #include "engine/common/input_error.h"
 
 namespace intentscope::widgets {
@@ -12,11 +8,7 @@ StudyLoader::StudyLoader(QObject* parent) : QObject(parent) {
   qRegisterMetaType<std::shared_ptr<study::LoadedStudy>>();
 }
 
-StudyLoader::~StudyLoader() {
-  // The worker posts its result to this object: let it finish first.
-  for (const QPointer<QThread>& worker : m_workers)
-    if (worker) worker->wait();
-}
+StudyLoader::~StudyLoader() = default;
 
 std::shared_ptr<study::LoadedStudy> StudyLoader::loadNow(const QString& dir) {
   return std::make_shared<study::LoadedStudy>(study::LoadStudy(dir.toStdString()));
@@ -31,9 +23,7 @@ void StudyLoader::load(const QString& dir) {
 }
 
 void StudyLoader::loadPrepared(Prepare prepare, const QString& description) {
-  const int id = ++m_generation;
-  m_running = id;
-  QThread* worker = QThread::create([this, id, prepare = std::move(prepare), description] {
+  m_job.start([this, prepare = std::move(prepare), description](const BackgroundJob::Context& job) {
     std::shared_ptr<study::LoadedStudy> result;
     QString dir = description;
     QString error;
@@ -44,22 +34,13 @@ void StudyLoader::loadPrepared(Prepare prepare, const QString& description) {
     } catch (const std::exception& e) {
       error = describe(e, dir);
     }
-    QMetaObject::invokeMethod(this, [this, id, dir, result, error] {
-      if (id != m_generation) return;  // cancelled or superseded
-      m_running = -1;
-      if (result) emit loaded(dir, result);
-      else emit failed(dir, error);
-    }, Qt::QueuedConnection);
+    job.deliver([this, dir, result, error] {
+      if (result)
+        emit loaded(dir, result);
+      else
+        emit failed(dir, error);
+    });
   });
-  connect(worker, &QThread::finished, worker, &QObject::deleteLater);
-  m_workers.removeAll(nullptr);
-  m_workers.append(worker);
-  worker->start(QThread::LowPriority);
-}
-
-void StudyLoader::cancel() {
-  ++m_generation;
-  m_running = -1;
 }
 
 }  // namespace intentscope::widgets

@@ -3,13 +3,11 @@
 #include <functional>
 #include <memory>
 
-#include <QList>
 #include <QObject>
-#include <QPointer>
-#include <QThread>
 #include <QString>
 
 #include "engine/study/study_io.h"
+#include "widgets/common/background_job.h"
 
 namespace intentscope::widgets {
 
@@ -27,12 +25,12 @@ class StudyLoader : public QObject {
   explicit StudyLoader(QObject* parent = nullptr);
   ~StudyLoader() override;
 
-  bool isBusy() const { return m_generation == m_running; }
+  bool isBusy() const { return m_job.isBusy(); }
   /// Starts loading `dir`; emits loaded or failed on the GUI thread.
   void load(const QString& dir);
   /// Runs `prepare` and loads the directory it returns.
   void loadPrepared(Prepare prepare, const QString& description);
-  void cancel();
+  void cancel() { m_job.cancel(); }
 
   /// Loads on the calling thread (command-line screenshots, benchmarks).
   /// Throws what study::LoadStudy throws.
@@ -45,9 +43,7 @@ class StudyLoader : public QObject {
   void failed(const QString& what, const QString& message);
 
  private:
-  int m_generation = 0;   ///< id of the newest request
-  int m_running = -1;     ///< id of the request in flight, −1 when idle
-  QList<QPointer<QThread>> m_workers;
+  BackgroundJob m_job{this};
 };
 
 }  // namespace intentscope::widgets

@@ -1,7 +1,7 @@
 # The timelines (Qt Charts) and their models.
 target_sources(intentscope_widgets PRIVATE
-  hand_selector.cpp
-  hand_selector.h
+  feature_curves_model.cpp
+  feature_curves_model.h
   likelihood_model.cpp
   likelihood_model.h
   segment_model.cpp

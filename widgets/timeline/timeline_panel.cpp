@@ -39,8 +39,13 @@ Qt::BrushStyle bandPattern(Qt::PenStyle style) {
 
 }  // namespace
 
-TimelinePanel::TimelinePanel(SegmentModel* segments, LikelihoodModel* likelihoods, QWidget* parent)
-    : QWidget(parent), m_segments(segments), m_likelihoods(likelihoods) {
+static_assert(int{FeatureCurvesModel::kAoi} == int{TimelinePanel::kAoi} &&
+              int{FeatureCurvesModel::kTpa} == int{TimelinePanel::kTpa} &&
+              int{FeatureCurvesModel::kGs} == int{TimelinePanel::kGs});
+
+TimelinePanel::TimelinePanel(SegmentModel* segments, LikelihoodModel* likelihoods, FeatureCurvesModel* features,
+                             QWidget* parent)
+    : QWidget(parent), m_segments(segments), m_likelihoods(likelihoods), m_features(features) {
   auto* splitter = new QSplitter(Qt::Vertical, this);
   splitter->setObjectName("timelineSplitter");
   splitter->setChildrenCollapsible(false);
@@ -78,7 +83,13 @@ TimelinePanel::TimelinePanel(SegmentModel* segments, LikelihoodModel* likelihood
   connect(segments, &QAbstractItemModel::dataChanged, this, &TimelinePanel::refreshSegments);
   connect(segments, &QAbstractItemModel::rowsInserted, this, &TimelinePanel::refreshSegments);
   connect(segments, &QAbstractItemModel::rowsRemoved, this, &TimelinePanel::refreshSegments);
+  connect(features, &FeatureCurvesModel::changed, this, &TimelinePanel::refreshFeatures);
   connect(likelihoods, &LikelihoodModel::changed, this, &TimelinePanel::refreshLikelihoods);
+  // Only what the model already holds: an empty plot is already drawn empty.
+  for (int p = 0; p < FeatureCurvesModel::kPlotCount; ++p) {
+    const auto plot = static_cast<FeatureCurvesModel::Plot>(p);
+    if (!features->curves(plot).isEmpty() || !features->status().isEmpty()) refreshFeatures(plot);
+  }
   refreshLikelihoods();
   evenLegendWidths();
 }
@@ -90,8 +101,8 @@ void TimelinePanel::setTrial(const study::Trial* trial) {
   setCursorTime(start);
 }
 
-void TimelinePanel::setFeatureSeries(Plot which, const QList<TimelineSeries>& series,
-                                     const QString& placeholder) {
+void TimelinePanel::refreshFeatures(FeatureCurvesModel::Plot which) {
+  const QList<TimelineSeries>& series = m_features->curves(which);
   QList<TimelineSeries> grouped = series;
   for (TimelineSeries& s : grouped) {
     if (!s.group.isEmpty()) continue;
@@ -102,9 +113,9 @@ void TimelinePanel::setFeatureSeries(Plot which, const QList<TimelineSeries>& se
       case TimelineSeries::Kind::kOther: break;
     }
   }
-  m_plots[which]->setPlaceholder(placeholder);
+  m_plots[which]->setPlaceholder(series.isEmpty() ? m_features->status() : QString());
   m_plots[which]->setSeries(grouped);
-  if (which == kAoi && !series.isEmpty()) {
+  if (which == FeatureCurvesModel::kAoi && !series.isEmpty()) {
     QHash<QString, TimelineSeries> styles;
     for (TimelineSeries s : series) {
       s.points.clear();

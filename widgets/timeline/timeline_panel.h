@@ -5,6 +5,7 @@
 #include <QWidget>
 
 #include "engine/study/study.h"
+#include "widgets/timeline/feature_curves_model.h"
 #include "widgets/timeline/timeline_plot.h"
 
 namespace intentscope::widgets {
@@ -14,7 +15,8 @@ class SegmentModel;
 class TimelineLegend;
 
 /// The stacked, synchronized timelines of one trial: AOI per object, TPA per
-/// target, GS, and the per-candidate scores with the threshold line and the
+/// target, GS (the curves of a FeatureCurvesModel), and the per-candidate
+/// scores (a LikelihoodModel's) with the threshold line and the
 /// predicted-label band. All share the trial's time axis — their plot areas
 /// line up to the pixel (each plot gets the extra inset that makes its left
 /// and right edge those of the widest) — the labeled segments (drawn under
@@ -37,7 +39,9 @@ class TimelinePanel : public QWidget {
   static constexpr double kMinScoreHalfRange = 10.0;
   static constexpr double kMaxScoreHalfRange = 100.0;
 
-  TimelinePanel(SegmentModel* segments, LikelihoodModel* likelihoods, QWidget* parent = nullptr);
+  /// The models are borrowed and must outlive the panel.
+  TimelinePanel(SegmentModel* segments, LikelihoodModel* likelihoods, FeatureCurvesModel* features,
+                QWidget* parent = nullptr);
 
   TimelinePlot* plot(Plot which) const { return m_plots[which]; }
   QList<TimelinePlot*> plots() const { return m_plots; }
@@ -45,10 +49,6 @@ class TimelinePanel : public QWidget {
 
   /// The trial whose time range the axes span (nullptr: an empty 0–1 s axis).
   void setTrial(const study::Trial* trial);
-  /// Curves of the feature plots; an empty list shows `placeholder` instead.
-  /// The AOI curves (one per scene object) also give the score curves their styles.
-  void setFeatureSeries(Plot which, const QList<TimelineSeries>& series,
-                        const QString& placeholder = {});
   void setCursorTime(double seconds);
   /// Names the hand whose TPA, GS and log-likelihoods are shown in the titles.
   void setShownHand(Hand hand);
@@ -58,12 +58,15 @@ class TimelinePanel : public QWidget {
 
  private:
   void refreshSegments();
+  /// The AOI curves (one per scene object) also give the score curves their styles.
+  void refreshFeatures(FeatureCurvesModel::Plot which);
   void refreshLikelihoods();
   void evenLegendWidths();
   void alignPlotAreas();
 
   SegmentModel* m_segments;
   LikelihoodModel* m_likelihoods;
+  FeatureCurvesModel* m_features;
   QList<TimelinePlot*> m_plots;
   QList<TimelineLegend*> m_legends;
   QHash<QString, TimelineSeries> m_objectStyles;  ///< by object id, from the AOI curves (no points)

@@ -66,7 +66,7 @@ TEST(FeatureColumnsTest, NamesFollowTheAoiOrderThenTpa) {
 TEST(FeatureExtractorTest, RowsCarryTriggerAoiAndTpaOfTheRowHand) {
   const scene::Scene scene = DemoScene();
   const study::Trial trial = MakeTrial(scene);
-  FeatureExtractor extractor(scene);
+  FeatureExtractor extractor(scene, 120.0);
   const FeatureTable table = extractor.Compute(trial, HandChoice::kRight);
   const FeatureColumns& c = extractor.columns();
   ASSERT_EQ(table.values.rows(), 60);
@@ -103,7 +103,7 @@ TEST(FeatureExtractorTest, RowsCarryTriggerAoiAndTpaOfTheRowHand) {
 TEST(FeatureExtractorTest, ActingHandSwitchesAtTheEndOfThePick) {
   const scene::Scene scene = DemoScene();
   const study::Trial trial = MakeTrial(scene);
-  FeatureExtractor extractor(scene);
+  FeatureExtractor extractor(scene, 120.0);
   // Default labels: the right hand picks until its press at frame 10.
   EXPECT_DOUBLE_EQ(ActingSwitchTime(trial, nullptr), 10 / 120.0);
   const FeatureTable acting = extractor.Compute(trial, HandChoice::kActing);
@@ -124,7 +124,7 @@ TEST(FeatureExtractorTest, GazeOnlyTablesHaveNoTpaColumns) {
   const scene::Scene scene = DemoScene();
   FeatureOptions options;
   options.with_tpa = false;
-  FeatureExtractor extractor(scene, options);
+  FeatureExtractor extractor(scene, 120.0, options);
   const FeatureTable table = extractor.Compute(MakeTrial(scene), HandChoice::kLeft);
   EXPECT_EQ(table.values.cols(), 16);
   EXPECT_THAT(table.columns, ::testing::Not(::testing::Contains("tpa_a0")));
@@ -134,7 +134,7 @@ TEST(FeatureExtractorTest, RejectsStreamsOfTheWrongLength) {
   const scene::Scene scene = DemoScene();
   study::Trial trial = MakeTrial(scene);
   trial.gaze.pop_back();
-  FeatureExtractor extractor(scene);
+  FeatureExtractor extractor(scene, 120.0);
   try {
     extractor.Compute(trial, HandChoice::kRight);
     FAIL();
@@ -146,7 +146,7 @@ TEST(FeatureExtractorTest, RejectsStreamsOfTheWrongLength) {
 
 TEST(FeatureCsvTest, HeaderAndOneRowPerFrame) {
   const scene::Scene scene = DemoScene();
-  FeatureExtractor extractor(scene);
+  FeatureExtractor extractor(scene, 120.0);
   const FeatureTable table = extractor.Compute(MakeTrial(scene), HandChoice::kActing);
   const std::string csv = FeatureCsv({table});
   EXPECT_THAT(csv, ::testing::StartsWith("trial,time,hand,gs,aoi_a0,"));

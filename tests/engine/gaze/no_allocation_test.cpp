@@ -31,7 +31,7 @@ TEST(AoiNoAllocationTest, RenderingRecordedFramesAllocatesNothing) {
     aoi.shapes = shapes;
     const long at_start = AllocationCount();
     AoiRenderer renderer(study.scene, aoi);
-    AoiTracker tracker(&renderer);
+    AoiTracker tracker(&renderer, study.frame_rate);
     ASSERT_GT(AllocationCount() - at_start, 0);  // the counter sees the library's allocations
     TrialPoses poses(study.scene);
     long during = 0;
@@ -43,7 +43,7 @@ TEST(AoiNoAllocationTest, RenderingRecordedFramesAllocatesNothing) {
         const long before = AllocationCount();
         for (std::size_t f = 0; f < trial.FrameCount(); f += 3) {
           poses.Apply(f, &renderer);
-          tracker.Update(trial.time[f], trial.gaze[f]);
+          tracker.Update(trial.gaze[f]);
           ++frames;
         }
         during += AllocationCount() - before;

@@ -2,7 +2,7 @@ intentscope_add_test(hmm_test
   SOURCES gaussian_hmm_test.cpp hmmlearn_reference_test.cpp hmm_json_test.cpp kmeans_test.cpp
     vector_exp_test.cpp variance_floor_test.cpp kernel_dispatch_test.cpp hmm_coverage_test.cpp
     posteriors_outlier_test.cpp
-  LIBS intentscope::hmm intentscope_test_support intentscope_allocation_counter nlohmann_json::nlohmann_json)
+  LIBS intentscope::hmm intentscope_test_support nlohmann_json::nlohmann_json)
 # Every test a second time on the baseline SSE2 kernels: by default the CPU's
 # best kernel runs (AVX2 + FMA where it has them, engine/hmm/kernel_dispatch.h).
 gtest_discover_tests(hmm_test

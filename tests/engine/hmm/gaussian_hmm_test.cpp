@@ -18,7 +18,6 @@
 #include <gtest/gtest.h>
 
 #include "tests/engine/hmm/random_model.h"
-#include "tests/support/allocation_counter.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -105,8 +104,6 @@ TEST(GaussianHmmTest, LengthOneSequenceIsTheStartMixture) {
     expected = std::max(expected, v) + std::log1p(std::exp(-std::abs(expected - v)));
   }
   EXPECT_NEAR(m.Score(x), expected, 1e-12 * std::abs(expected));
-  ScoreWorkspace ws;
-  EXPECT_NEAR(m.ScoreWindow(x, ws), expected, 1e-12 * std::abs(expected));
 }
 
 TEST(GaussianHmmTest, ViterbiTiesFollowHmmlearn) {
@@ -116,32 +113,6 @@ TEST(GaussianHmmTest, ViterbiTiesFollowHmmlearn) {
   const MatrixXd X = (MatrixXd(4, 1) << 0.1, -0.3, 0.2, 0.0).finished();
   const ViterbiPath v = m.Decode(X);
   EXPECT_EQ(v.states, (std::vector<int>{1, 1, 1, 0}));
-}
-
-TEST(GaussianHmmTest, ScoreWindowEqualsScoreWithoutAllocating) {
-  const GaussianHmm m = RandomModel(4, 8, 11);
-  const MatrixXd X = m.Sample(300, 5).X;
-  ScoreWorkspace ws(54, 4, 8);
-  // Windows are blocks of a bigger column-major matrix: no copy either.
-  std::vector<double> scores;
-  scores.reserve(20);
-  const long before = intentscope::testing::AllocationCount();
-  for (Index t0 = 0; t0 + 54 <= X.rows(); t0 += 20) scores.push_back(m.ScoreWindow(X.middleRows(t0, 54), ws));
-  EXPECT_EQ(intentscope::testing::AllocationCount() - before, 0);
-  std::size_t i = 0;
-  for (Index t0 = 0; t0 + 54 <= X.rows(); t0 += 20, ++i) {
-    const double expected = m.Score(MatrixXd(X.middleRows(t0, 54)));
-    EXPECT_NEAR(scores[i], expected, 1e-12 * std::abs(expected));
-  }
-}
-
-TEST(GaussianHmmTest, ScoreWindowRejectsBadShapesAndNonFiniteData) {
-  const GaussianHmm m = RandomModel(2, 3, 1);
-  ScoreWorkspace ws;
-  EXPECT_THROW(m.ScoreWindow(MatrixXd::Zero(5, 2), ws), std::invalid_argument);
-  MatrixXd X = MatrixXd::Zero(5, 3);
-  X(2, 1) = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_THROW(m.ScoreWindow(X, ws), std::invalid_argument);
 }
 
 TEST(GaussianHmmTest, DiagModelEqualsFullModelWithDiagonalCovariances) {
@@ -166,8 +137,6 @@ TEST(GaussianHmmTest, ScaledRecursionUnderflowFallsBackToLogSpace) {
   const MatrixXd X = (MatrixXd(2, 1) << 0.0, 60.0).finished();
   const double expected = 2.0 * (-0.5 * std::log(2.0 * std::numbers::pi)) - 0.5 * 3600.0;
   EXPECT_NEAR(m.Score(X), expected, 1e-12 * std::abs(expected));
-  ScoreWorkspace ws;
-  EXPECT_NEAR(m.ScoreWindow(X, ws), expected, 1e-12 * std::abs(expected));
   const Posteriors p = m.ScoreSamples(X);
   EXPECT_NEAR(p.log_likelihood, expected, 1e-12 * std::abs(expected));
   EXPECT_DOUBLE_EQ(p.posteriors(1, 0), 1.0);
@@ -180,8 +149,6 @@ TEST(GaussianHmmTest, ImpossibleSequenceScoresMinusInfinityWithoutNaN) {
   MatrixXd X = MatrixXd::Zero(4, 2);
   X(2, 0) = 1e200;
   EXPECT_EQ(m.Score(X), -kInf);
-  ScoreWorkspace ws;
-  EXPECT_EQ(m.ScoreWindow(X, ws), -kInf);
   const Posteriors p = m.ScoreSamples(X);
   EXPECT_EQ(p.log_likelihood, -kInf);
   EXPECT_TRUE(p.posteriors.allFinite());

@@ -87,14 +87,12 @@ TEST_P(HmmlearnScoreTest, ScoresPosteriorsEmissionsAndViterbiMatch) {
   for (const json& c : cases) {
     const std::string name = c["name"];
     const GaussianHmm model = HmmFromJson(c, kScoreCases, name);
-    ScoreWorkspace ws(16, model.n_components(), model.n_features());
     std::vector<Eigen::MatrixXd> all;
     for (const json& s : c["sequences"]) {
       const Eigen::MatrixXd X = Matrix(s["X"]);
       const std::string what = name + " T=" + std::to_string(X.rows());
       all.push_back(X);
       ExpectRel(model.Score(X), s["score"], kScoreRel, what + " score");
-      ExpectRel(model.ScoreWindow(X, ws), s["score"], kScoreRel, what + " window score");
       const Posteriors p = model.ScoreSamples(X, GetParam());
       ExpectRel(p.log_likelihood, s["score"], kScoreRel, what + " ScoreSamples");
       const Eigen::MatrixXd expected = Matrix(s["posteriors"]);

@@ -43,7 +43,7 @@ void ExpectClose(double avx, double generic, const char* what) {
 // Everything a kernel feeds, for one model and data set.
 struct Outputs {
   double score = 0.0;
-  std::vector<double> windows;  // ScoreWindow of several lengths
+  std::vector<double> prefixes;  // Score of prefixes of several lengths
   MatrixXd log_emissions, posteriors;
   std::vector<int> path;
 };
@@ -52,9 +52,7 @@ Outputs RunAll(const GaussianHmm& m, const MatrixXd& X, Kernel k) {
   const KernelScope scope(k);
   Outputs o;
   o.score = m.Score(X);
-  ScoreWorkspace ws;
-  for (Index T : {1, 2, 3, 4, 5, 7, 8, 9, 54, 100})
-    o.windows.push_back(m.ScoreWindow(X.middleRows(3, T), ws));
+  for (Index T : {1, 2, 3, 4, 5, 7, 8, 9, 54, 100}) o.prefixes.push_back(m.Score(MatrixXd(X.middleRows(3, T))));
   o.log_emissions = m.LogEmissions(X);
   o.posteriors = m.ScoreSamples(X).posteriors;
   o.path = m.Decode(X).states;
@@ -84,8 +82,8 @@ TEST(KernelDispatchTest, KernelsAgreeOnScoresEmissionsPosteriorsAndPaths) {
         SCOPED_TRACE(testing::Message() << "K=" << K << " D=" << D
                                         << " diag=" << (type == CovarianceType::kDiag));
         ExpectClose(a.score, g.score, "score");
-        for (std::size_t i = 0; i < g.windows.size(); ++i)
-          ExpectClose(a.windows[i], g.windows[i], "window");
+        for (std::size_t i = 0; i < g.prefixes.size(); ++i)
+          ExpectClose(a.prefixes[i], g.prefixes[i], "prefix");
         for (Index i = 0; i < g.log_emissions.size(); ++i)
           ExpectClose(a.log_emissions(i), g.log_emissions(i), "log emission");
         EXPECT_LE((a.posteriors - g.posteriors).cwiseAbs().maxCoeff(), kRel);
@@ -156,9 +154,9 @@ TEST(KernelDispatchTest, VectorExpMatchesStdExpAndRespectsTheLength) {
   }
 }
 
-// The fused window kernel hands these to the generic path (docs/HMM.md's
-// robustness rules): both kernels must give the same answers.
-TEST(KernelDispatchTest, WindowKernelHandsOverUnderflowImpossibleAndNonFiniteData) {
+// The fused emission + forward kernel (K = 4) hands these to the generic
+// path (docs/HMM.md's robustness rules): both kernels must give the same answers.
+TEST(KernelDispatchTest, FusedKernelHandsOverUnderflowImpossibleAndNonFiniteData) {
   GaussianHmm m(4, 8);
   m.SetStartprob(VectorXd::Unit(4, 0));
   MatrixXd tm = MatrixXd::Constant(4, 4, 0.25);
@@ -174,15 +172,14 @@ TEST(KernelDispatchTest, WindowKernelHandsOverUnderflowImpossibleAndNonFiniteDat
   for (Kernel k : {Kernel::kGeneric, Kernel::kAvx2Fma}) {
     if (!KernelSupported(k)) continue;
     const KernelScope scope(k);
-    ScoreWorkspace ws;
-    EXPECT_NEAR(m.ScoreWindow(X, ws), expected, kRel * std::abs(expected));
+    EXPECT_NEAR(m.Score(X), expected, kRel * std::abs(expected));
     MatrixXd far = X;
     far(2, 5) = 1e200;  // the Mahalanobis distance overflows: every emission −inf
-    EXPECT_EQ(m.ScoreWindow(far, ws), -kInf);
+    EXPECT_EQ(m.Score(far), -kInf);
     for (double bad : {std::nan(""), kInf, -kInf}) {
       MatrixXd Y = X;
       Y(5, 7) = bad;
-      EXPECT_THROW(m.ScoreWindow(Y, ws), std::invalid_argument);
+      EXPECT_THROW(m.Score(Y), std::invalid_argument);
     }
   }
 }

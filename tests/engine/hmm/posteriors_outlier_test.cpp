@@ -4,8 +4,8 @@
 // emissions from a long-double Cholesky. Tolerances are the hmmlearn
 // reference's (../shared/reference/hmmlearn/README.md): every posterior 1e-9
 // absolute, the log-likelihood 1e-10 relative. ScoreSamples with the default
-// implementation under every kernel the dispatch offers; Score and
-// ScoreWindow give the same log-likelihood.
+// implementation under every kernel the dispatch offers; Score gives the
+// same log-likelihood.
 //
 // The reference renormalises log α and log β at every step (subtracting the
 // step's logsumexp, which changes no posterior). Unnormalised, log α_t grows
@@ -31,7 +31,6 @@
 #include "engine/hmm/kernel_dispatch.h"
 #include "tests/engine/hmm/kernel_scope.h"
 #include "tests/engine/hmm/random_model.h"
-#include "tests/support/allocation_counter.h"
 
 namespace intentscope::hmm {
 namespace {
@@ -439,8 +438,6 @@ TEST(HmmOutlierPosteriorsTest, PosteriorsAndScoresMatchLongDoubleLogSpace) {
       EXPECT_LE(posterior, kPosteriorAbs);
       EXPECT_LE(rel(p.log_likelihood), kScoreRel);
       EXPECT_LE(rel(c.model.Score(c.X)), kScoreRel);
-      ScoreWorkspace ws;
-      EXPECT_LE(rel(c.model.ScoreWindow(c.X, ws)), kScoreRel);
       worst_posterior = std::max(worst_posterior, posterior);
       worst_score = std::max(worst_score, rel(p.log_likelihood));
     }
@@ -481,23 +478,6 @@ TEST(HmmOutlierPosteriorsTest, EStepStatisticsMatchTheReference) {
       EXPECT_NEAR(s.log_likelihood, static_cast<double>(r.log_likelihood),
                   kScoreRel * static_cast<double>(std::abs(r.log_likelihood)));
     }
-  }
-}
-
-// ScoreWindow, the online entry point, allocates nothing on its log-space
-// fallback either (the lattice takes the scaled emissions' place).
-TEST(HmmOutlierPosteriorsTest, ScoreWindowFallbackDoesNotAllocate) {
-  const GaussianHmm m = TrapModel(CovarianceType::kFull, 1);
-  const MatrixXd X = ForwardTrap(m, 1);
-  const LD expected = ReferencePosteriors(m, X).log_likelihood;
-  for (Kernel kernel : {Kernel::kGeneric, Kernel::kAvx2Fma}) {
-    if (!KernelSupported(kernel)) continue;
-    const KernelScope scope(kernel);
-    ScoreWorkspace ws(static_cast<int>(X.rows()), K, D);
-    const long before = intentscope::testing::AllocationCount();
-    const double ll = m.ScoreWindow(X, ws);
-    EXPECT_EQ(intentscope::testing::AllocationCount(), before) << Name(kernel);
-    EXPECT_LE(static_cast<double>(std::abs(ll - expected) / std::abs(expected)), kScoreRel) << Name(kernel);
   }
 }
 

@@ -1,4 +1,4 @@
-#include "widgets/timeline/hand_selector.h"
+#include "widgets/replay/hand_selector.h"
 
 #include <algorithm>
 
