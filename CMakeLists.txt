@@ -17,6 +17,8 @@ include(IntentscopeTargets)
 option(INTENTSCOPE_BUILD_GUI "Build the Qt widgets and the intentscope GUI" ON)
 option(INTENTSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(INTENTSCOPE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(INTENTSCOPE_BUILD_FUZZ "Build the libFuzzer targets (clang only; the fuzz preset)" OFF)
+include(IntentscopePackaging)  # install helpers and the Debian package (docs/PACKAGING.md)
 
 # The shared reference data (paper, meshes, hmmlearn outputs) sits beside the
 # repository; tests that need it skip with a message when it is absent.
@@ -50,6 +52,9 @@ endif()
 if(INTENTSCOPE_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+if(INTENTSCOPE_BUILD_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 check_engine_is_qt_free()

@@ -5,7 +5,7 @@ BUILD  := build/$(PRESET)
 JOBS   ?= $(shell nproc)
 GUI    := $(BUILD)/app/gui/intentscope
 
-.PHONY: deps configure build run test bench clean
+.PHONY: deps configure build run test bench fuzz package clean
 
 deps:
 	@packaging/install-deps.sh
@@ -34,6 +34,30 @@ bench: build
 	  [ -f "$$b" ] && [ -x "$$b" ] || continue; echo "== $$b"; \
 	  xvfb-run -a -s "-screen 0 1600x1000x24" "$$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; \
 	done
+
+# Every fuzz target (fuzz/) for FUZZ_SECONDS each, in its own clang build.
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@test -f build/fuzz/build.ninja || cmake --preset fuzz
+	cmake --build --preset fuzz -j $(JOBS)
+	fuzz/run $(FUZZ_SECONDS)
+
+# The Debian package (docs/PACKAGING.md): build/package/intentscope_<version>_amd64.deb,
+# from a Release tree of its own because the installed programs look for their
+# data under the prefix they were configured with (/usr here, /usr/local in
+# build/release); it builds no tests or benchmarks. Compiled with Debian's
+# hardening flags (dpkg-buildflags), less its -g and -O2: Release's -O3 stays.
+PACKAGE_BUILD := build/package
+package: deps
+	@test -f $(PACKAGE_BUILD)/build.ninja || cmake -S . -B $(PACKAGE_BUILD) -G Ninja \
+	  -DCMAKE_BUILD_TYPE=Release -DCMAKE_INSTALL_PREFIX=/usr \
+	  -DINTENTSCOPE_BUILD_TESTS=OFF -DINTENTSCOPE_BUILD_BENCH=OFF \
+	  -DCMAKE_CXX_FLAGS="$$(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get CPPFLAGS) \
+	    $$(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get CXXFLAGS | sed 's/ *-g\b//; s/ *-O2\b//')" \
+	  -DCMAKE_EXE_LINKER_FLAGS="$$(DEB_BUILD_MAINT_OPTIONS=hardening=+all dpkg-buildflags --get LDFLAGS)"
+	cmake --build $(PACKAGE_BUILD) -j $(JOBS)
+	rm -f $(PACKAGE_BUILD)/intentscope_*.deb
+	cd $(PACKAGE_BUILD) && cpack -G DEB
 
 clean:
 	rm -rf build

@@ -19,6 +19,10 @@ packages=(
   libgl-dev libglx-mesa0 libgl1-mesa-dri mesa-utils
   xvfb xauth
   fonts-dejavu-core
+  poppler-utils  # pdftotext, pdfinfo: the tests read exported PDF figures back
+  fonts-noto-cjk qt6-translations-l10n  # Japanese glyphs; Qt's own dialogs in German and Japanese
+  clang libclang-rt-14-dev clang-format
+  dpkg-dev file lintian appstream desktop-file-utils help2man librsvg2-bin  # make package, .ci/stage-30-package
 )
 if [[ "${1:-}" == "--dev" ]]; then
   packages+=(texlive-metapost)

@@ -25,6 +25,29 @@
     </message>
 </context>
 <context>
+    <name>LanguageMenu</name>
+    <message>
+        <location filename="../widgets/mainwindow/language_menu.cpp" line="+17"/>
+        <source>The language changes the next time Intentscope starts.</source>
+        <translation>Die Sprache wechselt beim nächsten Start von Intentscope.</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;System</source>
+        <translation>&amp;System</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+</context>
+<context>
     <name>ModelFiles</name>
     <message>
         <location filename="../widgets/intent/model_files.cpp" line="+37"/>
@@ -37,7 +60,7 @@
 <context>
     <name>ShortcutsDialog</name>
     <message>
-        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+48"/>
+        <location filename="../widgets/mainwindow/shortcuts_dialog.cpp" line="+52"/>
         <source>Keyboard Shortcuts</source>
         <translation>Tastenkürzel</translation>
     </message>
@@ -58,14 +81,43 @@
     </message>
 </context>
 <context>
+    <name>FigureExport</name>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+31"/>
+        <source>%1: the file name must end in .png, .svg or .pdf</source>
+        <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>%1: the figure is too small to draw</source>
+        <translation>%1: Die Abbildung ist zu klein zum Zeichnen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+42"/>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: width, height and dpi must be positive</source>
+        <translation>%1: Breite, Höhe und dpi müssen positiv sein</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: this figure exports as PNG only</source>
+        <translation>%1: Diese Abbildung lässt sich nur als PNG exportieren</translation>
+    </message>
+</context>
+<context>
     <name>intentscope::widgets::AnalysisController</name>
     <message>
-        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+28"/>
+        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+35"/>
         <source>Analysis</source>
         <translation>Analyse</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>Evaluation finished: results in the Analysis dock</source>
         <translation>Auswertung abgeschlossen: Ergebnisse im Bereich „Analyse“</translation>
     </message>
@@ -80,14 +132,36 @@
         <translation>Auswertung abgebrochen</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+9"/>
+        <source>Comparison finished: results in the Analysis dock&apos;s Compare tab</source>
+        <translation>Vergleich abgeschlossen: Ergebnisse im Reiter „Vergleich“ des Bereichs „Analyse“</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <location line="+79"/>
+        <location line="+53"/>
+        <source>Cannot compare</source>
+        <translation>Vergleich nicht möglich</translation>
+    </message>
+    <message>
+        <location line="-128"/>
+        <source>Comparison cancelled</source>
+        <translation>Vergleich abgebrochen</translation>
+    </message>
+    <message>
+        <location line="+8"/>
         <source>the labels changed since</source>
         <translation>die Labels haben sich seitdem geändert</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>&amp;Evaluate Study…</source>
         <translation>&amp;Studie auswerten…</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Co&amp;mpare…</source>
+        <translation>Ver&amp;gleichen…</translation>
     </message>
     <message>
         <location line="+2"/>
@@ -116,41 +190,97 @@
     </message>
     <message>
         <location line="+0"/>
+        <location line="+37"/>
         <source>Open a study first (File → Open Study…).</source>
         <translation>Öffnen Sie zuerst eine Studie (Datei → Studie öffnen…).</translation>
     </message>
     <message>
-        <location line="+16"/>
-        <source>Evaluating…</source>
-        <translation>Auswertung läuft…</translation>
+        <location line="+27"/>
+        <source>there is no such model</source>
+        <translation>dieses Modell gibt es nicht</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+2"/>
+        <source>current model %1</source>
+        <translation>aktuelles Modell %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>previous model %1</source>
+        <translation>vorheriges Modell %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>model %1</source>
+        <translation>Modell %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>labels as edited</source>
+        <translation>Labels im aktuellen Bearbeitungsstand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>labels “%1”</source>
+        <translation>Labels „%1“</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>, users CV, Δt %1 s, %2</source>
+        <translation>, users-Kreuzvalidierung, Δt %1 s, %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Side %1: %2</source>
+        <translation>Seite %1: %2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>Compare</source>
+        <translation>Vergleichen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Comparing on %1…</source>
+        <translation>Vergleich auf %1…</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>side B of the comparison</source>
+        <translation>Seite B des Vergleichs</translation>
+    </message>
+    <message>
+        <location line="+7"/>
+        <source>users fold %1 of side B of the comparison</source>
+        <translation>users-Fold %1 der Seite B des Vergleichs</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>%1: %2 (%3 %)</source>
+        <translation>%1: %2 (%3 %)</translation>
+    </message>
+    <message>
+        <location line="-113"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="-10"/>
         <source>Evaluate Study</source>
         <translation>Studie auswerten</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+1"/>
         <source>Evaluating %1…</source>
         <translation>%1 wird ausgewertet…</translation>
     </message>
     <message>
-        <location line="+6"/>
-        <source>Evaluating: %1</source>
-        <translation>Auswertung: %1</translation>
-    </message>
-    <message>
-        <location line="+4"/>
-        <source>Evaluating: %1 (%2 %)</source>
-        <translation>Auswertung: %1 (%2 %)</translation>
-    </message>
-    <message>
-        <location line="+8"/>
+        <location line="+133"/>
         <source>There are no results to export: Analysis → Evaluate Study… first.</source>
         <translation>Es gibt keine Ergebnisse zum Exportieren: zuerst Analyse → Studie auswerten….</translation>
     </message>
@@ -160,7 +290,7 @@
         <translation>%1 Dateien nach %2 geschrieben</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+25"/>
         <source>users fold %1 of the evaluation (tested %2)</source>
         <translation>users-Fold %1 der Auswertung (getestet: %2)</translation>
     </message>
@@ -168,7 +298,7 @@
 <context>
     <name>intentscope::widgets::AnalysisPanel</name>
     <message>
-        <location filename="../widgets/analysis/analysis_panel.cpp" line="+24"/>
+        <location filename="../widgets/analysis/analysis_panel.cpp" line="+25"/>
         <source>left</source>
         <translation>links</translation>
     </message>
@@ -233,7 +363,12 @@
         <translation>Übergabe</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+3"/>
+        <source>Compare</source>
+        <translation>Vergleichen</translation>
+    </message>
+    <message>
+        <location line="+20"/>
         <source>No evaluation yet: Analysis → Evaluate Study…</source>
         <translation>Noch keine Auswertung: Analyse → Studie auswerten…</translation>
     </message>
@@ -243,7 +378,12 @@
         <translation>%1: %2 Versuchspersonen, %3 Durchgänge, %4 Segmente; Δt %5 s, Regel %6; ausgewertet in %7 s</translation>
     </message>
     <message>
-        <location line="+23"/>
+        <location line="+33"/>
+        <source>Analysis: %1</source>
+        <translation>Analyse: %1</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — evaluate again for current results. %2</source>
         <translation>&lt;b&gt;Veraltet:&lt;/b&gt; %1 — werten Sie erneut aus, um aktuelle Ergebnisse zu erhalten. %2</translation>
     </message>
@@ -296,6 +436,217 @@
         <location line="+6"/>
         <source>&lt;p&gt;Lead before the transfer: median %1 s over the detected trials (range %2 – %3 s).&lt;/p&gt;</source>
         <translation>&lt;p&gt;Vorlauf vor dem Handwechsel: Median %1 s über die erkannten Durchgänge (Spanne %2 – %3 s).&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::CompareDialog</name>
+    <message>
+        <location filename="../widgets/analysis/compare_dialog.cpp" line="+29"/>
+        <location line="+37"/>
+        <location line="+45"/>
+        <source>Compare</source>
+        <translation>Vergleichen</translation>
+    </message>
+    <message>
+        <location line="-78"/>
+        <source>A (before)</source>
+        <translation>A (vorher)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>B (after)</source>
+        <translation>B (nachher)</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Current model: %1</source>
+        <translation>Aktuelles Modell: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Previous model: %1</source>
+        <translation>Vorheriges Modell: %1</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Model file…</source>
+        <translation>Modelldatei…</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Cross-validation of the labels as edited</source>
+        <translation>Kreuzvalidierung der Labels im aktuellen Bearbeitungsstand</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Cross-validation of label version “%1”</source>
+        <translation>Kreuzvalidierung der Label-Version „%1“</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>&amp;Evaluate:</source>
+        <translation>&amp;Auswerten:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Window Δt:</source>
+        <translation>&amp;Fenster Δt:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Scoring &amp;rule:</source>
+        <translation>Bewertungs&amp;regel:</translation>
+    </message>
+    <message>
+        <location line="+34"/>
+        <source>Compare with model</source>
+        <translation>Mit Modell vergleichen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Intention models (*.json)</source>
+        <translation>Intentionsmodelle (*.json)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Model file: %1</source>
+        <translation>Modelldatei: %1</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Choose the model file of side %1.</source>
+        <translation>Wählen Sie die Modelldatei der Seite %1.</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::ComparePanel</name>
+    <message>
+        <location filename="../widgets/analysis/compare_panel.cpp" line="+34"/>
+        <source>Analysis → Compare… evaluates two models, label versions or settings on this study.</source>
+        <translation>Analyse → Vergleichen… wertet zwei Modelle, Label-Versionen oder Einstellungen auf dieser Studie aus.</translation>
+    </message>
+    <message>
+        <location line="+28"/>
+        <source>Per class</source>
+        <translation>Je Klasse</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>Confusion matrices</source>
+        <translation>Konfusionsmatrizen</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Trial / hand</source>
+        <translation>Durchgang / Hand</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Time span [s]</source>
+        <translation>Zeitspanne [s]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Frames</source>
+        <translation>Bilder</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>True</source>
+        <translation>Tatsächlich</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>A predicted</source>
+        <translation>A vorhergesagt</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>B predicted</source>
+        <translation>B vorhergesagt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Changed samples</source>
+        <translation>Geänderte Samples</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>&lt;b&gt;A&lt;/b&gt;: %1 — macro F1 %2 %, predictability %3 %&lt;br&gt;&lt;b&gt;B&lt;/b&gt;: %4 — macro F1 %5 %, predictability %6 %&lt;br&gt;%7 samples in both; %8 changed their prediction: %9 now right (fixed), %10 now wrong (broken).</source>
+        <translation>&lt;b&gt;A&lt;/b&gt;: %1 — Makro-F1 %2 %, Vorhersagbarkeit %3 %&lt;br&gt;&lt;b&gt;B&lt;/b&gt;: %4 — Makro-F1 %5 %, Vorhersagbarkeit %6 %&lt;br&gt;%7 Samples in beiden; %8 mit geänderter Vorhersage: %9 jetzt richtig (behoben), %10 jetzt falsch (verschlechtert).</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>Class</source>
+        <translation>Klasse</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>F1 A [%]</source>
+        <translation>F1 A [%]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>F1 B [%]</source>
+        <translation>F1 B [%]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>ΔF1</source>
+        <translation>ΔF1</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>Pred. A [%]</source>
+        <translation>Vorh. A [%]</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pred. B [%]</source>
+        <translation>Vorh. B [%]</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>ΔPred.</source>
+        <translation>ΔVorh.</translation>
+    </message>
+    <message>
+        <location line="+25"/>
+        <source>none</source>
+        <translation>keine</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::CompareRunner</name>
+    <message>
+        <location filename="../widgets/analysis/compare_runner.cpp" line="+32"/>
+        <source>%1: features</source>
+        <translation>%1: Merkmale</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>%1: testing the model</source>
+        <translation>%1: das Modell wird getestet</translation>
+    </message>
+    <message>
+        <location line="+15"/>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -382,42 +733,206 @@
     </message>
 </context>
 <context>
-    <name>intentscope::widgets::FigureView</name>
+    <name>intentscope::widgets::FigureController</name>
     <message>
-        <location filename="../widgets/analysis/figure_view.cpp" line="+20"/>
+        <location filename="../widgets/mainwindow/figure_controller.cpp" line="+25"/>
         <source>Export Figure…</source>
         <translation>Abbildung exportieren…</translation>
     </message>
     <message>
-        <location line="+8"/>
-        <source>There is no figure to export.</source>
-        <translation>Es gibt keine Abbildung zum Exportieren.</translation>
+        <location line="+11"/>
+        <source>Export &amp;Figure…</source>
+        <translation>&amp;Abbildung exportieren…</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Timelines (as shown)</source>
+        <translation>Zeitverläufe (wie angezeigt)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>3D view (current frame)</source>
+        <translation>3D-Ansicht (aktuelles Bild)</translation>
     </message>
     <message>
         <location line="+7"/>
-        <source>%1: choose a file ending in .svg, .png or .pdf</source>
-        <translation>%1: Wählen Sie eine Datei mit der Endung .svg, .png oder .pdf</translation>
+        <source>%1: the 3D view cannot render %2 pixels wide</source>
+        <translation>%1: Die 3D-Ansicht kann nicht %2 Pixel breit rendern</translation>
     </message>
     <message>
-        <location line="+10"/>
-        <source>Export figure</source>
+        <location line="+5"/>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <location line="+21"/>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::FigureExportDialog</name>
+    <message>
+        <location filename="../widgets/export/figure_export_dialog.cpp" line="+34"/>
+        <location line="+153"/>
+        <location line="+27"/>
+        <source>Export Figure</source>
         <translation>Abbildung exportieren</translation>
     </message>
     <message>
+        <location line="-173"/>
+        <source>Browse…</source>
+        <translation>Durchsuchen…</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <location line="+5"/>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
         <location line="+1"/>
-        <source>PDF, vector (*.pdf);;SVG (*.svg);;PNG, 300 dpi (*.png)</source>
-        <translation>PDF, Vektorgrafik (*.pdf);;SVG (*.svg);;PNG, 300 dpi (*.png)</translation>
+        <source>as the figure needs</source>
+        <translation>wie die Abbildung es braucht</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>One column</source>
+        <translation>Einspaltig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Two columns</source>
+        <translation>Zweispaltig</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>IEEE one column: 88.9 mm (3.5 in)</source>
+        <translation>IEEE einspaltig: 88,9 mm (3,5 in)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>IEEE two columns: 181.9 mm (7.16 in)</source>
+        <translation>IEEE zweispaltig: 181,9 mm (7,16 in)</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source> dpi</source>
+        <translation> dpi</translation>
     </message>
     <message>
         <location line="+2"/>
-        <source>Cannot export the figure</source>
-        <translation>Abbildung kann nicht exportiert werden</translation>
+        <source>Also write the data it draws as CSV (same name, .csv)</source>
+        <translation>Auch die gezeichneten Daten als CSV schreiben (gleicher Name, .csv)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&amp;Figure:</source>
+        <translation>&amp;Abbildung:</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>&amp;File:</source>
+        <translation>&amp;Datei:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>F&amp;ormat:</source>
+        <translation>F&amp;ormat:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Width:</source>
+        <translation>&amp;Breite:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Height:</source>
+        <translation>&amp;Höhe:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>&amp;Resolution:</source>
+        <translation>&amp;Auflösung:</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>Export</source>
+        <translation>Exportieren</translation>
+    </message>
+    <message>
+        <location line="+63"/>
+        <source>PNG image</source>
+        <translation>PNG-Bild</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>SVG (vector)</source>
+        <translation>SVG (Vektor)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>PDF (vector, for LaTeX)</source>
+        <translation>PDF (Vektor, für LaTeX)</translation>
+    </message>
+    <message>
+        <location line="+26"/>
+        <source>%1 × %2 pixels</source>
+        <translation>%1 × %2 Pixel</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 pixels wide</source>
+        <translation>%1 Pixel breit</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Vector graphics, text kept as text</source>
+        <translation>Vektorgrafik, Text bleibt Text</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>PNG image (*.png)</source>
+        <translation>PNG-Bild (*.png)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>SVG image (*.svg)</source>
+        <translation>SVG-Bild (*.svg)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>PDF document (*.pdf)</source>
+        <translation>PDF-Dokument (*.pdf)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>No figure to export.</source>
+        <translation>Keine Abbildung zum Exportieren.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose a file to export to.</source>
+        <translation>Wählen Sie eine Datei für den Export.</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::FigureView</name>
+    <message>
+        <location filename="../widgets/analysis/figure_view.cpp" line="+16"/>
+        <source>Export Figure…</source>
+        <translation>Abbildung exportieren…</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>There is no figure to export.</source>
+        <translation>Es gibt keine Abbildung zum Exportieren.</translation>
     </message>
 </context>
 <context>
     <name>intentscope::widgets::HandSelector</name>
     <message>
-        <location filename="../widgets/timeline/hand_selector.cpp" line="+17"/>
+        <location filename="../widgets/replay/hand_selector.cpp" line="+17"/>
         <source>Acting</source>
         <translation>Handelnd</translation>
     </message>
@@ -665,12 +1180,102 @@
 <context>
     <name>intentscope::widgets::LabelDocument</name>
     <message>
-        <location filename="../widgets/labeling/label_document.cpp" line="+35"/>
+        <location filename="../widgets/labeling/label_document.cpp" line="+34"/>
+        <source>left</source>
+        <translation>links</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>right</source>
+        <translation>rechts</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>pick</source>
+        <translation>Greifen</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>place</source>
+        <translation>Ablegen</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>trial exists</source>
+        <translation>Durchgang vorhanden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>start before end</source>
+        <translation>Anfang vor Ende</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>inside trial</source>
+        <translation>innerhalb des Durchgangs</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>target exists</source>
+        <translation>Ziel vorhanden</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>target fits phase</source>
+        <translation>Ziel passt zur Phase</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>no overlap</source>
+        <translation>keine Überlappung</translation>
+    </message>
+    <message>
+        <location line="+10"/>
+        <source>no trial &quot;%1&quot; in the study</source>
+        <translation>kein Durchgang „%1“ in der Studie</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>end %1 s is not after start %2 s</source>
+        <translation>Ende %1 s liegt nicht nach dem Anfang %2 s</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>start %1 s is before the trial&apos;s first frame at %2 s</source>
+        <translation>Anfang %1 s liegt vor dem ersten Bild des Durchgangs bei %2 s</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>end %1 s is after the trial&apos;s last frame at %2 s</source>
+        <translation>Ende %1 s liegt nach dem letzten Bild des Durchgangs bei %2 s</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>no object &quot;%1&quot; in the scene</source>
+        <translation>kein Objekt „%1“ in der Szene</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>%1 cannot be picked by the %2 hand: a pickable object is needed</source>
+        <translation>%1 kann nicht von der Hand %2 gegriffen werden: Ein greifbares Objekt ist nötig</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1 is no place for the %2 hand: a placeable object or the other hand&apos;s gripper is needed</source>
+        <translation>%1 ist kein Ablageort für die Hand %2: Ein Ablageort oder der Greifer der anderen Hand ist nötig</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>overlaps the %1 of %2 [%3 s, %4 s]</source>
+        <translation>überlappt das %1 von %2 [%3 s, %4 s]</translation>
+    </message>
+    <message>
+        <location line="+10"/>
         <source>%1 %2 %3: %4 — %5</source>
         <translation>%1 %2 %3: %4 — %5</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+33"/>
         <source>no study is open</source>
         <translation>keine Studie geöffnet</translation>
     </message>
@@ -721,7 +1326,7 @@
 <context>
     <name>intentscope::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+61"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+62"/>
         <source>Intentscope</source>
         <translation>Intentscope</translation>
     </message>
@@ -731,7 +1336,7 @@
         <translation>Studie</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+20"/>
         <source>Timelines</source>
         <translation>Zeitverläufe</translation>
     </message>
@@ -751,14 +1356,14 @@
         <translation>3D-Ansicht nicht verfügbar</translation>
     </message>
     <message>
-        <location line="+59"/>
-        <location line="+210"/>
+        <location line="+62"/>
+        <location line="+228"/>
         <location line="+28"/>
         <source>Cannot open study</source>
         <translation>Studie kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-230"/>
+        <location line="-248"/>
         <source>Open a study with File → Open Study…</source>
         <translation>Öffnen Sie eine Studie mit Datei → Studie öffnen…</translation>
     </message>
@@ -798,7 +1403,7 @@
         <translation>&amp;Eingebautes Greifer-Mesh verwenden</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Save &amp;Screenshot…</source>
         <translation>B&amp;ildschirmfoto speichern…</translation>
     </message>
@@ -838,7 +1443,7 @@
         <translation>Kamera &amp;zurücksetzen</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>&amp;Model</source>
         <translation>&amp;Modell</translation>
     </message>
@@ -950,12 +1555,22 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Echtzeit (1×)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+11"/>
+        <source>%1 (not found)</source>
+        <translation>%1 (nicht gefunden)</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>(none)</source>
         <translation>(keine)</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+2"/>
+        <source>&amp;Clear Recent</source>
+        <translation>Liste &amp;leeren</translation>
+    </message>
+    <message>
+        <location line="+6"/>
         <source>Open study directory</source>
         <translation>Studienverzeichnis öffnen</translation>
     </message>
@@ -1031,7 +1646,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Das Bild %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+30"/>
+        <location line="+22"/>
         <source>computing features of %1…</source>
         <translation>Merkmale von %1 werden berechnet…</translation>
     </message>
@@ -1114,7 +1729,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Intentionsmodell kann nicht geladen werden</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+16"/>
         <source>Scores of %1</source>
         <translation>Bewertungen: %1</translation>
     </message>
@@ -1191,7 +1806,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Intentionsmodell in %1 gespeichert</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+17"/>
         <source>No intention model. Load one (Model → Load Model…) or train one on the open study (Model → Train on This Study).</source>
         <translation>Kein Intentionsmodell. Laden Sie eines (Modell → Modell laden…) oder trainieren Sie eines auf der offenen Studie (Modell → Auf dieser Studie trainieren).</translation>
     </message>
@@ -1304,7 +1919,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::ModelTrainer</name>
     <message>
-        <location filename="../widgets/intent/model_trainer.cpp" line="+43"/>
+        <location filename="../widgets/intent/model_trainer.cpp" line="+26"/>
         <source>computing features: %1 of %2 trials</source>
         <translation>Merkmale werden berechnet: %1 von %2 Durchgängen</translation>
     </message>
@@ -1314,7 +1929,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Greif- und Ablegemodelle werden angepasst…</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+15"/>
         <source>Cannot train a model on %1:
 %2</source>
         <translation>Auf %1 kann kein Modell trainiert werden:
@@ -1347,7 +1962,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::ReplaySession</name>
     <message>
-        <location filename="../widgets/replay/replay_session.cpp" line="+134"/>
+        <location filename="../widgets/replay/replay_session.cpp" line="+160"/>
         <source>no trial selected</source>
         <translation>kein Durchgang ausgewählt</translation>
     </message>
@@ -1357,7 +1972,8 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>%1 wird bewertet…</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-18"/>
+        <location line="+19"/>
         <source>computing features of %1…</source>
         <translation>Merkmale von %1 werden berechnet…</translation>
     </message>
@@ -1392,7 +2008,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>OpenGL: Shader %1 lässt sich nicht bauen: %2</translation>
     </message>
     <message>
-        <location line="+327"/>
+        <location line="+338"/>
         <source>AOI %1 %2</source>
         <translation>AOI %1 %2</translation>
     </message>
@@ -1652,7 +2268,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::StudyLoader</name>
     <message>
-        <location filename="../widgets/study/study_loader.cpp" line="+26"/>
+        <location filename="../widgets/study/study_loader.cpp" line="+18"/>
         <source>Cannot open the study %1:
 %2</source>
         <translation>Die Studie %1 kann nicht geöffnet werden:
@@ -1769,7 +2385,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::TimelinePanel</name>
     <message>
-        <location filename="../widgets/timeline/timeline_panel.cpp" line="+47"/>
+        <location filename="../widgets/timeline/timeline_panel.cpp" line="+52"/>
         <source>AOI per object</source>
         <translation>AOI je Objekt</translation>
     </message>
@@ -1804,7 +2420,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>GS</translation>
     </message>
     <message>
-        <location line="+29"/>
+        <location line="+35"/>
         <source>pickables</source>
         <translation>Greifobjekte</translation>
     </message>
@@ -1930,7 +2546,7 @@ Die Linie markiert die Schwelle, %2.</translation>
 <context>
     <name>intentscope::widgets::TrialAnalysisCache</name>
     <message>
-        <location filename="../widgets/replay/trial_analysis_cache.cpp" line="+67"/>
+        <location filename="../widgets/replay/trial_analysis_cache.cpp" line="+56"/>
         <source>The intention model cannot score this trial: %1</source>
         <translation>Das Intentionsmodell kann diesen Durchgang nicht bewerten: %1</translation>
     </message>
@@ -1943,9 +2559,35 @@ Die Linie markiert die Schwelle, %2.</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+80"/>
+        <location filename="../app/gui/main.cpp" line="+64"/>
+        <source>Try &apos;intentscope --help&apos; for more information.</source>
+        <translation>„intentscope --help“ gibt weitere Informationen.</translation>
+    </message>
+    <message>
+        <location line="+14"/>
+        <source>Exit status:
+  0  success
+  1  a bad command line, or with --screenshot any problem (printed on stderr)
+</source>
+        <translation>Exit-Status:
+  0  Erfolg
+  1  eine fehlerhafte Befehlszeile oder, mit --screenshot, jedes Problem (auf stderr ausgegeben)
+</translation>
+    </message>
+    <message>
+        <location line="+42"/>
         <source>Replay and analyse pick/place intention studies.</source>
         <translation>Greif- und Ablege-Intentionsstudien abspielen und analysieren.</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Display this help and exit.</source>
+        <translation>Diese Hilfe anzeigen und beenden.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Print the version and exit.</source>
+        <translation>Die Version ausgeben und beenden.</translation>
     </message>
     <message>
         <location line="+4"/>
@@ -1953,7 +2595,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Die Studie in &lt;dir&gt; öffnen (&apos;demo&apos;: die eingebaute simulierte Studie).</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Select trial &lt;id&gt;.</source>
         <translation>Durchgang &lt;id&gt; auswählen.</translation>
     </message>
@@ -1963,12 +2605,12 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Zu &lt;seconds&gt; des Durchgangs springen.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Score with the intention model &lt;file&gt; (from intentscope-cli train).</source>
         <translation>Mit dem Intentionsmodell &lt;file&gt; bewerten (aus intentscope-cli train).</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+2"/>
         <source>Show the &lt;hand&gt; in the timelines: acting, left or right.</source>
         <translation>Die &lt;hand&gt; in den Zeitverläufen zeigen: acting, left oder right.</translation>
     </message>
@@ -1991,6 +2633,36 @@ Die Linie markiert die Schwelle, %2.</translation>
         <location line="+2"/>
         <source>Window size &lt;WxH&gt;, e.g. 1400x860 (with --screenshot 1600x1000 unless given).</source>
         <translation>Fenstergröße &lt;WxH&gt;, z. B. 1400x860 (mit --screenshot sonst 1600x1000).</translation>
+    </message>
+    <message>
+        <location line="+4"/>
+        <source>The study folder to open, the same as --open DIR.</source>
+        <translation>Der zu öffnende Studienordner, wie --open DIR.</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>one study folder at most, got %1</source>
+        <translation>höchstens ein Studienordner, erhalten: %1</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>give the study as DIR or with --open, not both</source>
+        <translation>die Studie entweder als DIR oder mit --open angeben, nicht beides</translation>
+    </message>
+    <message>
+        <location line="+9"/>
+        <source>--size expects WxH (at least 320x240), got &quot;%1&quot;</source>
+        <translation>--size erwartet BxH (mindestens 320x240), erhalten: „%1“</translation>
+    </message>
+    <message>
+        <location line="+18"/>
+        <source>--hand expects acting, left or right, got &quot;%1&quot;</source>
+        <translation>--hand erwartet acting, left oder right, erhalten: „%1“</translation>
+    </message>
+    <message>
+        <location line="+16"/>
+        <source>--time expects seconds, got &quot;%1&quot;</source>
+        <translation>--time erwartet Sekunden, erhalten: „%1“</translation>
     </message>
 </context>
 </TS>

@@ -12,7 +12,7 @@ intentscope_set_warnings(intentscope_figures)
 
 add_library(intentscope_widgets STATIC)
 add_library(intentscope::widgets ALIAS intentscope_widgets)
-foreach(folder analysis intent labeling mainwindow playback replay sceneview study timeline)
+foreach(folder analysis common export intent labeling mainwindow playback replay sceneview study timeline)
   add_subdirectory(${folder})
 endforeach()
 get_target_property(_widget_sources intentscope_widgets SOURCES)  # for lupdate, below
@@ -36,14 +36,21 @@ qt_add_resources(intentscope_widgets intentscope_widget_resources
     ${PROJECT_SOURCE_DIR}/resources/meshes/gripper.obj
     ${PROJECT_SOURCE_DIR}/resources/icons/intentscope.svg)
 
-# The German user interface (docs/GUI.md "Languages"): lrelease compiles
-# translations/intentscope_de.ts into :/i18n/intentscope_de.qm whenever the
-# library builds; `cmake --build … --target update_translations` re-extracts
-# the strings of the widgets and the GUI's main.cpp with lupdate.
+# The German and Japanese user interfaces (docs/GUI.md "Languages"): lrelease
+# compiles translations/intentscope_XX.ts into :/i18n/intentscope_XX.qm
+# whenever the library builds; `cmake --build … --target update_translations`
+# re-extracts the strings of the widgets and the GUI's main.cpp with lupdate.
 # intentscope_en.ts holds the English plural forms only ("%n trial(s)").
+# The same sources and catalogues go to the test that fails on an untranslated
+# or obsolete entry (tests/widgets/catalogue_test.cpp).
+set(_translated_sources ${_widget_sources} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp)
+set(_ts_files ${PROJECT_SOURCE_DIR}/translations/intentscope_de.ts ${PROJECT_SOURCE_DIR}/translations/intentscope_en.ts
+              ${PROJECT_SOURCE_DIR}/translations/intentscope_ja.ts)
+set_property(GLOBAL PROPERTY INTENTSCOPE_TRANSLATED_SOURCES ${_translated_sources})
+set_property(GLOBAL PROPERTY INTENTSCOPE_TS_FILES ${_ts_files})
 qt_add_translations(intentscope_widgets
-  TS_FILES ${PROJECT_SOURCE_DIR}/translations/intentscope_de.ts ${PROJECT_SOURCE_DIR}/translations/intentscope_en.ts
+  TS_FILES ${_ts_files}
   RESOURCE_PREFIX /i18n
-  SOURCES ${_widget_sources} ${PROJECT_SOURCE_DIR}/app/gui/main.cpp
+  SOURCES ${_translated_sources}
   INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
   LUPDATE_OPTIONS -locations relative)

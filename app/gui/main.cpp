@@ -1,18 +1,23 @@
 // intentscope: the desktop tool. Composition only; see widgets/.
 //
+//   intentscope [OPTION]... [DIR]
 //   intentscope [--open DIR|demo] [--trial ID] [--time S] [--model FILE]
 //               [--hand acting|left|right] [--gripper-mesh FILE] [--eye-view]
 //               [--screenshot FILE.png [--size WxH]]
 //
-// `--open demo` opens the built-in simulated study (generated on first use),
-// as the CLI's STUDY argument `demo` does.
+// `intentscope DIR` is `intentscope --open DIR` (what a file manager or the
+// desktop entry's Exec passes; a file:// URL works too). `--open demo` opens
+// the built-in simulated study (generated on first use), as the CLI's STUDY
+// argument `demo` does.
 //
-// With --screenshot the window is rendered in the requested state into the
-// PNG and the program exits: 0 on success; on any error (unreadable study,
-// unknown trial, missing mesh, bad model file, no OpenGL 3.3) the problem goes
-// to stderr and the exit code is 1 — no dialog waits for a click. The
-// screenshot waits until the trial's features (and scores) are computed.
+// Exit status (docs/GUI.md "Running it"): 0 on success; 1 on any error — a bad
+// command line (the message, then "Try 'intentscope --help'…"), and with
+// --screenshot an unreadable study, unknown trial, missing mesh, bad model
+// file or no OpenGL 3.3: the problem goes to stderr, no dialog waits for a
+// click. The screenshot waits until the trial's features (and scores) are
+// computed.
 
+#include <algorithm>
 #include <cstdio>
 #include <optional>
 
@@ -23,8 +28,10 @@
 #include <QSize>
 #include <QStringList>
 #include <QThread>
+#include <QUrl>
 
 #include "engine/common/version.h"
+#include "widgets/mainwindow/app_settings.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/translations.h"
 #include "widgets/replay/replay_session.h"
@@ -32,6 +39,7 @@
 
 namespace {
 
+using intentscope::widgets::AppSettings;
 using intentscope::widgets::MainWindow;
 
 // The --open value that means the demo study, as the CLI's STUDY argument.
@@ -47,6 +55,30 @@ std::optional<QSize> parseSize(const QString& text) {
   const QSize size(parts[0].toInt(&okWidth), parts[1].toInt(&okHeight));
   if (!okWidth || !okHeight || size.width() < 320 || size.height() < 240) return std::nullopt;
   return size;
+}
+
+/// A command-line problem, the GNU way: the message, then where to read
+/// more, both on stderr. Returns the exit status, 1.
+int usageError(const QString& message) {
+  std::fprintf(stderr, "intentscope: %s\n%s\n", qPrintable(message),
+               qPrintable(QApplication::translate("main", "Try 'intentscope --help' for more information.")));
+  return 1;
+}
+
+/// Qt's usage line, options and arguments, then what a GNU --help ends with:
+/// the exit status.
+QString helpText(const QCommandLineParser& parser) {
+  // The usage line names the program, not the path it was started by (which
+  // help2man would copy into the man page).
+  QString usage = parser.helpText();
+  const QString path = QApplication::arguments().value(0);
+  if (const qsizetype at = usage.indexOf(path); at >= 0 && !path.isEmpty())
+    usage.replace(at, path.size(), QStringLiteral("intentscope"));
+  return usage + QLatin1Char('\n') +
+         QApplication::translate("main",
+                                 "Exit status:\n"
+                                 "  0  success\n"
+                                 "  1  a bad command line, or with --screenshot any problem (printed on stderr)\n");
 }
 
 /// Processes events until the 3D view has a context (or failed to) and the
@@ -73,21 +105,32 @@ int main(int argc, char* argv[]) {
   QApplication::setOrganizationName("Intentscope");
   QApplication::setApplicationName("intentscope");
   QApplication::setApplicationVersion(QString::fromUtf8(intentscope::EngineVersion().data()));
-  intentscope::widgets::installTranslations(app, QLocale::system());  // before any tr(): help, menus
+  // View → Language, read before any tr() (help, menus); a --screenshot run
+  // reads no settings (docs/GUI.md), so it follows LANG like the system does.
+  const QStringList arguments = QApplication::arguments();
+  const bool batchRun = std::any_of(arguments.begin() + 1, arguments.end(), [](const QString& a) {
+    return a == QLatin1String("--screenshot") || a.startsWith(QLatin1String("--screenshot="));
+  });
+  const QString language = batchRun ? QString() : AppSettings::loadLanguage();
+  if (!language.isEmpty()) QLocale::setDefault(intentscope::widgets::localeForLanguage(language));
+  intentscope::widgets::installTranslations(app, intentscope::widgets::localeForLanguage(language));
 
   QCommandLineParser parser;
   parser.setApplicationDescription(
       QApplication::translate("main", "Replay and analyse pick/place intention studies."));
-  parser.addHelpOption();
-  parser.addVersionOption();
+  const QCommandLineOption help(QStringList{"h", "help"}, QApplication::translate("main", "Display this help and exit."));
+  parser.addOption(help);
+  const QCommandLineOption version(QStringList{"v", "version"},
+                                   QApplication::translate("main", "Print the version and exit."));
+  parser.addOption(version);
   const QCommandLineOption open(
-      "open", QApplication::translate("main", "Open the study in <dir>, or 'demo' for the built-in simulated study."),
-      "dir");
-  const QCommandLineOption trial("trial", QApplication::translate("main", "Select trial <id>."), "id");
+      QStringList{"o", "open"},
+      QApplication::translate("main", "Open the study in <dir>, or 'demo' for the built-in simulated study."), "dir");
+  const QCommandLineOption trial(QStringList{"t", "trial"}, QApplication::translate("main", "Select trial <id>."), "id");
   const QCommandLineOption time("time", QApplication::translate("main", "Seek to <seconds> of the trial."), "seconds");
   const QCommandLineOption model(
-      "model", QApplication::translate("main", "Score with the intention model <file> (from intentscope-cli train)."),
-      "file");
+      QStringList{"m", "model"},
+      QApplication::translate("main", "Score with the intention model <file> (from intentscope-cli train)."), "file");
   const QCommandLineOption hand(
       "hand", QApplication::translate("main", "Show the <hand> in the timelines: acting, left or right."), "hand");
   const QCommandLineOption mesh("gripper-mesh",
@@ -99,22 +142,38 @@ int main(int argc, char* argv[]) {
       "size", QApplication::translate("main", "Window size <WxH>, e.g. 1400x860 (with --screenshot 1600x1000 unless given)."),
       "WxH");
   parser.addOptions({open, trial, time, model, hand, mesh, eye, screenshot, size});
-  parser.process(app);
+  parser.addPositionalArgument(
+      "DIR", QApplication::translate("main", "The study folder to open, the same as --open DIR."), "[DIR]");
+  if (!parser.parse(arguments)) return usageError(parser.errorText());
+  if (parser.isSet(help)) {
+    std::fputs(qPrintable(helpText(parser)), stdout);
+    return 0;
+  }
+  if (parser.isSet(version)) {
+    std::printf("intentscope %s\n", qPrintable(QApplication::applicationVersion()));
+    return 0;
+  }
+
+  const QStringList positional = parser.positionalArguments();
+  if (positional.size() > 1)
+    return usageError(QApplication::translate("main", "one study folder at most, got %1").arg(positional.join(QLatin1Char(' '))));
+  if (!positional.isEmpty() && parser.isSet(open))
+    return usageError(QApplication::translate("main", "give the study as DIR or with --open, not both"));
+  QString study = parser.isSet(open) ? parser.value(open) : positional.value(0);
+  if (study.startsWith(QLatin1String("file:"))) study = QUrl(study).toLocalFile();
 
   const bool batch = parser.isSet(screenshot);
   QSize windowSize = kScreenshotSize;
   if (parser.isSet(size)) {
     const std::optional<QSize> parsed = parseSize(parser.value(size));
-    if (!parsed) {
-      std::fprintf(stderr, "intentscope: --size expects WxH (at least 320x240), got \"%s\"\n",
-                   qPrintable(parser.value(size)));
-      return 1;
-    }
+    if (!parsed)
+      return usageError(QApplication::translate("main", "--size expects WxH (at least 320x240), got \"%1\"")
+                            .arg(parser.value(size)));
     windowSize = *parsed;
   }
   MainWindow::Options options;
   options.restoreSession = !batch;
-  options.reopenLastStudy = !parser.isSet(open);
+  options.reopenLastStudy = study.isEmpty();
   options.errorDialogs = !batch;
   options.trainDemoModel = !batch;
   MainWindow window(options);
@@ -126,8 +185,8 @@ int main(int argc, char* argv[]) {
   if (parser.isSet(hand)) {
     const auto selection = intentscope::widgets::parseHandSelection(parser.value(hand));
     if (!selection) {
-      std::fprintf(stderr, "intentscope: --hand expects acting, left or right, got \"%s\"\n",
-                   qPrintable(parser.value(hand)));
+      usageError(QApplication::translate("main", "--hand expects acting, left or right, got \"%1\"")
+                     .arg(parser.value(hand)));
       ok = false;
     } else {
       window.setHandSelection(*selection);
@@ -135,16 +194,14 @@ int main(int argc, char* argv[]) {
   }
   if (parser.isSet(mesh)) ok = window.loadGripperMesh(parser.value(mesh)) && ok;
   if (ok && parser.isSet(model)) ok = window.loadModel(parser.value(model));
-  if (parser.isSet(open))
-    ok = ok && (parser.value(open) == QLatin1String(kDemoStudyArgument) ? window.openDemoStudyNow()
-                                                                        : window.openStudyNow(parser.value(open)));
+  if (!study.isEmpty())
+    ok = ok && (study == QLatin1String(kDemoStudyArgument) ? window.openDemoStudyNow() : window.openStudyNow(study));
   if (ok && parser.isSet(trial)) ok = window.selectTrial(parser.value(trial));
   if (ok && parser.isSet(time)) {
     bool number = false;
     const double seconds = parser.value(time).toDouble(&number);
     if (!number) {
-      std::fprintf(stderr, "intentscope: --time expects seconds, got \"%s\"\n",
-                   qPrintable(parser.value(time)));
+      usageError(QApplication::translate("main", "--time expects seconds, got \"%1\"").arg(parser.value(time)));
       ok = false;
     } else {
       window.seek(seconds);

@@ -30,8 +30,9 @@ intentscope_add_gui_test(widgets_test
   main_window_test.cpp study_tree_model_test.cpp playback_clock_test.cpp mesh_test.cpp
   command_line_test.cpp trial_features_test.cpp intention_timeline_test.cpp hand_selection_test.cpp
   scene_view_test.cpp translation_test.cpp decision_path_test.cpp study_dock_test.cpp model_info_test.cpp
-  scene_framing_test.cpp timeline_readability_test.cpp segment_track_test.cpp label_files_test.cpp analysis_test.cpp import_test.cpp)
-target_link_libraries(widgets_test PRIVATE intentscope_widgets_test_study)
+  scene_framing_test.cpp timeline_readability_test.cpp segment_track_test.cpp label_files_test.cpp analysis_test.cpp import_test.cpp
+  language_test.cpp desktop_test.cpp figure_export_test.cpp compare_test.cpp)
+target_link_libraries(widgets_test PRIVATE intentscope_widgets_test_study Qt6::Svg)  # Svg: exported figures read back
 # The command-line test runs the real program; the decision-path test the CLI.
 add_dependencies(widgets_test intentscope intentscope-cli)
 target_compile_definitions(widgets_test PRIVATE
@@ -48,3 +49,31 @@ target_link_libraries(labeling_store_test PRIVATE intentscope_widgets_test_study
 add_dependencies(labeling_store_test label_crash_child)
 target_compile_definitions(labeling_store_test PRIVATE
   INTENTSCOPE_LABEL_CRASH_CHILD="$<TARGET_FILE:label_crash_child>")
+
+# Every catalogue complete and as lupdate makes it (issue 23): lupdate runs on
+# the sources widgets/CMakeLists.txt translates, into temporary copies of the
+# .ts files. No display, no widgets: Qt Core and the lupdate program only.
+get_property(_translated_sources GLOBAL PROPERTY INTENTSCOPE_TRANSLATED_SOURCES)
+get_property(_ts_files GLOBAL PROPERTY INTENTSCOPE_TS_FILES)
+list(REMOVE_DUPLICATES _translated_sources)
+list(JOIN _translated_sources "\n" _lupdate_list)
+list(JOIN _ts_files "|" _ts_joined)  # one compile definition, not one per file
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/catalogue_sources.lst
+     CONTENT "-I${PROJECT_SOURCE_DIR}\n${_lupdate_list}\n")
+add_executable(catalogue_test catalogue_test.cpp)
+target_link_libraries(catalogue_test PRIVATE Qt6::Core GTest::gtest GTest::gtest_main)
+target_compile_definitions(catalogue_test PRIVATE
+  INTENTSCOPE_LUPDATE="$<TARGET_FILE:Qt6::lupdate>"
+  INTENTSCOPE_CATALOGUE_SOURCES="${CMAKE_CURRENT_BINARY_DIR}/catalogue_sources.lst"
+  INTENTSCOPE_TS_FILES="${_ts_joined}")
+intentscope_set_warnings(catalogue_test)
+gtest_discover_tests(catalogue_test DISCOVERY_MODE PRE_TEST PROPERTIES LABELS i18n TIMEOUT 300)
+
+# Which widget folders include which: one library, so no link graph keeps them layered.
+intentscope_add_test(widget_layers_test SOURCES widget_layers_test.cpp LIBS intentscope_test_support)
+
+# Issue 22: the worker-thread job, the feature curves' model, and the replay
+# under 1,000 random actions (a binary of its own, so it can run alone under ASan).
+intentscope_add_gui_test(replay_robustness_test
+  background_job_test.cpp feature_curves_test.cpp replay_stress_test.cpp)
+target_link_libraries(replay_robustness_test PRIVATE intentscope_widgets_test_study)

@@ -4,7 +4,9 @@
 // counts, a double-clicked sample replays its trial and time with its fold's
 // model, and Cancel stops a run within a second, leaving nothing shown.
 
+#include <cstdio>
 #include <fstream>
+#include <memory>
 #include <iterator>
 
 #include <QDockWidget>
@@ -176,6 +178,15 @@ TEST_F(AnalysisTest, AnEvaluationFillsTheDockAndACellLeadsToTheMomentItCounts) {
   std::string head(5, '\0');
   pdf.read(head.data(), 5);
   EXPECT_EQ(head, "%PDF-");
+  {  // the text is text: pdftotext (poppler-utils, install-deps.sh) reads the axis titles back
+    const std::string command = "pdftotext '" + (out / "confusion.pdf").string() + "' - 2>/dev/null";
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(::popen(command.c_str(), "r"), ::pclose);
+    std::string text;
+    char buffer[4096];
+    while (pipe && std::fgets(buffer, sizeof buffer, pipe.get()) != nullptr) text += buffer;
+    EXPECT_NE(text.find("predicted class"), std::string::npos) << text;
+    EXPECT_NE(text.find("true class"), std::string::npos);
+  }
   EXPECT_TRUE(matrix->exportTo("/nonexistent-dir/x.png").has_value()) << "an unwritable path is an error, not a crash";
 
   // Analysis → Export Report… writes what `evaluate --out` writes for this run.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <QLocale>
 #include <QUndoCommand>
 #include <QUndoStack>
 
@@ -30,12 +31,69 @@ class ReplaceLabelsCommand : public QUndoCommand {
 };
 
 namespace {
-QString describe(const study::LabelViolation& v, const std::vector<study::Segment>& segments) {
+QString handName(Hand hand) { return hand == Hand::kLeft ? LabelDocument::tr("left") : LabelDocument::tr("right"); }
+QString phaseName(study::Phase phase) {
+  return phase == study::Phase::kPick ? LabelDocument::tr("pick") : LabelDocument::tr("place");
+}
+QString seconds(double s) { return QLocale().toString(s, 'f', 3); }
+
+// The engine's rule names and details (label_rules.h) are English and stay
+// so for the CLI; the window words them from the violation and the segments,
+// in its own language.
+QString ruleName(study::LabelRule rule) {
+  switch (rule) {
+    case study::LabelRule::kTrialExists: return LabelDocument::tr("trial exists");
+    case study::LabelRule::kStartBeforeEnd: return LabelDocument::tr("start before end");
+    case study::LabelRule::kInsideTrial: return LabelDocument::tr("inside trial");
+    case study::LabelRule::kTargetExists: return LabelDocument::tr("target exists");
+    case study::LabelRule::kTargetFitsPhase: return LabelDocument::tr("target fits phase");
+    case study::LabelRule::kNoOverlap: return LabelDocument::tr("no overlap");
+  }
+  return QString::fromUtf8(study::ToString(rule).data());
+}
+
+QString ruleDetail(const study::Study& study, const study::LabelViolation& v, const std::vector<study::Segment>& segments) {
+  const study::Segment& s = segments.at(v.index);
+  const QString target = QString::fromStdString(s.target);
+  switch (v.rule) {
+    case study::LabelRule::kTrialExists:
+      return LabelDocument::tr("no trial \"%1\" in the study").arg(QString::fromStdString(s.trial));
+    case study::LabelRule::kStartBeforeEnd:
+      return LabelDocument::tr("end %1 s is not after start %2 s").arg(seconds(s.end), seconds(s.start));
+    case study::LabelRule::kInsideTrial:
+      if (const study::Trial* trial = study.FindTrial(s.trial); trial != nullptr && !trial->time.empty()) {
+        if (s.start < trial->time.front())
+          return LabelDocument::tr("start %1 s is before the trial's first frame at %2 s")
+              .arg(seconds(s.start), seconds(trial->time.front()));
+        return LabelDocument::tr("end %1 s is after the trial's last frame at %2 s")
+            .arg(seconds(s.end), seconds(trial->time.back()));
+      }
+      break;
+    case study::LabelRule::kTargetExists:
+      return LabelDocument::tr("no object \"%1\" in the scene").arg(target);
+    case study::LabelRule::kTargetFitsPhase:
+      return s.phase == study::Phase::kPick
+                 ? LabelDocument::tr("%1 cannot be picked by the %2 hand: a pickable object is needed")
+                       .arg(target, handName(s.hand))
+                 : LabelDocument::tr("%1 is no place for the %2 hand: a placeable object or the other hand's "
+                                     "gripper is needed")
+                       .arg(target, handName(s.hand));
+    case study::LabelRule::kNoOverlap:
+      if (v.other < segments.size()) {
+        const study::Segment& o = segments[v.other];
+        return LabelDocument::tr("overlaps the %1 of %2 [%3 s, %4 s]")
+            .arg(phaseName(o.phase), QString::fromStdString(o.target), seconds(o.start), seconds(o.end));
+      }
+      break;
+  }
+  return QString::fromStdString(v.detail);
+}
+
+QString describe(const study::Study& study, const study::LabelViolation& v, const std::vector<study::Segment>& segments) {
   const study::Segment& s = segments.at(v.index);
   return LabelDocument::tr("%1 %2 %3: %4 — %5")
-      .arg(QString::fromUtf8(ToString(s.hand).data()), QString::fromUtf8(study::ToString(s.phase).data()),
-           QString::fromStdString(s.target), QString::fromUtf8(study::ToString(v.rule).data()),
-           QString::fromStdString(v.detail));
+      .arg(handName(s.hand), phaseName(s.phase), QString::fromStdString(s.target), ruleName(v.rule),
+           ruleDetail(study, v, segments));
 }
 }  // namespace
 
@@ -70,7 +128,7 @@ std::optional<QString> LabelDocument::edit(const QString& trialId, std::vector<s
   const std::string id = trialId.toStdString();
   for (study::Segment& s : segments) s.trial = id;
   const auto violations = study::CheckLabels(*m_study, segments);
-  if (!violations.empty()) return describe(violations.front(), segments);
+  if (!violations.empty()) return describe(*m_study, violations.front(), segments);
 
   // The trial's segments go where its first one was (or at the end), sorted
   // by start then hand, so the file stays grouped by trial and in time order.

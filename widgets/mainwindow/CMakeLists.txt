@@ -4,8 +4,12 @@ target_sources(intentscope_widgets PRIVATE
   app_settings.h
   analysis_controller.cpp
   analysis_controller.h
+  figure_controller.cpp
+  figure_controller.h
   label_controller.cpp
   label_controller.h
+  language_menu.cpp
+  language_menu.h
   main_window.cpp
   main_window.h
   model_controller.cpp

@@ -15,6 +15,7 @@ constexpr auto kModelFile = "model/file";
 constexpr auto kTimelineHand = "timelines/hand";
 constexpr auto kLabelVersions = "labels/versions";  // a map: study directory → version
 constexpr auto kEvaluateOptions = "analysis/evaluateOptions";
+constexpr auto kLanguage = "ui/language";
 }  // namespace
 
 AppSettings AppSettings::load() {
@@ -32,8 +33,11 @@ AppSettings AppSettings::load() {
   const QVariantMap versions = settings.value(kLabelVersions).toMap();
   for (auto it = versions.begin(); it != versions.end(); ++it) s.labelVersions.insert(it.key(), it.value().toString());
   s.evaluateOptions = settings.value(kEvaluateOptions).toMap();
+  s.language = loadLanguage();
   return s;
 }
+
+QString AppSettings::loadLanguage() { return QSettings().value(kLanguage).toString(); }
 
 void AppSettings::save() const {
   QSettings settings;
@@ -51,6 +55,7 @@ void AppSettings::save() const {
     if (!it.value().isEmpty()) versions.insert(it.key(), it.value());
   settings.setValue(kLabelVersions, versions);
   settings.setValue(kEvaluateOptions, evaluateOptions);
+  settings.setValue(kLanguage, language);
 }
 
 void AppSettings::addRecentStudy(const QString& dir) {

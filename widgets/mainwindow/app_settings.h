@@ -10,10 +10,11 @@ namespace intentscope::widgets {
 
 /// The desktop tool's persistent settings (QSettings, under the organization
 /// and application names set once in main()). The keys are defined once, in
-/// app_settings.cpp; load() is the only place that reads them and save() the
-/// only place that writes them.
+/// app_settings.cpp; load() (and loadLanguage(), the part main() needs before
+/// the window) is the only place that reads them and save() the only place
+/// that writes them.
 struct AppSettings {
-  static constexpr int kMaxRecentStudies = 8;
+  static constexpr int kMaxRecentStudies = 10;
 
   QByteArray windowGeometry;
   QByteArray windowState;   ///< dock layout (QMainWindow::saveState)
@@ -28,11 +29,16 @@ struct AppSettings {
   QMap<QString, QString> labelVersions;
   /// Analysis → Evaluate Study…'s last options (EvaluateDialog::toMap).
   QVariantMap evaluateOptions;
+  /// View → Language: "" = the system's, else a languageChoices() entry
+  /// (translations.h); takes effect at the next start.
+  QString language;
 
   static AppSettings load();
   void save() const;
   /// Moves `dir` to the front of recentStudies (deduplicated, capped).
   void addRecentStudy(const QString& dir);
+  /// Reads only the language, for main() before any window exists.
+  static QString loadLanguage();
 };
 
 }  // namespace intentscope::widgets

@@ -26,11 +26,13 @@
 #include "widgets/labeling/segment_track.h"
 #include "widgets/mainwindow/analysis_controller.h"
 #include "widgets/mainwindow/label_controller.h"
+#include "widgets/mainwindow/figure_controller.h"
+#include "widgets/mainwindow/language_menu.h"
 #include "widgets/mainwindow/model_controller.h"
 #include "widgets/mainwindow/shortcuts_dialog.h"
 #include "widgets/playback/playback_bar.h"
 #include "widgets/playback/playback_clock.h"
-#include "widgets/replay/feature_series.h"
+#include "widgets/replay/hand_selector.h"
 #include "widgets/replay/replay_session.h"
 #include "widgets/replay/trial_features.h"
 #include "widgets/sceneview/mesh.h"
@@ -39,7 +41,6 @@
 #include "widgets/study/study_browser.h"
 #include "widgets/study/study_loader.h"
 #include "widgets/study/study_tree_model.h"
-#include "widgets/timeline/hand_selector.h"
 #include "widgets/timeline/timeline_panel.h"
 
 namespace intentscope::widgets {
@@ -92,7 +93,8 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   timelineLayout->setSpacing(0);
   m_handSelector = new HandSelector(timelineBox);
   m_handSelector->setObjectName("handSelector");
-  m_timelines = new TimelinePanel(m_session->segments(), m_session->likelihoods(), timelineBox);
+  m_timelines =
+      new TimelinePanel(m_session->segments(), m_session->likelihoods(), m_session->featureCurves(), timelineBox);
   m_timelines->setObjectName("timelines");
   m_segmentTrack = new SegmentTrack(m_session->labelDocument(), timelineBox);
   m_segmentTrack->setObjectName("segmentTrack");
@@ -144,6 +146,9 @@ MainWindow::MainWindow(Options options, QWidget* parent)
     m_timelineDock->show();
     m_timelineDock->raise();
   });
+  m_figures = new FigureController(this, m_timelines, m_sceneView, m_analysis->panel());
+  connect(m_figures, &FigureController::statusMessage, this,
+          [this](const QString& message, int timeoutMs) { showStatus(message, timeoutMs); });
 
   LabelController::Options labelOptions;
   labelOptions.dialogs = m_options.errorDialogs;
@@ -226,6 +231,7 @@ void MainWindow::createMenus() {
     m_sceneView->setGripperMesh(builtinGripperMesh());
     m_settings.gripperMesh.clear();
   });
+  m_figures->populateFileMenu(file);
   file->addAction(tr("Save &Screenshot…"), this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), {},
                                                       tr("PNG image (*.png)"));
@@ -257,6 +263,9 @@ void MainWindow::createMenus() {
   frameAll->setShortcut(Qt::Key_F);
   addAction(frameAll);  // the key works while the 3D view has the focus, too
   view->addAction(tr("&Reset Camera"), m_sceneView, &SceneView::resetCamera);
+  view->addSeparator();
+  view->addMenu(createLanguageMenu(this, &m_settings.language, m_options.errorDialogs,
+                                   [this](const QString& note) { showStatus(note, 15000); }));
 
   QMenu* model = menuBar()->addMenu(tr("&Model"));
   model->setObjectName("modelMenu");
@@ -338,9 +347,23 @@ void MainWindow::createPlaybackActions(QMenu* menu) {
 
 void MainWindow::rebuildRecentMenu() {
   m_recentMenu->clear();
-  for (const QString& dir : m_settings.recentStudies)
-    m_recentMenu->addAction(dir, this, [this, dir] { openStudy(dir); });
+  for (const QString& dir : m_settings.recentStudies) {
+    // A folder that is gone (or on an unmounted drive) stays listed, greyed:
+    // it may come back, and Clear Recent removes it for good.
+    const bool exists = QFileInfo(dir).isDir();
+    QString text = dir;
+    text.replace(QLatin1Char('&'), QStringLiteral("&&"));
+    QAction* action = m_recentMenu->addAction(exists ? text : tr("%1 (not found)").arg(text));
+    action->setObjectName("recentStudyAction");
+    action->setData(dir);
+    action->setEnabled(exists);
+    connect(action, &QAction::triggered, this, [this, dir] { openStudy(dir); });
+  }
   if (m_settings.recentStudies.isEmpty()) m_recentMenu->addAction(tr("(none)"))->setEnabled(false);
+  m_recentMenu->addSeparator();
+  QAction* clear = m_recentMenu->addAction(tr("&Clear Recent"), this, [this] { m_settings.recentStudies.clear(); });
+  clear->setObjectName("clearRecentAction");
+  clear->setEnabled(!m_settings.recentStudies.isEmpty());
 }
 
 void MainWindow::chooseStudy() {
@@ -504,28 +527,14 @@ void MainWindow::showTrial(const study::Trial* trial) {
 }
 
 void MainWindow::showFeatures(bool handPlotsOnly) {
-  const study::Trial* trial = m_session->trial();
-  const TrialFeatures* features = m_session->features();
+  // The feature plots follow the session's FeatureCurvesModel by themselves.
   const Hand hand = m_session->shownHand();
-  m_segmentTrack->setFeatures(features);
+  m_segmentTrack->setFeatures(m_session->features());
   m_handSelector->setShownHand(hand);
   m_timelines->setShownHand(hand);
-  if (trial != nullptr && features != nullptr) {
-    const scene::Scene& scene = m_session->study()->scene;
-    if (!handPlotsOnly) m_timelines->setFeatureSeries(TimelinePanel::kAoi, aoiSeries(*features, *trial, scene));
-    m_timelines->setFeatureSeries(TimelinePanel::kTpa, tpaSeries(*features, hand, *trial, scene));
-    m_timelines->setFeatureSeries(TimelinePanel::kGs, gsSeries(*features, hand, *trial));
-  } else if (!handPlotsOnly) {
-    QString why;
-    if (m_session->isAnalysisPending())
-      why = tr("computing features of %1…").arg(QString::fromStdString(trial->info.id));
-    else if (trial != nullptr) why = m_session->analysisError();
-    for (auto plot : {TimelinePanel::kAoi, TimelinePanel::kTpa, TimelinePanel::kGs})
-      m_timelines->setFeatureSeries(plot, {}, why);
-    if (m_session->isAnalysisPending()) {
-      showStatus(why);
-      m_statusShowsAnalysis = true;
-    }
+  if (!handPlotsOnly && m_session->features() == nullptr && m_session->isAnalysisPending()) {
+    showStatus(tr("computing features of %1…").arg(QString::fromStdString(m_session->trial()->info.id)));
+    m_statusShowsAnalysis = true;
   }
   // The "computing features" message goes when they are there, unless another
   // message has replaced it meanwhile.

@@ -22,6 +22,7 @@ struct Trial;
 namespace intentscope::widgets {
 
 class AnalysisController;
+class FigureController;
 class HandSelector;
 class LabelController;
 class ModelController;
@@ -119,6 +120,7 @@ class MainWindow : public QMainWindow {
   ModelController* models() const { return m_models; }
   LabelController* labelController() const { return m_labels; }
   AnalysisController* analysis() const { return m_analysis; }
+  FigureController* figures() const { return m_figures; }
   HandSelector* handSelector() const { return m_handSelector; }
   QString lastError() const { return m_lastError; }
 
@@ -167,6 +169,7 @@ class MainWindow : public QMainWindow {
   ModelController* m_models = nullptr;
   LabelController* m_labels = nullptr;
   AnalysisController* m_analysis = nullptr;
+  FigureController* m_figures = nullptr;
   HandSelector* m_handSelector = nullptr;
   QString m_trialToRestore;
   bool m_openingDemo = false;  ///< the pending load is the demo study

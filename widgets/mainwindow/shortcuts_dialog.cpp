@@ -8,6 +8,7 @@
 #include <QMainWindow>
 #include <QMenu>
 #include <QMenuBar>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -15,6 +16,9 @@ namespace intentscope::widgets {
 namespace {
 
 QString plainText(QString text) {
+  // Japanese puts the accelerator after the text, "ファイル(&F)": drop it whole.
+  static const QRegularExpression trailingAccelerator(QStringLiteral("\\(&[^&)]\\)"));
+  text.remove(trailingAccelerator);
   text.remove(QLatin1Char('&'));
   if (text.endsWith(QStringLiteral("…"))) text.chop(1);
   return text;
