@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "engine/eval/dataset.h"
+#include "engine/hmm/gaussian_hmm.h"
 
 namespace intentscope::widgets {
 
@@ -62,6 +63,7 @@ void CompareRunner::run(std::shared_ptr<const study::Study> study, study::Labels
       job.deliver([this, shared] { emit finished(shared); });
     } catch (const eval::Cancelled&) {
       // cancel() has said so; nothing is delivered.
+    } catch (const hmm::FitCancelled&) {
     } catch (const std::exception& e) {
       const QString message = QString::fromUtf8(e.what());
       job.deliver([this, message] { emit failed(message); });

@@ -4,15 +4,13 @@
 #include <filesystem>
 #include <memory>
 
-#include <QList>
 #include <QObject>
-#include <QPointer>
 #include <QString>
-#include <QThread>
 
 #include "engine/eval/evaluation.h"
 #include "engine/features/feature_cache.h"
 #include "engine/features/study_features.h"
+#include "widgets/common/background_job.h"
 
 namespace intentscope::widgets {
 
@@ -39,7 +37,7 @@ class EvaluationRunner : public QObject {
 
   void run(std::shared_ptr<const study::Study> study, study::Labels labels, EvaluationSettings settings);
   void cancel();
-  bool isBusy() const { return m_busy; }
+  bool isBusy() const { return m_job.isBusy(); }
   /// Whether a worker thread is still running (a cancelled one ends at its next check).
   bool hasRunningWorker() const;
 
@@ -51,10 +49,7 @@ class EvaluationRunner : public QObject {
   void cancelled();
 
  private:
-  int m_generation = 0;
-  bool m_busy = false;
-  std::shared_ptr<std::atomic<bool>> m_cancel;
-  QList<QPointer<QThread>> m_workers;
+  BackgroundJob m_job{this};  // last: cancels and joins its worker first
 };
 
 }  // namespace intentscope::widgets

@@ -23,12 +23,10 @@ namespace {
 
 constexpr double kMmPerInch = 25.4;
 
-QString tr(const char* text) { return QCoreApplication::translate("FigureExport", text); }
-
 QString suffixOf(const QString& file) { return QFileInfo(file).suffix().toLower(); }
 
 std::optional<QString> unknownSuffix(const QString& file) {
-  return tr("%1: the file name must end in .png, .svg or .pdf").arg(file);
+  return QCoreApplication::translate("FigureExport", "%1: the file name must end in .png, .svg or .pdf").arg(file);
 }
 
 // Paints `widget` scaled to fit `deviceLogical` into `painter`. QWidget::render
@@ -86,9 +84,9 @@ std::optional<QString> writeWidget(QWidget* widget, const QString& file, const E
                               : options.widthMm * widget->height() / std::max(1, widget->width());
   const QSize logical(static_cast<int>(std::lround(options.widthMm / kMmPerInch * dpi)),
                       static_cast<int>(std::lround(heightMm / kMmPerInch * dpi)));
-  if (logical.width() < 8 || logical.height() < 8) return tr("%1: the figure is too small to draw").arg(file);
+  if (logical.width() < 8 || logical.height() < 8) return QCoreApplication::translate("FigureExport", "%1: the figure is too small to draw").arg(file);
   QSaveFile out(file);
-  if (!out.open(QIODevice::WriteOnly)) return tr("%1: cannot write: %2").arg(file, out.errorString());
+  if (!out.open(QIODevice::WriteOnly)) return QCoreApplication::translate("FigureExport", "%1: cannot write: %2").arg(file, out.errorString());
   const QString suffix = suffixOf(file);
   bool drawn = false;
   atSize(widget, logical, [&] {
@@ -130,7 +128,7 @@ std::optional<QString> writeWidget(QWidget* widget, const QString& file, const E
     out.cancelWriting();
     return unknownSuffix(file);
   }
-  if (!drawn || !out.commit()) return tr("%1: cannot write: %2").arg(file, out.errorString());
+  if (!drawn || !out.commit()) return QCoreApplication::translate("FigureExport", "%1: cannot write: %2").arg(file, out.errorString());
   return std::nullopt;
 }
 
@@ -143,8 +141,8 @@ QString CsvPathFor(const QString& file) {
 
 std::optional<QString> ExportFigure(const FigureSource& source, const QString& file, const ExportOptions& options) {
   if (options.widthMm <= 0 || options.heightMm < 0 || options.dpi <= 0)
-    return tr("%1: width, height and dpi must be positive").arg(file);
-  if (!source.vector && suffixOf(file) != "png") return tr("%1: this figure exports as PNG only").arg(file);
+    return QCoreApplication::translate("FigureExport", "%1: width, height and dpi must be positive").arg(file);
+  if (!source.vector && suffixOf(file) != "png") return QCoreApplication::translate("FigureExport", "%1: this figure exports as PNG only").arg(file);
   if (auto error = source.write(file, options)) return error;
   if (options.csv && source.csv) {
     try {
