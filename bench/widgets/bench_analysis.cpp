@@ -3,9 +3,8 @@
 // the in-app evaluation (Analysis → Evaluate Study…, EvaluationRunner) is not
 // slower than `intentscope-cli evaluate` by more than 10 %.
 //
-// BM_InAppEvaluate and BM_CliEvaluate run the same evaluation (the engine's
-// defaults, the feature cache warm) once each per repetition; compare their
-// medians from one run (docs/PERFORMANCE.md). The hover and tab benchmarks
+// BM_EvaluateInAppVsCli runs the same evaluation (the engine's defaults, the
+// feature cache warm) in the window and with the CLI, in turn. The hover and tab benchmarks
 // time the event's handling plus a synchronous repaint of what it changed.
 
 #include <QDockWidget>
@@ -66,31 +65,42 @@ bool EnsureReport(benchmark::State& state) {
   return true;
 }
 
-void BM_InAppEvaluate(benchmark::State& state) {
+/// `intentscope-cli evaluate` on the demo study (SVG figures only, as the
+/// in-app run draws no PNG); seconds, or < 0 on failure.
+double EvaluateWithCli(QString* error) {
+  QTemporaryDir out;
+  QElapsedTimer timer;
+  timer.start();
+  QProcess cli;
+  cli.start(QStringLiteral(INTENTSCOPE_CLI), {"evaluate", intentscope::bench::DemoStudyDir(), "--out", out.path(), "--no-png"});
+  if (!cli.waitForFinished(-1) || cli.exitCode() != 0) {
+    *error = QString::fromUtf8(cli.readAllStandardError().left(400));
+    return -1;
+  }
+  return static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+}
+
+// The two in turn, so that a change of the machine's load hits both alike;
+// the time is the in-app run's, the counters give both and their ratio.
+void BM_EvaluateInAppVsCli(benchmark::State& state) {
   auto& window = Window();
   if (!window) return state.SkipWithError("cannot open the demo study");
+  std::vector<double> inApp, cli, ratio;
   for (auto _ : state) {
-    const double s = EvaluateInApp(*window);
-    if (s < 0) return state.SkipWithError("the evaluation failed");
-    state.SetIterationTime(s);
+    const double a = EvaluateInApp(*window);
+    QString error;
+    const double c = EvaluateWithCli(&error);
+    if (a < 0 || c < 0) return state.SkipWithError(("the evaluation failed: " + error).toStdString().c_str());
+    inApp.push_back(a);
+    cli.push_back(c);
+    ratio.push_back(a / c);
+    state.SetIterationTime(a);
   }
+  state.counters["in_app_s"] = Quantile(inApp, 0.5);
+  state.counters["cli_s"] = Quantile(cli, 0.5);
+  state.counters["in_app_over_cli"] = Quantile(ratio, 0.5);
 }
-BENCHMARK(BM_InAppEvaluate)->Unit(benchmark::kSecond)->UseManualTime()->Iterations(1);
-
-void BM_CliEvaluate(benchmark::State& state) {
-  QTemporaryDir out;
-  for (auto _ : state) {
-    QElapsedTimer timer;
-    timer.start();
-    QProcess cli;
-    cli.start(QStringLiteral(INTENTSCOPE_CLI),
-              {"evaluate", intentscope::bench::DemoStudyDir(), "--out", out.path(), "--no-png"});
-    if (!cli.waitForFinished(-1) || cli.exitCode() != 0)
-      return state.SkipWithError(cli.readAllStandardError().left(400).toStdString().c_str());
-    state.SetIterationTime(static_cast<double>(timer.nsecsElapsed()) * 1e-9);
-  }
-}
-BENCHMARK(BM_CliEvaluate)->Unit(benchmark::kSecond)->UseManualTime()->Iterations(1);
+BENCHMARK(BM_EvaluateInAppVsCli)->Unit(benchmark::kSecond)->UseManualTime()->Iterations(2);
 
 void BM_AnalysisTabSwitch(benchmark::State& state) {
   if (!EnsureReport(state)) return;
@@ -147,4 +157,14 @@ BENCHMARK(BM_ConfusionHover)->Unit(benchmark::kMillisecond)->UseManualTime()->It
 
 }  // namespace
 
-int main(int argc, char** argv) { return intentscope::bench::RunBenchmarks(argc, argv); }
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName("IntentscopeBench");
+  QApplication::setApplicationName("intentscope-bench");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  Window().reset();  // before the QApplication goes
+  return 0;
+}
