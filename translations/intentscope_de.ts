@@ -294,6 +294,10 @@
         <source>users fold %1 of the evaluation (tested %2)</source>
         <translation>users-Fold %1 der Auswertung (getestet: %2)</translation>
     </message>
+    <message>
+        <source>the model changed since</source>
+        <translation>das Modell hat sich seitdem geändert</translation>
+    </message>
 </context>
 <context>
     <name>intentscope::widgets::AnalysisPanel</name>
@@ -629,6 +633,10 @@
         <location line="+0"/>
         <source>right</source>
         <translation>rechts</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — compare again for current results.&lt;br&gt;%2</source>
+        <translation>&lt;b&gt;Veraltet:&lt;/b&gt; %1 — vergleichen Sie erneut, um aktuelle Ergebnisse zu erhalten.&lt;br&gt;%2</translation>
     </message>
 </context>
 <context>

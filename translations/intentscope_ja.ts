@@ -294,6 +294,10 @@
         <source>users fold %1 of the evaluation (tested %2)</source>
         <translation>評価の users フォールド %1 (テスト: %2)</translation>
     </message>
+    <message>
+        <source>the model changed since</source>
+        <translation>その後モデルが変更されています</translation>
+    </message>
 </context>
 <context>
     <name>intentscope::widgets::AnalysisPanel</name>
@@ -629,6 +633,10 @@
         <location line="+0"/>
         <source>right</source>
         <translation>右</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — compare again for current results.&lt;br&gt;%2</source>
+        <translation>&lt;b&gt;古い結果:&lt;/b&gt; %1 — 最新の結果を得るには再度比較してください。&lt;br&gt;%2</translation>
     </message>
 </context>
 <context>

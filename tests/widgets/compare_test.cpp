@@ -110,6 +110,12 @@ TEST(CompareTest, ARaisedThresholdChangesExactlyThePredictionsItNoLongerClears) 
   EXPECT_NEAR(window.session()->clock()->time(), start, 1e-9);
   EXPECT_TRUE(window.session()->modelSource().contains("side B")) << window.session()->modelSource().toStdString();
 
+  // A new model makes the comparison stale (its sides may be the current model).
+  EXPECT_FALSE(panel->isStale());
+  ASSERT_TRUE(window.loadModel(QString::fromStdString(sim.modelFile.string())));
+  EXPECT_TRUE(panel->isStale());
+  EXPECT_TRUE(panel->summary()->text().contains("Stale"));
+
   // Every comparison figure is listed for File → Export Figure….
   QStringList stems;
   for (const FigureSource& s : analysis->panel()->figureSources()) stems << s.stem;

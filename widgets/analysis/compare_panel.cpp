@@ -84,6 +84,7 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
 
 void ComparePanel::setResult(std::shared_ptr<const CompareResult> result) {
   m_result = std::move(result);
+  m_stale = false;
   m_tabs->setEnabled(m_result != nullptr);
   m_changed->clear();
   m_classes->clearContents();
@@ -106,6 +107,13 @@ void ComparePanel::setResult(std::shared_ptr<const CompareResult> result) {
   }
   fillClasses();
   fillChanged();
+}
+
+void ComparePanel::setStale(const QString& why) {
+  if (!m_result || m_stale) return;
+  m_stale = true;
+  m_summary->setText(tr("<b>Stale:</b> %1 — compare again for current results.<br>%2")
+                         .arg(why.toHtmlEscaped(), m_summary->text()));
 }
 
 void ComparePanel::fillClasses() {

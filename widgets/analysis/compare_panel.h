@@ -29,6 +29,9 @@ class ComparePanel : public QWidget {
   explicit ComparePanel(QWidget* parent = nullptr);
 
   void setResult(std::shared_ptr<const CompareResult> result);
+  /// Marks the comparison as no longer of the labels or models now open.
+  void setStale(const QString& why);
+  bool isStale() const { return m_stale; }
   std::shared_ptr<const CompareResult> result() const { return m_result; }
   QTableWidget* classTable() const { return m_classes; }
   QTreeWidget* changedList() const { return m_changed; }
@@ -44,6 +47,7 @@ class ComparePanel : public QWidget {
   void activated(QTreeWidgetItem* item);
 
   std::shared_ptr<const CompareResult> m_result;
+  bool m_stale = false;
   QLabel* m_summary;
   QTabWidget* m_tabs;
   QTableWidget* m_classes;

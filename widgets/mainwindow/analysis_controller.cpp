@@ -78,8 +78,12 @@ AnalysisController::AnalysisController(ReplaySession* session, ModelController* 
   connect(m_panel, &AnalysisPanel::jumpRequested, this,
           [this](const QString& trial, double seconds, Hand hand) { jump(trial, seconds, Index(hand)); });
   // Results are of the labels they were computed on; a relabel makes them stale.
-  connect(m_session->labelDocument(), &LabelDocument::changed, this,
-          [this] { m_panel->setStale(tr("the labels changed since")); });
+  connect(m_session->labelDocument(), &LabelDocument::changed, this, [this] {
+    m_panel->setStale(tr("the labels changed since"));
+    m_panel->comparePanel()->setStale(tr("the labels changed since"));
+  });
+  connect(m_models, &ModelController::currentModelChanged, this,
+          [this] { m_panel->comparePanel()->setStale(tr("the model changed since")); });
   connect(m_session, &ReplaySession::studyChanged, this, [this] {
     cancel();
     m_panel->setReport(nullptr);

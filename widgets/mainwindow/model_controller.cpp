@@ -94,6 +94,7 @@ void ModelController::adopt(std::shared_ptr<const intent::IntentionModel> model,
   if (m_current.model && m_current.model != model) m_previous = m_current;
   m_current = {model, source};
   m_session->setModel(std::move(model), source);
+  emit currentModelChanged();
 }
 
 void ModelController::useEvaluationModel(std::shared_ptr<const intent::IntentionModel> model, const QString& what) {
@@ -207,6 +208,7 @@ void ModelController::unloadModel() {
   m_current = {};
   m_session->setModel(nullptr, {});
   m_session->setModelStatus({});
+  emit currentModelChanged();
   updateActions();
 }
 

@@ -90,6 +90,8 @@ class ModelController : public QObject {
   void errorOccurred(const QString& title, const QString& message);
   /// For the status bar; `timeoutMs` 0 = until replaced (where a model went).
   void statusMessage(const QString& message, int timeoutMs);
+  /// The researcher's model changed (a load, a training, an unload).
+  void currentModelChanged();
 
  private:
   enum class Training { kNone, kStudy, kDemo };
