@@ -279,8 +279,16 @@ double HmmInternals::ScoreOne(const GaussianHmm& m, const SeqView& s, Scratch& w
   Emissions(m, s, w.y.data(), w.log_b.data(), w.cap);
   if (impl == Implementation::kLog) return ForwardLog(m, s.rows, w.log_b.data(), w.cap, w.fwd.data(), w.cap);
   if (ScaleEmissions(K, s.rows, w.log_b.data(), w.cap, w.e.data(), w.max.data())) {
-    const double ll = ForwardScaled(m, s.rows, w.e.data(), w.cap, w.max.data(), nullptr,
-                                    nullptr, w.xi.data());
+    // The pass keeps two state vectors, 2K doubles: not w.xi, whose K × K is
+    // one short for a one-state model (ASan: heap-buffer-overflow).
+    double tmp[128];
+    std::vector<double> heap;
+    double* buf = tmp;
+    if (2 * K > 128) {
+      heap.resize(2 * static_cast<std::size_t>(K));
+      buf = heap.data();
+    }
+    const double ll = ForwardScaled(m, s.rows, w.e.data(), w.cap, w.max.data(), nullptr, nullptr, buf);
     if (ScaledTrusted(m, ll, s.rows, w.max.data())) return ll;
   }
   return ForwardLogNormalised(m, s.rows, w.log_b.data(), w.cap, w.fwd.data(), w.cap);

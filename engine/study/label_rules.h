@@ -71,6 +71,8 @@ struct LabelsFile {
   std::array<std::size_t, 6> columns{};
 };
 LabelsFile ReadLabelsUnchecked(const std::filesystem::path& path);
+/// ReadLabelsUnchecked of text already in memory; `source` names it in errors.
+LabelsFile LabelsFileFromCsv(std::string_view text, const std::string& source);
 
 /// What changed from labels `a` to labels `b`.
 enum class LabelChange {

@@ -30,11 +30,15 @@ constexpr const char* kLabelColumns[6] = {"trial", "hand", "phase", "start", "en
 }  // namespace
 
 LabelsFile ReadLabelsUnchecked(const fs::path& path) {
-  LabelsFile result;
-  result.file = path.string();
-  const std::string& file = result.file;
   std::string text;
   ReadRegularFile(path, text, kMaxTableFileBytes);
+  return LabelsFileFromCsv(text, path.string());
+}
+
+LabelsFile LabelsFileFromCsv(std::string_view text, const std::string& source) {
+  LabelsFile result;
+  result.file = source;
+  const std::string& file = result.file;
   const CsvHeader csv_header = ReadCsvHeader(file, text);
   const std::vector<std::string_view>& header = csv_header.names;
   std::size_t col_of[6];
@@ -88,7 +92,13 @@ LabelsFile ReadLabelsUnchecked(const fs::path& path) {
 }
 
 Labels LoadLabels(const fs::path& path, const Study& study) {
-  LabelsFile read = ReadLabelsUnchecked(path);
+  std::string text;
+  ReadRegularFile(path, text, kMaxTableFileBytes);
+  return LabelsFromCsv(text, path.string(), study);
+}
+
+Labels LabelsFromCsv(std::string_view text, const std::string& source, const Study& study) {
+  LabelsFile read = LabelsFileFromCsv(text, source);
   std::unordered_map<std::string_view, const Trial*> trials;
   for (const Participant& p : study.participants)
     for (const Block& b : p.blocks)

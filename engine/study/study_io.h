@@ -29,6 +29,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "engine/study/labels.h"
 #include "engine/study/study.h"
@@ -114,6 +115,8 @@ void SaveStudy(const Study& study, const Labels& labels, const std::filesystem::
 /// targets; reported on the later segment with the other's line). Throws
 /// InputError naming file, line, column and field.
 Labels LoadLabels(const std::filesystem::path& file, const Study& study);
+/// LoadLabels of text already in memory; `source` names it in errors.
+Labels LabelsFromCsv(std::string_view text, const std::string& source, const Study& study);
 
 /// Writes labels as CSV (LabelsToCsv) with WriteFileAtomically; touches no recording.
 void SaveLabels(const Labels& labels, const std::filesystem::path& file);

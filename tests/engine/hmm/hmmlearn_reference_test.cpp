@@ -176,7 +176,10 @@ TEST_P(HmmlearnFitTest, HistoryAndFittedParametersMatch) {
 
 TEST_P(HmmlearnFitTest, FixedIterationVariantAndEveryIterationMatch) {
   INTENTSCOPE_REQUIRE_SHARED(kFitCases);
-  for (const json& c : Load(kFitCases)["cases"]) {
+  // Named: a range-for over Load(…)["cases"] destroys Load's value before
+  // the body runs (ASan: heap-use-after-free).
+  const json cases = Load(kFitCases);
+  for (const json& c : cases["cases"]) {
     const FitCase fc = LoadFitCase(c);
     const std::string name = c["name"];
     const json& v = c["fixed_iters_variant"];
@@ -209,7 +212,10 @@ TEST_P(HmmlearnFitTest, FixedIterationVariantAndEveryIterationMatch) {
 
 TEST_P(HmmlearnFitTest, FirstEStepStatisticsMatch) {
   INTENTSCOPE_REQUIRE_SHARED(kFitCases);
-  for (const json& c : Load(kFitCases)["cases"]) {
+  // Named: a range-for over Load(…)["cases"] destroys Load's value before
+  // the body runs (ASan: heap-use-after-free).
+  const json cases = Load(kFitCases);
+  for (const json& c : cases["cases"]) {
     const FitCase fc = LoadFitCase(c);
     const GaussianHmm model = ModelFrom(c["init_params"], fc.covariance_type);
     std::vector<Eigen::MatrixXd> seqs;
