@@ -4,15 +4,12 @@
 
 #include <fmt/format.h>
 
+#include "engine/common/csv_cell.h"
+
 namespace intentscope::eval {
 namespace {
 
-std::string Quoted(const std::string& cell) {
-  if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
-  std::string out = "\"";
-  for (char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
+std::string Quoted(const std::string& cell) { return CsvCell(cell); }
 
 // Shortest text that reads back as the same double; a gap stays empty.
 std::string Number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : std::string(); }

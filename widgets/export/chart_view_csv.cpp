@@ -6,16 +6,12 @@
 #include <QChartView>
 #include <QXYSeries>
 
+#include "engine/common/csv_cell.h"
+
 namespace intentscope::widgets {
 namespace {
 
-std::string Quoted(const QString& text) {
-  std::string cell = text.toStdString();
-  if (cell.find_first_of(",\"\n\r") == std::string::npos) return cell;
-  std::string out = "\"";
-  for (char c : cell) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
+std::string Quoted(const QString& text) { return CsvCell(text.toStdString()); }
 
 }  // namespace
 
