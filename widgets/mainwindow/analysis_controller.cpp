@@ -23,6 +23,21 @@
 #include "widgets/replay/replay_session.h"
 
 namespace intentscope::widgets {
+namespace {
+
+// The users fold of `report` whose model tested the participant of `trialId`
+// (its fold_models index), if the report kept its fold models.
+std::optional<std::size_t> foldTesting(const eval::Report& report, const study::Study& study, const QString& trialId) {
+  const study::Trial* trial = study.FindTrial(trialId.toStdString());
+  if (trial == nullptr) return std::nullopt;
+  for (std::size_t k = 0; k < report.fold_test_participants.size() && k < report.fold_models.size(); ++k) {
+    const auto& tested = report.fold_test_participants[k];
+    if (std::find(tested.begin(), tested.end(), trial->info.participant) != tested.end()) return k;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
 
 AnalysisController::AnalysisController(ReplaySession* session, ModelController* models, QMainWindow* window,
                                        Options options)
@@ -230,14 +245,9 @@ void AnalysisController::compareJump(const QString& trialId, double seconds, int
   if (result->models[1]) {
     m_models->useEvaluationModel(result->models[1], tr("side B of the comparison"));
   } else if (const auto& report = result->reports[1]) {
-    if (const study::Trial* trial = study->FindTrial(trialId.toStdString()))
-      for (std::size_t k = 0; k < report->fold_test_participants.size() && k < report->fold_models.size(); ++k) {
-        const auto& tested = report->fold_test_participants[k];
-        if (std::find(tested.begin(), tested.end(), trial->info.participant) == tested.end()) continue;
-        m_models->useEvaluationModel(std::make_shared<const intent::IntentionModel>(report->fold_models[k]),
-                                     tr("users fold %1 of side B of the comparison").arg(k + 1));
-        break;
-      }
+    if (const auto k = foldTesting(*report, *study, trialId))
+      m_models->useEvaluationModel(std::make_shared<const intent::IntentionModel>(report->fold_models[*k]),
+                                   tr("users fold %1 of side B of the comparison").arg(*k + 1));
   }
   emit replayRequested(trialId, seconds, hand);
 }
@@ -283,16 +293,10 @@ void AnalysisController::jump(const QString& trialId, double seconds, int hand) 
   const auto study = m_session->study();
   if (!report || !study) return;
   // The scores that decided the sample: the model of the users fold that tested its participant.
-  if (const study::Trial* trial = study->FindTrial(trialId.toStdString())) {
-    for (std::size_t k = 0; k < report->fold_test_participants.size() && k < report->fold_models.size(); ++k) {
-      const auto& tested = report->fold_test_participants[k];
-      if (std::find(tested.begin(), tested.end(), trial->info.participant) == tested.end()) continue;
-      m_models->useEvaluationModel(std::make_shared<const intent::IntentionModel>(report->fold_models[k]),
-                                   tr("users fold %1 of the evaluation (tested %2)").arg(k + 1).arg(
-                                       QString::fromStdString(trial->info.participant)));
-      break;
-    }
-  }
+  if (const auto k = foldTesting(*report, *study, trialId))
+    m_models->useEvaluationModel(std::make_shared<const intent::IntentionModel>(report->fold_models[*k]),
+                                 tr("users fold %1 of the evaluation (tested %2)").arg(*k + 1).arg(QString::fromStdString(
+                                     study->FindTrial(trialId.toStdString())->info.participant)));
   emit replayRequested(trialId, seconds, hand);
 }
 
