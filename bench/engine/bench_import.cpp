@@ -8,7 +8,9 @@
 //
 // BM_ReadMappedCsv: parse, convert and align into memory (bytes/s over the
 // log's CSV files); BM_ImportMappedCsv: the same and the study written
-// atomically (SaveStudy into a sibling folder, fsync of every file, rename).
+// atomically into a new folder (SaveStudy's staging folder, one syncfs,
+// rename); BM_ReimportMappedCsv: over the study of the previous iteration,
+// which is exchanged and then removed (1,150 unlinks).
 
 #include <unistd.h>
 
@@ -77,12 +79,26 @@ BENCHMARK(BM_ReadMappedCsv)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseR
 void BM_ImportMappedCsv(benchmark::State& state) {
   const Fixture& f = Log();
   const fs::path out = f.dir.string() + "-study";
+  for (auto _ : state) {
+    importers::ImportMappedCsv(f.mapping, out);
+    state.PauseTiming();
+    fs::remove_all(out);
+    state.ResumeTiming();
+  }
+  Report(state, f);
+}
+BENCHMARK(BM_ImportMappedCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_ReimportMappedCsv(benchmark::State& state) {
+  const Fixture& f = Log();
+  const fs::path out = f.dir.string() + "-study";
   importers::WriteOptions write;
   write.overwrite = true;
+  importers::ImportMappedCsv(f.mapping, out, {}, write);
   for (auto _ : state) importers::ImportMappedCsv(f.mapping, out, {}, write);
   fs::remove_all(out);
   Report(state, f);
 }
-BENCHMARK(BM_ImportMappedCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ReimportMappedCsv)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

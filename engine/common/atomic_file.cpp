@@ -48,7 +48,7 @@ void SyncDirectory(const fs::path& dir) {
   ::close(fd);
 }
 
-void WriteAll(int fd, const fs::path& path, std::string_view contents) {
+void WriteAll(int fd, const fs::path& path, std::string_view contents, bool sync) {
   const char* data = contents.data();
   std::size_t left = contents.size();
   while (left > 0) {
@@ -60,12 +60,11 @@ void WriteAll(int fd, const fs::path& path, std::string_view contents) {
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) Fail(path, "fsync", errno);
+  if (sync && ::fsync(fd) != 0) Fail(path, "fsync", errno);
 }
 
-// Workers for the per-folder disk waits of a DirectoryReplacement: fsyncs,
-// and unlinking files that are on disk (≈ 3 ms each on an ext4 mounted with
-// online discard), overlap as the writers' fsyncs do.
+// Workers for unlinking the files of a replaced folder, which waits on the
+// disk (≈ 3 ms a file on an ext4 mounted with online discard).
 constexpr unsigned kDiskWorkers = 8;
 
 // `root` and every folder below it (symlinks not followed).
@@ -144,7 +143,7 @@ void WriteFileAtomically(const fs::path& path, std::string_view contents) {
   ::flock(fd, LOCK_EX);  // held until the rename: marks the temporary as in use
   ::fchmod(fd, 0644);
   try {
-    WriteAll(fd, path, contents);
+    WriteAll(fd, path, contents, /*sync=*/true);
     if (::rename(tmp.c_str(), path.c_str()) != 0) Fail(path, "rename", errno);
   } catch (...) {
     ::close(fd);
@@ -159,7 +158,7 @@ void WriteNewFile(const fs::path& path, std::string_view contents) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd < 0) Fail(path, "open", errno);
   try {
-    WriteAll(fd, path, contents);
+    WriteAll(fd, path, contents, /*sync=*/false);  // DirectoryReplacement::Commit flushes them all at once
   } catch (...) {
     ::close(fd);
     throw;
@@ -188,8 +187,16 @@ DirectoryReplacement::~DirectoryReplacement() {
 }
 
 void DirectoryReplacement::Commit() {
-  const std::vector<fs::path> folders = FoldersOf(staging_);
-  ParallelFor(folders.size(), kDiskWorkers, [&](std::size_t i, unsigned) { SyncDirectory(folders[i]); });
+  // One flush of the file system for every file and folder of the staging
+  // tree: a thousand fsyncs would each wait for a journal commit of their
+  // own (an import of 1,150 files took 1.2-1.5 s instead of 0.8-1.0 s).
+  // syncfs reports a failed write-back of any of them (Linux ≥ 5.8).
+  const int fd = lock_fd_ >= 0 ? lock_fd_ : ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) Fail(staging_, "open", errno);
+  const int synced = ::syncfs(fd);
+  const int sync_error = errno;
+  if (fd != lock_fd_) ::close(fd);
+  if (synced != 0) Fail(staging_, "syncfs", sync_error);
   const fs::path parent = target_.parent_path();
   fs::path old;  // where the old version ends up, if there was one
   if (!fs::exists(fs::symlink_status(target_))) {

@@ -29,9 +29,10 @@ inline constexpr int kStaleTemporarySeconds = 60;
 /// previous file, if any, is left untouched and the temporary is removed.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view contents);
 
-/// Creates `path` (which must not exist), writes `contents` and fsyncs it.
-/// For files inside a DirectoryReplacement's staging folder, which is
-/// swapped in whole. Throws std::runtime_error naming the path.
+/// Creates `path` (which must not exist) and writes `contents`, without a
+/// flush of its own: for files inside a DirectoryReplacement's staging
+/// folder, which Commit() flushes as a whole before swapping it in. Throws
+/// std::runtime_error naming the path.
 void WriteNewFile(const std::filesystem::path& path, std::string_view contents);
 
 /// Replaces a whole folder: the new version is written into a fresh sibling
@@ -41,12 +42,12 @@ void WriteNewFile(const std::filesystem::path& path, std::string_view contents);
 /// which a later DirectoryReplacement of the same `dir` removes, by the rule
 /// of WriteFileAtomically: older than kStaleTemporarySeconds and not locked).
 ///
-/// Commit fsyncs every folder in the staging tree (files are expected to be
-/// fsynced by their writer, e.g. WriteNewFile), then exchanges it with an
-/// existing `dir` (Linux renameat2 RENAME_EXCHANGE) or renames it onto a
-/// missing one, fsyncs the parent and removes the old version (the folder
-/// fsyncs and the unlinking, which wait on the disk, eight folders at a
-/// time). Where the
+/// Commit flushes the staging tree's files and folders to disk with one
+/// syncfs(2) of their file system (it also waits for whatever else is being
+/// written there: one journal commit instead of one per file), then
+/// exchanges it with an existing `dir` (Linux renameat2 RENAME_EXCHANGE) or
+/// renames it onto a missing one, fsyncs the parent and removes the old
+/// version (its files unlinked eight folders at a time). Where the
 /// file system cannot exchange, `dir` is first renamed aside to
 /// `<dir>.old-XXXXXX`, so a kill at that instant leaves the old version
 /// there, and the new one in the staging folder. A symlink `dir` is

@@ -105,13 +105,12 @@ struct WriteOptions {
   bool overwrite = false;
 };
 
-/// Writes `imported` as the study directory `out`: study::SaveStudy into a
-/// sibling temporary folder, then `import.json` (kImportRecordFileName), and,
-/// when the labels are derived, the same labels as the label version
-/// "derived" (labels/derived.csv, so they survive a relabeling); then the
-/// folder is renamed to `out` (exchanged atomically with an existing study
-/// when overwriting). On an error or a cancel the temporary folder is removed
-/// and `out` is as before. Returns false when cancelled. Throws InputError
+/// Writes `imported` as the study directory `out` in one atomic step
+/// (study::SaveStudy, whose staging folder also receives `import.json`
+/// (kImportRecordFileName) and, when the labels are derived, the same labels
+/// as the label version "derived" (labels/derived.csv, so they survive a
+/// relabeling)); an existing study is replaced whole, nothing of it carried
+/// over. On an error or a cancel `out` is as before. Returns false when cancelled. Throws InputError
 /// (file `out`, field "out") when `out` exists and may not be replaced, or
 /// when it is, or holds, one of imported.sources; std::runtime_error on I/O.
 bool WriteImportedStudy(ImportedStudy& imported, const std::filesystem::path& out,

@@ -1,17 +1,8 @@
-// Writing an imported study as one atomic step. study::SaveStudy writes file
-// by file; until it makes the whole folder atomic itself, CommitFolder below
-// does that here: everything goes into a hidden sibling folder, which is
-// renamed into place at the end (or exchanged with the study it replaces),
-// and removed on any failure or cancel.
-
-#include <fcntl.h>
-#include <stdio.h>
-#include <unistd.h>
+// Writing an imported study as one atomic step: study::SaveStudy stages the
+// whole folder (with the import record and the derived label version) and
+// swaps it in, or leaves nothing on a failure or cancel.
 
 #include <atomic>
-#include <cerrno>
-#include <cstring>
-#include <system_error>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -43,27 +34,6 @@ bool IsWithin(const fs::path& path, const fs::path& dir) {
   return true;
 }
 
-// Moves the finished folder `tmp` to `target`: a rename when `target` does
-// not exist, else an atomic exchange (renameat2 RENAME_EXCHANGE) after which
-// `tmp` holds the old study and is removed; where the file system cannot
-// exchange, two renames (the old study is in a hidden sibling in between).
-void CommitFolder(const fs::path& tmp, const fs::path& target) {
-  if (!fs::exists(target)) {
-    fs::rename(tmp, target);
-    return;
-  }
-  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
-    fs::remove_all(tmp);
-    return;
-  }
-  if (errno != EINVAL && errno != ENOSYS)
-    throw std::runtime_error(fmt::format("cannot replace {}: {}", target.string(), std::strerror(errno)));
-  const fs::path old = tmp.string() + ".old";
-  fs::rename(target, old);
-  fs::rename(tmp, target);
-  fs::remove_all(old);
-}
-
 std::string RecordJson(const ImportedStudy& imported, const fs::path& study_dir) {
   const ImportSummary& s = imported.summary;
   nlohmann::ordered_json j;
@@ -85,8 +55,6 @@ std::string RecordJson(const ImportedStudy& imported, const fs::path& study_dir)
   j["summary"] = SummaryLines(s);
   return j.dump(2) + "\n";
 }
-
-std::atomic<unsigned> folder_counter{0};
 
 }  // namespace
 
@@ -110,29 +78,23 @@ bool WriteImportedStudy(ImportedStudy& imported, const fs::path& out, const Writ
       throw InputError(out.string(), 0, 0, "out",
                        fmt::format("exists and is not a study (no {}): not replaced", study::kManifestFileName));
   }
-  const fs::path parent = target.parent_path();
-  fs::create_directories(parent);
-  const fs::path tmp = parent / fmt::format(".{}.importing-{}-{}", target.filename().string(), ::getpid(),
-                                            folder_counter.fetch_add(1));
+  fs::create_directories(target.parent_path());
   auto cancelled = [&] { return cancel != nullptr && cancel->load(); };
-  try {
-    if (cancelled()) return false;
-    if (progress) progress(0, 2, "writing");
-    study::SaveStudy(imported.study, imported.labels, tmp);
-    if (imported.summary.labels_derived) study::SaveLabelVersion(tmp, "derived", imported.labels, "");
-    WriteFileAtomically(tmp / kImportRecordFileName, RecordJson(imported, tmp));
+  if (cancelled()) return false;
+  if (progress) progress(0, 2, "writing");
+  // The label version and the import record go into SaveStudy's staging
+  // folder, so the study appears with them or not at all; nothing of a study
+  // it replaces is carried over (its labels and versions describe other data).
+  study::SaveOptions save;
+  save.carry_over = false;
+  save.extra = [&](const fs::path& staging) {
+    if (imported.summary.labels_derived) study::SaveLabelVersion(staging, "derived", imported.labels, "");
+    WriteFileAtomically(staging / kImportRecordFileName, RecordJson(imported, staging));
     if (progress) progress(1, 2, "writing");
-    if (cancelled()) {
-      fs::remove_all(tmp);
-      return false;
-    }
-    CommitFolder(tmp, target);
-    if (progress) progress(2, 2, "writing");
-  } catch (...) {
-    std::error_code ignored;
-    fs::remove_all(tmp, ignored);
-    throw;
-  }
+    return !cancelled();
+  };
+  if (!study::SaveStudy(imported.study, imported.labels, target, save)) return false;
+  if (progress) progress(2, 2, "writing");
   imported.summary.study = target;
   return true;
 }

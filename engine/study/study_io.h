@@ -28,6 +28,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -105,6 +106,20 @@ LoadedStudy LoadStudy(const std::filesystem::path& dir, const LoadOptions& optio
 /// usable as file names (no '/', '\\', not "." or ".."); throws
 /// std::invalid_argument otherwise, std::runtime_error on I/O failure.
 void SaveStudy(const Study& study, const Labels& labels, const std::filesystem::path& dir);
+
+/// How SaveStudy treats what else belongs to the new folder.
+struct SaveOptions {
+  /// Carry the other entries of the folder being replaced over (above); an
+  /// importer that replaces a whole study does not.
+  bool carry_over = true;
+  /// Writes further files into the staging folder (its argument) before it
+  /// is swapped in, so that they appear with the study, atomically; returns
+  /// false to abandon the save (a cancel: nothing is written to `dir`).
+  std::function<bool(const std::filesystem::path& staging)> extra;
+};
+/// SaveStudy with options; false when `options.extra` abandoned the save.
+bool SaveStudy(const Study& study, const Labels& labels, const std::filesystem::path& dir,
+               const SaveOptions& options);
 
 /// Reads a labels CSV (columns trial,hand,phase,start,end,target) and checks
 /// every segment against `study`: the trial exists, the hand and phase are

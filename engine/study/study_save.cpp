@@ -157,6 +157,10 @@ bool WrittenBySaveStudy(const fs::path& name) {
 }  // namespace
 
 void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
+  SaveStudy(study, labels, dir, SaveOptions{});
+}
+
+bool SaveStudy(const Study& study, const Labels& labels, const fs::path& dir, const SaveOptions& options) {
   if (!(study.frame_rate > 0.0) || !std::isfinite(study.frame_rate))
     throw std::invalid_argument("SaveStudy: frame_rate must be positive");
   std::vector<const Trial*> trials;
@@ -175,8 +179,7 @@ void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
   DirectoryReplacement replacement(dir);
   const fs::path& out = replacement.staging();
   fs::create_directories(out / "trials");
-  // Every file is fsynced: more writers than cores overlap the waits on the disk.
-  std::vector<std::string> buffers(std::max(DefaultThreadCount(), 8u));
+  std::vector<std::string> buffers(DefaultThreadCount());
   std::vector<StreamChecks> checks(trials.size());
   ParallelFor(trials.size(), static_cast<unsigned>(buffers.size()), [&](std::size_t i, unsigned worker) {
     checks[i] = WriteTrial(*trials[i], out / "trials" / trials[i]->info.id, buffers[worker]);
@@ -233,8 +236,9 @@ void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
   m += "\n  ]\n}\n";
   WriteNewFile(out / kManifestFileName, m);
 
+  if (options.extra && !options.extra(out)) return false;
   // What else the old folder holds stays (hard links: no copy of the data).
-  if (fs::is_directory(replacement.target())) {
+  if (options.carry_over && fs::is_directory(replacement.target())) {
     for (const fs::directory_entry& e : fs::directory_iterator(replacement.target())) {
       if (WrittenBySaveStudy(e.path().filename())) continue;
       std::error_code ec;
@@ -246,6 +250,7 @@ void SaveStudy(const Study& study, const Labels& labels, const fs::path& dir) {
     }
   }
   replacement.Commit();
+  return true;
 }
 
 }  // namespace intentscope::study

@@ -452,8 +452,13 @@ TEST(ImportWriteTest, ExistingStudyIsReplacedOnlyWhenAskedAndSourcesAreProtected
   }
   WriteOptions overwrite;
   overwrite.overwrite = true;
+  WriteText(out / "labels" / "mine.csv", "of the old study");
   EXPECT_FALSE(ImportMappedCsv(log.mapping, out, {}, overwrite).cancelled);
   EXPECT_TRUE(study::LoadStudy(out).study.TrialCount() == 1);
+  EXPECT_TRUE(fs::exists(out / kImportRecordFileName));
+  EXPECT_FALSE(fs::exists(out / "labels" / "mine.csv")) << "the replaced study's files are not carried over";
+  for (const auto& e : fs::directory_iterator(log.dir))
+    EXPECT_EQ(e.path().filename().string().find("study."), std::string::npos) << "left behind: " << e.path();
   // A folder that is not a study is never replaced; nor one holding a source.
   WriteText(log.dir / "other" / "notes.txt", "mine");
   EXPECT_THROW(ImportMappedCsv(log.mapping, log.dir / "other", {}, overwrite), InputError);
