@@ -25,6 +25,35 @@
     </message>
 </context>
 <context>
+    <name>FigureExport</name>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+29"/>
+        <source>%1: the file name must end in .png, .svg or .pdf</source>
+        <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>%1: the figure is too small to draw</source>
+        <translation>%1: Die Abbildung ist zu klein zum Zeichnen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+42"/>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: kann nicht geschrieben werden: %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: width, height and dpi must be positive</source>
+        <translation>%1: Breite, Höhe und dpi müssen positiv sein</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: this figure exports as PNG only</source>
+        <translation>%1: Diese Abbildung lässt sich nur als PNG exportieren</translation>
+    </message>
+</context>
+<context>
     <name>LanguageMenu</name>
     <message>
         <location filename="../widgets/mainwindow/language_menu.cpp" line="+17"/>
@@ -81,38 +110,9 @@
     </message>
 </context>
 <context>
-    <name>FigureExport</name>
-    <message>
-        <location filename="../widgets/export/figure_export.cpp" line="+31"/>
-        <source>%1: the file name must end in .png, .svg or .pdf</source>
-        <translation>%1: Der Dateiname muss auf .png, .svg oder .pdf enden</translation>
-    </message>
-    <message>
-        <location line="+58"/>
-        <source>%1: the figure is too small to draw</source>
-        <translation>%1: Die Abbildung ist zu klein zum Zeichnen</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+42"/>
-        <source>%1: cannot write: %2</source>
-        <translation>%1: kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>%1: width, height and dpi must be positive</source>
-        <translation>%1: Breite, Höhe und dpi müssen positiv sein</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1: this figure exports as PNG only</source>
-        <translation>%1: Diese Abbildung lässt sich nur als PNG exportieren</translation>
-    </message>
-</context>
-<context>
     <name>intentscope::widgets::AnalysisController</name>
     <message>
-        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+35"/>
+        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+50"/>
         <source>Analysis</source>
         <translation>Analyse</translation>
     </message>
@@ -138,23 +138,24 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+79"/>
+        <location line="+83"/>
         <location line="+53"/>
         <source>Cannot compare</source>
         <translation>Vergleich nicht möglich</translation>
     </message>
     <message>
-        <location line="-128"/>
+        <location line="-132"/>
         <source>Comparison cancelled</source>
         <translation>Vergleich abgebrochen</translation>
     </message>
     <message>
         <location line="+8"/>
+        <location line="+1"/>
         <source>the labels changed since</source>
         <translation>die Labels haben sich seitdem geändert</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
         <source>&amp;Evaluate Study…</source>
         <translation>&amp;Studie auswerten…</translation>
     </message>
@@ -250,12 +251,12 @@
         <translation>Seite B des Vergleichs</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+4"/>
         <source>users fold %1 of side B of the comparison</source>
         <translation>users-Fold %1 der Seite B des Vergleichs</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -265,7 +266,7 @@
         <translation>%1: %2 (%3 %)</translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-108"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -280,7 +281,7 @@
         <translation>%1 wird ausgewertet…</translation>
     </message>
     <message>
-        <location line="+133"/>
+        <location line="+128"/>
         <source>There are no results to export: Analysis → Evaluate Study… first.</source>
         <translation>Es gibt keine Ergebnisse zum Exportieren: zuerst Analyse → Studie auswerten….</translation>
     </message>
@@ -290,11 +291,12 @@
         <translation>%1 Dateien nach %2 geschrieben</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+22"/>
         <source>users fold %1 of the evaluation (tested %2)</source>
         <translation>users-Fold %1 der Auswertung (getestet: %2)</translation>
     </message>
     <message>
+        <location line="-197"/>
         <source>the model changed since</source>
         <translation>das Modell hat sich seitdem geändert</translation>
     </message>
@@ -580,12 +582,12 @@
         <translation>Geänderte Samples</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>&lt;b&gt;A&lt;/b&gt;: %1 — macro F1 %2 %, predictability %3 %&lt;br&gt;&lt;b&gt;B&lt;/b&gt;: %4 — macro F1 %5 %, predictability %6 %&lt;br&gt;%7 samples in both; %8 changed their prediction: %9 now right (fixed), %10 now wrong (broken).</source>
         <translation>&lt;b&gt;A&lt;/b&gt;: %1 — Makro-F1 %2 %, Vorhersagbarkeit %3 %&lt;br&gt;&lt;b&gt;B&lt;/b&gt;: %4 — Makro-F1 %5 %, Vorhersagbarkeit %6 %&lt;br&gt;%7 Samples in beiden; %8 mit geänderter Vorhersage: %9 jetzt richtig (behoben), %10 jetzt falsch (verschlechtert).</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+25"/>
         <source>Class</source>
         <translation>Klasse</translation>
     </message>
@@ -635,6 +637,7 @@
         <translation>rechts</translation>
     </message>
     <message>
+        <location line="-53"/>
         <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — compare again for current results.&lt;br&gt;%2</source>
         <translation>&lt;b&gt;Veraltet:&lt;/b&gt; %1 — vergleichen Sie erneut, um aktuelle Ergebnisse zu erhalten.&lt;br&gt;%2</translation>
     </message>
@@ -642,7 +645,7 @@
 <context>
     <name>intentscope::widgets::CompareRunner</name>
     <message>
-        <location filename="../widgets/analysis/compare_runner.cpp" line="+32"/>
+        <location filename="../widgets/analysis/compare_runner.cpp" line="+33"/>
         <source>%1: features</source>
         <translation>%1: Merkmale</translation>
     </message>
@@ -1365,13 +1368,13 @@
     </message>
     <message>
         <location line="+62"/>
-        <location line="+228"/>
-        <location line="+28"/>
+        <location line="+230"/>
+        <location line="+34"/>
         <source>Cannot open study</source>
         <translation>Studie kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-248"/>
+        <location line="-256"/>
         <source>Open a study with File → Open Study…</source>
         <translation>Öffnen Sie eine Studie mit Datei → Studie öffnen…</translation>
     </message>
@@ -1598,23 +1601,24 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>%1 (Import)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <location line="+9"/>
         <source>the demo study</source>
         <translation>die Demo-Studie</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
+        <location line="+10"/>
         <source>Loading %1…</source>
         <translation>%1 wird geladen…</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-10"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+38"/>
         <source>%1[*] — Intentscope</source>
         <translation>%1[*] — Intentscope</translation>
     </message>
@@ -1737,7 +1741,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Intentionsmodell kann nicht geladen werden</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Scores of %1</source>
         <translation>Bewertungen: %1</translation>
     </message>
@@ -1814,7 +1818,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Intentionsmodell in %1 gespeichert</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>No intention model. Load one (Model → Load Model…) or train one on the open study (Model → Train on This Study).</source>
         <translation>Kein Intentionsmodell. Laden Sie eines (Modell → Modell laden…) oder trainieren Sie eines auf der offenen Studie (Modell → Auf dieser Studie trainieren).</translation>
     </message>
@@ -2281,6 +2285,31 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 %2</source>
         <translation>Die Studie %1 kann nicht geöffnet werden:
 %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Reading the recording</source>
+        <translation>Aufzeichnung wird gelesen</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Aligning the streams onto frames</source>
+        <translation>Datenströme werden auf Frames ausgerichtet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Deriving grasps and segments</source>
+        <translation>Griffe und Segmente werden abgeleitet</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Writing the study</source>
+        <translation>Studie wird geschrieben</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Loading the study</source>
+        <translation>Studie wird geladen</translation>
     </message>
 </context>
 <context>

@@ -25,6 +25,35 @@
     </message>
 </context>
 <context>
+    <name>FigureExport</name>
+    <message>
+        <location filename="../widgets/export/figure_export.cpp" line="+29"/>
+        <source>%1: the file name must end in .png, .svg or .pdf</source>
+        <translation>%1: ファイル名の拡張子は .png、.svg、.pdf のいずれかにしてください</translation>
+    </message>
+    <message>
+        <location line="+58"/>
+        <source>%1: the figure is too small to draw</source>
+        <translation>%1: 図が小さすぎて描画できません</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <location line="+42"/>
+        <source>%1: cannot write: %2</source>
+        <translation>%1: 書き込めません: %2</translation>
+    </message>
+    <message>
+        <location line="+13"/>
+        <source>%1: width, height and dpi must be positive</source>
+        <translation>%1: 幅、高さ、dpi は正の値にしてください</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>%1: this figure exports as PNG only</source>
+        <translation>%1: この図は PNG でのみエクスポートできます</translation>
+    </message>
+</context>
+<context>
     <name>LanguageMenu</name>
     <message>
         <location filename="../widgets/mainwindow/language_menu.cpp" line="+17"/>
@@ -81,38 +110,9 @@
     </message>
 </context>
 <context>
-    <name>FigureExport</name>
-    <message>
-        <location filename="../widgets/export/figure_export.cpp" line="+31"/>
-        <source>%1: the file name must end in .png, .svg or .pdf</source>
-        <translation>%1: ファイル名の拡張子は .png、.svg、.pdf のいずれかにしてください</translation>
-    </message>
-    <message>
-        <location line="+58"/>
-        <source>%1: the figure is too small to draw</source>
-        <translation>%1: 図が小さすぎて描画できません</translation>
-    </message>
-    <message>
-        <location line="+2"/>
-        <location line="+42"/>
-        <source>%1: cannot write: %2</source>
-        <translation>%1: 書き込めません: %2</translation>
-    </message>
-    <message>
-        <location line="+13"/>
-        <source>%1: width, height and dpi must be positive</source>
-        <translation>%1: 幅、高さ、dpi は正の値にしてください</translation>
-    </message>
-    <message>
-        <location line="+1"/>
-        <source>%1: this figure exports as PNG only</source>
-        <translation>%1: この図は PNG でのみエクスポートできます</translation>
-    </message>
-</context>
-<context>
     <name>intentscope::widgets::AnalysisController</name>
     <message>
-        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+35"/>
+        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+50"/>
         <source>Analysis</source>
         <translation>分析</translation>
     </message>
@@ -138,23 +138,24 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+79"/>
+        <location line="+83"/>
         <location line="+53"/>
         <source>Cannot compare</source>
         <translation>比較できません</translation>
     </message>
     <message>
-        <location line="-128"/>
+        <location line="-132"/>
         <source>Comparison cancelled</source>
         <translation>比較を中止しました</translation>
     </message>
     <message>
         <location line="+8"/>
+        <location line="+1"/>
         <source>the labels changed since</source>
         <translation>その後ラベルが変更されています</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+13"/>
         <source>&amp;Evaluate Study…</source>
         <translation>スタディを評価(&amp;E)…</translation>
     </message>
@@ -250,12 +251,12 @@
         <translation>比較の B 側</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+4"/>
         <source>users fold %1 of side B of the comparison</source>
         <translation>比較の B 側の users フォールド %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -265,7 +266,7 @@
         <translation>%1: %2 (%3 %)</translation>
     </message>
     <message>
-        <location line="-113"/>
+        <location line="-108"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
@@ -280,7 +281,7 @@
         <translation>%1 を評価中…</translation>
     </message>
     <message>
-        <location line="+133"/>
+        <location line="+128"/>
         <source>There are no results to export: Analysis → Evaluate Study… first.</source>
         <translation>エクスポートする結果がありません: 先に 分析 → スタディを評価… を実行してください。</translation>
     </message>
@@ -290,11 +291,12 @@
         <translation>%1 個のファイルを %2 に書き出しました</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+22"/>
         <source>users fold %1 of the evaluation (tested %2)</source>
         <translation>評価の users フォールド %1 (テスト: %2)</translation>
     </message>
     <message>
+        <location line="-197"/>
         <source>the model changed since</source>
         <translation>その後モデルが変更されています</translation>
     </message>
@@ -580,12 +582,12 @@
         <translation>変化したサンプル</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+16"/>
         <source>&lt;b&gt;A&lt;/b&gt;: %1 — macro F1 %2 %, predictability %3 %&lt;br&gt;&lt;b&gt;B&lt;/b&gt;: %4 — macro F1 %5 %, predictability %6 %&lt;br&gt;%7 samples in both; %8 changed their prediction: %9 now right (fixed), %10 now wrong (broken).</source>
         <translation>&lt;b&gt;A&lt;/b&gt;: %1 — マクロ F1 %2 %、予測可能性 %3 %&lt;br&gt;&lt;b&gt;B&lt;/b&gt;: %4 — マクロ F1 %5 %、予測可能性 %6 %&lt;br&gt;両方にあるサンプル %7 件のうち %8 件で予測が変化: %9 件が正解に (改善)、%10 件が不正解に (悪化)。</translation>
     </message>
     <message>
-        <location line="+18"/>
+        <location line="+25"/>
         <source>Class</source>
         <translation>クラス</translation>
     </message>
@@ -635,6 +637,7 @@
         <translation>右</translation>
     </message>
     <message>
+        <location line="-53"/>
         <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — compare again for current results.&lt;br&gt;%2</source>
         <translation>&lt;b&gt;古い結果:&lt;/b&gt; %1 — 最新の結果を得るには再度比較してください。&lt;br&gt;%2</translation>
     </message>
@@ -642,7 +645,7 @@
 <context>
     <name>intentscope::widgets::CompareRunner</name>
     <message>
-        <location filename="../widgets/analysis/compare_runner.cpp" line="+32"/>
+        <location filename="../widgets/analysis/compare_runner.cpp" line="+33"/>
         <source>%1: features</source>
         <translation>%1: 特徴量</translation>
     </message>
@@ -1365,13 +1368,13 @@
     </message>
     <message>
         <location line="+62"/>
-        <location line="+228"/>
-        <location line="+28"/>
+        <location line="+230"/>
+        <location line="+34"/>
         <source>Cannot open study</source>
         <translation>スタディを開けません</translation>
     </message>
     <message>
-        <location line="-248"/>
+        <location line="-256"/>
         <source>Open a study with File → Open Study…</source>
         <translation>ファイル → スタディを開く… でスタディを開いてください</translation>
     </message>
@@ -1598,23 +1601,24 @@ Intention estimation from gaze and hand motion.</source>
         <translation>%1 のインポート</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+11"/>
         <location line="+9"/>
         <source>the demo study</source>
         <translation>デモスタディ</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
+        <location line="+10"/>
         <source>Loading %1…</source>
         <translation>%1 を読み込み中…</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-10"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+38"/>
         <source>%1[*] — Intentscope</source>
         <translation>%1[*] — Intentscope</translation>
     </message>
@@ -1737,7 +1741,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>意図モデルを読み込めません</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>Scores of %1</source>
         <translation>%1 のスコア</translation>
     </message>
@@ -1814,7 +1818,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>意図モデルを %1 に保存しました</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+18"/>
         <source>No intention model. Load one (Model → Load Model…) or train one on the open study (Model → Train on This Study).</source>
         <translation>意図モデルがありません。読み込むか (モデル → モデルを読み込む…)、開いているスタディで学習してください (モデル → このスタディで学習)。</translation>
     </message>
@@ -2281,6 +2285,31 @@ Intention estimation from gaze and hand motion.</source>
 %2</source>
         <translation>スタディ %1 を開けません:
 %2</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Reading the recording</source>
+        <translation>記録を読み込み中</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Aligning the streams onto frames</source>
+        <translation>ストリームをフレームに整列中</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Deriving grasps and segments</source>
+        <translation>把持とセグメントを導出中</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Writing the study</source>
+        <translation>スタディを書き込み中</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Loading the study</source>
+        <translation>スタディを読み込み中</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,9 @@
 
 #include <filesystem>
 
+#include <QPointer>
+#include <QProgressDialog>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -39,10 +42,23 @@ TEST(ImportRecordingTest, TheHot3dExcerptImportedFromTheWindowOpensAndReplays) {
   dialog.setOutput(QString::fromStdString(out.string()));
   EXPECT_EQ(dialog.format(), ImportDialog::Format::kHot3d);
   QSignalSpy opened(&window, &MainWindow::studyOpened);
-  auto cancel = std::make_shared<std::atomic<bool>>(false);
-  window.openPrepared([run = dialog.importer(), cancel] { return run(cancel.get()); }, "the excerpt", cancel);
+  auto* loader = window.findChild<StudyLoader*>();
+  ASSERT_NE(loader, nullptr);
+  QSignalSpy progressed(loader, &StudyLoader::progressed);
+  window.openPrepared(dialog.importer(), "the excerpt");
   // (Without a display the 3D view reports that it has no GL context; the import must still open.)
   ASSERT_TRUE(QTest::qWaitFor([&] { return !opened.isEmpty(); }, 60000)) << window.lastError().toStdString();
+  // The progress dialog went through the importer's stages, step by step, then the load.
+  QStringList stages;
+  for (const QList<QVariant>& p : progressed) {
+    if (stages.isEmpty() || stages.back() != p[2].toString()) stages << p[2].toString();
+    if (p[1].toInt() > 0) {
+      EXPECT_LE(p[0].toInt(), p[1].toInt());
+    }
+  }
+  EXPECT_EQ(stages, (QStringList{StudyLoader::stageName("reading"), StudyLoader::stageName("aligning"),
+                                 StudyLoader::stageName("deriving"), StudyLoader::stageName("writing"),
+                                 StudyLoader::stageName("loading")}));
   ASSERT_NE(window.session()->trial(), nullptr);
   EXPECT_TRUE(testing::WaitForAnalysis(*window.session()));
   const QImage shot = window.grab().toImage();
@@ -52,8 +68,34 @@ TEST(ImportRecordingTest, TheHot3dExcerptImportedFromTheWindowOpensAndReplays) {
   const fs::path other = out.string() + "-cancelled";
   dialog.setOutput(QString::fromStdString(other.string()));
   std::atomic<bool> stop{true};
-  EXPECT_THROW(dialog.importer()(&stop), std::runtime_error);
+  EXPECT_THROW(dialog.importer()({}, &stop), std::runtime_error);
   EXPECT_FALSE(fs::exists(other));
+
+  // Cancel in the progress dialog at the first step: the import stops, nothing is written, the study stays.
+  QSignalSpy failed(loader, &StudyLoader::failed);
+  const int openedBefore = static_cast<int>(opened.size());
+  QPointer<QProgressDialog> shown;
+  bool cancelled = false;
+  const auto connection = QObject::connect(loader, &StudyLoader::progressed, &window, [&] {
+    for (auto* p : window.findChildren<QProgressDialog*>("loadProgress")) {
+      if (cancelled || !p->labelText().contains("cancelled")) continue;
+      shown = p;
+      cancelled = true;
+      QPushButton* button = p->findChild<QPushButton*>();
+      ASSERT_NE(button, nullptr);
+      button->click();  // as the researcher does (QProgressDialog::cancel() alone does not emit canceled)
+    }
+  });
+  window.openPrepared(dialog.importer(), "the excerpt, cancelled");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return cancelled; }, 20000));
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !loader->isBusy() && shown.isNull(); }, 5000))
+      << "the progress dialog closes on Cancel";
+  QObject::disconnect(connection);
+  QTest::qWait(1500);  // the worker stops at its next step; nothing it would have delivered arrives
+  EXPECT_FALSE(fs::exists(other));
+  EXPECT_EQ(opened.size(), openedBefore);
+  EXPECT_TRUE(failed.isEmpty()) << "a cancel is not reported as an error";
+  EXPECT_EQ(window.session()->directory().toStdString(), fs::absolute(out).string());
   fs::remove_all(out);
 }
 

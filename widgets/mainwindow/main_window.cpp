@@ -381,16 +381,16 @@ void MainWindow::chooseGripperMesh() {
 
 void MainWindow::openStudy(const QString& dir) {
   m_openingDemo = false;
-  openPrepared([dir] { return std::filesystem::path(dir.toStdString()); }, dir);
+  openPrepared([dir](const StudyLoader::ProgressReport&, const std::atomic<bool>*) {
+    return std::filesystem::path(dir.toStdString());
+  }, dir);
 }
 
 void MainWindow::chooseImport() {
   ImportDialog dialog(this);
   if (dialog.exec() != QDialog::Accepted || dialog.source().isEmpty() || dialog.output().isEmpty()) return;
-  auto cancel = std::make_shared<std::atomic<bool>>(false);
   m_openingDemo = false;
-  openPrepared([run = dialog.importer(), cancel] { return run(cancel.get()); },
-               tr("the import of %1").arg(dialog.source()), cancel);
+  openPrepared(dialog.importer(), tr("the import of %1").arg(dialog.source()));
 }
 
 std::function<std::filesystem::path()> MainWindow::demoStudyPreparer() const {
@@ -399,7 +399,9 @@ std::function<std::filesystem::path()> MainWindow::demoStudyPreparer() const {
 }
 
 void MainWindow::openDemoStudy() {
-  openPrepared(demoStudyPreparer(), tr("the demo study"));
+  openPrepared([prepare = demoStudyPreparer()](const StudyLoader::ProgressReport&, const std::atomic<bool>*) {
+    return prepare();
+  }, tr("the demo study"));
   m_openingDemo = true;
 }
 
@@ -414,16 +416,22 @@ bool MainWindow::openDemoStudyNow() {
   return openStudyNow(QString::fromStdString(dir.string()));
 }
 
-void MainWindow::openPrepared(std::function<std::filesystem::path()> prepare, const QString& what,
-                              std::shared_ptr<std::atomic<bool>> cancel) {
+void MainWindow::openPrepared(StudyLoader::Prepare prepare, const QString& what) {
   if (!m_labels->confirmClose()) return;
   auto* progress = new QProgressDialog(tr("Loading %1…").arg(what), tr("Cancel"), 0, 0, this);
   progress->setObjectName("loadProgress");
   progress->setWindowModality(Qt::WindowModal);
   progress->setMinimumDuration(300);
+  progress->setAutoReset(false);  // a finished stage is not the end: the dialog closes on loaded or failed
+  progress->setAutoClose(false);
   progress->setAttribute(Qt::WA_DeleteOnClose);
   connect(progress, &QProgressDialog::canceled, m_loader, &StudyLoader::cancel);
-  if (cancel) connect(progress, &QProgressDialog::canceled, this, [cancel] { cancel->store(true); });
+  connect(progress, &QProgressDialog::canceled, progress, &QWidget::close);  // a cancelled job delivers nothing
+  connect(m_loader, &StudyLoader::progressed, progress, [progress, what](int done, int total, const QString& stage) {
+    progress->setLabelText(tr("Loading %1…").arg(what) + QLatin1Char('\n') + stage);  // the bar shows the steps
+    progress->setMaximum(total);
+    progress->setValue(total > 0 ? done : 0);
+  });
   connect(m_loader, &StudyLoader::loaded, progress, &QWidget::close);
   connect(m_loader, &StudyLoader::failed, progress, &QWidget::close);
   m_loader->loadPrepared(std::move(prepare), what);

@@ -10,6 +10,7 @@
 #include "widgets/mainwindow/app_settings.h"
 #include "widgets/replay/hand_selection.h"
 #include "widgets/sceneview/gl_host.h"
+#include "widgets/study/study_loader.h"
 
 class QDockWidget;
 class QMenu;
@@ -31,7 +32,6 @@ class ReplaySession;
 class SegmentTrack;
 class SceneView;
 class StudyBrowser;
-class StudyLoader;
 class StudyTreeModel;
 class TimelinePanel;
 
@@ -78,11 +78,9 @@ class MainWindow : public QMainWindow {
   /// Opens a study directory off the GUI thread (progress dialog, cancel).
   void openStudy(const QString& dir);
   /// Runs `prepare` (which returns a study directory) and opens the result,
-  /// both off the GUI thread, with a progress dialog that can cancel.
-  /// `cancel` (may be null) is set when the progress dialog is cancelled, for a
-  /// `prepare` that can stop (an import).
-  void openPrepared(std::function<std::filesystem::path()> prepare, const QString& what,
-                    std::shared_ptr<std::atomic<bool>> cancel = nullptr);
+  /// both off the GUI thread, with a progress dialog showing the stage and
+  /// its steps, whose Cancel stops `prepare` (an import) and the load.
+  void openPrepared(StudyLoader::Prepare prepare, const QString& what);
   /// File → Import Recording…: the import dialog, then the import and the
   /// imported study's opening off the GUI thread (progress, Cancel).
   void chooseImport();

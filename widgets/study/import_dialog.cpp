@@ -94,23 +94,23 @@ void ImportDialog::suggestOutput() {
                         .filePath(QStringLiteral("imports/%1").arg(name)));
 }
 
-std::function<std::filesystem::path(const std::atomic<bool>*)> ImportDialog::importer() const {
+StudyLoader::Prepare ImportDialog::importer() const {
   const std::filesystem::path src = source().toStdString(), out = output().toStdString();
   importers::WriteOptions write;
   write.overwrite = overwrite();
   if (format() == Format::kHot3d) {
     importers::Hot3dOptions options;
     options.device = static_cast<importers::AriaSubtype>(m_device->currentData().toInt());
-    return [src, out, write, options](const std::atomic<bool>* cancel) {
+    return [src, out, write, options](const StudyLoader::ProgressReport& progress, const std::atomic<bool>* cancel) {
       std::filesystem::create_directories(out.parent_path());
-      if (importers::ImportHot3d(src, out, options, write, {}, cancel).cancelled)
+      if (importers::ImportHot3d(src, out, options, write, progress, cancel).cancelled)
         throw std::runtime_error("import cancelled");
       return out;
     };
   }
-  return [src, out, write](const std::atomic<bool>* cancel) {
+  return [src, out, write](const StudyLoader::ProgressReport& progress, const std::atomic<bool>* cancel) {
     std::filesystem::create_directories(out.parent_path());
-    if (importers::ImportMappedCsv(src, out, {}, write, {}, cancel).cancelled)
+    if (importers::ImportMappedCsv(src, out, {}, write, progress, cancel).cancelled)
       throw std::runtime_error("import cancelled");
     return out;
   };

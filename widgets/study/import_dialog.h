@@ -5,6 +5,8 @@
 
 #include <QDialog>
 
+#include "widgets/study/study_loader.h"
+
 class QCheckBox;
 class QComboBox;
 class QLineEdit;
@@ -31,10 +33,11 @@ class ImportDialog : public QDialog {
   void setSource(const QString& source);
   void setOutput(const QString& output);
 
-  /// What the import runs (off the GUI thread): writes the study and returns
+  /// What the import runs (off the GUI thread, as StudyLoader's Prepare
+  /// step): writes the study, reporting the importer's stages, and returns
   /// its folder; throws with the importer's message (file, line, field) on
   /// error, and std::runtime_error("import cancelled") when `cancel` is set.
-  std::function<std::filesystem::path(const std::atomic<bool>* cancel)> importer() const;
+  StudyLoader::Prepare importer() const;
 
  private:
   void chooseSource();
