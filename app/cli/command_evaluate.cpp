@@ -81,8 +81,9 @@ void Evaluate(const EvaluateArgs& a) {
   options.progress = [](double f, const std::string& stage) {
     ProgressLine(f, stage.rfind("features", 0) == 0 ? "features" : stage);  // not one line per trial in a log
   };
-  const eval::Report report = eval::EvaluateStudy(loaded.study, loaded.labels, options, fopts,
-                                                  a.cache ? features::DefaultFeatureCacheDir() : std::filesystem::path());
+  const eval::Report report =
+      eval::EvaluateStudy(loaded.study, loaded.labels, options, fopts,
+                          a.cache ? features::DefaultFeatureCacheDir() : std::filesystem::path());
   if (::isatty(STDERR_FILENO)) std::cerr << "\n";
 #ifdef INTENTSCOPE_CLI_PNG
   const std::vector<std::filesystem::path> written = figures::WriteReportFiles(report, a.out, a.png);

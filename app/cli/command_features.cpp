@@ -31,8 +31,8 @@ struct FeaturesArgs {
 
 void AddFeaturesCommand(CLI::App& app) {
   auto args = std::make_shared<FeaturesArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "features", "Compute per-frame GS, AOI and TPA features of a study and write them as CSV");
+  CLI::App* cmd =
+      app.add_subcommand("features", "Compute per-frame GS, AOI and TPA features of a study and write them as CSV");
   cmd->add_option("study", args->study, kStudyHelp)->required();
   cmd->add_option("--out", args->out, "CSV file to write")->required();
   cmd->add_option("--hand", args->hand,
@@ -47,15 +47,14 @@ void AddFeaturesCommand(CLI::App& app) {
     features::StudyFeaturesOptions options;
     options.threads = args->threads;
     options.features.aoi.shapes = args->aoi_shapes;
-    const features::StudyFeatures result = features::ComputeStudyFeatures(
-        loaded.study, *features::ParseHandChoice(args->hand), &loaded.labels, options);
+    const features::StudyFeatures result =
+        features::ComputeStudyFeatures(loaded.study, *features::ParseHandChoice(args->hand), &loaded.labels, options);
     features::WriteFeatureCsv(result.tables, args->out);
     std::size_t rows = 0;
     for (const features::FeatureTable& t : result.tables) rows += static_cast<std::size_t>(t.FrameCount());
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::cout << fmt::format("features ({} hand) of {} trials, {} rows, {} columns in {:.1f} s -> {}\n",
-                             args->hand, result.tables.size(), rows,
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cout << fmt::format("features ({} hand) of {} trials, {} rows, {} columns in {:.1f} s -> {}\n", args->hand,
+                             result.tables.size(), rows,
                              result.tables.empty() ? 0 : result.tables.front().columns.size() + 2,  // + trial, hand
                              seconds, args->out);
   });

@@ -69,8 +69,7 @@ struct FitArgs {
 void RunScore(const ScoreArgs& a) {
   const hmm::GaussianHmm model = hmm::LoadHmm(a.model);
   const std::vector<Eigen::MatrixXd> seqs = LoadData(a.data, model);
-  json scores = json::array(), logprobs = json::array(), paths = json::array(),
-       posteriors = json::array();
+  json scores = json::array(), logprobs = json::array(), paths = json::array(), posteriors = json::array();
   double total = 0.0;
   for (std::size_t i = 0; i < seqs.size(); ++i) {
     const Eigen::MatrixXd& X = seqs[i];
@@ -92,8 +91,7 @@ void RunScore(const ScoreArgs& a) {
       posteriors.push_back(std::move(rows));
     }
   }
-  json out = {{"scores", scores}, {"total", total}, {"viterbi_logprob", logprobs},
-              {"viterbi_paths", paths}};
+  json out = {{"scores", scores}, {"total", total}, {"viterbi_logprob", logprobs}, {"viterbi_paths", paths}};
   if (a.posteriors) out["posteriors"] = posteriors;
   std::cout << out.dump() << "\n";
 }
@@ -107,8 +105,7 @@ void RunFit(const FitArgs& a) {
   o.tol = a.tol;
   const hmm::FitResult r = model.Fit(seqs, o);
   hmm::SaveHmm(a.out, model);
-  std::cout << json{{"history", r.history}, {"iterations", r.iterations}, {"converged", r.converged}}.dump()
-            << "\n";
+  std::cout << json{{"history", r.history}, {"iterations", r.iterations}, {"converged", r.converged}}.dump() << "\n";
 }
 
 }  // namespace
@@ -131,7 +128,8 @@ void AddHmmCommand(CLI::App& app) {
   f->add_option("--n-iter", fit->n_iter, "Maximum EM iterations")->required()->check(CLI::NonNegativeNumber);
   f->add_option("--tol", fit->tol,
                 "Stop when an iteration gains less log-likelihood than this (-inf: never; "
-                "write --tol=-inf)")->required();
+                "write --tol=-inf)")
+      ->required();
   f->add_option("--out", fit->out, "Where to write the fitted model JSON")->required();
   f->callback([fit] { RunFit(*fit); });
 }

@@ -100,21 +100,25 @@ void AddHot3d(CLI::App* import) {
   importers::GraspRule& g = o.grasp;
   a->hand_box = fmt::format("{},{},{}", o.hand_box.x(), o.hand_box.y(), o.hand_box.z());
   CLI::App* cmd = import->add_subcommand(
-      "hot3d", "A HOT3D / Project Aria recording folder (metadata.json, headset_trajectory.csv, dynamic_objects.csv, "
-               "umetrack_hand_pose_trajectory.jsonl, mps/): one participant, one trial; grasps and labels derived");
+      "hot3d",
+      "A HOT3D / Project Aria recording folder (metadata.json, headset_trajectory.csv, dynamic_objects.csv, "
+      "umetrack_hand_pose_trajectory.jsonl, mps/): one participant, one trial; grasps and labels derived");
   cmd->add_option("SRC", a->source, "The recording folder (e.g. …/Aria/P0003_c701bd11)")->required();
   cmd->add_option("--out", a->out, "The study folder to write (must not exist, unless --overwrite)")->required();
   cmd->add_flag("--overwrite", a->overwrite, "Replace an existing study at --out (atomically)");
-  cmd->add_option("--object-library", a->library,
-                  "Folder of <uid>.glb meshes and instance.json (default: SRC/../../object_library, then SRC/../object_library)");
+  cmd->add_option(
+      "--object-library", a->library,
+      "Folder of <uid>.glb meshes and instance.json (default: SRC/../../object_library, then SRC/../object_library)");
   cmd->add_option("--device", a->device, "Aria subtype, for the CAD CPF-to-device translation")
       ->check(CLI::IsMember({"dvt-s", "dvt-l"}));
-  cmd->add_option("--gaze", a->gaze, "MPS eye gaze: auto (personalized when present, else general), personalized, general")
+  cmd->add_option("--gaze", a->gaze,
+                  "MPS eye gaze: auto (personalized when present, else general), personalized, general")
       ->check(CLI::IsMember({"auto", "personalized", "general"}));
   cmd->add_option("--clock-offset-ns", a->clock,
                   "device_time_ns - timecode_ns, or 'derived' (from mps/slam/closed_loop_trajectory.csv: the median "
                   "offset of the headset poses found there)");
-  cmd->add_option("--clock-match-tolerance", o.clock_match_tolerance, "m: a headset pose matches a closed-loop pose within this");
+  cmd->add_option("--clock-match-tolerance", o.clock_match_tolerance,
+                  "m: a headset pose matches a closed-loop pose within this");
   cmd->add_option("--gaze-time-tolerance", o.gaze_time_tolerance,
                   "s: a gaze sample further outside the headset trajectory is an error");
   cmd->add_option("--frame-rate", o.frame_rate, "Hz of the study's frame timeline")->check(CLI::Range(1.0, 10000.0));
@@ -122,17 +126,21 @@ void AddHot3d(CLI::App* import) {
                   "aligned (z up, the wearer facing +y, origin below the mean eye position at the lowest object "
                   "bottom) or hot3d (HOT3D's world unchanged)")
       ->check(CLI::IsMember({"aligned", "hot3d"}));
-  cmd->add_option("--object-box", a->boxes,
-                  "NAME=SX,SY,SZ: the box (m, object frame, centred at its origin) of an object without a mesh; repeatable");
+  cmd->add_option(
+      "--object-box", a->boxes,
+      "NAME=SX,SY,SZ: the box (m, object frame, centred at its origin) of an object without a mesh; repeatable");
   cmd->add_option("--default-object-box", a->default_box,
                   "SX,SY,SZ: the box of every other object without a mesh (default: none, such objects are skipped)");
-  cmd->add_option("--pickable", a->pickable, "Instance name of a pickable object; repeatable (default: every object that moved)");
-  cmd->add_option("--moved-distance", o.moved_distance, "m: an object whose centre leaves its first position by more moved");
+  cmd->add_option("--pickable", a->pickable,
+                  "Instance name of a pickable object; repeatable (default: every object that moved)");
+  cmd->add_option("--moved-distance", o.moved_distance,
+                  "m: an object whose centre leaves its first position by more moved");
   cmd->add_option("--place-region", a->regions,
                   "NAME=CX,CY,CZ,SX,SY,SZ: a placeable region, an axis-aligned box in HOT3D world coordinates (m); "
                   "repeatable (default: none, place intentions are not estimated)");
   cmd->add_option("--hand-box", a->hand_box, "SX,SY,SZ: the grippers' AOI box (m), centred at the wrist");
-  cmd->add_option("--quaternion-tolerance", o.quaternion_tolerance, "A pose quaternion whose norm is off 1 by more is an error");
+  cmd->add_option("--quaternion-tolerance", o.quaternion_tolerance,
+                  "A pose quaternion whose norm is off 1 by more is an error");
   cmd->add_option("--speed-window", g.speed_window, "s: centred window of the objects' speed estimate");
   cmd->add_option("--moving-speed", g.moving_speed, "m/s: an object faster than this moves");
   cmd->add_option("--rest-duration", g.rest_duration, "s: a pause at least this long ends a motion");
@@ -157,7 +165,8 @@ void AddHot3d(CLI::App* import) {
         used = std::string::npos;
       }
       if (used != a->clock.size())
-        throw std::invalid_argument(fmt::format("--clock-offset-ns: expected an integer or 'derived', got '{}'", a->clock));
+        throw std::invalid_argument(
+            fmt::format("--clock-offset-ns: expected an integer or 'derived', got '{}'", a->clock));
       options.clock_offset_ns = static_cast<std::int64_t>(v);
     }
     options.world = a->world == "hot3d" ? importers::WorldFrame::kHot3d : importers::WorldFrame::kAligned;
@@ -170,8 +179,9 @@ void AddHot3d(CLI::App* import) {
     for (const std::string& r : a->regions) {
       const auto [name, rest] = Named(r, "--place-region");
       const std::vector<double> v = Numbers(rest, 6, "--place-region");
-      options.place_regions.push_back(
-          {name, {Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond::Identity()}, Eigen::Vector3d(v[3], v[4], v[5])});
+      options.place_regions.push_back({name,
+                                       {Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond::Identity()},
+                                       Eigen::Vector3d(v[3], v[4], v[5])});
     }
     options.hand_box = Size(a->hand_box, "--hand-box");
     importers::WriteOptions write;
@@ -190,7 +200,8 @@ void AddMapped(CLI::App* import) {
   auto a = std::make_shared<Args>();
   importers::MappedCsvOptions& o = a->options;
   CLI::App* cmd = import->add_subcommand(
-      "mapped", "CSV logs described by a JSON mapping file (streams, columns, units, axes, trials, scene; docs/IMPORT.md)");
+      "mapped",
+      "CSV logs described by a JSON mapping file (streams, columns, units, axes, trials, scene; docs/IMPORT.md)");
   cmd->add_option("SRC", a->mapping, "The mapping file (JSON)")->required();
   cmd->add_option("--out", a->out, "The study folder to write (must not exist, unless --overwrite)")->required();
   cmd->add_flag("--overwrite", a->overwrite, "Replace an existing study at --out (atomically)");
@@ -212,8 +223,9 @@ void AddMapped(CLI::App* import) {
 
 void AddImportCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
-      "import", "Import a recording made elsewhere as a study (docs/IMPORT.md): import hot3d|mapped SRC --out STUDY "
-                "(each format's --help lists its options and defaults)");
+      "import",
+      "Import a recording made elsewhere as a study (docs/IMPORT.md): import hot3d|mapped SRC --out STUDY "
+      "(each format's --help lists its options and defaults)");
   cmd->require_subcommand(1);
   AddHot3d(cmd);
   AddMapped(cmd);

@@ -51,21 +51,20 @@ void PrintInfo(const std::string& dir, unsigned threads) {
       }
 
   std::cout << fmt::format("study '{}' in {}\n", s.name, dir);
-  std::cout << fmt::format("scene '{}': {} objects ({} pickable, {} placeable)\n", s.scene.name(),
-                           s.scene.size(), s.scene.pickables().size(), s.scene.placeables().size());
-  std::cout << fmt::format("{} participants, {} trials, {} frames at {:g} Hz ({:.1f} s)\n",
-                           s.participants.size(), s.TrialCount(), total_frames, s.frame_rate,
+  std::cout << fmt::format("scene '{}': {} objects ({} pickable, {} placeable)\n", s.scene.name(), s.scene.size(),
+                           s.scene.pickables().size(), s.scene.placeables().size());
+  std::cout << fmt::format("{} participants, {} trials, {} frames at {:g} Hz ({:.1f} s)\n", s.participants.size(),
+                           s.TrialCount(), total_frames, s.frame_rate,
                            static_cast<double>(total_frames) / s.frame_rate);
   if (!frames_per_trial.empty()) {
     std::vector<double> f(frames_per_trial.begin(), frames_per_trial.end());
     std::cout << fmt::format("frames per trial: min {}, median {:g}, max {}\n",
-                             *std::min_element(frames_per_trial.begin(), frames_per_trial.end()),
-                             Median(f),
+                             *std::min_element(frames_per_trial.begin(), frames_per_trial.end()), Median(f),
                              *std::max_element(frames_per_trial.begin(), frames_per_trial.end()));
   }
   std::cout << "trials per block type:\n";
-  for (BlockType type : {BlockType::kRight, BlockType::kLeft, BlockType::kHandoverRightToLeft,
-                         BlockType::kHandoverLeftToRight}) {
+  for (BlockType type :
+       {BlockType::kRight, BlockType::kLeft, BlockType::kHandoverRightToLeft, BlockType::kHandoverLeftToRight}) {
     std::cout << fmt::format("  {:<12} {}\n", study::ToString(type), trials_per_block[type]);
   }
 
@@ -76,8 +75,8 @@ void PrintInfo(const std::string& dir, unsigned threads) {
     (seg.phase == study::Phase::kPick ? pick : place)[it->second].push_back(seg.end - seg.start);
   }
   std::cout << fmt::format("labels: {} segments\n", loaded.labels.size());
-  std::cout << fmt::format("{:<12} {:>7} {:>9} {:>16} {:>17}\n", "participant", "trials", "frames",
-                           "median pick (s)", "median place (s)");
+  std::cout << fmt::format("{:<12} {:>7} {:>9} {:>16} {:>17}\n", "participant", "trials", "frames", "median pick (s)",
+                           "median place (s)");
   for (std::size_t p = 0; p < s.participants.size(); ++p) {
     std::size_t trials = 0, frames = 0;
     for (const study::Block& b : s.participants[p].blocks)
@@ -85,8 +84,8 @@ void PrintInfo(const std::string& dir, unsigned threads) {
         ++trials;
         frames += t.FrameCount();
       }
-    std::cout << fmt::format("{:<12} {:>7} {:>9} {:>16} {:>17}\n", s.participants[p].id, trials,
-                             frames, MedianCell(pick[p]), MedianCell(place[p]));
+    std::cout << fmt::format("{:<12} {:>7} {:>9} {:>16} {:>17}\n", s.participants[p].id, trials, frames,
+                             MedianCell(pick[p]), MedianCell(place[p]));
   }
 }
 

@@ -62,8 +62,7 @@ std::string Frames(double frames) {
 }
 
 std::string Describe(const study::Segment& s) {
-  return fmt::format("{} {} {} {} [{}, {}]", s.trial, ToString(s.hand), ToString(s.phase), s.target, s.start,
-                     s.end);
+  return fmt::format("{} {} {} {} [{}, {}]", s.trial, ToString(s.hand), ToString(s.phase), s.target, s.start, s.end);
 }
 
 struct CheckArgs {
@@ -96,8 +95,8 @@ void RunCheck(const CheckArgs& args) {
   const auto violations = study::CheckLabels(s, file.labels);
   std::set<std::size_t> bad_segments;
   for (const study::LabelViolation& v : violations) {
-    std::string line = fmt::format("{}:{}: {} {}: {}: {}", file.file, file.lines[v.index], v.trial,
-                                   ToString(v.hand), ToString(v.rule), v.detail);
+    std::string line = fmt::format("{}:{}: {} {}: {}: {}", file.file, file.lines[v.index], v.trial, ToString(v.hand),
+                                   ToString(v.rule), v.detail);
     if (v.other != study::LabelViolation::kNoOther) line += fmt::format(" (line {})", file.lines[v.other]);
     std::cout << line << "\n";
     bad_segments.insert(v.index);
@@ -117,9 +116,10 @@ void RunCheck(const CheckArgs& args) {
 void AddCheck(CLI::App* labels) {
   auto args = std::make_shared<CheckArgs>();
   CLI::App* cmd = labels->add_subcommand(
-      "check", "Check the labels against the rules (start < end inside the trial, a target of the scene that "
-               "fits the phase, no overlap per hand); prints FILE:LINE: TRIAL HAND: RULE: detail for every "
-               "broken rule and exits 1 if any");
+      "check",
+      "Check the labels against the rules (start < end inside the trial, a target of the scene that "
+      "fits the phase, no overlap per hand); prints FILE:LINE: TRIAL HAND: RULE: detail for every "
+      "broken rule and exits 1 if any");
   cmd->add_option("study", args->study, kStudyHelp)->required();
   auto* file = cmd->add_option("--labels", args->labels,
                                "Labels CSV to check (default: the study's labels.csv, or its default labels "
@@ -152,10 +152,10 @@ void RunDiff(const DiffArgs& args) {
         std::cout << fmt::format("removed {} (A line {})\n", Describe(*sa), a.lines[d.a_index]);
         break;
       case study::LabelChange::kRetargeted:
-        std::cout << fmt::format("retargeted {} {} {} {} -> {}: start {} frames, end {} frames (A line {}, B line {})\n",
-                                 sa->trial, ToString(sa->hand), ToString(sa->phase), sa->target, sb->target,
-                                 Frames(d.start_shift_frames), Frames(d.end_shift_frames), a.lines[d.a_index],
-                                 b.lines[d.b_index]);
+        std::cout << fmt::format(
+            "retargeted {} {} {} {} -> {}: start {} frames, end {} frames (A line {}, B line {})\n", sa->trial,
+            ToString(sa->hand), ToString(sa->phase), sa->target, sb->target, Frames(d.start_shift_frames),
+            Frames(d.end_shift_frames), a.lines[d.a_index], b.lines[d.b_index]);
         break;
       case study::LabelChange::kMoved:
         std::cout << fmt::format("moved {} {} {} {}: start {} frames, end {} frames (A line {}, B line {})\n",
@@ -175,11 +175,11 @@ void RunDiff(const DiffArgs& args) {
 void AddDiff(CLI::App* labels) {
   auto args = std::make_shared<DiffArgs>();
   CLI::App* cmd = labels->add_subcommand(
-      "diff", "Compare two label sets of a study: segments added, removed, retargeted and moved (boundary "
-              "shifts in frames); one line each, then a summary");
+      "diff",
+      "Compare two label sets of a study: segments added, removed, retargeted and moved (boundary "
+      "shifts in frames); one line each, then a summary");
   cmd->add_option("study", args->study, kStudyHelp)->required();
-  cmd->add_option("a", args->a, "The labels before: a CSV file, or a version name (STUDY/labels/NAME.csv)")
-      ->required();
+  cmd->add_option("a", args->a, "The labels before: a CSV file, or a version name (STUDY/labels/NAME.csv)")->required();
   cmd->add_option("b", args->b, "The labels after: a CSV file, or a version name")->required();
   cmd->callback([args] { RunDiff(*args); });
 }
@@ -209,8 +209,9 @@ void RunVersions(const std::string& argument) {
 void AddVersions(CLI::App* labels) {
   auto study = std::make_shared<std::string>();
   CLI::App* cmd = labels->add_subcommand(
-      "versions", "List the label versions of a study (STUDY/labels/NAME.csv and labels/manifest.json): name, "
-                  "created, based on, segments, the first 12 hex digits of the file's SHA-256");
+      "versions",
+      "List the label versions of a study (STUDY/labels/NAME.csv and labels/manifest.json): name, "
+      "created, based on, segments, the first 12 hex digits of the file's SHA-256");
   cmd->add_option("study", *study, kStudyHelp)->required();
   cmd->callback([study] { RunVersions(*study); });
 }
@@ -247,7 +248,8 @@ void RunExport(const ExportArgs& args) {
   for (const study::Participant& p : s.participants)
     for (const study::Block& b : p.blocks)
       for (const study::Trial& t : b.trials) {
-        WriteFileAtomically(fs::path(args.out) / (t.info.id + ".eaf"), study::LabelsToEaf(labels, s, t.info.id, options));
+        WriteFileAtomically(fs::path(args.out) / (t.info.id + ".eaf"),
+                            study::LabelsToEaf(labels, s, t.info.id, options));
         ++files;
       }
   std::cout << fmt::format("wrote {} ELAN files (one per trial) to {}\n", files, args.out);
@@ -255,13 +257,13 @@ void RunExport(const ExportArgs& args) {
 
 void AddExport(CLI::App* labels) {
   auto args = std::make_shared<ExportArgs>();
-  CLI::App* cmd = labels->add_subcommand(
-      "export", "Write the labels as ELAN 3.0 files (.eaf): one tier per hand, annotations \"pick a3\" / "
-                "\"place b5\" in ms (docs/FORMAT.md, \"ELAN\")");
+  CLI::App* cmd =
+      labels->add_subcommand("export",
+                             "Write the labels as ELAN 3.0 files (.eaf): one tier per hand, annotations \"pick a3\" / "
+                             "\"place b5\" in ms (docs/FORMAT.md, \"ELAN\")");
   cmd->add_option("study", args->study, kStudyHelp)->required();
   cmd->add_option("--format", args->format, "Output format")->check(CLI::IsMember({"eaf"}));
-  cmd->add_option("--out", args->out,
-                  "The .eaf file with --trial; else a folder that gets one <trial>.eaf per trial")
+  cmd->add_option("--out", args->out, "The .eaf file with --trial; else a folder that gets one <trial>.eaf per trial")
       ->required();
   cmd->add_option("--trial", args->trial, "Export only this trial, into the file --out");
   cmd->add_option("--labels", args->labels, "Labels CSV to export (default: the study's)");
@@ -286,8 +288,9 @@ void RunImport(const ImportArgs& args) {
     study::Labels segments = study::LabelsFromEafFile(file, s, args.trial);
     // The trial: --trial, else the segments' (LabelsFromEaf took it from the
     // header); a file without annotations clears the trial its name names.
-    std::string key = !args.trial.empty() ? args.trial : !segments.empty() ? segments.front().trial
-                                                                           : fs::path(file).stem().string();
+    std::string key = !args.trial.empty() ? args.trial
+                      : !segments.empty() ? segments.front().trial
+                                          : fs::path(file).stem().string();
     if (!s.FindTrial(key))
       throw InputError(file, 0, 0, "trial", fmt::format("no annotations, and no trial '{}' in the study", key));
     if (!imported.emplace(key, std::move(segments)).second)
@@ -309,8 +312,9 @@ void RunImport(const ImportArgs& args) {
 void AddImport(CLI::App* labels) {
   auto args = std::make_shared<ImportArgs>();
   CLI::App* cmd = labels->add_subcommand(
-      "import", "Read ELAN 3.0 files back: each file's trial gets its segments, every other trial keeps the "
-                "study's; the result is written as a labels CSV (never over a recording)");
+      "import",
+      "Read ELAN 3.0 files back: each file's trial gets its segments, every other trial keeps the "
+      "study's; the result is written as a labels CSV (never over a recording)");
   cmd->add_option("study", args->study, kStudyHelp)->required();
   cmd->add_option("files", args->files, ".eaf files, one per trial")->required();
   cmd->add_option("--format", args->format, "Input format")->check(CLI::IsMember({"eaf"}));

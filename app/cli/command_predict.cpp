@@ -47,12 +47,12 @@ void Predict(const PredictArgs& a) {
   const scene::Scene& scene = loaded.study.scene;
 
   std::array<intent::WindowClassifier, 2> classifiers = {
-      intent::WindowClassifier(model, intent::CandidateLayout::Create(scene, Hand::kLeft, data->columns,
-                                                                      model.other_hand_as_place_target),
-                               loaded.study.frame_rate),
-      intent::WindowClassifier(model, intent::CandidateLayout::Create(scene, Hand::kRight, data->columns,
-                                                                      model.other_hand_as_place_target),
-                               loaded.study.frame_rate)};
+      intent::WindowClassifier(
+          model, intent::CandidateLayout::Create(scene, Hand::kLeft, data->columns, model.other_hand_as_place_target),
+          loaded.study.frame_rate),
+      intent::WindowClassifier(
+          model, intent::CandidateLayout::Create(scene, Hand::kRight, data->columns, model.other_hand_as_place_target),
+          loaded.study.frame_rate)};
   // Header: the right hand's candidates name the columns; the other hand's
   // gripper is "other_hand" so both hands share one column set.
   std::string header = "trial,time,hand";
@@ -67,14 +67,14 @@ void Predict(const PredictArgs& a) {
     const eval::TrialFeatures& tf = data->trials[i];
     const study::Trial& trial = *tf.trial;
     // The engine's one decision path (the evaluation and the desktop tool use it too).
-    const intent::BimanualDecisions decided = intent::DecideBimanualTrial(
-        trial, {&classifiers[0], &classifiers[1]}, {&tf.features[0], &tf.features[1]}, scene);
+    const intent::BimanualDecisions decided = intent::DecideBimanualTrial(trial, {&classifiers[0], &classifiers[1]},
+                                                                          {&tf.features[0], &tf.features[1]}, scene);
     std::string& out = chunks[i];
     for (std::size_t t = 0; t < trial.FrameCount(); ++t) {
       const intent::BimanualIntention& b = decided.bimanual[t];
-      const std::string bimanual = fmt::format(
-          "{},{},{},{}", intent::ToString(b.kind), b.target, b.from ? std::string(ToString(*b.from)) : "",
-          b.to ? std::string(ToString(*b.to)) : "");
+      const std::string bimanual =
+          fmt::format("{},{},{},{}", intent::ToString(b.kind), b.target, b.from ? std::string(ToString(*b.from)) : "",
+                      b.to ? std::string(ToString(*b.to)) : "");
       for (Hand h : kBothHands) {
         const intent::FrameDecisions& d = decided.hands[Index(h)];
         out += fmt::format("{},{:.6f},{}", trial.info.id, trial.time[t], ToString(h));

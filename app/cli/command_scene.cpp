@@ -17,12 +17,12 @@ void AddSceneCommand(CLI::App& app) {
   cmd->add_option("file", *file, "Scene JSON file")->required();
   cmd->callback([file] {
     const scene::Scene s = scene::LoadScene(*file);
-    std::cout << fmt::format("scene '{}': {} objects ({} pickable, {} placeable)\n", s.name(),
-                             s.size(), s.pickables().size(), s.placeables().size());
+    std::cout << fmt::format("scene '{}': {} objects ({} pickable, {} placeable)\n", s.name(), s.size(),
+                             s.pickables().size(), s.placeables().size());
     for (const scene::SceneObject& o : s.objects()) {
       const auto& p = o.pose.position;
-      std::cout << fmt::format("  {:<12} {:<10} at ({:+.3f}, {:+.3f}, {:+.3f}) m\n", o.id,
-                               scene::ToString(o.kind), p.x(), p.y(), p.z());
+      std::cout << fmt::format("  {:<12} {:<10} at ({:+.3f}, {:+.3f}, {:+.3f}) m\n", o.id, scene::ToString(o.kind),
+                               p.x(), p.y(), p.z());
     }
   });
 }

@@ -34,8 +34,7 @@ void AddSimulateCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Random seed (same seed, same files)")->capture_default_str();
-  cmd->add_option("--trials-per-block", args->trials,
-                  "Trials per block (0 = every pick target x every place target)")
+  cmd->add_option("--trials-per-block", args->trials, "Trials per block (0 = every pick target x every place target)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   cmd->add_option("--scene", args->scene, "Scene JSON (default: the paper's pick-place-12 scene)");
@@ -51,16 +50,14 @@ void AddSimulateCommand(CLI::App& app) {
     const study::Study study = sim::SimulateStudy(options);
     const study::Labels labels = study::DefaultLabels(study);
     study::SaveStudy(study, labels, args->out);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::size_t frames = 0;
     for (const auto& p : study.participants)
       for (const auto& b : p.blocks)
         for (const auto& t : b.trials) frames += t.FrameCount();
-    std::cout << fmt::format(
-        "simulated {} participants, {} trials, {} frames at {} Hz (seed {}) in {:.1f} s -> {}\n",
-        study.participants.size(), study.TrialCount(), frames, study.frame_rate, options.seed,
-        seconds, args->out);
+    std::cout << fmt::format("simulated {} participants, {} trials, {} frames at {} Hz (seed {}) in {:.1f} s -> {}\n",
+                             study.participants.size(), study.TrialCount(), frames, study.frame_rate, options.seed,
+                             seconds, args->out);
   });
 }
 

@@ -35,11 +35,13 @@ std::vector<double> ReadVector(const nlohmann::json& line, const char* field, st
   }
   const nlohmann::json& v = line.at(field);
   if (!v.is_array() || (v.size() != 2 && v.size() != 3)) {
-    throw InputError(kStdin, number, 0, field, fmt::format("expected an array of 2 or 3 numbers, got {}", QuoteJson(v)));
+    throw InputError(kStdin, number, 0, field,
+                     fmt::format("expected an array of 2 or 3 numbers, got {}", QuoteJson(v)));
   }
   std::vector<double> out;
   for (const nlohmann::json& x : v) {
-    if (!x.is_number()) throw InputError(kStdin, number, 0, field, fmt::format("expected numbers, got {}", QuoteJson(v)));
+    if (!x.is_number())
+      throw InputError(kStdin, number, 0, field, fmt::format("expected numbers, got {}", QuoteJson(v)));
     out.push_back(x.get<double>());
   }
   return out;
@@ -83,7 +85,8 @@ nlohmann::json SolveLine(const std::string& text, std::size_t number) {
   motion::HobbyTension tension;
   if (line.contains("tension")) {
     if (!line.at("tension").is_number()) {
-      throw InputError(kStdin, number, 0, "tension", fmt::format("expected a number, got {}", QuoteJson(line.at("tension"))));
+      throw InputError(kStdin, number, 0, "tension",
+                       fmt::format("expected a number, got {}", QuoteJson(line.at("tension"))));
     }
     tension.start = tension.end = line.at("tension").get<double>();
   }

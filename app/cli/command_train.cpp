@@ -67,8 +67,8 @@ void Train(const TrainArgs& a) {
   std::cerr << fmt::format("computing features of {} trials…\n", loaded.study.TrialCount());
   // Relabeling changes no feature: with the cache, a retrain costs only the fits.
   features::CacheOutcome cache = features::CacheOutcome::kDisabled;
-  auto data = a.cache ? eval::CachedEvaluationData(loaded.study, loaded.labels, fopts, features::DefaultFeatureCacheDir(),
-                                                   {}, nullptr, &cache)
+  auto data = a.cache ? eval::CachedEvaluationData(loaded.study, loaded.labels, fopts,
+                                                   features::DefaultFeatureCacheDir(), {}, nullptr, &cache)
                       : eval::BuildEvaluationData(loaded.study, loaded.labels, fopts, {}, nullptr,
                                                   eval::FeatureHands::kLabeled);
   if (a.cache) std::cerr << "features: " << features::ToString(cache) << "\n";
@@ -95,10 +95,11 @@ void Train(const TrainArgs& a) {
   std::cerr << "training the pick and place models…\n";
   const intent::IntentionModel model = eval::TrainOnSegments(*data, options, keep, std::move(provenance));
   intent::SaveIntentionModel(model, a.out);
-  std::cout << fmt::format("wrote {} ({} / {} features, window {:.2f} s; pick: {} iterations{}, place: {} iterations{})\n",
-                           a.out, intent::ToString(model.feature_set), Dims(model.feature_set).size(), model.window_s,
-                           model.provenance.pick.iterations, model.provenance.pick.converged ? ", converged" : "",
-                           model.provenance.place.iterations, model.provenance.place.converged ? ", converged" : "");
+  std::cout << fmt::format(
+      "wrote {} ({} / {} features, window {:.2f} s; pick: {} iterations{}, place: {} iterations{})\n", a.out,
+      intent::ToString(model.feature_set), Dims(model.feature_set).size(), model.window_s,
+      model.provenance.pick.iterations, model.provenance.pick.converged ? ", converged" : "",
+      model.provenance.place.iterations, model.provenance.place.converged ? ", converged" : "");
   const study::LabelsProvenance& l = model.provenance.labels;
   if (l.version == "default") {
     std::cout << "labels: the default labels (the study has no labels.csv)\n";

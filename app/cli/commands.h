@@ -41,7 +41,8 @@ inline CLI::Option* AddAoiShapesOption(CLI::App* cmd, gaze::AoiShapes& value, co
             value = *shapes;
           },
           "AOI geometry: boxes (oriented bounding boxes, the paper's) or exact (cylinders and discs as "
-          "128-sided prisms; about 10x the AOI time; docs/AOI.md)" + extra)
+          "128-sided prisms; about 10x the AOI time; docs/AOI.md)" +
+              extra)
       ->default_str(std::string(gaze::ToString(value)));
 }
 

@@ -12,8 +12,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"intentscope-cli: intention estimation from gaze and hand motion, in batch"};
-  app.set_version_flag("--version", std::string("intentscope-cli ") +
-                                        std::string(intentscope::EngineVersion()));
+  app.set_version_flag("--version", std::string("intentscope-cli ") + std::string(intentscope::EngineVersion()));
   app.require_subcommand(1);
   // Every option's help shows its default (subcommands inherit this).
   app.option_defaults()->always_capture_default();

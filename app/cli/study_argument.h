@@ -16,6 +16,7 @@ inline std::filesystem::path ResolveStudy(const std::string& argument) {
   return argument;
 }
 
-inline constexpr const char* kStudyHelp = "Study directory (docs/FORMAT.md), or 'demo' for the built-in simulated study";
+inline constexpr const char* kStudyHelp =
+    "Study directory (docs/FORMAT.md), or 'demo' for the built-in simulated study";
 
 }  // namespace intentscope::cli

@@ -116,9 +116,9 @@ int main(int argc, char* argv[]) {
   intentscope::widgets::installTranslations(app, intentscope::widgets::localeForLanguage(language));
 
   QCommandLineParser parser;
-  parser.setApplicationDescription(
-      QApplication::translate("main", "Replay and analyse pick/place intention studies."));
-  const QCommandLineOption help(QStringList{"h", "help"}, QApplication::translate("main", "Display this help and exit."));
+  parser.setApplicationDescription(QApplication::translate("main", "Replay and analyse pick/place intention studies."));
+  const QCommandLineOption help(QStringList{"h", "help"},
+                                QApplication::translate("main", "Display this help and exit."));
   parser.addOption(help);
   const QCommandLineOption version(QStringList{"v", "version"},
                                    QApplication::translate("main", "Print the version and exit."));
@@ -126,20 +126,22 @@ int main(int argc, char* argv[]) {
   const QCommandLineOption open(
       QStringList{"o", "open"},
       QApplication::translate("main", "Open the study in <dir>, or 'demo' for the built-in simulated study."), "dir");
-  const QCommandLineOption trial(QStringList{"t", "trial"}, QApplication::translate("main", "Select trial <id>."), "id");
+  const QCommandLineOption trial(QStringList{"t", "trial"}, QApplication::translate("main", "Select trial <id>."),
+                                 "id");
   const QCommandLineOption time("time", QApplication::translate("main", "Seek to <seconds> of the trial."), "seconds");
   const QCommandLineOption model(
       QStringList{"m", "model"},
       QApplication::translate("main", "Score with the intention model <file> (from intentscope-cli train)."), "file");
   const QCommandLineOption hand(
       "hand", QApplication::translate("main", "Show the <hand> in the timelines: acting, left or right."), "hand");
-  const QCommandLineOption mesh("gripper-mesh",
-                                QApplication::translate("main", "Draw the grippers with mesh <file>."), "file");
+  const QCommandLineOption mesh("gripper-mesh", QApplication::translate("main", "Draw the grippers with mesh <file>."),
+                                "file");
   const QCommandLineOption eye("eye-view", QApplication::translate("main", "Start in the participant's-eye view."));
-  const QCommandLineOption screenshot(
-      "screenshot", QApplication::translate("main", "Render the window into <png> and exit."), "png");
+  const QCommandLineOption screenshot("screenshot",
+                                      QApplication::translate("main", "Render the window into <png> and exit."), "png");
   const QCommandLineOption size(
-      "size", QApplication::translate("main", "Window size <WxH>, e.g. 1400x860 (with --screenshot 1600x1000 unless given)."),
+      "size",
+      QApplication::translate("main", "Window size <WxH>, e.g. 1400x860 (with --screenshot 1600x1000 unless given)."),
       "WxH");
   parser.addOptions({open, trial, time, model, hand, mesh, eye, screenshot, size});
   parser.addPositionalArgument(
@@ -156,7 +158,8 @@ int main(int argc, char* argv[]) {
 
   const QStringList positional = parser.positionalArguments();
   if (positional.size() > 1)
-    return usageError(QApplication::translate("main", "one study folder at most, got %1").arg(positional.join(QLatin1Char(' '))));
+    return usageError(
+        QApplication::translate("main", "one study folder at most, got %1").arg(positional.join(QLatin1Char(' '))));
   if (!positional.isEmpty() && parser.isSet(open))
     return usageError(QApplication::translate("main", "give the study as DIR or with --open, not both"));
   QString study = parser.isSet(open) ? parser.value(open) : positional.value(0);
@@ -167,8 +170,8 @@ int main(int argc, char* argv[]) {
   if (parser.isSet(size)) {
     const std::optional<QSize> parsed = parseSize(parser.value(size));
     if (!parsed)
-      return usageError(QApplication::translate("main", "--size expects WxH (at least 320x240), got \"%1\"")
-                            .arg(parser.value(size)));
+      return usageError(
+          QApplication::translate("main", "--size expects WxH (at least 320x240), got \"%1\"").arg(parser.value(size)));
     windowSize = *parsed;
   }
   MainWindow::Options options;
@@ -185,8 +188,8 @@ int main(int argc, char* argv[]) {
   if (parser.isSet(hand)) {
     const auto selection = intentscope::widgets::parseHandSelection(parser.value(hand));
     if (!selection) {
-      usageError(QApplication::translate("main", "--hand expects acting, left or right, got \"%1\"")
-                     .arg(parser.value(hand)));
+      usageError(
+          QApplication::translate("main", "--hand expects acting, left or right, got \"%1\"").arg(parser.value(hand)));
       ok = false;
     } else {
       window.setHandSelection(*selection);

@@ -16,8 +16,8 @@ using namespace intentscope;
 const study::Study& DemoStudy() {
   static const study::Study study = [] {
     sim::SimulationOptions options;
-    options.scene = scene::LoadScene(std::filesystem::path(INTENTSCOPE_SOURCE_DIR) /
-                                     "resources/scenes/pick-place-12.json");
+    options.scene =
+        scene::LoadScene(std::filesystem::path(INTENTSCOPE_SOURCE_DIR) / "resources/scenes/pick-place-12.json");
     options.seed = sim::kDefaultSeed;
     options.threads = 2;
     return sim::SimulateStudy(options);
@@ -31,8 +31,7 @@ void BM_StudyFeatures(benchmark::State& state) {
   options.threads = static_cast<unsigned>(state.range(0));
   std::size_t frames = 0;
   for (auto _ : state) {
-    const auto result = features::ComputeStudyFeatures(study, features::HandChoice::kActing,
-                                                       nullptr, options);
+    const auto result = features::ComputeStudyFeatures(study, features::HandChoice::kActing, nullptr, options);
     frames = 0;
     for (const auto& t : result.tables) frames += static_cast<std::size_t>(t.FrameCount());
     benchmark::DoNotOptimize(result.tables.data());

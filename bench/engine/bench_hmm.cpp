@@ -113,9 +113,8 @@ void BM_EmIteration(benchmark::State& state) {
     const FitResult r = m.Fit(w.stacked, w.lengths, o);
     benchmark::DoNotOptimize(r.log_likelihood);
   }
-  state.counters["s_per_em_iteration"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * kEmIterations),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_em_iteration"] = benchmark::Counter(static_cast<double>(state.iterations() * kEmIterations),
+                                                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["samples"] = static_cast<double>(w.stacked.rows());
 }
 BENCHMARK(BM_EmIteration)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -137,9 +136,8 @@ void BM_WindowScore(benchmark::State& state) {
     for (const Eigen::MatrixXd& X : windows) total += w.truth.Score(X);
     benchmark::DoNotOptimize(total);
   }
-  state.counters["s_per_window"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * kSequences),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_window"] = benchmark::Counter(static_cast<double>(state.iterations() * kSequences),
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_WindowScore)->Unit(benchmark::kMillisecond);
 
@@ -152,9 +150,8 @@ BENCHMARK(BM_WindowScoreGeneric)->Unit(benchmark::kMillisecond);
 void BM_Posteriors(benchmark::State& state) {
   const Workload& w = GetWorkload();
   for (auto _ : state) benchmark::DoNotOptimize(w.truth.ScoreSamples(w.stacked, w.lengths).log_likelihood);
-  state.counters["s_per_sample"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * w.stacked.rows()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_sample"] = benchmark::Counter(static_cast<double>(state.iterations() * w.stacked.rows()),
+                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Posteriors)->Unit(benchmark::kMillisecond);
 
@@ -177,8 +174,8 @@ void BM_EmIterationLogSpace(benchmark::State& state) {
     GaussianHmm m = w.initial;
     benchmark::DoNotOptimize(m.Fit(w.stacked, w.lengths, o).log_likelihood);
   }
-  state.counters["s_per_em_iteration"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * 2), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["s_per_em_iteration"] = benchmark::Counter(static_cast<double>(state.iterations() * 2),
+                                                            benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_EmIterationLogSpace)->Unit(benchmark::kMillisecond)->UseRealTime();
 

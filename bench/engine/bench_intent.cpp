@@ -21,7 +21,8 @@ using namespace intentscope;
 
 study::Study Simulate(int participants, int trials_per_block) {
   sim::SimulationOptions o;
-  o.scene = sim::LoadDefaultScene(std::filesystem::path(INTENTSCOPE_SOURCE_DIR) / "resources/scenes/pick-place-12.json");
+  o.scene =
+      sim::LoadDefaultScene(std::filesystem::path(INTENTSCOPE_SOURCE_DIR) / "resources/scenes/pick-place-12.json");
   o.participants = participants;
   o.trials_per_block = trials_per_block;
   return sim::SimulateStudy(o);
@@ -51,8 +52,8 @@ BENCHMARK(BM_StreamingPredictorFrame)->Unit(benchmark::kMicrosecond);
 void BM_EvaluateDemoStudy(benchmark::State& state) {
   const study::Study study = Simulate(10, 0);
   for (auto _ : state) {
-    const auto data = eval::BuildEvaluationData(study, study::DefaultLabels(study), {}, {}, nullptr,
-                                                eval::FeatureHands::kLabeled);
+    const auto data =
+        eval::BuildEvaluationData(study, study::DefaultLabels(study), {}, {}, nullptr, eval::FeatureHands::kLabeled);
     const eval::Report report = eval::Evaluate(*data, {});
     benchmark::DoNotOptimize(report.ablation().data());
   }

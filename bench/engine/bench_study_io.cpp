@@ -57,8 +57,8 @@ void Report(benchmark::State& state, const Fixture& f) {
   state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * f.bytes));
   state.counters["MB"] = static_cast<double>(f.bytes) / 1e6;
   state.counters["trials"] = static_cast<double>(f.study.TrialCount());
-  state.counters["frames/s"] = benchmark::Counter(
-      static_cast<double>(state.iterations() * f.frames), benchmark::Counter::kIsRate);
+  state.counters["frames/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations() * f.frames), benchmark::Counter::kIsRate);
 }
 
 void BM_LoadStudy(benchmark::State& state) {

@@ -72,7 +72,8 @@ double EvaluateWithCli(QString* error) {
   QElapsedTimer timer;
   timer.start();
   QProcess cli;
-  cli.start(QStringLiteral(INTENTSCOPE_CLI), {"evaluate", intentscope::bench::DemoStudyDir(), "--out", out.path(), "--no-png"});
+  cli.start(QStringLiteral(INTENTSCOPE_CLI),
+            {"evaluate", intentscope::bench::DemoStudyDir(), "--out", out.path(), "--no-png"});
   if (!cli.waitForFinished(-1) || cli.exitCode() != 0) {
     *error = QString::fromUtf8(cli.readAllStandardError().left(400));
     return -1;

@@ -39,8 +39,7 @@ inline void ShowAndWait(QWidget& window) {
   window.show();
   QElapsedTimer timer;
   timer.start();
-  while (timer.elapsed() < 5000 &&
-         (window.windowHandle() == nullptr || !window.windowHandle()->isExposed()))
+  while (timer.elapsed() < 5000 && (window.windowHandle() == nullptr || !window.windowHandle()->isExposed()))
     QApplication::processEvents(QEventLoop::AllEvents, 5);
   ProcessEventsFor(50);
 }

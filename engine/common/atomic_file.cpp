@@ -25,8 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 
 [[noreturn]] void Fail(const fs::path& path, const char* what, int err) {
-  throw std::runtime_error(
-      fmt::format("cannot write '{}': {} failed: {}", path.string(), what, std::strerror(err)));
+  throw std::runtime_error(fmt::format("cannot write '{}': {} failed: {}", path.string(), what, std::strerror(err)));
 }
 
 fs::path ParentOf(const fs::path& path) {
@@ -123,8 +122,10 @@ void RemoveStaleTemporaries(const fs::path& folder, std::string_view stem, bool 
     if (fd < 0) continue;
     if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
       std::error_code ignore;
-      if (directories) RemoveTree(entry);
-      else fs::remove(entry, ignore);
+      if (directories)
+        RemoveTree(entry);
+      else
+        fs::remove(entry, ignore);
     }
     ::close(fd);
   }

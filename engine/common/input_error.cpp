@@ -7,8 +7,8 @@ namespace {
 
 constexpr std::size_t kMaxProblemChars = 1000;
 
-std::string Describe(const std::string& file, std::size_t line, std::size_t column,
-                     const std::string& field, const std::string& problem) {
+std::string Describe(const std::string& file, std::size_t line, std::size_t column, const std::string& field,
+                     const std::string& problem) {
   std::string where = file.empty() ? std::string("<input>") : file;
   if (line > 0) where += fmt::format(":{}", line);
   if (column > 0) where += fmt::format(":{}", column);
@@ -27,8 +27,7 @@ std::string Excerpt(std::string_view text, std::size_t max_chars) {
   return std::string(text);
 }
 
-InputError::InputError(std::string file, std::size_t line, std::size_t column,
-                       std::string field, std::string problem)
+InputError::InputError(std::string file, std::size_t line, std::size_t column, std::string field, std::string problem)
     : std::runtime_error(Describe(file, line, column, Excerpt(field), Excerpt(problem, kMaxProblemChars))),
       file_(std::move(file)),
       line_(line),

@@ -27,8 +27,7 @@ std::string Excerpt(std::string_view text, std::size_t max_chars = kMaxQuotedCha
 class InputError : public std::runtime_error {
  public:
   /// `line` and `column` are 1-based; 0 means "not applicable".
-  InputError(std::string file, std::size_t line, std::size_t column, std::string field,
-             std::string problem);
+  InputError(std::string file, std::size_t line, std::size_t column, std::string field, std::string problem);
 
   const std::string& file() const { return file_; }
   std::size_t line() const { return line_; }

@@ -13,8 +13,9 @@ namespace intentscope {
 
 /// Per-file size limits of the files Intentscope reads.
 inline constexpr std::uintmax_t kMaxTableFileBytes = std::uintmax_t{256} << 20;  ///< CSV: streams, labels (256 MiB)
-inline constexpr std::uintmax_t kMaxJsonFileBytes = std::uintmax_t{64} << 20;    ///< JSON: manifests, scenes, models (64 MiB)
-inline constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{64} << 20;    ///< other text (ELAN .eaf)
+inline constexpr std::uintmax_t kMaxJsonFileBytes = std::uintmax_t{64}
+                                                    << 20;  ///< JSON: manifests, scenes, models (64 MiB)
+inline constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{64} << 20;  ///< other text (ELAN .eaf)
 
 /// Replaces `out` with the contents of `path` (`out` is reused, so a caller
 /// reading many files keeps one buffer). Throws intentscope::InputError

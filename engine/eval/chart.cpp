@@ -34,8 +34,8 @@ std::string Csv(const BarChart& b) {
   for (const BarSeries& s : b.series)
     for (std::size_t k = 0; k < b.categories.size() && k < s.values.size(); ++k) {
       if (!std::isfinite(s.values[k])) continue;  // no bar drawn there
-      out += fmt::format("{},{},{},{}\n", Quoted(b.categories[k].group), Quoted(b.categories[k].label),
-                         Quoted(s.label), Number(s.values[k]));
+      out += fmt::format("{},{},{},{}\n", Quoted(b.categories[k].group), Quoted(b.categories[k].label), Quoted(s.label),
+                         Number(s.values[k]));
     }
   return out;
 }

@@ -20,7 +20,7 @@ namespace intentscope::eval {
 
 /// What one evaluation decided, sample by sample.
 struct ComparisonSide {
-  std::string name;  ///< what the side is, e.g. "model trained 14:02" or "labels v2, users CV"
+  std::string name;      ///< what the side is, e.g. "model trained 14:02" or "labels v2, users CV"
   std::string subtitle;  ///< how it was evaluated, for the figures
   std::vector<std::string> class_labels;
   std::vector<std::string> class_colors;  ///< the scene's, "" where none
@@ -46,8 +46,8 @@ struct ClassComparison {
   std::string label;
   std::string color;
   std::optional<double> f1_a, f1_b, predictability_a, predictability_b;
-  std::optional<double> f1_delta() const;             ///< b − a
-  std::optional<double> predictability_delta() const; ///< b − a
+  std::optional<double> f1_delta() const;              ///< b − a
+  std::optional<double> predictability_delta() const;  ///< b − a
 };
 
 /// A sample both sides decided, differently. Classes index Comparison::classes
@@ -69,8 +69,8 @@ struct Comparison {
   std::vector<ClassComparison> classes;  ///< a's classes, then b's others
   std::vector<std::string> trial_ids;    ///< a's trials, then b's others
   std::vector<ChangedSample> changed;    ///< sorted by trial, hand, frame
-  int common_samples = 0;  ///< samples both sides decided (same trial, hand, frame)
-  int fixed = 0, broken = 0;  ///< changed samples right only in b / only in a
+  int common_samples = 0;                ///< samples both sides decided (same trial, hand, frame)
+  int fixed = 0, broken = 0;             ///< changed samples right only in b / only in a
 };
 
 Comparison Compare(ComparisonSide a, ComparisonSide b);

@@ -48,8 +48,7 @@ std::optional<EvaluationData> BuildEvaluationData(const study::Study& study, stu
   };
   features::StudyFeaturesOptions computing = options;
   computing.tpa_hands = needed;
-  features::BothHandsFeatures computed =
-      features::ComputeStudyFeaturesBothHands(study, computing, progress, cancel);
+  features::BothHandsFeatures computed = features::ComputeStudyFeaturesBothHands(study, computing, progress, cancel);
   if (computed.cancelled) return std::nullopt;
   for (std::size_t i = 0; i < trials.size(); ++i) {
     if (data.columns.empty()) data.columns = computed.tables[i][0].columns;

@@ -32,7 +32,7 @@ struct TrialFeatures {
 
 /// Whose features BuildEvaluationData computes.
 enum class FeatureHands {
-  kBoth,     ///< both hands of every trial (prediction, display)
+  kBoth,  ///< both hands of every trial (prediction, display)
   /// The hands a labeled segment of the trial belongs to, and both hands of
   /// hand-over trials: all that training and evaluation read. A single-hand
   /// trial's idle hand would cost a quarter of the study's TPA for nothing.
@@ -57,7 +57,7 @@ struct EvaluationData {
   std::vector<std::string> columns;
   std::vector<TrialFeatures> trials;  ///< one per trial, study order
   study::Labels labels;
-  std::vector<SegmentFrames> segments;  ///< one per label that has ≥ 1 frame
+  std::vector<SegmentFrames> segments;                           ///< one per label that has ≥ 1 frame
   gaze::AoiShapes aoi_shapes = gaze::AoiShapes::kBoundingBoxes;  ///< the features' AOI geometry
 
   /// Fills `segments` from `labels` (frames with start ≤ time < end).

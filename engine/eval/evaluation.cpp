@@ -114,8 +114,8 @@ std::vector<IntentionModel> Evaluation::TrainFolds(FeatureSet set, const std::ve
   }
 }
 
-RuleTests Evaluation::Test(const IntentionModel& model, const Fold& fold, int window_frames, int stride,
-                           bool earliness, bool outcomes) {
+RuleTests Evaluation::Test(const IntentionModel& model, const Fold& fold, int window_frames, int stride, bool earliness,
+                           bool outcomes) {
   ModelTestOptions o;
   o.window_frames = window_frames;
   o.stride = stride;
@@ -148,7 +148,8 @@ TestResult Evaluation::TestBaseline(int window_frames) {
   return total;
 }
 
-HandoverDetection Evaluation::DetectHandovers(const std::vector<IntentionModel>& models, const std::vector<Fold>& folds) {
+HandoverDetection Evaluation::DetectHandovers(const std::vector<IntentionModel>& models,
+                                              const std::vector<Fold>& folds) {
   struct Job {
     std::size_t trial;
     const IntentionModel* model;
@@ -156,7 +157,8 @@ HandoverDetection Evaluation::DetectHandovers(const std::vector<IntentionModel>&
   std::vector<Job> jobs;
   for (std::size_t i = 0; i < data_.trials.size(); ++i) {
     const study::Trial& t = *data_.trials[i].trial;
-    if (t.info.block != study::BlockType::kHandoverRightToLeft && t.info.block != study::BlockType::kHandoverLeftToRight)
+    if (t.info.block != study::BlockType::kHandoverRightToLeft &&
+        t.info.block != study::BlockType::kHandoverLeftToRight)
       continue;
     for (std::size_t f = 0; f < folds.size(); ++f)
       if (folds[f].Tests(t.info.participant, Hand::kLeft)) jobs.push_back({i, &models[f]});
@@ -320,7 +322,8 @@ Report Evaluation::Run() {
       if (options_.keep_samples) {
         KeepSamples(pooled[asked].outcomes, report);
         for (const IntentionModel& m : all_user_models)
-          report.fold_models.push_back(options_.training.scoring == intent::Scoring::kLikelihood ? intent::WithoutBackground(m) : m);
+          report.fold_models.push_back(
+              options_.training.scoring == intent::Scoring::kLikelihood ? intent::WithoutBackground(m) : m);
         for (const Fold& fold : *folds) report.fold_test_participants.push_back(fold.test_participants);
       }
       main_pooled = std::move(pooled);
@@ -330,16 +333,17 @@ Report Evaluation::Run() {
   for (double w : options_.window_sweep_s) {
     const int frames = intent::WindowFrames(w, frame_rate_);
     if (frames == base_window) {  // the models' own window: the ablation's all/users row, every frame
-      const auto main_row = *std::find_if(report.ablation().begin(), report.ablation().end(), [](const AblationRow& row) {
-        return row.features == FeatureSet::kAll && row.validation == "users";
-      });
+      const auto main_row = *std::find_if(
+          report.ablation().begin(), report.ablation().end(),
+          [](const AblationRow& row) { return row.features == FeatureSet::kAll && row.validation == "users"; });
       report.window_sweep.push_back({w, main_row.f1, main_row.predictability});
       Progress(fmt::format("window {:.2f} s", w));
       continue;
     }
     TestResult pooled(classes_);
     for (std::size_t f = 0; f < user_folds.size(); ++f)
-      pooled.Merge(Test(all_user_models[f], user_folds[f], frames, std::max(1, options_.sweep_stride), false, false)[asked]);
+      pooled.Merge(
+          Test(all_user_models[f], user_folds[f], frames, std::max(1, options_.sweep_stride), false, false)[asked]);
     report.window_sweep.push_back(
         {w, pooled.confusion.MacroF1().value_or(0.0), pooled.confusion.MacroPredictability().value_or(0.0)});
     Progress(fmt::format("window {:.2f} s", w));
@@ -384,11 +388,10 @@ Report EvaluateStudy(const study::Study& study, study::Labels labels, const Eval
     progress(kFeatureShare * static_cast<double>(done) / static_cast<double>(total),
              fmt::format("features {}/{}", done, total));
   };
-  auto data = featureCacheDir.empty()
-                  ? BuildEvaluationData(study, std::move(labels), features, onFeatures, options.cancel,
-                                        FeatureHands::kLabeled)
-                  : CachedEvaluationData(study, std::move(labels), features, featureCacheDir, onFeatures,
-                                         options.cancel);
+  auto data =
+      featureCacheDir.empty()
+          ? BuildEvaluationData(study, std::move(labels), features, onFeatures, options.cancel, FeatureHands::kLabeled)
+          : CachedEvaluationData(study, std::move(labels), features, featureCacheDir, onFeatures, options.cancel);
   if (!data) throw Cancelled();
   EvaluationOptions rest = options;
   rest.progress = [&](double f, const std::string& stage) { progress(kFeatureShare + (1 - kFeatureShare) * f, stage); };

@@ -55,9 +55,9 @@ struct EvaluationOptions {
 
 struct AblationRow {
   intent::FeatureSet features = intent::FeatureSet::kAll;
-  std::string validation;  ///< "users" or "hands"
-  double f1 = 0;             ///< macro F1 over predicted samples, folds pooled
-  double predictability = 0; ///< mean over classes of the share of samples with a prediction
+  std::string validation;         ///< "users" or "hands"
+  double f1 = 0;                  ///< macro F1 over predicted samples, folds pooled
+  double predictability = 0;      ///< mean over classes of the share of samples with a prediction
   int pick_place_confusions = 0;  ///< samples whose true phase differs from the predicted one
   /// Per class (Report::class_labels order), folds pooled: F1 and
   /// predictability, nothing for a class without true samples (f1 and
@@ -87,9 +87,9 @@ struct EarlinessPoint {
 
 struct HandoverDetection {
   int trials = 0;
-  int detected = 0;           ///< a correct Hand Over (giver → receiver) before the transfer
+  int detected = 0;  ///< a correct Hand Over (giver → receiver) before the transfer
   double rate = 0;
-  std::vector<double> lead_s; ///< transfer time − first correct output, per detected trial
+  std::vector<double> lead_s;  ///< transfer time − first correct output, per detected trial
   double median_lead_s = 0;
 };
 
@@ -125,9 +125,9 @@ struct Report {
   gaze::AoiShapes aoi_shapes = gaze::AoiShapes::kBoundingBoxes;  ///< of the features evaluated
   std::vector<std::string> class_labels;
   std::vector<std::string> class_colors;  ///< the scene's colour of each class, "" where none
-  std::vector<ClassScores> per_class;  ///< users CV, all features
-  Eigen::MatrixXd confusion_counts;    ///< users CV, all features (truth × predicted)
-  Eigen::MatrixXd confusion;           ///< row-normalized
+  std::vector<ClassScores> per_class;     ///< users CV, all features
+  Eigen::MatrixXd confusion_counts;       ///< users CV, all features (truth × predicted)
+  Eigen::MatrixXd confusion;              ///< row-normalized
   std::vector<WindowPoint> window_sweep;
   std::vector<EarlinessPoint> earliness_pick;
   std::vector<EarlinessPoint> earliness_place;

@@ -27,8 +27,7 @@ bool Fold::Tests(const std::string& participant, Hand hand) const {
 
 std::vector<Fold> UserFolds(const std::vector<std::string>& participants, int k, std::uint64_t seed) {
   const int n = static_cast<int>(participants.size());
-  if (k < 2 || k > n)
-    throw std::invalid_argument(fmt::format("cannot make {} user folds from {} participants", k, n));
+  if (k < 2 || k > n) throw std::invalid_argument(fmt::format("cannot make {} user folds from {} participants", k, n));
   std::vector<std::string> order = participants;
   std::sort(order.begin(), order.end());
   // Fisher–Yates on the raw engine output: portable across standard libraries.

@@ -16,10 +16,10 @@
 namespace intentscope::eval {
 
 struct Fold {
-  std::string name;                              ///< "users-1", "hands-train-right", …
-  std::vector<std::string> test_participants;    ///< empty = every participant
-  std::vector<std::string> train_participants;   ///< empty = every participant
-  std::optional<Hand> train_hand;                ///< nullopt = both hands
+  std::string name;                             ///< "users-1", "hands-train-right", …
+  std::vector<std::string> test_participants;   ///< empty = every participant
+  std::vector<std::string> train_participants;  ///< empty = every participant
+  std::optional<Hand> train_hand;               ///< nullopt = both hands
   std::optional<Hand> test_hand;
 
   bool Trains(const std::string& participant, Hand hand) const;

@@ -80,8 +80,8 @@ Eigen::MatrixXd ConfusionMatrix::RowNormalized() const {
   return out;
 }
 
-CurvePoint RaiseThresholdToPredictability(const std::vector<ScoredOutcome>& outcomes, int classes,
-                                          double threshold, double target) {
+CurvePoint RaiseThresholdToPredictability(const std::vector<ScoredOutcome>& outcomes, int classes, double threshold,
+                                          double target) {
   Eigen::VectorXd totals = Eigen::VectorXd::Zero(classes);
   for (const ScoredOutcome& o : outcomes) totals[o.truth] += 1;
   const double true_classes = static_cast<double>((totals.array() > 0).count());

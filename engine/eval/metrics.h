@@ -70,8 +70,8 @@ struct ScoredOutcome {
 
 /// A point of a classifier's F1–predictability curve.
 struct CurvePoint {
-  double threshold = 0;  ///< a sample is predicted iff its winning score exceeds this
-  double f1 = 0;         ///< macro F1 (as ConfusionMatrix::MacroF1, 0 if none)
+  double threshold = 0;       ///< a sample is predicted iff its winning score exceeds this
+  double f1 = 0;              ///< macro F1 (as ConfusionMatrix::MacroF1, 0 if none)
   double predictability = 0;  ///< macro predictability
   /// Whether the curve reaches the target predictability by raising the
   /// threshold (false: already at or below it at the classifier's own
@@ -85,7 +85,7 @@ struct CurvePoint {
 /// changes the winner of a sample, only whether it is output, so the curve
 /// follows from each sample's winner and score alone. `outcomes` must hold
 /// every sample (predicted or not) of `classes` classes.
-CurvePoint RaiseThresholdToPredictability(const std::vector<ScoredOutcome>& outcomes, int classes,
-                                          double threshold, double target);
+CurvePoint RaiseThresholdToPredictability(const std::vector<ScoredOutcome>& outcomes, int classes, double threshold,
+                                          double target);
 
 }  // namespace intentscope::eval

@@ -39,7 +39,8 @@ std::vector<std::string> ClassColors(const study::Study& study, const std::vecto
   std::vector<std::string> colors;
   for (const std::string& label : class_labels) {
     const auto& objects = study.scene.objects();
-    const auto it = std::find_if(objects.begin(), objects.end(), [&](const scene::SceneObject& o) { return o.id == label; });
+    const auto it =
+        std::find_if(objects.begin(), objects.end(), [&](const scene::SceneObject& o) { return o.id == label; });
     colors.push_back(it != objects.end() ? it->color : std::string());
   }
   return colors;
@@ -51,8 +52,8 @@ std::vector<SampleOutcome> SamplesOf(const EvaluationData& data, const std::vect
   for (const ScoredOutcome& o : outcomes) {
     const SegmentFrames& s = data.segments.at(static_cast<std::size_t>(o.segment));
     const std::vector<double>& time = data.trials[static_cast<std::size_t>(s.trial)].trial->time;
-    samples.push_back({s.trial, s.segment->hand, o.frame, time[static_cast<std::size_t>(o.frame)], o.truth,
-                       o.predicted, o.score});
+    samples.push_back(
+        {s.trial, s.segment->hand, o.frame, time[static_cast<std::size_t>(o.frame)], o.truth, o.predicted, o.score});
   }
   std::sort(samples.begin(), samples.end(), [](const SampleOutcome& a, const SampleOutcome& b) {
     return std::tie(a.trial, a.hand, a.frame) < std::tie(b.trial, b.hand, b.frame);
@@ -121,7 +122,8 @@ RuleOutcomes TestModel(const EvaluationData& data, const intent::IntentionModel&
         out.confusion.Add(truth, predicted);
         if (options.outcomes)
           out.outcomes.push_back(
-              {truth, predicted, predicted == intent::kNoCandidate ? 0.0 : d.scores(static_cast<Eigen::Index>(r), predicted),
+              {truth, predicted,
+               predicted == intent::kNoCandidate ? 0.0 : d.scores(static_cast<Eigen::Index>(r), predicted),
                static_cast<int>(&s - data.segments.data()), frames[r]});
         if (predicted != intent::kNoCandidate && (predicted < layout.pick_count()) != (phase == 0))
           ++out.pick_place_confusions;

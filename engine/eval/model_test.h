@@ -38,10 +38,10 @@ struct EarlinessCounts {
 /// What one rule decided over the tested samples.
 struct RuleOutcome {
   explicit RuleOutcome(int classes) : confusion(classes) {}
-  ConfusionMatrix confusion;     ///< truth × prediction
-  int pick_place_confusions = 0; ///< predicted with the wrong phase
-  EarlinessCounts earliness[2];  ///< [0] pick, [1] place (ModelTestOptions::earliness)
-  double threshold = 0;          ///< the rule's decision threshold
+  ConfusionMatrix confusion;      ///< truth × prediction
+  int pick_place_confusions = 0;  ///< predicted with the wrong phase
+  EarlinessCounts earliness[2];   ///< [0] pick, [1] place (ModelTestOptions::earliness)
+  double threshold = 0;           ///< the rule's decision threshold
   /// Every sample with its winner and score (ModelTestOptions::outcomes), in
   /// segment order, for moving the threshold afterwards.
   std::vector<ScoredOutcome> outcomes;
@@ -53,7 +53,7 @@ struct ModelTestOptions {
   int stride = 1;         ///< every n-th frame of each segment
   bool earliness = false;
   bool outcomes = false;
-  unsigned threads = 0;   ///< 0 = all cores
+  unsigned threads = 0;                       ///< 0 = all cores
   const std::atomic<bool>* cancel = nullptr;  ///< set to stop (TestModel throws Cancelled)
 };
 

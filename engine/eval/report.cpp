@@ -26,8 +26,6 @@ constexpr PaperRow kPaper[] = {{FeatureSet::kAll, 0.82, 0.80, 0.71, 0.73},
                                {FeatureSet::kTpaGs, 0.38, 0.45, 0.71, 0.73},
                                {FeatureSet::kAoiTpa, 0.48, 0.50, 0.99, 0.99}};
 
-
-
 // null where a value does not exist (never NaN).
 json OptionalsToJson(const std::vector<std::optional<double>>& values) {
   json out = json::array();
@@ -80,7 +78,9 @@ const char* const kValidations[] = {"users", "hands"};
 json EarlinessToJson(const std::vector<EarlinessPoint>& points) {
   json out = json::array();
   for (const EarlinessPoint& p : points)
-    out.push_back({{"offset_s", p.offset_s}, {"samples", p.samples}, {"accuracy", p.accuracy},
+    out.push_back({{"offset_s", p.offset_s},
+                   {"samples", p.samples},
+                   {"accuracy", p.accuracy},
                    {"predictability", p.predictability}});
   return out;
 }
@@ -92,17 +92,21 @@ std::string Percent(double v) { return fmt::format("{:.0f}%", 100 * v); }
 // computed on. Pick classes (cylinders) and place classes (coasters) keep one
 // colour each across figures.
 
-constexpr const char* kPickColor = "#0072b2";             // PaletteColor(0)
-constexpr const char* kPlaceColor = "#e69f00";            // PaletteColor(1)
-constexpr const char* kScoreColor = "#0072b2";            // F1, accuracy
-constexpr const char* kPredictabilityColor = "#d55e00";   // PaletteColor(3)
+constexpr const char* kPickColor = "#0072b2";            // PaletteColor(0)
+constexpr const char* kPlaceColor = "#e69f00";           // PaletteColor(1)
+constexpr const char* kScoreColor = "#0072b2";           // F1, accuracy
+constexpr const char* kPredictabilityColor = "#d55e00";  // PaletteColor(3)
 
 std::string FeatureSetName(FeatureSet set) {
   switch (set) {
-    case FeatureSet::kAll: return "all features";
-    case FeatureSet::kAoiGs: return "AOI + GS";
-    case FeatureSet::kTpaGs: return "TPA + GS";
-    case FeatureSet::kAoiTpa: return "AOI + TPA";
+    case FeatureSet::kAll:
+      return "all features";
+    case FeatureSet::kAoiGs:
+      return "AOI + GS";
+    case FeatureSet::kTpaGs:
+      return "TPA + GS";
+    case FeatureSet::kAoiTpa:
+      return "AOI + TPA";
   }
   return std::string(intent::ToString(set));
 }
@@ -210,8 +214,8 @@ BarChart AblationChart(const Report& r, bool f1) {
   const RuleResults& plain = r.rules[RuleIndex(Scoring::kLikelihood)];
   const RuleResults& ratio = r.rules[RuleIndex(Scoring::kLikelihoodRatio)];
   BarChart b;
-  b.title = f1 ? "Ablation: F1 per feature set and validation"
-               : "Ablation: predictability per feature set and validation";
+  b.title =
+      f1 ? "Ablation: F1 per feature set and validation" : "Ablation: predictability per feature set and validation";
   b.subtitle = fmt::format(
       "both scoring rules from the same models, beside the paper's Table I (its real VR data); users: {}-fold CV "
       "across participants, hands: trained on one hand, tested on the other",
@@ -254,8 +258,8 @@ json ReportToJson(const Report& r) {
                                                           {"baseline", BaselineToJson(rule.baseline)}};
   json per_class = json::array();
   for (const ClassScores& c : r.per_class)
-    per_class.push_back({{"class", c.label}, {"f1_per_fold", c.f1_per_fold},
-                         {"predictability_per_fold", c.predictability_per_fold}});
+    per_class.push_back(
+        {{"class", c.label}, {"f1_per_fold", c.f1_per_fold}, {"predictability_per_fold", c.predictability_per_fold}});
   json sweep = json::array();
   for (const WindowPoint& w : r.window_sweep)
     sweep.push_back({{"window_s", w.window_s}, {"f1", w.f1}, {"predictability", w.predictability}});
@@ -393,45 +397,46 @@ std::string ReportToMarkdown(const Report& r) {
   using intent::Scoring;
   const RuleResults& plain = r.rules[RuleIndex(Scoring::kLikelihood)];
   const RuleResults& ratio = r.rules[RuleIndex(Scoring::kLikelihoodRatio)];
-  md += "## Ablation: both scoring rules beside the paper's Table I\n\n"
-        "The same trained models decided by the paper's plain log-likelihood (`likelihood`, the rule the "
-        "paper's findings are checked under) and by the likelihood ratio against the not-the-target models "
-        "(`likelihood-ratio`, the default estimator). F1 is macro-averaged over predicted samples only; "
-        "predictability is the mean over classes of the share of samples with a prediction (SPEC §9). Paper "
-        "figures are from its real VR data, for reference: the simulated study should reproduce their "
-        "ordering, not their digits.\n\n"
-        "| features | validation | F1 likelihood | F1 ratio | F1 (paper) | predictability likelihood | "
-        "predictability ratio | predictability (paper) | pick↔place confusions (likelihood / ratio) |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+  md +=
+      "## Ablation: both scoring rules beside the paper's Table I\n\n"
+      "The same trained models decided by the paper's plain log-likelihood (`likelihood`, the rule the "
+      "paper's findings are checked under) and by the likelihood ratio against the not-the-target models "
+      "(`likelihood-ratio`, the default estimator). F1 is macro-averaged over predicted samples only; "
+      "predictability is the mean over classes of the share of samples with a prediction (SPEC §9). Paper "
+      "figures are from its real VR data, for reference: the simulated study should reproduce their "
+      "ordering, not their digits.\n\n"
+      "| features | validation | F1 likelihood | F1 ratio | F1 (paper) | predictability likelihood | "
+      "predictability ratio | predictability (paper) | pick↔place confusions (likelihood / ratio) |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
   for (const PaperRow& p : kPaper) {
     for (const std::string validation : kValidations) {
       const AblationRow* l = Find(plain.ablation, p.set, validation);
       const AblationRow* q = Find(ratio.ablation, p.set, validation);
       if (!l || !q) continue;
       const bool users = validation == "users";
-      md += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} / {} |\n", intent::ToString(p.set), validation,
-                        Percent(l->f1), Percent(q->f1), Percent(users ? p.f1_users : p.f1_hands),
-                        Percent(l->predictability), Percent(q->predictability),
-                        Percent(users ? p.pred_users : p.pred_hands), l->pick_place_confusions,
-                        q->pick_place_confusions);
+      md +=
+          fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} | {} / {} |\n", intent::ToString(p.set), validation,
+                      Percent(l->f1), Percent(q->f1), Percent(users ? p.f1_users : p.f1_hands),
+                      Percent(l->predictability), Percent(q->predictability),
+                      Percent(users ? p.pred_users : p.pred_hands), l->pick_place_confusions, q->pick_place_confusions);
     }
   }
   const BaselineComparison& base = r.baseline();
-  md += fmt::format("\n## Fixation baseline\n\nThe winning AOI in the window, no HMM (Fuchs 2021): F1 {}, "
-                    "predictability {}. F1 counts predicted samples only, so the GHMM (all features, users CV) is "
-                    "also compared at the baseline's predictability, its decision threshold raised until its "
-                    "predictability falls to the baseline's:\n\n"
-                    "| rule | GHMM F1 / predictability at its threshold | threshold raised to | GHMM F1 / "
-                    "predictability there | baseline F1 / predictability |\n|---|---|---|---|---|\n",
-                    Percent(base.f1), Percent(base.predictability));
+  md += fmt::format(
+      "\n## Fixation baseline\n\nThe winning AOI in the window, no HMM (Fuchs 2021): F1 {}, "
+      "predictability {}. F1 counts predicted samples only, so the GHMM (all features, users CV) is "
+      "also compared at the baseline's predictability, its decision threshold raised until its "
+      "predictability falls to the baseline's:\n\n"
+      "| rule | GHMM F1 / predictability at its threshold | threshold raised to | GHMM F1 / "
+      "predictability there | baseline F1 / predictability |\n|---|---|---|---|---|\n",
+      Percent(base.f1), Percent(base.predictability));
   for (const RuleResults& rule : r.rules) {
     const AblationRow* row = Find(rule.ablation, FeatureSet::kAll, "users");
     const CurvePoint& m = rule.baseline.matched;
     md += fmt::format("| {} | {} / {} | {} | {} / {} | {} / {} |\n", intent::ToString(rule.scoring),
                       row ? Percent(row->f1) : "–", row ? Percent(row->predictability) : "–",
-                      m.reached ? fmt::format("{:.4g}", m.threshold) : "not raised (already below)",
-                      Percent(m.f1), Percent(m.predictability), Percent(rule.baseline.f1),
-                      Percent(rule.baseline.predictability));
+                      m.reached ? fmt::format("{:.4g}", m.threshold) : "not raised (already below)", Percent(m.f1),
+                      Percent(m.predictability), Percent(rule.baseline.f1), Percent(rule.baseline.predictability));
   }
   md += fmt::format("\nThe rest of this report is the `{}` rule's.\n\n", intent::ToString(r.scoring));
   md += PerClassTables(r);
@@ -442,9 +447,10 @@ std::string ReportToMarkdown(const Report& r) {
       if (f.rule == rule.scoring) md += fmt::format("- {} **{}** — {}\n", f.holds ? "✔" : "✘", f.claim, f.detail);
     md += "\n";
   }
-  md += fmt::format("## Hand-over detection\n\n{} of {} hand-over trials detected ({}) before the transfer; "
-                    "median lead {:.2f} s.\n",
-                    r.handover.detected, r.handover.trials, Percent(r.handover.rate), r.handover.median_lead_s);
+  md += fmt::format(
+      "## Hand-over detection\n\n{} of {} hand-over trials detected ({}) before the transfer; "
+      "median lead {:.2f} s.\n",
+      r.handover.detected, r.handover.trials, Percent(r.handover.rate), r.handover.median_lead_s);
   md += "\n## Figures\n\n";
   for (const Figure& f : ReportFigures(r)) md += fmt::format("![{0}]({0}.svg)\n", f.name);
   return md;

@@ -17,8 +17,8 @@ SegmentSequences RearrangeSegments(const EvaluationData& data, const intent::Tra
                                    const SegmentFilter& keep) {
   std::array<intent::CandidateLayout, 2> layouts;
   for (Hand h : kBothHands)
-    layouts[Index(h)] = intent::CandidateLayout::Create(data.study->scene, h, data.columns,
-                                                        options.other_hand_as_place_target);
+    layouts[Index(h)] =
+        intent::CandidateLayout::Create(data.study->scene, h, data.columns, options.other_hand_as_place_target);
   struct Chosen {
     const SegmentFrames* segment;
     int candidate;
@@ -52,12 +52,14 @@ SegmentSequences RearrangeSegments(const EvaluationData& data, const intent::Tra
       const intent::CandidateLayout& layout = layouts[Index(s.segment->hand)];
       const auto& features = data.trials[static_cast<std::size_t>(s.trial)].features[Index(s.segment->hand)];
       const int truth = chosen[p][i].candidate;
-      sequences[p]->target[i] = intent::RearrangedSequence(layout, features, s.first, s.end, truth, options.feature_set);
+      sequences[p]->target[i] =
+          intent::RearrangedSequence(layout, features, s.first, s.end, truth, options.feature_set);
       if (!background) return;
       const int first = p == 0 ? 0 : layout.pick_count();
       const int end = p == 0 ? layout.pick_count() : static_cast<int>(layout.candidates().size());
       const int other = intent::BackgroundCandidate(truth, first, end, i);
-      sequences[p]->background[i] = intent::RearrangedSequence(layout, features, s.first, s.end, other, options.feature_set);
+      sequences[p]->background[i] =
+          intent::RearrangedSequence(layout, features, s.first, s.end, other, options.feature_set);
     });
   }
   out.participants.assign(participants.begin(), participants.end());

@@ -15,29 +15,26 @@ namespace {
 // /usr/share/fonts/truetype/dejavu/DejaVuSans{,-Bold}.ttf (Debian
 // fonts-dejavu-core 2.37) with a 40-line TrueType reader.
 constexpr std::array<std::uint16_t, 95> kBookAscii = {
-    651,  821,  942,  1716, 1303, 1946, 1597, 563,  799,  799,  1024, 1716, 651,  739,  651,  690,
-    1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 1303, 690,  690,  1716, 1716, 1716, 1087,
-    2048, 1401, 1405, 1430, 1577, 1294, 1178, 1587, 1540, 604,  604,  1343, 1141, 1767, 1532, 1612,
-    1235, 1612, 1423, 1300, 1251, 1499, 1401, 2025, 1403, 1251, 1403, 799,  690,  799,  1716, 1024,
-    1024, 1255, 1300, 1126, 1300, 1260, 721,  1300, 1298, 569,  569,  1186, 569,  1995, 1298, 1253,
-    1300, 1300, 842,  1067, 803,  1298, 1212, 1675, 1212, 1212, 1075, 1303, 690,  1303, 1716};
+    651,  821,  942,  1716, 1303, 1946, 1597, 563,  799,  799,  1024, 1716, 651,  739,  651,  690,  1303, 1303, 1303,
+    1303, 1303, 1303, 1303, 1303, 1303, 1303, 690,  690,  1716, 1716, 1716, 1087, 2048, 1401, 1405, 1430, 1577, 1294,
+    1178, 1587, 1540, 604,  604,  1343, 1141, 1767, 1532, 1612, 1235, 1612, 1423, 1300, 1251, 1499, 1401, 2025, 1403,
+    1251, 1403, 799,  690,  799,  1716, 1024, 1024, 1255, 1300, 1126, 1300, 1260, 721,  1300, 1298, 569,  569,  1186,
+    569,  1995, 1298, 1253, 1300, 1300, 842,  1067, 803,  1298, 1212, 1675, 1212, 1212, 1075, 1303, 690,  1303, 1716};
 constexpr std::array<std::uint16_t, 95> kBoldAscii = {
-    713,  934,  1067, 1716, 1425, 2052, 1786, 627,  936,  936,  1071, 1716, 778,  850,  778,  748,
-    1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 1425, 819,  819,  1716, 1716, 1716, 1188,
-    2048, 1585, 1561, 1503, 1700, 1399, 1399, 1681, 1714, 762,  762,  1587, 1305, 2038, 1714, 1741,
-    1501, 1741, 1577, 1475, 1397, 1663, 1585, 2259, 1579, 1483, 1485, 936,  748,  936,  1716, 1024,
-    1024, 1382, 1466, 1214, 1466, 1389, 891,  1466, 1458, 702,  702,  1362, 702,  2134, 1458, 1407,
-    1466, 1466, 1010, 1219, 979,  1458, 1335, 1892, 1321, 1335, 1192, 1458, 748,  1458, 1716};
+    713,  934,  1067, 1716, 1425, 2052, 1786, 627,  936,  936,  1071, 1716, 778,  850,  778,  748,  1425, 1425, 1425,
+    1425, 1425, 1425, 1425, 1425, 1425, 1425, 819,  819,  1716, 1716, 1716, 1188, 2048, 1585, 1561, 1503, 1700, 1399,
+    1399, 1681, 1714, 762,  762,  1587, 1305, 2038, 1714, 1741, 1501, 1741, 1577, 1475, 1397, 1663, 1585, 2259, 1579,
+    1483, 1485, 936,  748,  936,  1716, 1024, 1024, 1382, 1466, 1214, 1466, 1389, 891,  1466, 1458, 702,  702,  1362,
+    702,  2134, 1458, 1407, 1466, 1466, 1010, 1219, 979,  1458, 1335, 1892, 1321, 1335, 1192, 1458, 748,  1458, 1716};
 struct OtherAdvance {
   char32_t c;
   std::uint16_t book, bold;
 };
 constexpr OtherAdvance kOther[] = {
-    {0x00a0, 651, 713},   {0x00b1, 1716, 1716}, {0x00b7, 651, 778},   {0x00d7, 1716, 1716},
-    {0x00df, 1290, 1473}, {0x00e4, 1255, 1382}, {0x00f6, 1253, 1407}, {0x00fc, 1298, 1458},
-    {0x0394, 1401, 1585}, {0x03c3, 1298, 1595}, {0x2009, 409, 409},   {0x2013, 1024, 1024},
-    {0x2014, 2048, 2048}, {0x2026, 2048, 2048}, {0x2192, 1716, 1716}, {0x2194, 1716, 1716},
-    {0x2212, 1716, 1716}, {0x2264, 1716, 1716}, {0x2265, 1716, 1716}};
+    {0x00a0, 651, 713},   {0x00b1, 1716, 1716}, {0x00b7, 651, 778},   {0x00d7, 1716, 1716}, {0x00df, 1290, 1473},
+    {0x00e4, 1255, 1382}, {0x00f6, 1253, 1407}, {0x00fc, 1298, 1458}, {0x0394, 1401, 1585}, {0x03c3, 1298, 1595},
+    {0x2009, 409, 409},   {0x2013, 1024, 1024}, {0x2014, 2048, 2048}, {0x2026, 2048, 2048}, {0x2192, 1716, 1716},
+    {0x2194, 1716, 1716}, {0x2212, 1716, 1716}, {0x2264, 1716, 1716}, {0x2265, 1716, 1716}};
 constexpr double kUnitsPerEm = 2048;
 // DejaVu Sans's ascender and descender (hhea: 1901 and −483 units): the
 // vertical extent of a line of text around its baseline.
@@ -46,8 +43,8 @@ constexpr double kAscent = 0.93, kDescent = 0.24;
 constexpr double kCentre = 0.36;
 // Baseline to baseline of wrapped lines (the lines' extents do not overlap).
 constexpr double kLineStep = kAscent + kDescent + 0.05;
-constexpr double kPad = 3;  // canvas edge to the outermost text
-constexpr double kTick = 3; // tick mark length
+constexpr double kPad = 3;            // canvas edge to the outermost text
+constexpr double kTick = 3;           // tick mark length
 constexpr double kBoxOpacity = 0.45;  // box fill, so the dots on it stay visible
 constexpr double kGroupGap = 0.35;    // between groups of bars, in categories' widths
 
@@ -65,11 +62,20 @@ std::string Escape(std::string_view s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -117,16 +123,17 @@ class Canvas {
     if (!fill.empty()) attrs += fmt::format(" fill=\"{}\"", fill);
     if (!id.empty()) attrs += fmt::format(" id=\"{}\"", id);
     if (vertical)  // reads bottom to top; (x, y) is the anchor on the baseline
-      body_ += fmt::format("<text x=\"0\" y=\"0\" transform=\"translate({:.2f},{:.2f}) rotate(-90)\"{}>{}</text>\n",
-                           x, y, attrs, Escape(text));
+      body_ += fmt::format("<text x=\"0\" y=\"0\" transform=\"translate({:.2f},{:.2f}) rotate(-90)\"{}>{}</text>\n", x,
+                           y, attrs, Escape(text));
     else
       body_ += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\"{}>{}</text>\n", x, y, attrs, Escape(text));
   }
   void Line(double x1, double y1, double x2, double y2, std::string_view color, double width,
             std::string_view dash = {}) {
-    body_ += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
-                         "stroke-width=\"{}\"{}/>\n",
-                         x1, y1, x2, y2, color, width, DashAttr(dash));
+    body_ += fmt::format(
+        "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
+        "stroke-width=\"{}\"{}/>\n",
+        x1, y1, x2, y2, color, width, DashAttr(dash));
   }
   void Rect(double x, double y, double w, double h, std::string_view fill, std::string_view stroke = {},
             double stroke_width = 0.5, std::string_view id = {}, double fill_opacity = 1) {
@@ -137,17 +144,18 @@ class Canvas {
     body_ += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\"{}/>\n", x, y,
                          std::max(w, 0.0), std::max(h, 0.0), attrs);
   }
-  void Circle(double cx, double cy, double r, std::string_view fill, std::string_view id = {},
-              double fill_opacity = 1, std::string_view stroke = {}) {
+  void Circle(double cx, double cy, double r, std::string_view fill, std::string_view id = {}, double fill_opacity = 1,
+              std::string_view stroke = {}) {
     body_ += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{}\" fill=\"{}\"{}{}{}/>\n", cx, cy, r, fill,
                          fill_opacity < 1 ? fmt::format(" fill-opacity=\"{}\"", fill_opacity) : std::string(),
                          stroke.empty() ? std::string() : fmt::format(" stroke=\"{}\" stroke-width=\"0.4\"", stroke),
                          id.empty() ? std::string() : fmt::format(" id=\"{}\"", id));
   }
   void Path(const std::string& d, std::string_view color, double width, std::string_view dash = {}) {
-    body_ += fmt::format("<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" "
-                         "stroke-linejoin=\"round\"{}/>\n",
-                         d, color, width, DashAttr(dash));
+    body_ += fmt::format(
+        "<path d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"{}\" "
+        "stroke-linejoin=\"round\"{}/>\n",
+        d, color, width, DashAttr(dash));
   }
   void Raw(const std::string& svg) { body_ += svg; }
   void MarkerAt(Marker m, double x, double y, std::string_view color, std::string_view id = {}) {
@@ -187,10 +195,14 @@ struct LegendEntry {
 
 double KeyWidth(LegendEntry::Kind kind) {
   switch (kind) {
-    case LegendEntry::Kind::kLine: return 16;
-    case LegendEntry::Kind::kPatch: return 7;
-    case LegendEntry::Kind::kDot: return 4;
-    case LegendEntry::Kind::kBox: return 9;
+    case LegendEntry::Kind::kLine:
+      return 16;
+    case LegendEntry::Kind::kPatch:
+      return 7;
+    case LegendEntry::Kind::kDot:
+      return 4;
+    case LegendEntry::Kind::kBox:
+      return 9;
   }
   return 7;
 }
@@ -204,8 +216,12 @@ void DrawKey(Canvas& c, const LegendEntry& e, double x, double cy) {
       c.Line(x, cy, x + 16, cy, e.color, 1.2, e.dashed ? "3.5,2" : "");
       c.MarkerAt(e.marker, x + 8, cy, e.color);
       break;
-    case Kind::kPatch: c.Rect(x, cy - 3.5, 7, 7, e.color, "#333333", 0.4, {}, e.fill_opacity); break;
-    case Kind::kDot: c.Circle(x + 2, cy, 1.4, e.color, {}, 1, "#222222"); break;
+    case Kind::kPatch:
+      c.Rect(x, cy - 3.5, 7, 7, e.color, "#333333", 0.4, {}, e.fill_opacity);
+      break;
+    case Kind::kDot:
+      c.Circle(x + 2, cy, 1.4, e.color, {}, 1, "#222222");
+      break;
     case Kind::kBox:
       c.Line(x + 4.5, cy - 4.2, x + 4.5, cy - 2, "#333333", 0.5);
       c.Line(x + 4.5, cy + 2, x + 4.5, cy + 4.2, "#333333", 0.5);
@@ -217,8 +233,8 @@ void DrawKey(Canvas& c, const LegendEntry& e, double x, double cy) {
 
 // Draws the title (bold, wrapped), the subtitle and the legend (rows of
 // entries, wrapped), each centred on the canvas; returns the y below them.
-double DrawHeader(Canvas& c, const FigureStyle& st, double width, const std::string& title,
-                  const std::string& subtitle, const std::vector<LegendEntry>& legend) {
+double DrawHeader(Canvas& c, const FigureStyle& st, double width, const std::string& title, const std::string& subtitle,
+                  const std::vector<LegendEntry>& legend) {
   double y = kPad;
   const double text_width = width - 2 * kPad;
   const auto lines = [&](const std::string& text, double size, bool bold) {
@@ -276,8 +292,7 @@ struct Ticks {
 Ticks NiceTicks(double lo, double hi, double length, double min_spacing, double size, bool horizontal) {
   if (!(hi > lo) || length <= 0) return {};
   const double span = hi - lo;
-  for (int e = static_cast<int>(std::floor(std::log10(span))) - 2; e <= static_cast<int>(std::log10(span)) + 1;
-       ++e) {
+  for (int e = static_cast<int>(std::floor(std::log10(span))) - 2; e <= static_cast<int>(std::log10(span)) + 1; ++e) {
     for (const double m : {1.0, 2.0, 2.5, 5.0}) {
       const double step = m * std::pow(10.0, e);
       const double spacing = length * step / span;
@@ -349,8 +364,8 @@ void DrawYAxis(Canvas& c, const FigureStyle& st, const Plot& p, const std::strin
     c.Text(p.left - kTick - 2, y + kCentre * st.small_pt, st.small_pt, p.y_ticks.labels[i], Anchor::kEnd);
   }
   if (!y_label.empty())
-    c.Text(kPad + kAscent * st.text_pt, (p.top + p.bottom) / 2, st.text_pt, y_label, Anchor::kMiddle, false, true,
-           {}, "y-title");
+    c.Text(kPad + kAscent * st.text_pt, (p.top + p.bottom) / 2, st.text_pt, y_label, Anchor::kMiddle, false, true, {},
+           "y-title");
 }
 
 // The left and bottom axis lines (drawn last, over the data).
@@ -396,8 +411,8 @@ CategoryLabels LayOutCategoryLabels(const std::vector<std::string>& labels, doub
     longest = std::max(longest, TextWidth(l, size));
   }
   if (lines == 0) return out;
-  out.height = kTick + 2 +
-               (out.vertical ? longest : TextHeight(size) + static_cast<double>(lines - 1) * kLineStep * size);
+  out.height =
+      kTick + 2 + (out.vertical ? longest : TextHeight(size) + static_cast<double>(lines - 1) * kLineStep * size);
   return out;
 }
 
@@ -511,11 +526,12 @@ std::string RenderSvg(const LineChart& chart, const FigureStyle& st) {
   const double x_span = chart.x_max - chart.x_min;
   // Half the widest x label may stand out right of the plot.
   const double right_extra = TextWidth(FormatNumber(chart.x_max, 2), st.small_pt) / 2;
-  const double below = kTick + 2 + TextHeight(st.small_pt) + (chart.x_label.empty() ? 0 : 3 + TextHeight(st.text_pt)) +
-                       kPad;
+  const double below =
+      kTick + 2 + TextHeight(st.small_pt) + (chart.x_label.empty() ? 0 : 3 + TextHeight(st.text_pt)) + kPad;
   double height = 0;
-  const Plot p = LayOut(st, width, header, chart.y_min, chart.y_max, !chart.y_label.empty(), right_extra,
-                        [&](double, double) { return below; }, height);
+  const Plot p = LayOut(
+      st, width, header, chart.y_min, chart.y_max, !chart.y_label.empty(), right_extra,
+      [&](double, double) { return below; }, height);
   const auto px = [&](double x) { return p.left + std::clamp((x - chart.x_min) / x_span, 0.0, 1.0) * p.width(); };
   DrawYAxis(c, st, p, chart.y_label);
   const Ticks xt = NiceTicks(chart.x_min, chart.x_max, p.width(), 0, st.small_pt, true);
@@ -640,8 +656,8 @@ std::string RenderSvg(const BarChart& b, const FigureStyle& st) {
   std::vector<std::pair<std::size_t, std::size_t>> groups;
   for (std::size_t i = 0; i < n; ++i) {
     if (b.categories[i].group.empty()) continue;
-    if (!groups.empty() && groups.back().second + 1 == i && b.categories[groups.back().first].group ==
-                                                                b.categories[i].group)
+    if (!groups.empty() && groups.back().second + 1 == i &&
+        b.categories[groups.back().first].group == b.categories[i].group)
       groups.back().second = i;
     else
       groups.emplace_back(i, i);
@@ -651,8 +667,8 @@ std::string RenderSvg(const BarChart& b, const FigureStyle& st) {
   const auto group_labels_height = [&](double unit) {
     std::size_t lines = 0;
     for (const auto& [first, last] : groups)
-      lines = std::max(lines, Wrap(b.categories[first].group, (centre[last] - centre[first] + 1) * unit - 2,
-                                   st.small_pt).size());
+      lines = std::max(
+          lines, Wrap(b.categories[first].group, (centre[last] - centre[first] + 1) * unit - 2, st.small_pt).size());
     return lines == 0 ? 0.0 : 3 + TextHeight(st.small_pt) + static_cast<double>(lines - 1) * kLineStep * st.small_pt;
   };
   double height = 0;
@@ -695,8 +711,8 @@ std::string RenderSvg(const BarChart& b, const FigureStyle& st) {
           if (y - 1.5 - kAscent * st.tiny_pt >= p.top - value_room)
             c.Text(x + bar_width / 2, y - 1.5, st.tiny_pt, text, Anchor::kMiddle);
           else if (base - y > TextHeight(st.tiny_pt) + 2)
-            c.Text(x + bar_width / 2, y + 1.5 + kAscent * st.tiny_pt, st.tiny_pt, text, Anchor::kMiddle, false,
-                   false, Luminance(se.color) < 0.5 ? "#ffffff" : "#000000");
+            c.Text(x + bar_width / 2, y + 1.5 + kAscent * st.tiny_pt, st.tiny_pt, text, Anchor::kMiddle, false, false,
+                   Luminance(se.color) < 0.5 ? "#ffffff" : "#000000");
         }
       }
       x += bar_width;
@@ -735,8 +751,7 @@ std::string RenderSvg(const Heatmap& m, const FigureStyle& st) {
   const auto color_of = [](const std::vector<std::string>& colors, Eigen::Index i) {
     return static_cast<std::size_t>(i) < colors.size() ? colors[static_cast<std::size_t>(i)] : std::string();
   };
-  const double left =
-      kPad + (m.row_title.empty() ? 0 : TextHeight(st.text_pt) + 3) + row_label_width + 3 + row_swatch;
+  const double left = kPad + (m.row_title.empty() ? 0 : TextHeight(st.text_pt) + 3) + row_label_width + 3 + row_swatch;
   const double bar_gap = 8, bar_width = 7;
   const double right = kPad + (m.colorbar_title.empty() ? 0 : TextHeight(st.text_pt) + 3) +
                        TextWidth("100", st.small_pt) + 2 + kTick + bar_width + bar_gap;
@@ -757,8 +772,8 @@ std::string RenderSvg(const Heatmap& m, const FigureStyle& st) {
       cell = std::min((width - left - right) / std::max(cols, 1.0), (height - top - below(cell)) / std::max(rows, 1.0));
     // Never so small that the row labels overlap or the colour bar is shorter
     // than its title: then the canvas grows instead.
-    const double min_cell = std::max(TextHeight(st.small_pt) + 0.3,
-                                     TextWidth(m.colorbar_title, st.text_pt) / std::max(rows, 1.0));
+    const double min_cell =
+        std::max(TextHeight(st.small_pt) + 0.3, TextWidth(m.colorbar_title, st.text_pt) / std::max(rows, 1.0));
     cell = std::max(cell, min_cell);
     height = std::max(height, top + cell * rows + below(cell));
   }
@@ -802,16 +817,16 @@ std::string RenderSvg(const Heatmap& m, const FigureStyle& st) {
     c.Text(kPad + kAscent * st.text_pt, (top + matrix_bottom) / 2, st.text_pt, m.row_title, Anchor::kMiddle, false,
            true, {}, "y-title");
   if (!m.col_title.empty())
-    c.Text((left + matrix_right) / 2, height - kPad - kDescent * st.text_pt, st.text_pt, m.col_title,
-           Anchor::kMiddle, false, false, {}, "x-title");
+    c.Text((left + matrix_right) / 2, height - kPad - kDescent * st.text_pt, st.text_pt, m.col_title, Anchor::kMiddle,
+           false, false, {}, "x-title");
   // The colour bar: the same scale as the cells, 0 % at the bottom.
   const double bx = matrix_right + bar_gap;
   const Ticks bar_ticks = NiceTicks(0, 100, matrix_bottom - top, 2.2 * st.small_pt, st.small_pt, false);
   std::string gradient = "<defs><linearGradient id=\"colorbar-scale\" x1=\"0\" y1=\"1\" x2=\"0\" y2=\"0\">";
   for (std::size_t i = 0; i < kBlues.size(); ++i)
-    gradient += fmt::format("<stop offset=\"{:.4f}\" stop-color=\"{}\"/>", static_cast<double>(i) / 8,
-                            Hex({static_cast<double>(kBlues[i][0]), static_cast<double>(kBlues[i][1]),
-                                 static_cast<double>(kBlues[i][2])}));
+    gradient += fmt::format(
+        "<stop offset=\"{:.4f}\" stop-color=\"{}\"/>", static_cast<double>(i) / 8,
+        Hex({static_cast<double>(kBlues[i][0]), static_cast<double>(kBlues[i][1]), static_cast<double>(kBlues[i][2])}));
   c.Raw(gradient + "</linearGradient></defs>\n");
   c.Rect(bx, top, bar_width, matrix_bottom - top, "url(#colorbar-scale)", "#333333", 0.5, "colorbar");
   for (std::size_t i = 0; i < bar_ticks.at.size(); ++i) {

@@ -44,10 +44,10 @@ struct FigureStyle {
   /// little (a plot under 40 pt, heat-map rows narrower than their labels)
   /// the canvas is taller than asked.
   double height_in = 0;
-  double title_pt = 9;   ///< bold
-  double text_pt = 8;    ///< axis titles, colour-bar title
-  double small_pt = 7;   ///< subtitle, tick labels, legend, category labels
-  double tiny_pt = 6;    ///< values written on marks (heat-map cells, bars)
+  double title_pt = 9;  ///< bold
+  double text_pt = 8;   ///< axis titles, colour-bar title
+  double small_pt = 7;  ///< subtitle, tick labels, legend, category labels
+  double tiny_pt = 6;   ///< values written on marks (heat-map cells, bars)
 };
 
 /// Width in pt of `utf8` set in DejaVu Sans (Book, or Bold) at `size_pt`: the
@@ -61,8 +61,8 @@ enum class Marker { kNone, kCircle, kSquare };
 struct Series {
   std::string label;
   std::vector<double> x;
-  std::vector<double> y;   ///< same length as x; a non-finite value breaks the line
-  std::string color;       ///< "#rrggbb"
+  std::vector<double> y;  ///< same length as x; a non-finite value breaks the line
+  std::string color;      ///< "#rrggbb"
   bool dashed = false;
   Marker marker = Marker::kNone;  ///< drawn at every finite point
 };
@@ -105,8 +105,8 @@ struct BoxPlot {
   std::string x_label;
   std::string y_label;
   double y_min = 0, y_max = 1;
-  std::vector<BoxGroup> groups;    ///< left to right
-  std::vector<LegendKey> legend;   ///< what the group colours mean
+  std::vector<BoxGroup> groups;           ///< left to right
+  std::vector<LegendKey> legend;          ///< what the group colours mean
   std::string value_label = "one value";  ///< legend entry of a dot
 };
 

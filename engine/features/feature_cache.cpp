@@ -201,10 +201,14 @@ std::optional<std::string> ReadAll(const fs::path& file) {
 
 std::string_view ToString(CacheOutcome outcome) {
   switch (outcome) {
-    case CacheOutcome::kDisabled: return "cache off";
-    case CacheOutcome::kHit: return "read from the cache";
-    case CacheOutcome::kMiss: return "computed, cached";
-    case CacheOutcome::kRebuilt: return "cache was stale or corrupt: computed, cached again";
+    case CacheOutcome::kDisabled:
+      return "cache off";
+    case CacheOutcome::kHit:
+      return "read from the cache";
+    case CacheOutcome::kMiss:
+      return "computed, cached";
+    case CacheOutcome::kRebuilt:
+      return "cache was stale or corrupt: computed, cached again";
   }
   return "?";
 }
@@ -218,7 +222,8 @@ std::string FeatureCacheKey(const study::Study& study, const FeatureOptions& opt
   AddOptions(b, options);
   const std::vector<const study::Trial*> trials = TrialsInOrder(study);
   std::vector<std::uint64_t> digests(trials.size());
-  ParallelFor(trials.size(), DefaultThreadCount(), [&](std::size_t i, unsigned) { digests[i] = TrialDigest(*trials[i]); });
+  ParallelFor(trials.size(), DefaultThreadCount(),
+              [&](std::size_t i, unsigned) { digests[i] = TrialDigest(*trials[i]); });
   for (std::uint64_t d : digests) b.str().append(reinterpret_cast<const char*>(&d), sizeof d);
   return fmt::format("{:016x}", XxHash64(b.str()));
 }
@@ -231,12 +236,9 @@ fs::path DefaultFeatureCacheDir() {
   return fs::path(home) / ".cache" / "intentscope" / "features";
 }
 
-std::shared_ptr<const StudyFeatureTables> LoadOrComputeStudyFeatures(const study::Study& study,
-                                                                     const StudyFeaturesOptions& options,
-                                                                     const fs::path& cacheDir,
-                                                                     const ProgressCallback& progress,
-                                                                     const std::atomic<bool>* cancel,
-                                                                     CacheOutcome* outcome) {
+std::shared_ptr<const StudyFeatureTables> LoadOrComputeStudyFeatures(
+    const study::Study& study, const StudyFeaturesOptions& options, const fs::path& cacheDir,
+    const ProgressCallback& progress, const std::atomic<bool>* cancel, CacheOutcome* outcome) {
   const std::vector<const study::Trial*> trials = TrialsInOrder(study);
   const std::string key = cacheDir.empty() ? std::string() : FeatureCacheKey(study, options.features);
   const fs::path file = cacheDir.empty() ? fs::path() : cacheDir / (key + ".features");

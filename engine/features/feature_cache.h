@@ -54,7 +54,6 @@ std::string_view ToString(CacheOutcome outcome);
 /// an error (the tables are returned; `outcome` says kDisabled).
 std::shared_ptr<const StudyFeatureTables> LoadOrComputeStudyFeatures(
     const study::Study& study, const StudyFeaturesOptions& options, const std::filesystem::path& cacheDir,
-    const ProgressCallback& progress = {}, const std::atomic<bool>* cancel = nullptr,
-    CacheOutcome* outcome = nullptr);
+    const ProgressCallback& progress = {}, const std::atomic<bool>* cancel = nullptr, CacheOutcome* outcome = nullptr);
 
 }  // namespace intentscope::features

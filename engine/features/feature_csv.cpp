@@ -26,14 +26,11 @@ std::string FeatureCsv(const std::vector<FeatureTable>& tables) {
   for (const FeatureTable& table : tables) {
     if (table.columns != *columns) {
       throw std::invalid_argument("feature tables of trial '" + table.trial +
-                                  "' have other columns than those of trial '" +
-                                  tables.front().trial + "'");
+                                  "' have other columns than those of trial '" + tables.front().trial + "'");
     }
     for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
-      fmt::format_to(it, "{},{:.6f},{},{:g}", table.trial,
-                     table.values(r, FeatureColumns::kTimeColumn),
-                     ToString(table.hand[static_cast<std::size_t>(r)]),
-                     table.values(r, FeatureColumns::kGsColumn));
+      fmt::format_to(it, "{},{:.6f},{},{:g}", table.trial, table.values(r, FeatureColumns::kTimeColumn),
+                     ToString(table.hand[static_cast<std::size_t>(r)]), table.values(r, FeatureColumns::kGsColumn));
       for (Eigen::Index c = FeatureColumns::kGsColumn + 1; c < table.values.cols(); ++c) {
         fmt::format_to(it, ",{:.6g}", table.values(r, c));
       }

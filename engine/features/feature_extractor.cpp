@@ -40,12 +40,10 @@ FeatureTable EmptyTable(const study::Trial& trial, HandChoice choice, const Feat
 
 }  // namespace
 
-FeatureTable FeatureExtractor::Compute(const study::Trial& trial, HandChoice choice,
-                                       const study::Labels* labels) {
+FeatureTable FeatureExtractor::Compute(const study::Trial& trial, HandChoice choice, const study::Labels* labels) {
   CheckStreams(trial);
   FeatureTable table = EmptyTable(trial, choice, frame_.columns());
-  const double switch_time =
-      choice == HandChoice::kActing ? ActingSwitchTime(trial, labels) : 0.0;
+  const double switch_time = choice == HandChoice::kActing ? ActingSwitchTime(trial, labels) : 0.0;
   const Hand picking = study::PickingHand(trial.info.block);
   const Hand placing = study::PlacingHand(trial.info.block);
   // Hands whose TPA rows are needed; the other's extractor is not run.
@@ -65,7 +63,8 @@ FeatureTable FeatureExtractor::Compute(const study::Trial& trial, HandChoice cho
   return table;
 }
 
-std::array<FeatureTable, 2> FeatureExtractor::ComputeBothHands(const study::Trial& trial, std::array<bool, 2> tpa_hands) {
+std::array<FeatureTable, 2> FeatureExtractor::ComputeBothHands(const study::Trial& trial,
+                                                               std::array<bool, 2> tpa_hands) {
   CheckStreams(trial);
   std::array<FeatureTable, 2> tables = {EmptyTable(trial, HandChoice::kLeft, frame_.columns()),
                                         EmptyTable(trial, HandChoice::kRight, frame_.columns())};

@@ -55,8 +55,7 @@ class FeatureExtractor {
   /// for HandChoice::kActing. Throws intentscope::InputError for a trial
   /// whose streams are not FrameCount() long, or what the renderer and TPA
   /// extractor throw (non-finite gaze or hand positions).
-  FeatureTable Compute(const study::Trial& trial, HandChoice choice,
-                       const study::Labels* labels = nullptr);
+  FeatureTable Compute(const study::Trial& trial, HandChoice choice, const study::Labels* labels = nullptr);
 
   /// Both hands' tables of `trial` at once (AOI computed once for both):
   /// [Index(Hand::kLeft)] and [Index(Hand::kRight)]. `tpa_hands` selects

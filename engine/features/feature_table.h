@@ -68,11 +68,11 @@ class FeatureColumns {
 };
 
 struct FeatureTable {
-  std::string trial;             ///< trial id
+  std::string trial;  ///< trial id
   HandChoice choice = HandChoice::kRight;
-  std::vector<Hand> hand;        ///< per frame: the hand the row describes
+  std::vector<Hand> hand;            ///< per frame: the hand the row describes
   std::vector<std::string> columns;  ///< FeatureColumns::names()
-  Eigen::MatrixXd values;        ///< frames × columns.size(), column-major, all finite
+  Eigen::MatrixXd values;            ///< frames × columns.size(), column-major, all finite
 
   Eigen::Index FrameCount() const { return values.rows(); }
 };

@@ -9,13 +9,12 @@ namespace intentscope::features {
 void CheckStreams(const study::Trial& trial) {
   const std::size_t n = trial.FrameCount();
   auto fail = [&](const char* field, std::size_t got) {
-    throw InputError(trial.info.id, 0, 0, field,
-                     fmt::format("expected {} samples (one per frame), got {}", n, got));
+    throw InputError(trial.info.id, 0, 0, field, fmt::format("expected {} samples (one per frame), got {}", n, got));
   };
   if (trial.gaze.size() != n) fail("gaze", trial.gaze.size());
   for (Hand h : kBothHands) {
-    if (trial.hands[Index(h)].size() != n) fail(h == Hand::kLeft ? "hands.left" : "hands.right",
-                                                trial.hands[Index(h)].size());
+    if (trial.hands[Index(h)].size() != n)
+      fail(h == Hand::kLeft ? "hands.left" : "hands.right", trial.hands[Index(h)].size());
   }
   if (trial.object_poses.size() != n * trial.object_ids.size()) {
     fail("object_poses", trial.object_poses.size());
@@ -76,11 +75,9 @@ void FrameFeatures::Update(const FrameInput& frame) {
   }
   for (Hand h : kBothHands) {
     const study::HandSample& sample = frame.hands[Index(h)];
-    held_[Index(h)] = grasp_[Index(h)].Update(sample.trigger, sample.pose.position,
-                                              static_cast<int>(frame.object_poses.size()),
-                                              [&](int k) -> const Eigen::Vector3d& {
-                                                return frame.object_poses[static_cast<std::size_t>(k)].position;
-                                              });
+    held_[Index(h)] = grasp_[Index(h)].Update(
+        sample.trigger, sample.pose.position, static_cast<int>(frame.object_poses.size()),
+        [&](int k) -> const Eigen::Vector3d& { return frame.object_poses[static_cast<std::size_t>(k)].position; });
   }
   if (!options_.with_tpa) return;
   for (Hand h : kBothHands) {

@@ -41,7 +41,7 @@ struct FeatureOptions {
 struct FrameInput {
   double time = 0.0;  ///< s, increasing within a trial
   study::GazeSample gaze;
-  std::array<study::HandSample, 2> hands;    ///< indexed by Index(Hand)
+  std::array<study::HandSample, 2> hands;     ///< indexed by Index(Hand)
   std::span<const scene::Pose> object_poses;  ///< movable objects, in the columns given to Reset
 };
 

@@ -24,7 +24,10 @@ std::vector<std::array<int, 2>> HeldObjects(const study::Trial& trial);
 /// Online form of HeldObjects for one hand: feed frames in order.
 class GraspTracker {
  public:
-  void Reset() { held_ = -1; pressed_ = false; }
+  void Reset() {
+    held_ = -1;
+    pressed_ = false;
+  }
   /// Returns the column of the held object (or −1) after this frame.
   /// `object_positions(k)` gives the current position of movable object k.
   template <typename PositionOf>

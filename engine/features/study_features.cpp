@@ -53,26 +53,23 @@ bool ForEachTrial(const study::Study& study, const StudyFeaturesOptions& options
 
 }  // namespace
 
-StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice,
-                                   const study::Labels* labels,
-                                   const StudyFeaturesOptions& options,
-                                   const ProgressCallback& progress,
+StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice, const study::Labels* labels,
+                                   const StudyFeaturesOptions& options, const ProgressCallback& progress,
                                    const std::atomic<bool>* cancel) {
   StudyFeatures result;
-  result.cancelled = !ForEachTrial(study, options, progress, cancel, result.tables,
-                                   [&](FeatureExtractor& e, const study::Trial& t) { return e.Compute(t, choice, labels); });
+  result.cancelled =
+      !ForEachTrial(study, options, progress, cancel, result.tables,
+                    [&](FeatureExtractor& e, const study::Trial& t) { return e.Compute(t, choice, labels); });
   return result;
 }
 
 BothHandsFeatures ComputeStudyFeaturesBothHands(const study::Study& study, const StudyFeaturesOptions& options,
-                                                const ProgressCallback& progress,
-                                                const std::atomic<bool>* cancel) {
+                                                const ProgressCallback& progress, const std::atomic<bool>* cancel) {
   BothHandsFeatures result;
-  result.cancelled = !ForEachTrial(study, options, progress, cancel, result.tables,
-                                   [&](FeatureExtractor& e, const study::Trial& t) {
-                                     return e.ComputeBothHands(t, options.tpa_hands ? options.tpa_hands(t)
-                                                                                   : std::array<bool, 2>{true, true});
-                                   });
+  result.cancelled =
+      !ForEachTrial(study, options, progress, cancel, result.tables, [&](FeatureExtractor& e, const study::Trial& t) {
+        return e.ComputeBothHands(t, options.tpa_hands ? options.tpa_hands(t) : std::array<bool, 2>{true, true});
+      });
   return result;
 }
 

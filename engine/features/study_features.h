@@ -41,10 +41,8 @@ struct StudyFeatures {
 /// when it becomes true, no further trial is started and the result is
 /// {{}, true}. Throws what FeatureExtractor throws (the first error of any
 /// trial, after all workers stopped).
-StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice,
-                                   const study::Labels* labels = nullptr,
-                                   const StudyFeaturesOptions& options = {},
-                                   const ProgressCallback& progress = {},
+StudyFeatures ComputeStudyFeatures(const study::Study& study, HandChoice choice, const study::Labels* labels = nullptr,
+                                   const StudyFeaturesOptions& options = {}, const ProgressCallback& progress = {},
                                    const std::atomic<bool>* cancel = nullptr);
 
 /// Both hands' tables of every trial (tables[i][Index(hand)]), the AOI of

@@ -50,13 +50,10 @@ Eigen::Matrix3d TangentFrame(const Eigen::Vector3d& g) {
   return frame;
 }
 
-inline double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
+inline double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 inline bool Overlap(const Outline& p, const Outline& q) {
-  return p.max_x() > q.min_x() && q.max_x() > p.min_x() && p.max_y() > q.min_y() &&
-         q.max_y() > p.min_y();
+  return p.max_x() > q.min_x() && q.max_x() > p.min_x() && p.max_y() > q.min_y() && q.max_y() > p.min_y();
 }
 
 }  // namespace
@@ -75,8 +72,7 @@ AoiRenderer::AoiRenderer(const scene::Scene& scene, AoiOptions options)
     Object& obj = objects_[j];
     const Eigen::Vector3d h = o.shape.HalfExtents();
     if (options_.shapes == AoiShapes::kExact && o.shape.type == scene::ShapeType::kCylinder) {
-      const double corner =
-          o.shape.radius() * 2.0 / (1.0 + std::cos(std::numbers::pi / kPrismSides));
+      const double corner = o.shape.radius() * 2.0 / (1.0 + std::cos(std::numbers::pi / kPrismSides));
       obj.shape = ConvexShape::Prism(corner, h.z(), kPrismSides);
       obj.box_half_extents = Eigen::Vector3d(corner, corner, h.z());
     } else {
@@ -177,8 +173,7 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
 
   std::fill(object_mass_.begin(), object_mass_.end(), 0.0);
   for (std::size_t i = 0; i < viewed_count_; ++i) {
-    object_mass_[static_cast<std::size_t>(viewed_[i].object)] =
-        std::max(0.0, mass_by_viewed_[i + 1]);
+    object_mass_[static_cast<std::size_t>(viewed_[i].object)] = std::max(0.0, mass_by_viewed_[i + 1]);
   }
   double total = 0.0, occluded = 0.0;
   for (std::size_t j = 0; j < objects_.size(); ++j) {
@@ -198,8 +193,7 @@ AoiFrame AoiRenderer::Render(const Eigen::Vector3d& eye, const Eigen::Vector3d& 
 // The objects that can be hit within the cap, with their outlines: those
 // whose bounding sphere meets the cap's cone, in scene order (ties go to the
 // earlier object).
-void AoiRenderer::View(const Eigen::Vector3d& eye, const Eigen::Vector3d& g,
-                       const Eigen::Matrix3d& frame) {
+void AoiRenderer::View(const Eigen::Vector3d& eye, const Eigen::Vector3d& g, const Eigen::Matrix3d& frame) {
   const double reach = cap_.cap_angle() * (1.0 + 1e-9);
   const double cos_reach = std::cos(reach), sin_reach = std::sin(reach);
   const double l = cap_.half_width();
@@ -230,8 +224,7 @@ void AoiRenderer::View(const Eigen::Vector3d& eye, const Eigen::Vector3d& g,
     }
     v.outline.BuildFromSilhouette(std::span(tangent_vertices_.data(), local.size()), obj.shape, v.origin);
     const Outline& out = v.outline;
-    if (out.empty() || out.min_x() >= l || out.max_x() <= -l || out.min_y() >= l ||
-        out.max_y() <= -l) {
+    if (out.empty() || out.min_x() >= l || out.max_x() <= -l || out.min_y() >= l || out.max_y() <= -l) {
       continue;
     }
     ++viewed_count_;
@@ -283,8 +276,8 @@ void AoiRenderer::CollectEvents() {
     for (std::size_t j = i + 1; j < segments_.size(); ++j) {
       const Segment& t = segments_[j];
       // Edges of one convex outline meet only at its corners.
-      if ((s.group == t.group && s.group >= 0) || s.hi.x() < t.lo.x() || t.hi.x() < s.lo.x() ||
-          s.hi.y() < t.lo.y() || t.hi.y() < s.lo.y()) {
+      if ((s.group == t.group && s.group >= 0) || s.hi.x() < t.lo.x() || t.hi.x() < s.lo.x() || s.hi.y() < t.lo.y() ||
+          t.hi.y() < s.lo.y()) {
         continue;
       }
       AddCrossing(s.a, s.b, t.a, t.b);
@@ -309,8 +302,8 @@ void AoiRenderer::AddEvents(const Eigen::Vector2d& a, const Eigen::Vector2d& b) 
   }
 }
 
-void AoiRenderer::AddCrossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                              const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+void AoiRenderer::AddCrossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
+                              const Eigen::Vector2d& d) {
   const double l = cap_.half_width();
   const double denom = Cross(b - a, d - c);
   if (denom == 0.0) return;
@@ -324,8 +317,7 @@ void AoiRenderer::AddCrossing(const Eigen::Vector2d& a, const Eigen::Vector2d& b
 void AoiRenderer::Strip(double y0, double y1, int depth) {
   if (!(y1 - y0 > 1e-13 * cap_.half_width())) return;
   const double ym = 0.5 * (y0 + y1);
-  scanline_.Trace(ym, HalfChord(ym), std::span<const ViewedObject>(viewed_.data(), viewed_count_),
-                  creases_, &order_);
+  scanline_.Trace(ym, HalfChord(ym), std::span<const ViewedObject>(viewed_.data(), viewed_count_), creases_, &order_);
   const std::size_t m = scanline_.run_count() - 1;
   const double c0 = HalfChord(y0), c1 = HalfChord(y1);
   x0_.resize(m);

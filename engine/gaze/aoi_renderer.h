@@ -77,7 +77,7 @@ std::optional<AoiShapes> ParseAoiShapes(std::string_view text);
 
 struct AoiOptions {
   double sigma = std::numbers::pi / 180.0;  ///< gaze Gaussian σ, rad (1°)
-  int quadrature_steps = 12;  ///< Gauss–Legendre steps per cap diameter (docs/AOI.md, accuracy)
+  int quadrature_steps = 12;                ///< Gauss–Legendre steps per cap diameter (docs/AOI.md, accuracy)
   AoiShapes shapes = AoiShapes::kBoundingBoxes;
 };
 
@@ -152,9 +152,7 @@ class AoiRenderer {
   void Accumulate(double y0, double y1);
   void Mismatch(const Partition& below, const Partition& above, double y);
   double HalfChord(double y) const;
-  void AddMass(int owner, double mass) {
-    mass_by_viewed_[static_cast<std::size_t>(owner + 1)] += mass;
-  }
+  void AddMass(int owner, double mass) { mass_by_viewed_[static_cast<std::size_t>(owner + 1)] += mass; }
 
   AoiOptions options_;
   GaussianCap cap_;

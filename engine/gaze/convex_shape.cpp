@@ -10,8 +10,7 @@ namespace intentscope::gaze {
 ConvexShape ConvexShape::Box(const Eigen::Vector3d& h) {
   ConvexShape s;
   for (int k = 0; k < 8; ++k) {
-    s.vertices_.emplace_back((k & 1 ? 1.0 : -1.0) * h.x(), (k & 2 ? 1.0 : -1.0) * h.y(),
-                             (k & 4 ? 1.0 : -1.0) * h.z());
+    s.vertices_.emplace_back((k & 1 ? 1.0 : -1.0) * h.x(), (k & 2 ? 1.0 : -1.0) * h.y(), (k & 4 ? 1.0 : -1.0) * h.z());
   }
   for (int k = 0; k < 8; ++k) {
     for (int bit : {1, 2, 4}) {
@@ -76,9 +75,7 @@ void ConvexShape::FindEdgeFaces() {
   }
 }
 
-void ConvexShape::AddFace(std::initializer_list<int> corners) {
-  AddFace(std::vector<int>(corners));
-}
+void ConvexShape::AddFace(std::initializer_list<int> corners) { AddFace(std::vector<int>(corners)); }
 
 void ConvexShape::AddFace(const std::vector<int>& corners) {
   const Eigen::Vector3d& a = vertices_[static_cast<std::size_t>(corners[0])];
@@ -97,8 +94,8 @@ namespace {
 // One face's bound on the ray o + t d: inside the half-space n·x ≤ c for t
 // beyond `near` (a face the ray moves towards) or before `far`; false when
 // the ray runs parallel to the face outside it.
-inline bool Bound(const Eigen::Vector3d& n, double c, const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                  double& near, double& far) {
+inline bool Bound(const Eigen::Vector3d& n, double c, const Eigen::Vector3d& o, const Eigen::Vector3d& d, double& near,
+                  double& far) {
   const double nd = n.dot(d);
   const double room = c - n.dot(o);
   if (nd > 0.0) {

@@ -32,8 +32,7 @@ class ConvexShape {
   const Eigen::Vector3d& normal(std::size_t f) const { return normal_[f]; }
   double offset(std::size_t f) const { return offset_[f]; }
   std::span<const int> face(std::size_t f) const {
-    return std::span<const int>(face_vertex_)
-        .subspan(face_begin_[f], face_begin_[f + 1] - face_begin_[f]);
+    return std::span<const int>(face_vertex_).subspan(face_begin_[f], face_begin_[f + 1] - face_begin_[f]);
   }
   std::size_t max_face_size() const { return max_face_size_; }
   /// A prism's side count (its side face k spans the corner angles 2πk/n to
@@ -63,7 +62,7 @@ class ConvexShape {
   std::vector<int> face_vertex_;
   std::vector<std::size_t> face_begin_{0};
   std::size_t max_face_size_ = 0;
-  int sides_ = 0;  // prism only
+  int sides_ = 0;                               // prism only
   double corner_radius_ = 0.0, apothem_ = 0.0;  // apothem_: the side faces' distance from the axis
 };
 

@@ -20,16 +20,13 @@ constexpr double kNode = 0.3872983346207417;  // √(3/5) / 2
 constexpr double kOuterWeight = 5.0 / 18.0;
 constexpr double kInnerWeight = 8.0 / 18.0;
 
-inline double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
+inline double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 }  // namespace
 
 GaussianCap::GaussianCap(double sigma, int steps) : sigma_(sigma), steps_(steps) {
   if (!(sigma > 0.0) || !(sigma <= std::numbers::pi / 12.0)) {
-    throw InputError("<aoi options>", 0, 0, "sigma",
-                     fmt::format("expected a gaze σ in (0, π/12] rad, got {}", sigma));
+    throw InputError("<aoi options>", 0, 0, "sigma", fmt::format("expected a gaze σ in (0, π/12] rad, got {}", sigma));
   }
   if (steps < 4 || steps > 512) {
     throw InputError("<aoi options>", 0, 0, "quadrature_steps",
@@ -99,9 +96,7 @@ double GaussianCap::Kernel(double q) const {
   const double t = u - k;  // in [0, 3]: position among nodes k .. k+3
   const double* c = kernel_.data() + k;
   const double t1 = t - 1.0, t2 = t - 2.0, t3 = t - 3.0;
-  return (-c[0] * t1 * t2 * t3 + 3.0 * c[1] * t * t2 * t3 - 3.0 * c[2] * t * t1 * t3 +
-          c[3] * t * t1 * t2) /
-         6.0;
+  return (-c[0] * t1 * t2 * t3 + 3.0 * c[1] * t * t2 * t3 - 3.0 * c[2] * t * t1 * t3 + c[3] * t * t1 * t2) / 6.0;
 }
 
 double GaussianCap::SegmentMass(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
@@ -114,8 +109,7 @@ double GaussianCap::SegmentMass(const Eigen::Vector2d& a, const Eigen::Vector2d&
   for (int j = 0; j < n; ++j) {
     const double mid = (j + 0.5) * inv_n;
     const double off = kNode * inv_n;
-    sum += kOuterWeight * (Kernel((a + (mid - off) * d).squaredNorm()) +
-                           Kernel((a + (mid + off) * d).squaredNorm())) +
+    sum += kOuterWeight * (Kernel((a + (mid - off) * d).squaredNorm()) + Kernel((a + (mid + off) * d).squaredNorm())) +
            kInnerWeight * Kernel((a + mid * d).squaredNorm());
   }
   return cross * sum * inv_n;

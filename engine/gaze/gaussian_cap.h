@@ -43,10 +43,10 @@ class GaussianCap {
   GaussianCap(double sigma, int steps);
 
   double sigma() const { return sigma_; }
-  double cap_angle() const { return 3.0 * sigma_; }    ///< rad
-  double half_width() const { return half_width_; }    ///< L = tan 3σ, tangent-plane units
+  double cap_angle() const { return 3.0 * sigma_; }  ///< rad
+  double half_width() const { return half_width_; }  ///< L = tan 3σ, tangent-plane units
   int steps() const { return steps_; }
-  double cap_mass() const { return cap_mass_; }        ///< M(3σ) ≈ 0.9889 (σ = 1°)
+  double cap_mass() const { return cap_mass_; }  ///< M(3σ) ≈ 0.9889 (σ = 1°)
 
   /// Gaussian mass within angle `theta` (rad) of the gaze, in [0, 1].
   double MassWithin(double theta) const;

@@ -26,8 +26,7 @@ Outline::Outline(std::size_t max_vertices, std::size_t max_edges) {
   front_.resize(max_edges);  // a polyhedron has fewer faces than edges
 }
 
-void Outline::Build(std::span<const Eigen::Vector3d> vertices,
-                    std::span<const std::pair<int, int>> edges) {
+void Outline::Build(std::span<const Eigen::Vector3d> vertices, std::span<const std::pair<int, int>> edges) {
   assert(vertices.size() + edges.size() <= candidates_.size());
   std::size_t n = 0;
   auto add = [&](const Eigen::Vector3d& q) {
@@ -61,9 +60,7 @@ void Outline::Build(std::span<const Eigen::Vector3d> vertices,
     return p.x() < q.x() || (p.x() == q.x() && p.y() < q.y());
   });
   std::size_t k = 0;
-  auto at = [&](std::size_t h) -> const Eigen::Vector2d& {
-    return candidates_[static_cast<std::size_t>(hull_[h])];
-  };
+  auto at = [&](std::size_t h) -> const Eigen::Vector2d& { return candidates_[static_cast<std::size_t>(hull_[h])]; };
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& p = candidates_[static_cast<std::size_t>(order_[i])];
     while (k >= 2 && Cross(at(k - 2), at(k - 1), p) <= 0.0) --k;
@@ -123,9 +120,7 @@ void Outline::BuildFromSilhouette(std::span<const Eigen::Vector3d> vertices, con
     if (p.x() < f.x() || (p.x() == f.x() && p.y() < f.y())) first = i;
   }
   const bool reverse = area < 0.0;
-  auto at = [&](std::size_t h) -> const Eigen::Vector2d& {
-    return candidates_[static_cast<std::size_t>(hull_[h])];
-  };
+  auto at = [&](std::size_t h) -> const Eigen::Vector2d& { return candidates_[static_cast<std::size_t>(hull_[h])]; };
   std::size_t k = 0;
   for (std::size_t j = 0; j <= n; ++j) {
     const std::size_t i = reverse ? (first + n - j % n) % n : (first + j) % n;

@@ -39,8 +39,7 @@ class Outline {
   /// The outline of the convex polyhedron with vertices `vertices` (tangent
   /// frame, eye at the origin, m) and edges `edges` (index pairs). Empty when
   /// nothing lies in front of the near plane or the outline has no area.
-  void Build(std::span<const Eigen::Vector3d> vertices,
-             std::span<const std::pair<int, int>> edges);
+  void Build(std::span<const Eigen::Vector3d> vertices, std::span<const std::pair<int, int>> edges);
 
   /// Build's outline of `shape` (vertices as for Build) from its silhouette
   /// seen from `eye` (the eye in the shape's frame): the edges between a
@@ -76,8 +75,8 @@ class Outline {
   std::vector<Eigen::Vector3d> candidates_3d_;
   std::vector<int> order_;
   std::vector<int> hull_;
-  std::vector<int> next_;     ///< silhouette: the corner after each vertex, −1 if none
-  std::vector<char> front_;   ///< silhouette: whether the eye sees each face
+  std::vector<int> next_;    ///< silhouette: the corner after each vertex, −1 if none
+  std::vector<char> front_;  ///< silhouette: whether the eye sees each face
   std::vector<Eigen::Vector2d> point_;
   std::vector<Eigen::Vector3d> line_;
   std::size_t size_ = 0;

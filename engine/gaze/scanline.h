@@ -35,9 +35,7 @@ class PairOrder {
 
  private:
   enum : std::int8_t { kUnknown = 0, kFirst, kSecond, kMixed };
-  std::int8_t& state(int i, int j) {
-    return state_[static_cast<std::size_t>(i) * n_ + static_cast<std::size_t>(j)];
-  }
+  std::int8_t& state(int i, int j) { return state_[static_cast<std::size_t>(i) * n_ + static_cast<std::size_t>(j)]; }
 
   std::span<const ViewedObject> objects_;
   std::size_t n_ = 0;
@@ -52,8 +50,8 @@ class Scanline {
   /// Owners along height y over the cap's chord [−c, c]: run k is owned by
   /// viewed object owner(k) (−1: nothing hit); between runs k and k + 1 the
   /// owner changes at x(k) on the line boundary(k) (w·(x, y, 1) = 0).
-  void Trace(double y, double half_chord, std::span<const ViewedObject> objects,
-             std::span<const Crease> creases, PairOrder* order);
+  void Trace(double y, double half_chord, std::span<const ViewedObject> objects, std::span<const Crease> creases,
+             PairOrder* order);
 
   std::size_t run_count() const { return owner_.size(); }
   int owner(std::size_t k) const { return owner_[k]; }
@@ -65,7 +63,7 @@ class Scanline {
     double x;
     int object;  ///< viewed index, −1 for a crease
     const Eigen::Vector3d* line;
-    int kind;    ///< +1 outline starts, −1 outline ends, 0 crease
+    int kind;  ///< +1 outline starts, −1 outline ends, 0 crease
   };
   int FrontOf(double x, double y, PairOrder* order) const;
   void Emit(double y, double x0, double x1, std::size_t group, PairOrder* order);

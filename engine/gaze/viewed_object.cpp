@@ -35,8 +35,8 @@ bool BoundingBoxesOverlap(const ViewedObject& a, const ViewedObject& b) {
       // Axis a_i × b_j, of length sin∠(a_i, b_j): projections scale with it,
       // and for parallel edges it is no axis at all.
       const double gap = std::abs(t[i2] * r(i1, j) - t[i1] * r(i2, j));
-      const double extent = ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) +
-                            hb[j1] * abs_r(i, j2) + hb[j2] * abs_r(i, j1);
+      const double extent =
+          ha[i1] * abs_r(i2, j) + ha[i2] * abs_r(i1, j) + hb[j1] * abs_r(i, j2) + hb[j2] * abs_r(i, j1);
       const double length = std::sqrt(std::max(0.0, 1.0 - r(i, j) * r(i, j)));
       if (gap >= extent - kTouching * length) return false;
     }
@@ -61,8 +61,7 @@ Capsule BoundingCapsule(const ViewedObject& v) {
   int axis = 0;
   h.maxCoeff(&axis);
   // The rows of `basis` are the object's axes in the tangent frame.
-  return {v.centre, h[axis] * v.basis.row(axis).transpose(),
-          std::sqrt(h.squaredNorm() - h[axis] * h[axis])};
+  return {v.centre, h[axis] * v.basis.row(axis).transpose(), std::sqrt(h.squaredNorm() - h[axis] * h[axis])};
 }
 
 // Distance between the segments c1 ± u1 and c2 ± u2 (Ericson, Real-Time
@@ -87,8 +86,7 @@ double SegmentDistance(const Capsule& p, const Capsule& q) {
 // cylinder's box dips into its neighbour's): when their bounding capsules
 // are apart by more than the clipping's rounding could ever bridge, no face
 // of the one keeps a piece inside the other, and there is no crease.
-void AppendCreases(const ViewedObject& a, const ViewedObject& b, std::vector<Crease>* creases,
-                   CreaseScratch* scratch) {
+void AppendCreases(const ViewedObject& a, const ViewedObject& b, std::vector<Crease>* creases, CreaseScratch* scratch) {
   const Capsule ca = BoundingCapsule(a), cb = BoundingCapsule(b);
   if (SegmentDistance(ca, cb) > ca.radius + cb.radius + 1e-6) return;
   const ViewedObject& clipped = a.shape->face_count() <= b.shape->face_count() ? a : b;

@@ -20,18 +20,16 @@
 namespace intentscope::gaze {
 
 struct ViewedObject {
-  std::int32_t object = 0;            ///< scene index
+  std::int32_t object = 0;  ///< scene index
   const ConvexShape* shape = nullptr;
-  Eigen::Vector3d box_half_extents;   ///< local bounding box of `shape`
-  Eigen::Vector3d origin;             ///< eye, object-local
-  Eigen::Matrix3d basis;              ///< object_from_tangent rotation
-  Eigen::Vector3d centre;             ///< object origin, tangent frame relative to the eye
+  Eigen::Vector3d box_half_extents;  ///< local bounding box of `shape`
+  Eigen::Vector3d origin;            ///< eye, object-local
+  Eigen::Matrix3d basis;             ///< object_from_tangent rotation
+  Eigen::Vector3d centre;            ///< object origin, tangent frame relative to the eye
   Outline outline;
 
   /// Entry distance of the ray through (x, y), +∞ when it misses.
-  double Entry(double x, double y) const {
-    return shape->Entry(origin, basis * Eigen::Vector3d(x, y, 1.0));
-  }
+  double Entry(double x, double y) const { return shape->Entry(origin, basis * Eigen::Vector3d(x, y, 1.0)); }
 };
 
 /// Whether two objects' bounding boxes intersect (more than touching): then
@@ -57,7 +55,6 @@ struct CreaseScratch {
 /// Where the surfaces of two convex objects meet: every face of the one with
 /// fewer faces clipped to the other, keeping the edges the clipping made.
 /// Appends to `creases`.
-void AppendCreases(const ViewedObject& a, const ViewedObject& b, std::vector<Crease>* creases,
-                   CreaseScratch* scratch);
+void AppendCreases(const ViewedObject& a, const ViewedObject& b, std::vector<Crease>* creases, CreaseScratch* scratch);
 
 }  // namespace intentscope::gaze

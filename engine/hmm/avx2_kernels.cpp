@@ -30,9 +30,7 @@ inline V Set(double v) { return _mm256_set1_pd(v); }
 inline V Bcast(const double* p) { return _mm256_broadcast_sd(p); }
 
 // Lanes [0, n) of four, for maskload/maskstore.
-inline __m256i LaneMask(Index n) {
-  return _mm256_cmpgt_epi64(_mm256_set1_epi64x(n), _mm256_setr_epi64x(0, 1, 2, 3));
-}
+inline __m256i LaneMask(Index n) { return _mm256_cmpgt_epi64(_mm256_set1_epi64x(n), _mm256_setr_epi64x(0, 1, 2, 3)); }
 
 template <bool kTail>
 inline V Load(const double* p, __m256i mask) {
@@ -69,8 +67,7 @@ inline V LogDensity(const EmissionParams& p, int k, const double* x, Index ld, _
 }
 
 template <int D>
-void EmissionsD(const EmissionParams& p, const double* x, Index ld, Index T, double* out,
-                Index ldo) {
+void EmissionsD(const EmissionParams& p, const double* x, Index ld, Index T, double* out, Index ldo) {
   const __m256i all = _mm256_set1_epi64x(-1);
   for (int k = 0; k < p.K; ++k) {
     double* o = out + k * ldo;
@@ -130,15 +127,24 @@ inline V LaneMax(V v) {
 template <typename F>
 decltype(auto) WithFeatures(int D, F&& f) {
   switch (D) {
-    case 1: return f(std::integral_constant<int, 1>{});
-    case 2: return f(std::integral_constant<int, 2>{});
-    case 3: return f(std::integral_constant<int, 3>{});
-    case 4: return f(std::integral_constant<int, 4>{});
-    case 5: return f(std::integral_constant<int, 5>{});
-    case 6: return f(std::integral_constant<int, 6>{});
-    case 7: return f(std::integral_constant<int, 7>{});
-    case 8: return f(std::integral_constant<int, 8>{});
-    default: __builtin_trap();  // callers check D ≤ kMaxFeatures
+    case 1:
+      return f(std::integral_constant<int, 1>{});
+    case 2:
+      return f(std::integral_constant<int, 2>{});
+    case 3:
+      return f(std::integral_constant<int, 3>{});
+    case 4:
+      return f(std::integral_constant<int, 4>{});
+    case 5:
+      return f(std::integral_constant<int, 5>{});
+    case 6:
+      return f(std::integral_constant<int, 6>{});
+    case 7:
+      return f(std::integral_constant<int, 7>{});
+    case 8:
+      return f(std::integral_constant<int, 8>{});
+    default:
+      __builtin_trap();  // callers check D ≤ kMaxFeatures
   }
 }
 
@@ -195,22 +201,27 @@ inline V LogDensities(const double* lanes, const double* x, Index ld, V& bad) {
 
 }  // namespace
 
-void Emissions(const EmissionParams& p, const double* x, Index ld, Index T, double* out,
-               Index ldo) {
+void Emissions(const EmissionParams& p, const double* x, Index ld, Index T, double* out, Index ldo) {
   WithFeatures(p.D, [&](auto d) { EmissionsD<decltype(d)::value>(p, x, ld, T, out, ldo); });
 }
 
 namespace {
 
 // Column t of a K = 4, column-major T × 4 array with column stride ld, as a register.
-inline V Row4(const double* e, Index ld, Index t) { return _mm256_setr_pd(e[t], e[ld + t], e[2 * ld + t], e[3 * ld + t]); }
+inline V Row4(const double* e, Index ld, Index t) {
+  return _mm256_setr_pd(e[t], e[ld + t], e[2 * ld + t], e[3 * ld + t]);
+}
 
 inline V Lane(V v, int i) {
   switch (i) {
-    case 0: return _mm256_permute4x64_pd(v, 0x00);
-    case 1: return _mm256_permute4x64_pd(v, 0x55);
-    case 2: return _mm256_permute4x64_pd(v, 0xAA);
-    default: return _mm256_permute4x64_pd(v, 0xFF);
+    case 0:
+      return _mm256_permute4x64_pd(v, 0x00);
+    case 1:
+      return _mm256_permute4x64_pd(v, 0x55);
+    case 2:
+      return _mm256_permute4x64_pd(v, 0xAA);
+    default:
+      return _mm256_permute4x64_pd(v, 0xFF);
   }
 }
 
@@ -288,8 +299,8 @@ double EmitForward4D(const double* lanes, const double* x, Index ld, Index T, do
   V ring[4];
   for (Index s = 0; s <= kAhead && s < T; ++s)
     if (!emit(s, ring[s])) return __builtin_nan("");
-  const double ll = ScaledForward4(rows, _mm256_mul_pd(_mm256_loadu_pd(lanes), ring[0]), max, T, min_scale,
-                                   alpha_out, scale, [&](Index t, V& out) {
+  const double ll = ScaledForward4(rows, _mm256_mul_pd(_mm256_loadu_pd(lanes), ring[0]), max, T, min_scale, alpha_out,
+                                   scale, [&](Index t, V& out) {
                                      out = ring[t & 3];
                                      return t + kAhead >= T || emit(t + kAhead, ring[(t + kAhead) & 3]);
                                    });
@@ -300,7 +311,9 @@ double EmitForward4D(const double* lanes, const double* x, Index ld, Index T, do
 
 double EmitForward4(const double* lanes, int D, const double* x, Index ld, Index T, double min_scale, double* e,
                     Index lde, double* max, double* alpha_out, double* scale) {
-  return WithFeatures(D, [&](auto d) { return EmitForward4D<decltype(d)::value>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale); });
+  return WithFeatures(D, [&](auto d) {
+    return EmitForward4D<decltype(d)::value>(lanes, x, ld, T, min_scale, e, lde, max, alpha_out, scale);
+  });
 }
 
 bool Backward4(const double* transmat, const double* alpha, const double* e, Index ld, const double* scale, Index T,
@@ -377,8 +390,7 @@ namespace {
 // dependent FMAs, which alone left the FMA units waiting on latency, and
 // shares each broadcast centre coordinate between them.
 template <int B, bool kTail>
-inline void CentreDistances4(const double* X, Index ld, Index p, int D, const double* C, __m256i mask,
-                             V (&acc)[B][4]) {
+inline void CentreDistances4(const double* X, Index ld, Index p, int D, const double* C, __m256i mask, V (&acc)[B][4]) {
 #pragma GCC unroll 2
   for (int b = 0; b < B; ++b)
 #pragma GCC unroll 4
@@ -441,8 +453,8 @@ inline bool AssignNearest4(const V (&acc)[4], Index p, unsigned char* labels, do
 // Distances of the 4·B points from p to the M candidates (B = 2 interleaves
 // two blocks' FMA chains, as in CentreDistances4).
 template <int M, int B, bool kTail>
-inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, const double* const* c,
-                                  const double* cap, double* const* out, __m256i mask) {
+inline void SquaredDistancesBlock(const double* X, Index ld, Index p, int D, const double* const* c, const double* cap,
+                                  double* const* out, __m256i mask) {
   V acc[B][M];
 #pragma GCC unroll 2
   for (int b = 0; b < B; ++b)
@@ -593,19 +605,27 @@ void CentredMomentsD(const double* x, Index ld, Index T, int K, const double* ga
 void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D, int K, const double* gamma,
                     std::ptrdiff_t ldg, const double* means, double* s1, double* const* s2) {
   switch (D) {
-    case 1: return CentredMomentsD<1>(x, ld, T, K, gamma, ldg, means, s1, s2);
-    case 2: return CentredMomentsD<2>(x, ld, T, K, gamma, ldg, means, s1, s2);
-    case 3: return CentredMomentsD<3>(x, ld, T, K, gamma, ldg, means, s1, s2);
-    case 4: return CentredMomentsD<4>(x, ld, T, K, gamma, ldg, means, s1, s2);
-    case 5: return CentredMomentsD<5>(x, ld, T, K, gamma, ldg, means, s1, s2);
-    case 6: return CentredMomentsD<6>(x, ld, T, K, gamma, ldg, means, s1, s2);
-    case 7: return CentredMomentsD<7>(x, ld, T, K, gamma, ldg, means, s1, s2);
-    default: return CentredMomentsD<8>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 1:
+      return CentredMomentsD<1>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 2:
+      return CentredMomentsD<2>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 3:
+      return CentredMomentsD<3>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 4:
+      return CentredMomentsD<4>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 5:
+      return CentredMomentsD<5>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 6:
+      return CentredMomentsD<6>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    case 7:
+      return CentredMomentsD<7>(x, ld, T, K, gamma, ldg, means, s1, s2);
+    default:
+      return CentredMomentsD<8>(x, ld, T, K, gamma, ldg, means, s1, s2);
   }
 }
 
-bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C,
-                unsigned char* labels, double* dist) {
+bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, unsigned char* labels,
+                double* dist) {
   const __m256i all = _mm256_set1_epi64x(-1);
   Index p = 0;
   bool changed = false;
@@ -669,10 +689,14 @@ void ClusterSums4Runs(const double* XT, std::ptrdiff_t n, int D, int runs, const
 void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* const* c, int m,
                       const double* cap, double* const* out) {
   switch (m) {
-    case 1: return SquaredDistancesM<1>(X, ld, n, D, c, cap, out);
-    case 2: return SquaredDistancesM<2>(X, ld, n, D, c, cap, out);
-    case 3: return SquaredDistancesM<3>(X, ld, n, D, c, cap, out);
-    default: return SquaredDistancesM<4>(X, ld, n, D, c, cap, out);
+    case 1:
+      return SquaredDistancesM<1>(X, ld, n, D, c, cap, out);
+    case 2:
+      return SquaredDistancesM<2>(X, ld, n, D, c, cap, out);
+    case 3:
+      return SquaredDistancesM<3>(X, ld, n, D, c, cap, out);
+    default:
+      return SquaredDistancesM<4>(X, ld, n, D, c, cap, out);
   }
 }
 
@@ -681,8 +705,7 @@ void SquaredDistances(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int 
 #else  // not built for AVX2: kernel_dispatch.cpp never selects these
 
 namespace intentscope::hmm::avx2 {
-void Emissions(const EmissionParams&, const double*, std::ptrdiff_t, std::ptrdiff_t, double*,
-               std::ptrdiff_t) {
+void Emissions(const EmissionParams&, const double*, std::ptrdiff_t, std::ptrdiff_t, double*, std::ptrdiff_t) {
   __builtin_trap();
 }
 void ExpOfDifference(const double*, const double*, double*, std::ptrdiff_t) { __builtin_trap(); }

@@ -25,8 +25,8 @@ inline constexpr int kMaxFeatures = 8;
 
 /// out[t + k·ldo] = log N(x_t | μ_k, Σ_k) for t < T, x (T × D, column
 /// stride ld). 1 ≤ D ≤ kMaxFeatures.
-void Emissions(const EmissionParams& p, const double* x, std::ptrdiff_t ld, std::ptrdiff_t T,
-               double* out, std::ptrdiff_t ldo);
+void Emissions(const EmissionParams& p, const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, double* out,
+               std::ptrdiff_t ldo);
 
 /// vector_exp.h's ExpOfDifference (same reduction and polynomial, same
 /// preconditions and flushes), four lanes at a time with FMA; the polynomial
@@ -48,8 +48,8 @@ double Forward4(const double* startprob, const double* transmat_t, const double*
 /// as the three steps apart, since each is the same arithmetic. Returns log
 /// p(x), or NaN when the separate steps must decide (a sample whose
 /// densities are all 0 or not finite, or c_t < min_scale).
-double EmitForward4(const double* lanes, int D, const double* x, std::ptrdiff_t ld, std::ptrdiff_t T,
-                    double min_scale, double* e, std::ptrdiff_t lde, double* max, double* alpha_out, double* scale);
+double EmitForward4(const double* lanes, int D, const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, double min_scale,
+                    double* e, std::ptrdiff_t lde, double* max, double* alpha_out, double* scale);
 
 /// The scaled backward pass for K = 4 after Forward4: γ (T × 4, column
 /// stride ldg) and, if xi is not null, xi (4 × 4 column-major) +=
@@ -92,8 +92,8 @@ void CentredMoments(const double* x, std::ptrdiff_t ld, std::ptrdiff_t T, int D,
 /// four points go together so that their chains of D dependent FMAs overlap.
 /// Labels are bytes and the distances optional (only an emptied cluster
 /// needs them): 2 bytes of traffic per point and restart instead of 24.
-bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C,
-                unsigned char* labels, double* dist);
+bool NearestOf4(const double* X, std::ptrdiff_t ld, std::ptrdiff_t n, int D, const double* C, unsigned char* labels,
+                double* dist);
 
 /// Most k-means restarts ClusterSums4Runs takes at once.
 inline constexpr int kMaxRuns = 16;

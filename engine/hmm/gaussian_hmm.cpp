@@ -18,8 +18,8 @@ using namespace internal;
 GaussianHmm::GaussianHmm(int n_components, int n_features, CovarianceType type)
     : n_components_(n_components), n_features_(n_features), type_(type) {
   if (n_components < 1 || n_features < 1)
-    Invalid(fmt::format("GaussianHmm: need n_components >= 1 and n_features >= 1, got {} and {}",
-                        n_components, n_features));
+    Invalid(fmt::format("GaussianHmm: need n_components >= 1 and n_features >= 1, got {} and {}", n_components,
+                        n_features));
   startprob_ = Eigen::VectorXd::Constant(n_components, 1.0 / n_components);
   transmat_ = Eigen::MatrixXd::Constant(n_components, n_components, 1.0 / n_components);
   means_ = Eigen::MatrixXd::Zero(n_components, n_features);
@@ -37,11 +37,9 @@ namespace internal {
 
 void CheckProbabilities(const Eigen::Ref<const Eigen::VectorXd>& p, const std::string& field) {
   for (Index i = 0; i < p.size(); ++i)
-    if (!(p[i] >= 0.0 && p[i] <= 1.0))
-      Invalid(fmt::format("{}[{}] = {} is not a probability", field, i, p[i]));
+    if (!(p[i] >= 0.0 && p[i] <= 1.0)) Invalid(fmt::format("{}[{}] = {} is not a probability", field, i, p[i]));
   const double sum = p.sum();
-  if (std::abs(sum - 1.0) > 1e-8)
-    Invalid(fmt::format("{} sums to {:.17g}, not 1 (tolerance 1e-8)", field, sum));
+  if (std::abs(sum - 1.0) > 1e-8) Invalid(fmt::format("{} sums to {:.17g}, not 1 (tolerance 1e-8)", field, sum));
 }
 
 void CheckCovariance(const Eigen::MatrixXd& c, int D, const std::string& field) {
@@ -51,8 +49,8 @@ void CheckCovariance(const Eigen::MatrixXd& c, int D, const std::string& field) 
   for (Index i = 0; i < D; ++i)
     for (Index j = 0; j < i; ++j)
       if (std::abs(c(i, j) - c(j, i)) > 1e-8 + 1e-5 * std::abs(c(j, i)))
-        Invalid(fmt::format("{}: not symmetric ([{}][{}] = {} but [{}][{}] = {})", field, i, j,
-                            c(i, j), j, i, c(j, i)));
+        Invalid(
+            fmt::format("{}: not symmetric ([{}][{}] = {} but [{}][{}] = {})", field, i, j, c(i, j), j, i, c(j, i)));
   Eigen::LLT<Eigen::MatrixXd> llt(c);
   if (llt.info() != Eigen::Success) Invalid(fmt::format("{}: not positive definite", field));
 }
@@ -69,8 +67,8 @@ void GaussianHmm::SetStartprob(const Eigen::VectorXd& startprob) {
 
 void GaussianHmm::SetTransmat(const Eigen::MatrixXd& transmat) {
   if (transmat.rows() != n_components_ || transmat.cols() != n_components_)
-    Invalid(fmt::format("transmat: expected {}x{}, got {}x{}", n_components_, n_components_,
-                        transmat.rows(), transmat.cols()));
+    Invalid(fmt::format("transmat: expected {}x{}, got {}x{}", n_components_, n_components_, transmat.rows(),
+                        transmat.cols()));
   for (Index i = 0; i < transmat.rows(); ++i)
     CheckProbabilities(transmat.row(i).transpose(), fmt::format("transmat[{}]", i));
   transmat_ = transmat;
@@ -79,8 +77,7 @@ void GaussianHmm::SetTransmat(const Eigen::MatrixXd& transmat) {
 
 void GaussianHmm::SetMeans(const Eigen::MatrixXd& means) {
   if (means.rows() != n_components_ || means.cols() != n_features_)
-    Invalid(fmt::format("means: expected {}x{}, got {}x{}", n_components_, n_features_,
-                        means.rows(), means.cols()));
+    Invalid(fmt::format("means: expected {}x{}, got {}x{}", n_components_, n_features_, means.rows(), means.cols()));
   if (!means.allFinite()) Invalid("means: non-finite entries");
   means_ = means;
   RefreshCache();
@@ -100,15 +97,13 @@ void GaussianHmm::SetCovars(const std::vector<Eigen::MatrixXd>& covars) {
 
 void GaussianHmm::SetDiagCovars(const Eigen::MatrixXd& variances) {
   if (variances.rows() != n_components_ || variances.cols() != n_features_)
-    Invalid(fmt::format("covars: expected {}x{} variances, got {}x{}", n_components_,
-                        n_features_, variances.rows(), variances.cols()));
+    Invalid(fmt::format("covars: expected {}x{} variances, got {}x{}", n_components_, n_features_, variances.rows(),
+                        variances.cols()));
   for (Index k = 0; k < variances.rows(); ++k)
     for (Index i = 0; i < variances.cols(); ++i)
       if (!(variances(k, i) > 0.0) || !std::isfinite(variances(k, i)))
-        Invalid(fmt::format("covars[{}][{}] = {} is not a positive variance", k, i,
-                            variances(k, i)));
-  for (int k = 0; k < n_components_; ++k)
-    covars_[k] = variances.row(k).transpose().asDiagonal();
+        Invalid(fmt::format("covars[{}][{}] = {} is not a positive variance", k, i, variances(k, i)));
+  for (int k = 0; k < n_components_; ++k) covars_[k] = variances.row(k).transpose().asDiagonal();
   RefreshCache();
 }
 
@@ -126,8 +121,7 @@ void GaussianHmm::RefreshCache() {
     Eigen::LLT<Eigen::MatrixXd> llt(covars_[k]);
     // hmmlearn retries with +1e-7·I; setters and Fit keep covariances SPD, so
     // this only guards against a factorisation that fails on rounding.
-    if (llt.info() != Eigen::Success)
-      llt.compute(covars_[k] + 1e-7 * Eigen::MatrixXd::Identity(D, D));
+    if (llt.info() != Eigen::Success) llt.compute(covars_[k] + 1e-7 * Eigen::MatrixXd::Identity(D, D));
     const Eigen::MatrixXd L = llt.matrixL();
     chol_.middleCols(static_cast<Index>(k) * D, D) = L;
     inv_diag_.col(k) = L.diagonal().cwiseInverse();
@@ -147,11 +141,9 @@ void GaussianHmm::RefreshCache() {
     for (int i = 0; i < D; ++i) {
       put([&](int k) { return means_(k, i); }, 0.0);
       put([&](int k) { return inv_diag_(i, k); }, 1.0);
-      for (int j = 0; j < i; ++j)
-        put([&](int k) { return unit_chol_(i, static_cast<Index>(k) * D + j); }, 0.0);
+      for (int j = 0; j < i; ++j) put([&](int k) { return unit_chol_(i, static_cast<Index>(k) * D + j); }, 0.0);
     }
-    window_lanes_ =
-        Eigen::Map<const Eigen::VectorXd>(lanes.data(), static_cast<Index>(lanes.size()));
+    window_lanes_ = Eigen::Map<const Eigen::VectorXd>(lanes.data(), static_cast<Index>(lanes.size()));
   }
 }
 
@@ -177,8 +169,7 @@ Eigen::VectorXd ScoreAll(const GaussianHmm& m, const std::vector<SeqView>& seqs,
   const unsigned workers = threads == 0 ? DefaultThreadCount() : threads;
   std::vector<Scratch> scratch(workers);
   ParallelFor(seqs.size(), workers, [&](std::size_t i, unsigned worker) {
-    out[static_cast<Index>(i)] =
-        HmmInternals::ScoreOne(m, seqs[i], scratch[worker], Implementation::kScaling);
+    out[static_cast<Index>(i)] = HmmInternals::ScoreOne(m, seqs[i], scratch[worker], Implementation::kScaling);
   });
   return out;
 }
@@ -198,8 +189,7 @@ Eigen::VectorXd GaussianHmm::ScorePerSequence(const SequenceRef& X, std::span<co
   return ScoreAll(*this, Split(X, lengths, n_features_, "Score"), threads);
 }
 
-Eigen::VectorXd GaussianHmm::ScorePerSequence(std::span<const Eigen::MatrixXd> sequences,
-                                              unsigned threads) const {
+Eigen::VectorXd GaussianHmm::ScorePerSequence(std::span<const Eigen::MatrixXd> sequences, unsigned threads) const {
   return ScoreAll(*this, Split(sequences, n_features_, "Score"), threads);
 }
 
@@ -256,8 +246,8 @@ Posteriors GaussianHmm::ScoreSamples(const SequenceRef& X, std::span<const Index
   Scratch w;
   Index offset = 0;
   for (const SeqView& s : seqs) {
-    out.log_likelihood += HmmInternals::Posteriors(*this, s, w, implementation,
-                                                   out.posteriors.data() + offset, X.rows(), false);
+    out.log_likelihood +=
+        HmmInternals::Posteriors(*this, s, w, implementation, out.posteriors.data() + offset, X.rows(), false);
     offset += s.rows;
   }
   return out;

@@ -71,9 +71,9 @@ struct FitOptions {
   /// When on, every M-step covariance also gets min_covar·I added first (so no
   /// direction has less variance than min_covar). 0 (hmmlearn) = off.
   double variance_floor = 0.0;
-  std::uint64_t seed = 0;   ///< k-means++ RNG (std::mt19937_64)
-  int kmeans_n_init = 10;   ///< k-means restarts; the lowest inertia wins
-  unsigned threads = 0;     ///< E-step workers; 0 = all cores. Results do not depend on it.
+  std::uint64_t seed = 0;  ///< k-means++ RNG (std::mt19937_64)
+  int kmeans_n_init = 10;  ///< k-means restarts; the lowest inertia wins
+  unsigned threads = 0;    ///< E-step workers; 0 = all cores. Results do not depend on it.
   Implementation implementation = Implementation::kScaling;
   /// Checked before the initialisation and before every iteration: once set,
   /// Fit throws FitCancelled (the model then holds the last completed
@@ -176,8 +176,7 @@ class GaussianHmm {
   /// Per-sequence log-likelihoods (one entry per length / list element).
   Eigen::VectorXd ScorePerSequence(const SequenceRef& X, std::span<const Eigen::Index> lengths,
                                    unsigned threads = 1) const;
-  Eigen::VectorXd ScorePerSequence(std::span<const Eigen::MatrixXd> sequences,
-                                   unsigned threads = 1) const;
+  Eigen::VectorXd ScorePerSequence(std::span<const Eigen::MatrixXd> sequences, unsigned threads = 1) const;
 
   /// One sample's emissions, allocation-free (the online classifier's
   /// per-frame step): log_b[k] = log N(x | μ_k, Σ_k), shift = max_k log_b[k]
@@ -195,8 +194,7 @@ class GaussianHmm {
   /// kLog computes exactly hmmlearn's log-space recursion (for checking; on
   /// long outlier sequences its posteriors are up to 3e-8 off where the
   /// default's are 3e-13, docs/HMM.md).
-  Posteriors ScoreSamples(const SequenceRef& X,
-                          Implementation implementation = Implementation::kScaling) const;
+  Posteriors ScoreSamples(const SequenceRef& X, Implementation implementation = Implementation::kScaling) const;
   Posteriors ScoreSamples(const SequenceRef& X, std::span<const Eigen::Index> lengths,
                           Implementation implementation = Implementation::kScaling) const;
 
@@ -214,8 +212,7 @@ class GaussianHmm {
   /// the fitted model does not depend on options.threads. Throws
   /// std::invalid_argument on bad shapes, non-finite data, unknown letters in
   /// params/init_params, or fewer samples than states when 'm' is initialised.
-  FitResult Fit(const SequenceRef& X, std::span<const Eigen::Index> lengths,
-                const FitOptions& options = {});
+  FitResult Fit(const SequenceRef& X, std::span<const Eigen::Index> lengths, const FitOptions& options = {});
   FitResult Fit(std::span<const Eigen::MatrixXd> sequences, const FitOptions& options = {});
 
   /// One E-step (what Fit accumulates before each M-step).
@@ -238,14 +235,14 @@ class GaussianHmm {
 
   // Cache, refreshed by every setter and by Fit.
   Eigen::VectorXd log_startprob_;
-  Eigen::MatrixXd log_transmat_;     // K × K
-  Eigen::MatrixXd transmat_t_;       // transmatᵀ, for contiguous column access
-  Eigen::MatrixXd chol_;             // D × (K·D): L_k in columns [kD, kD + D)
-  Eigen::MatrixXd inv_diag_;         // D × K: 1 / L_k(i, i)
-  Eigen::MatrixXd unit_chol_;        // D × (K·D): L_k(i, j) / L_k(i, i) (the AVX2 kernel's)
-  Eigen::VectorXd window_lanes_;     // K ≤ 4, D ≤ 8: the AVX2 window lanes (avx2_kernels.h), else empty
-  Eigen::VectorXd log_norm_;         // K: −½(D log 2π + log det Σ_k)
-  bool dense_transitions_ = true;    // every transmat entry ≥ kMinDenseTransition (hmm_internals.h)
+  Eigen::MatrixXd log_transmat_;   // K × K
+  Eigen::MatrixXd transmat_t_;     // transmatᵀ, for contiguous column access
+  Eigen::MatrixXd chol_;           // D × (K·D): L_k in columns [kD, kD + D)
+  Eigen::MatrixXd inv_diag_;       // D × K: 1 / L_k(i, i)
+  Eigen::MatrixXd unit_chol_;      // D × (K·D): L_k(i, j) / L_k(i, i) (the AVX2 kernel's)
+  Eigen::VectorXd window_lanes_;   // K ≤ 4, D ≤ 8: the AVX2 window lanes (avx2_kernels.h), else empty
+  Eigen::VectorXd log_norm_;       // K: −½(D log 2π + log det Σ_k)
+  bool dense_transitions_ = true;  // every transmat entry ≥ kMinDenseTransition (hmm_internals.h)
 };
 
 }  // namespace intentscope::hmm

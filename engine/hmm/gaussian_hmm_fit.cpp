@@ -32,8 +32,7 @@ Accum EStep(const GaussianHmm& m, const std::vector<SeqView>& seqs, Implementati
   std::vector<Accum> parts(chunks, Accum(K, D));
   ParallelFor(chunks, static_cast<unsigned>(scratch.size()), [&](std::size_t c, unsigned worker) {
     const std::size_t begin = c * n / chunks, end = (c + 1) * n / chunks;
-    for (std::size_t i = begin; i < end; ++i)
-      HmmInternals::Accumulate(m, seqs[i], scratch[worker], impl, parts[c]);
+    for (std::size_t i = begin; i < end; ++i) HmmInternals::Accumulate(m, seqs[i], scratch[worker], impl, parts[c]);
   });
   Accum total(K, D);
   for (const Accum& p : parts) total.Add(p);
@@ -54,8 +53,7 @@ std::vector<Scratch> MakeScratch(const std::vector<SeqView>& seqs, unsigned thre
 }  // namespace
 
 SufficientStatistics GaussianHmm::ComputeStatistics(std::span<const Eigen::MatrixXd> sequences,
-                                                    Implementation implementation,
-                                                    unsigned threads) const {
+                                                    Implementation implementation, unsigned threads) const {
   const std::vector<SeqView> seqs = Split(sequences, n_features_, "ComputeStatistics");
   std::vector<Scratch> scratch = MakeScratch(seqs, threads, n_components_, n_features_);
   const Accum a = EStep(*this, seqs, implementation, scratch);
@@ -84,8 +82,8 @@ Eigen::MatrixXd Stack(const std::vector<SeqView>& seqs, int D) {
   Eigen::MatrixXd X(n, D);
   Index row = 0;
   for (const SeqView& s : seqs) {
-    X.middleRows(row, s.rows) = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(
-        s.data, s.rows, D, Eigen::OuterStride<>(s.ld));
+    X.middleRows(row, s.rows) =
+        Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(s.data, s.rows, D, Eigen::OuterStride<>(s.ld));
     row += s.rows;
   }
   return X;
@@ -102,16 +100,15 @@ struct FitDriver {
     if (Has(o.init_params, 'm') || Has(o.init_params, 'c')) {
       const Eigen::MatrixXd X = Stack(seqs, D);
       if (Has(o.init_params, 'm')) {
-        if (X.rows() < K)
-          Invalid(fmt::format("Fit: {} samples cannot initialise {} states by k-means", X.rows(), K));
+        if (X.rows() < K) Invalid(fmt::format("Fit: {} samples cannot initialise {} states by k-means", X.rows(), K));
         m.means_ = KMeans(X, K, o.seed, o.kmeans_n_init, 300, 1e-4, o.threads).centers;
       }
       if (Has(o.init_params, 'c')) {
         // np.cov(X.T) (N − 1 in the denominator; a single sample gives 0) + min_covar·I.
         const Eigen::MatrixXd centred = X.rowwise() - X.colwise().mean();
         Eigen::MatrixXd cv = X.rows() > 1
-            ? Eigen::MatrixXd(centred.transpose() * centred / static_cast<double>(X.rows() - 1))
-            : Eigen::MatrixXd::Zero(D, D);
+                                 ? Eigen::MatrixXd(centred.transpose() * centred / static_cast<double>(X.rows() - 1))
+                                 : Eigen::MatrixXd::Zero(D, D);
         cv += o.min_covar * Eigen::MatrixXd::Identity(D, D);
         if (m.type_ == CovarianceType::kDiag) cv = Eigen::MatrixXd(cv.diagonal().asDiagonal());
         m.covars_.assign(K, cv);
@@ -136,8 +133,7 @@ struct FitDriver {
     return sq / std::max(n, 1.0);
   }
 
-  static void MStep(GaussianHmm& m, const Accum& a, const FitOptions& o, const Eigen::VectorXd& floor,
-                    FitResult& r) {
+  static void MStep(GaussianHmm& m, const Accum& a, const FitOptions& o, const Eigen::VectorXd& floor, FitResult& r) {
     const int K = m.n_components_, D = m.n_features_;
     if (Has(o.params, 's') && a.n_sequences > 0) {
       // Structural zeros stay zero.
@@ -152,8 +148,7 @@ struct FitDriver {
     }
     if (Has(o.params, 't')) {
       for (int i = 0; i < K; ++i) {
-        Eigen::RowVectorXd row =
-            (m.transmat_.row(i).array() == 0.0).select(0.0, a.trans.row(i).array().cwiseMax(0.0));
+        Eigen::RowVectorXd row = (m.transmat_.row(i).array() == 0.0).select(0.0, a.trans.row(i).array().cwiseMax(0.0));
         const double sum = row.sum();
         // hmmlearn leaves an all-zero row (a state never left); we keep the old row.
         if (!starved[i] && sum > 0.0) m.transmat_.row(i) = row / sum;
@@ -163,12 +158,11 @@ struct FitDriver {
       if (starved[k]) continue;
       const double post = a.post[k];
       // Centred moments: s1 = Σγ(x − c), s2 = Σγ(x − c)(x − c)ᵀ with c the old mean.
-      const Eigen::VectorXd d = Has(o.params, 'm') ? Eigen::VectorXd(a.s1.row(k).transpose() / post)
-                                                   : Eigen::VectorXd::Zero(D);
+      const Eigen::VectorXd d =
+          Has(o.params, 'm') ? Eigen::VectorXd(a.s1.row(k).transpose() / post) : Eigen::VectorXd::Zero(D);
       if (Has(o.params, 'c')) {
         if (m.type_ == CovarianceType::kDiag) {
-          const Eigen::ArrayXd cn =
-              (a.s2[k].diagonal().array() - post * d.array().square()).cwiseMax(0.0);
+          const Eigen::ArrayXd cn = (a.s2[k].diagonal().array() - post * d.array().square()).cwiseMax(0.0);
           m.covars_[k] = ((0.01 + cn) / std::max(post, 1e-5)).cwiseMax(floor.array()).matrix().asDiagonal();
         } else {
           Eigen::MatrixXd s = a.s2[k] - post * d * d.transpose();
@@ -237,8 +231,7 @@ struct FitDriver {
   }
 };
 
-FitResult GaussianHmm::Fit(const SequenceRef& X, std::span<const Index> lengths,
-                           const FitOptions& options) {
+FitResult GaussianHmm::Fit(const SequenceRef& X, std::span<const Index> lengths, const FitOptions& options) {
   return FitDriver::Run(*this, Split(X, lengths, n_features_, "Fit"), options);
 }
 

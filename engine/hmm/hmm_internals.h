@@ -99,25 +99,21 @@ struct SeqView {
 inline SeqView View(const SequenceRef& X) { return {X.data(), X.rows(), X.outerStride()}; }
 
 inline void CheckData(const SequenceRef& X, int D, const char* what) {
-  if (X.cols() != D)
-    Invalid(fmt::format("{}: expected {} feature columns, got {}", what, D, X.cols()));
+  if (X.cols() != D) Invalid(fmt::format("{}: expected {} feature columns, got {}", what, D, X.cols()));
   if (!X.allFinite()) Invalid(fmt::format("{}: data has non-finite entries", what));
 }
 
-inline std::vector<SeqView> Split(const SequenceRef& X, std::span<const Index> lengths, int D,
-                           const char* what) {
+inline std::vector<SeqView> Split(const SequenceRef& X, std::span<const Index> lengths, int D, const char* what) {
   CheckData(X, D, what);
   std::vector<SeqView> out;
   out.reserve(lengths.size());
   Index start = 0;
   for (std::size_t i = 0; i < lengths.size(); ++i) {
-    if (lengths[i] < 1)
-      Invalid(fmt::format("{}: lengths[{}] = {} (must be >= 1)", what, i, lengths[i]));
+    if (lengths[i] < 1) Invalid(fmt::format("{}: lengths[{}] = {} (must be >= 1)", what, i, lengths[i]));
     out.push_back({X.data() + start, lengths[i], X.outerStride()});
     start += lengths[i];
   }
-  if (start != X.rows())
-    Invalid(fmt::format("{}: lengths sum to {} but X has {} rows", what, start, X.rows()));
+  if (start != X.rows()) Invalid(fmt::format("{}: lengths sum to {} but X has {} rows", what, start, X.rows()));
   return out;
 }
 
@@ -137,17 +133,17 @@ inline std::vector<SeqView> Split(std::span<const Eigen::MatrixXd> sequences, in
 struct Scratch {
   Index cap = 0;
   int K = 0, D = 0;
-  Eigen::MatrixXd log_b;   // cap × K: log emissions, state-major (column k = state k)
-  Eigen::MatrixXd e;       // cap × K: exp(log_b − row max)
-  Eigen::VectorXd max;     // cap
-  Eigen::VectorXd scale;   // cap: c_t
-  Eigen::MatrixXd alpha;   // K × cap: normalised forward variables, column t
-  Eigen::MatrixXd gamma;   // cap × K
-  Eigen::MatrixXd y;       // kBlock × D
-  Eigen::MatrixXd z, w;    // cap × D
-  Eigen::MatrixXd fwd, bwd;  // cap × K (log-space fallback)
+  Eigen::MatrixXd log_b;        // cap × K: log emissions, state-major (column k = state k)
+  Eigen::MatrixXd e;            // cap × K: exp(log_b − row max)
+  Eigen::VectorXd max;          // cap
+  Eigen::VectorXd scale;        // cap: c_t
+  Eigen::MatrixXd alpha;        // K × cap: normalised forward variables, column t
+  Eigen::MatrixXd gamma;        // cap × K
+  Eigen::MatrixXd y;            // kBlock × D
+  Eigen::MatrixXd z, w;         // cap × D
+  Eigen::MatrixXd fwd, bwd;     // cap × K (log-space fallback)
   Eigen::VectorXd shift, norm;  // cap: the log-space fallback's β and γ normalisers
-  Eigen::MatrixXd xi;      // K × K
+  Eigen::MatrixXd xi;           // K × K
   void Reserve(Index T, int k, int d) {
     if (T <= cap && k == K && d == D) return;
     cap = std::max(T, cap);
@@ -226,22 +222,20 @@ struct HmmInternals {
   // Forward substitution y = L⁻¹(x − μ), vectorised across samples: every
   // inner loop runs over t with unit stride and no reduction, which GCC
   // vectorises at the baseline SSE2 level.
-  static void EmissionsBlock(const GaussianHmm& m, const double* x, Index ld, Index B, double* y,
-                             double* out, Index ldo);
+  static void EmissionsBlock(const GaussianHmm& m, const double* x, Index ld, Index B, double* y, double* out,
+                             Index ldo);
 
   // The same for a compile-time D (full covariances): the substitution is
   // unrolled completely, so y_0..y_{D−1} live in registers and the loop over
   // samples carries no memory traffic but the D inputs and one output; GCC
   // vectorises that loop (two samples per SSE2 register).
   template <int D>
-  static void EmissionsFixed(const GaussianHmm& m, const double* x, Index ld, Index B, double* out,
-                             Index ldo);
+  static void EmissionsFixed(const GaussianHmm& m, const double* x, Index ld, Index B, double* out, Index ldo);
 
   static void Emissions(const GaussianHmm& m, const SeqView& s, double* y, double* out, Index ldo);
 
   // e(t, k) = exp(log_b(t, k) − max_k log_b(t, ·)). False if a row is all −inf.
-  static bool ScaleEmissions(int K, Index T, const double* log_b, Index ld, double* e,
-                             double* max);
+  static bool ScaleEmissions(int K, Index T, const double* log_b, Index ld, double* e, double* max);
 
   // Scaled forward pass (Rabiner): α̂_t = α_t / Π_{s≤t} c_s with Σ_k α̂_t(k) = 1.
   // `cur` holds α̂_{t−1}A∘b̃_t, whose sum is c_t; the division by c_t is folded
@@ -250,13 +244,11 @@ struct HmmInternals {
   // column t = α̂_t) and scale (c_t) are optional. Returns log p(X), or NaN if
   // a scale factor underflowed (the caller falls back to log space).
   template <int KF>
-  static double ForwardScaledK(const GaussianHmm& m, Index T, const double* e, Index ld,
-                               const double* max, double* alpha_out, double* scale,
-                               double* tmp);
+  static double ForwardScaledK(const GaussianHmm& m, Index T, const double* e, Index ld, const double* max,
+                               double* alpha_out, double* scale, double* tmp);
 
-  static double ForwardScaled(const GaussianHmm& m, Index T, const double* e, Index ld,
-                              const double* max, double* alpha_out, double* scale,
-                              double* tmp);
+  static double ForwardScaled(const GaussianHmm& m, Index T, const double* e, Index ld, const double* max,
+                              double* alpha_out, double* scale, double* tmp);
 
   // Whether a scaled forward pass's log p(X) = ll (with shifts max[0, T)) and
   // the posteriors from it can be trusted: not NaN (no underflow seen), and
@@ -264,11 +256,9 @@ struct HmmInternals {
   static bool ScaledTrusted(const GaussianHmm& m, double ll, Index T, const double* max);
 
   // Log-space forward (hmmlearn's forward_log); fwd is T × K (column stride ldf).
-  static double ForwardLog(const GaussianHmm& m, Index T, const double* log_b, Index ld,
-                           double* fwd, Index ldf);
+  static double ForwardLog(const GaussianHmm& m, Index T, const double* log_b, Index ld, double* fwd, Index ldf);
 
-  static void BackwardLog(const GaussianHmm& m, Index T, const double* log_b, Index ld,
-                          double* bwd, Index ldb);
+  static void BackwardLog(const GaussianHmm& m, Index T, const double* log_b, Index ld, double* bwd, Index ldb);
 
   // The scaled recursion's fallback: hmmlearn's log-space forward, but
   // log α renormalised at every step (fwd(t, ·) = log α̂_t, logsumexp 0), log
@@ -276,8 +266,8 @@ struct HmmInternals {
   // and on a long outlier sequence (log p ≈ −5e8) exp(log α + log β − log p)
   // keeps only ulp(5e8) ≈ 6e-8 of a posterior; here the terms stay within a
   // frame's emission range. Returns −inf if X is impossible.
-  static double ForwardLogNormalised(const GaussianHmm& m, Index T, const double* log_b, Index ld,
-                                     double* fwd, Index ldf);
+  static double ForwardLogNormalised(const GaussianHmm& m, Index T, const double* log_b, Index ld, double* fwd,
+                                     Index ldf);
 
   // Log p(X) of one sequence, scaled with log fallback.
   static double ScoreOne(const GaussianHmm& m, const SeqView& s, Scratch& w, Implementation impl);
@@ -285,8 +275,8 @@ struct HmmInternals {
   // Posteriors γ (T × K, column stride ldg) of one sequence, and ξ summed over t
   // into w.xi (if want_xi). Returns log p(X); −inf means "impossible": then γ
   // is uniform and ξ zero.
-  static double Posteriors(const GaussianHmm& m, const SeqView& s, Scratch& w,
-                           Implementation impl, double* gamma, Index ldg, bool want_xi);
+  static double Posteriors(const GaussianHmm& m, const SeqView& s, Scratch& w, Implementation impl, double* gamma,
+                           Index ldg, bool want_xi);
 
   // Posteriors from the log emissions in w.log_b: hmmlearn's recursion as it
   // is (Implementation::kLog), or renormalised at every step (the scaled
@@ -301,15 +291,14 @@ struct HmmInternals {
   // if β left the safe range (caller redoes the sequence in log space).
   // K fixed at compile time (KK > 0) unrolls the K-loops, as in ForwardScaledK.
   template <int KK>
-  static bool BackwardScaledK(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg,
-                              bool want_xi, double* buf);
+  static bool BackwardScaledK(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg, bool want_xi,
+                              double* buf);
 
-  static bool BackwardScaled(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg,
-                             bool want_xi, double* buf);
+  static bool BackwardScaled(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg, bool want_xi,
+                             double* buf);
 
   // Adds one sequence to `acc` (moments centred on the current means).
-  static void Accumulate(const GaussianHmm& m, const SeqView& s, Scratch& w, Implementation impl,
-                         Accum& acc);
+  static void Accumulate(const GaussianHmm& m, const SeqView& s, Scratch& w, Implementation impl, Accum& acc);
 };
 
 }  // namespace intentscope::hmm

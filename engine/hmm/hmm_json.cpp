@@ -17,9 +17,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string Join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
+std::string Join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 class Reader {
  public:
@@ -41,8 +39,8 @@ class Reader {
   int Count(const json& j, const std::string& field, int max) const {
     const std::optional<std::int64_t> v = JsonInteger(j);
     if (!v || *v < 1 || *v > max)
-      Fail(field, fmt::format("expected an integer from 1 to {} (docs/HMM.md, \"Model JSON\"), got {}", max,
-                              QuoteJson(j)));
+      Fail(field,
+           fmt::format("expected an integer from 1 to {} (docs/HMM.md, \"Model JSON\"), got {}", max, QuoteJson(j)));
     return static_cast<int>(*v);
   }
 
@@ -67,8 +65,10 @@ class Reader {
     if (left == 1) return;
     for (int i = 0; i < n; ++i) {
       const std::string at = fmt::format("{}[{}]", field, i);
-      if (left == 2) Shape(j[static_cast<std::size_t>(i)], at, {dims.begin()[1]});
-      else Shape(j[static_cast<std::size_t>(i)], at, {dims.begin()[1], dims.begin()[2]});
+      if (left == 2)
+        Shape(j[static_cast<std::size_t>(i)], at, {dims.begin()[1]});
+      else
+        Shape(j[static_cast<std::size_t>(i)], at, {dims.begin()[1], dims.begin()[2]});
     }
   }
 
@@ -80,13 +80,11 @@ class Reader {
     return v;
   }
 
-  Eigen::MatrixXd Matrix(const json& j, const std::string& field, Eigen::Index rows,
-                         Eigen::Index cols) const {
+  Eigen::MatrixXd Matrix(const json& j, const std::string& field, Eigen::Index rows, Eigen::Index cols) const {
     if (!j.is_array() || static_cast<Eigen::Index>(j.size()) != rows)
       Fail(field, fmt::format("expected {} rows of {} numbers", rows, cols));
     Eigen::MatrixXd m(rows, cols);
-    for (Eigen::Index r = 0; r < rows; ++r)
-      m.row(r) = Vector(j[r], fmt::format("{}[{}]", field, r), cols).transpose();
+    for (Eigen::Index r = 0; r < rows; ++r) m.row(r) = Vector(j[r], fmt::format("{}[{}]", field, r), cols).transpose();
     return m;
   }
 
@@ -122,8 +120,8 @@ GaussianHmm HmmFromJson(const json& j, const std::string& source, const std::str
   if (!j.is_object()) r.Fail(path, "expected a model object");
   if (auto it = j.find("schema_version"); it != j.end()) {
     if (JsonInteger(*it) != kHmmSchemaVersion)
-      r.Fail(r.Path("schema_version"), fmt::format("unsupported HMM schema version {} (this build reads {})",
-                                                   QuoteJson(*it), kHmmSchemaVersion));
+      r.Fail(r.Path("schema_version"),
+             fmt::format("unsupported HMM schema version {} (this build reads {})", QuoteJson(*it), kHmmSchemaVersion));
   }
   const int K = r.Count(r.Field(j, "n_components"), r.Path("n_components"), kMaxFileComponents);
   const int D = r.Count(r.Field(j, "n_features"), r.Path("n_features"), kMaxFileFeatures);
@@ -133,14 +131,15 @@ GaussianHmm HmmFromJson(const json& j, const std::string& source, const std::str
     r.Fail(r.Path("covariance_type"), fmt::format("expected \"full\" or \"diag\", got {}", Excerpt(type)));
   const bool full = type == "full";
 
-  const std::string sp = r.Path("startprob"), tm = r.Path("transmat"), mu = r.Path("means"),
-                    cv = r.Path("covars");
+  const std::string sp = r.Path("startprob"), tm = r.Path("transmat"), mu = r.Path("means"), cv = r.Path("covars");
   // Every array holds what K and D say before anything of their size is allocated.
   r.Shape(r.Field(j, "startprob"), sp, {K});
   r.Shape(r.Field(j, "transmat"), tm, {K, K});
   r.Shape(r.Field(j, "means"), mu, {K, D});
-  if (full) r.Shape(r.Field(j, "covars"), cv, {K, D, D});
-  else r.Shape(r.Field(j, "covars"), cv, {K, D});
+  if (full)
+    r.Shape(r.Field(j, "covars"), cv, {K, D, D});
+  else
+    r.Shape(r.Field(j, "covars"), cv, {K, D});
 
   const Eigen::VectorXd startprob = r.Vector(r.Field(j, "startprob"), sp, K);
   r.Validate(sp, [&] { internal::CheckProbabilities(startprob, "startprob"); });
@@ -175,8 +174,9 @@ GaussianHmm HmmFromJson(const json& j, const std::string& source, const std::str
                                   c[k](i, i), i, kMinFileVariance, kMaxFileVariance));
     Eigen::MatrixXd L;
     if (!internal::Factor(c[k], L))
-      r.Fail(field, "numerically singular covariance (a Cholesky pivot L_ii² below 1e-12·Σ_ii: a feature is a "
-                    "linear combination of the others)");
+      r.Fail(field,
+             "numerically singular covariance (a Cholesky pivot L_ii² below 1e-12·Σ_ii: a feature is a "
+             "linear combination of the others)");
   }
 
   GaussianHmm model(K, D, full ? CovarianceType::kFull : CovarianceType::kDiag);
@@ -207,9 +207,7 @@ json HmmToJson(const GaussianHmm& model) {
           {"covars", covars}};
 }
 
-GaussianHmm LoadHmm(const std::filesystem::path& file) {
-  return HmmFromJson(ReadJsonFile(file), file.string());
-}
+GaussianHmm LoadHmm(const std::filesystem::path& file) { return HmmFromJson(ReadJsonFile(file), file.string()); }
 
 void SaveHmm(const std::filesystem::path& file, const GaussianHmm& model) {
   WriteFileAtomically(file, HmmToJson(model).dump(2) + "\n");
@@ -225,11 +223,9 @@ std::vector<Eigen::MatrixXd> SequencesFromJson(const json& j, const std::string&
   for (std::size_t s = 0; s < seqs.size(); ++s) {
     const std::string field = fmt::format("sequences[{}]", s);
     const json& seq = seqs[s];
-    if (!seq.is_array() || seq.empty())
-      r.Fail(field, "expected a non-empty array of samples");
+    if (!seq.is_array() || seq.empty()) r.Fail(field, "expected a non-empty array of samples");
     if (D < 0) {
-      if (!seq[0].is_array() || seq[0].empty())
-        r.Fail(field + "[0]", "expected an array of feature values");
+      if (!seq[0].is_array() || seq[0].empty()) r.Fail(field + "[0]", "expected an array of feature values");
       D = static_cast<Eigen::Index>(seq[0].size());
     }
     out.push_back(r.Matrix(seq, field, static_cast<Eigen::Index>(seq.size()), D));

@@ -40,15 +40,14 @@ inline constexpr int kMaxFileComponents = 64;  ///< n_components
 inline constexpr int kMaxFileFeatures = 64;    ///< n_features (also the classifier's per-frame limit)
 inline constexpr double kMinFileVariance = 1e-12;
 inline constexpr double kMaxFileVariance = 1e12;
-inline constexpr double kMaxFileMean = 1e12;   ///< |μ|
+inline constexpr double kMaxFileMean = 1e12;  ///< |μ|
 
 /// `source` names the file, `path` the JSON path of `json` inside it ("" at
 /// the top level), both for error messages. Validates the limits above,
 /// shapes, stochastic rows (within 1e-8), symmetric positive-definite
 /// covariances that are numerically non-singular (every Cholesky pivot
 /// L_ii² ≥ 1e-12·Σ_ii, the rule Fit keeps) with variances within the limits.
-GaussianHmm HmmFromJson(const nlohmann::json& json, const std::string& source,
-                        const std::string& path = "");
+GaussianHmm HmmFromJson(const nlohmann::json& json, const std::string& source, const std::string& path = "");
 nlohmann::json HmmToJson(const GaussianHmm& model);
 
 GaussianHmm LoadHmm(const std::filesystem::path& file);
@@ -57,8 +56,7 @@ void SaveHmm(const std::filesystem::path& file, const GaussianHmm& model);
 
 /// Each sequence as a (T_i × D) matrix; every sample must have the same
 /// number of finite features, every sequence at least one sample.
-std::vector<Eigen::MatrixXd> SequencesFromJson(const nlohmann::json& json,
-                                               const std::string& source);
+std::vector<Eigen::MatrixXd> SequencesFromJson(const nlohmann::json& json, const std::string& source);
 std::vector<Eigen::MatrixXd> LoadSequences(const std::filesystem::path& file);
 
 }  // namespace intentscope::hmm

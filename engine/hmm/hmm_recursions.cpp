@@ -17,12 +17,11 @@ bool HmmInternals::UseAvx2(const GaussianHmm& m) {
 }
 
 avx2::EmissionParams HmmInternals::Avx2Params(const GaussianHmm& m) {
-  return {m.n_components_, m.n_features_, m.unit_chol_.data(), m.inv_diag_.data(),
-          m.means_.data(), m.log_norm_.data()};
+  return {m.n_components_, m.n_features_, m.unit_chol_.data(), m.inv_diag_.data(), m.means_.data(), m.log_norm_.data()};
 }
 
-void HmmInternals::EmissionsBlock(const GaussianHmm& m, const double* x, Index ld, Index B, double* y,
-                                  double* out, Index ldo) {
+void HmmInternals::EmissionsBlock(const GaussianHmm& m, const double* x, Index ld, Index B, double* y, double* out,
+                                  Index ldo) {
   const int D = m.n_features_;
   const bool diag = m.type_ == CovarianceType::kDiag;
   for (int k = 0; k < m.n_components_; ++k) {
@@ -63,8 +62,7 @@ void HmmInternals::EmissionsBlock(const GaussianHmm& m, const double* x, Index l
 }
 
 template <int D>
-void HmmInternals::EmissionsFixed(const GaussianHmm& m, const double* x, Index ld, Index B, double* out,
-                                  Index ldo) {
+void HmmInternals::EmissionsFixed(const GaussianHmm& m, const double* x, Index ld, Index B, double* out, Index ldo) {
   for (int k = 0; k < m.n_components_; ++k) {
     const double* L = m.chol_.data() + static_cast<Index>(k) * D * D;
     double l[D][D], mu[D], inv[D];
@@ -100,17 +98,25 @@ void HmmInternals::Emissions(const GaussianHmm& m, const SeqView& s, double* y, 
     const Index B = std::min(kBlock, s.rows - t0);
     const double* x = s.data + t0;
     switch (full ? m.n_features_ : 0) {
-      case 4: EmissionsFixed<4>(m, x, s.ld, B, out + t0, ldo); break;
-      case 5: EmissionsFixed<5>(m, x, s.ld, B, out + t0, ldo); break;
-      case 7: EmissionsFixed<7>(m, x, s.ld, B, out + t0, ldo); break;
-      case 8: EmissionsFixed<8>(m, x, s.ld, B, out + t0, ldo); break;
-      default: EmissionsBlock(m, x, s.ld, B, y, out + t0, ldo);
+      case 4:
+        EmissionsFixed<4>(m, x, s.ld, B, out + t0, ldo);
+        break;
+      case 5:
+        EmissionsFixed<5>(m, x, s.ld, B, out + t0, ldo);
+        break;
+      case 7:
+        EmissionsFixed<7>(m, x, s.ld, B, out + t0, ldo);
+        break;
+      case 8:
+        EmissionsFixed<8>(m, x, s.ld, B, out + t0, ldo);
+        break;
+      default:
+        EmissionsBlock(m, x, s.ld, B, y, out + t0, ldo);
     }
   }
 }
 
-bool HmmInternals::ScaleEmissions(int K, Index T, const double* log_b, Index ld, double* e,
-                                  double* max) {
+bool HmmInternals::ScaleEmissions(int K, Index T, const double* log_b, Index ld, double* e, double* max) {
   const bool avx2 = ActiveKernel() == Kernel::kAvx2Fma;
   for (Index t = 0; t < T; ++t) max[t] = log_b[t];
   for (int k = 1; k < K; ++k) {
@@ -131,9 +137,8 @@ bool HmmInternals::ScaleEmissions(int K, Index T, const double* log_b, Index ld,
 }
 
 template <int KF>
-double HmmInternals::ForwardScaledK(const GaussianHmm& m, Index T, const double* e, Index ld,
-                                    const double* max, double* alpha_out, double* scale,
-                                    double* tmp) {
+double HmmInternals::ForwardScaledK(const GaussianHmm& m, Index T, const double* e, Index ld, const double* max,
+                                    double* alpha_out, double* scale, double* tmp) {
   const int K = KF > 0 ? KF : m.n_components_;
   const double* A = m.transmat_.data();  // col-major: A(i, j) = A[i + j K]
   double* cur = tmp;
@@ -171,23 +176,27 @@ double HmmInternals::ForwardScaledK(const GaussianHmm& m, Index T, const double*
   return log_lik + std::log(product) + max_sum;
 }
 
-double HmmInternals::ForwardScaled(const GaussianHmm& m, Index T, const double* e, Index ld,
-                                   const double* max, double* alpha_out, double* scale,
-                                   double* tmp) {
+double HmmInternals::ForwardScaled(const GaussianHmm& m, Index T, const double* e, Index ld, const double* max,
+                                   double* alpha_out, double* scale, double* tmp) {
   if (m.n_components_ == 4 && ActiveKernel() == Kernel::kAvx2Fma)
     return avx2::Forward4(m.startprob_.data(), m.transmat_t_.data(), e, ld, max, T, kMinScale, alpha_out, scale);
   switch (m.n_components_) {
-    case 2: return ForwardScaledK<2>(m, T, e, ld, max, alpha_out, scale, tmp);
-    case 3: return ForwardScaledK<3>(m, T, e, ld, max, alpha_out, scale, tmp);
-    case 4: return ForwardScaledK<4>(m, T, e, ld, max, alpha_out, scale, tmp);
-    case 5: return ForwardScaledK<5>(m, T, e, ld, max, alpha_out, scale, tmp);
-    case 6: return ForwardScaledK<6>(m, T, e, ld, max, alpha_out, scale, tmp);
-    default: return ForwardScaledK<0>(m, T, e, ld, max, alpha_out, scale, tmp);
+    case 2:
+      return ForwardScaledK<2>(m, T, e, ld, max, alpha_out, scale, tmp);
+    case 3:
+      return ForwardScaledK<3>(m, T, e, ld, max, alpha_out, scale, tmp);
+    case 4:
+      return ForwardScaledK<4>(m, T, e, ld, max, alpha_out, scale, tmp);
+    case 5:
+      return ForwardScaledK<5>(m, T, e, ld, max, alpha_out, scale, tmp);
+    case 6:
+      return ForwardScaledK<6>(m, T, e, ld, max, alpha_out, scale, tmp);
+    default:
+      return ForwardScaledK<0>(m, T, e, ld, max, alpha_out, scale, tmp);
   }
 }
 
-double HmmInternals::ForwardLog(const GaussianHmm& m, Index T, const double* log_b, Index ld,
-                                double* fwd, Index ldf) {
+double HmmInternals::ForwardLog(const GaussianHmm& m, Index T, const double* log_b, Index ld, double* fwd, Index ldf) {
   const int K = m.n_components_;
   std::vector<double> buf(K);
   double* b = buf.data();
@@ -202,15 +211,13 @@ double HmmInternals::ForwardLog(const GaussianHmm& m, Index T, const double* log
   return LogSumExp(b, K);
 }
 
-void HmmInternals::BackwardLog(const GaussianHmm& m, Index T, const double* log_b, Index ld,
-                               double* bwd, Index ldb) {
+void HmmInternals::BackwardLog(const GaussianHmm& m, Index T, const double* log_b, Index ld, double* bwd, Index ldb) {
   const int K = m.n_components_;
   std::vector<double> b(K);
   for (int k = 0; k < K; ++k) bwd[k * ldb + T - 1] = 0.0;
   for (Index t = T - 2; t >= 0; --t) {
     for (int i = 0; i < K; ++i) {
-      for (int j = 0; j < K; ++j)
-        b[j] = m.log_transmat_(i, j) + log_b[j * ld + t + 1] + bwd[j * ldb + t + 1];
+      for (int j = 0; j < K; ++j) b[j] = m.log_transmat_(i, j) + log_b[j * ld + t + 1] + bwd[j * ldb + t + 1];
       bwd[i * ldb + t] = LogSumExp(b.data(), K);
     }
   }
@@ -256,8 +263,8 @@ double NormaliseLog(double* v, Index stride, int K, double* buf) {
 
 }  // namespace
 
-double HmmInternals::ForwardLogNormalised(const GaussianHmm& m, Index T, const double* log_b, Index ld,
-                                          double* fwd, Index ldf) {
+double HmmInternals::ForwardLogNormalised(const GaussianHmm& m, Index T, const double* log_b, Index ld, double* fwd,
+                                          Index ldf) {
   const int K = m.n_components_;
   SmallBuffer buf(K);
   double* b = buf.data();
@@ -294,8 +301,8 @@ double HmmInternals::ScoreOne(const GaussianHmm& m, const SeqView& s, Scratch& w
   return ForwardLogNormalised(m, s.rows, w.log_b.data(), w.cap, w.fwd.data(), w.cap);
 }
 
-double HmmInternals::Posteriors(const GaussianHmm& m, const SeqView& s, Scratch& w,
-                                Implementation impl, double* gamma, Index ldg, bool want_xi) {
+double HmmInternals::Posteriors(const GaussianHmm& m, const SeqView& s, Scratch& w, Implementation impl, double* gamma,
+                                Index ldg, bool want_xi) {
   const int K = m.n_components_;
   const Index T = s.rows;
   w.Reserve(T, K, m.n_features_);
@@ -306,10 +313,9 @@ double HmmInternals::Posteriors(const GaussianHmm& m, const SeqView& s, Scratch&
   }
   // K = 4 on AVX2: emissions, scaling and the forward pass in one sweep
   // (the same values as the steps below); anything unusual redoes them.
-  if (K == 4 && m.type_ == CovarianceType::kFull && m.window_lanes_.size() > 0 &&
-      ActiveKernel() == Kernel::kAvx2Fma) {
-    const double ll = avx2::EmitForward4(m.window_lanes_.data(), m.n_features_, s.data, s.ld, T, kMinScale,
-                                         w.e.data(), w.cap, w.max.data(), w.alpha.data(), w.scale.data());
+  if (K == 4 && m.type_ == CovarianceType::kFull && m.window_lanes_.size() > 0 && ActiveKernel() == Kernel::kAvx2Fma) {
+    const double ll = avx2::EmitForward4(m.window_lanes_.data(), m.n_features_, s.data, s.ld, T, kMinScale, w.e.data(),
+                                         w.cap, w.max.data(), w.alpha.data(), w.scale.data());
     if (ScaledTrusted(m, ll, T, w.max.data()) && BackwardScaled(m, T, w, gamma, ldg, want_xi, nullptr)) return ll;
     if (want_xi) w.xi.setZero();
   }
@@ -322,8 +328,7 @@ double HmmInternals::Posteriors(const GaussianHmm& m, const SeqView& s, Scratch&
       heap.resize(4 * static_cast<std::size_t>(K));
       buf = heap.data();
     }
-    const double ll = ForwardScaled(m, T, w.e.data(), w.cap, w.max.data(), w.alpha.data(),
-                                    w.scale.data(), buf);
+    const double ll = ForwardScaled(m, T, w.e.data(), w.cap, w.max.data(), w.alpha.data(), w.scale.data(), buf);
     if (ScaledTrusted(m, ll, T, w.max.data()) && BackwardScaled(m, T, w, gamma, ldg, want_xi, buf)) return ll;
     if (want_xi) w.xi.setZero();
   }
@@ -345,16 +350,15 @@ double HmmInternals::PosteriorsHmmlearnLog(const GaussianHmm& m, Index T, Scratc
   for (Index t = 0; t < T; ++t) {
     for (int k = 0; k < K; ++k) row[k] = w.fwd(t, k) + w.bwd(t, k);
     const double lse = LogSumExp(row.data(), K);
-    for (int k = 0; k < K; ++k)
-      gamma[k * ldg + t] = lse == -kInf ? 1.0 / K : std::exp(row[k] - lse);
+    for (int k = 0; k < K; ++k) gamma[k * ldg + t] = lse == -kInf ? 1.0 / K : std::exp(row[k] - lse);
   }
   if (want_xi && T > 1) {
     Eigen::MatrixXd log_xi = Eigen::MatrixXd::Constant(K, K, -kInf);
     for (Index t = 0; t + 1 < T; ++t)
       for (int i = 0; i < K; ++i)
         for (int j = 0; j < K; ++j)
-          log_xi(i, j) = LogAddExp(log_xi(i, j), w.fwd(t, i) + m.log_transmat_(i, j) +
-                                                    w.log_b(t + 1, j) + w.bwd(t + 1, j) - ll);
+          log_xi(i, j) =
+              LogAddExp(log_xi(i, j), w.fwd(t, i) + m.log_transmat_(i, j) + w.log_b(t + 1, j) + w.bwd(t + 1, j) - ll);
     w.xi = log_xi.array().exp().matrix();
   }
   return ll;
@@ -407,8 +411,8 @@ double HmmInternals::PosteriorsLogNormalised(const GaussianHmm& m, Index T, Scra
 }
 
 template <int KK>
-bool HmmInternals::BackwardScaledK(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg,
-                                   bool want_xi, double* buf) {
+bool HmmInternals::BackwardScaledK(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg, bool want_xi,
+                                   double* buf) {
   const int K = KK > 0 ? KK : m.n_components_;
   const double* At = m.transmat_t_.data();  // col i of Aᵀ = row i of A
   double* beta = buf;
@@ -451,8 +455,8 @@ bool HmmInternals::BackwardScaledK(const GaussianHmm& m, Index T, Scratch& w, do
   return true;
 }
 
-bool HmmInternals::BackwardScaled(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg,
-                                  bool want_xi, double* buf) {
+bool HmmInternals::BackwardScaled(const GaussianHmm& m, Index T, Scratch& w, double* gamma, Index ldg, bool want_xi,
+                                  double* buf) {
   if (m.n_components_ == 4 && ActiveKernel() == Kernel::kAvx2Fma) {
     if (!avx2::Backward4(m.transmat_.data(), w.alpha.data(), w.e.data(), w.cap, w.scale.data(), T, 1.0 / kMinScale,
                          gamma, ldg, want_xi ? w.xi.data() : nullptr))
@@ -461,15 +465,18 @@ bool HmmInternals::BackwardScaled(const GaussianHmm& m, Index T, Scratch& w, dou
     return true;
   }
   switch (m.n_components_) {
-    case 2: return BackwardScaledK<2>(m, T, w, gamma, ldg, want_xi, buf);
-    case 3: return BackwardScaledK<3>(m, T, w, gamma, ldg, want_xi, buf);
-    case 4: return BackwardScaledK<4>(m, T, w, gamma, ldg, want_xi, buf);
-    default: return BackwardScaledK<0>(m, T, w, gamma, ldg, want_xi, buf);
+    case 2:
+      return BackwardScaledK<2>(m, T, w, gamma, ldg, want_xi, buf);
+    case 3:
+      return BackwardScaledK<3>(m, T, w, gamma, ldg, want_xi, buf);
+    case 4:
+      return BackwardScaledK<4>(m, T, w, gamma, ldg, want_xi, buf);
+    default:
+      return BackwardScaledK<0>(m, T, w, gamma, ldg, want_xi, buf);
   }
 }
 
-void HmmInternals::Accumulate(const GaussianHmm& m, const SeqView& s, Scratch& w, Implementation impl,
-                              Accum& acc) {
+void HmmInternals::Accumulate(const GaussianHmm& m, const SeqView& s, Scratch& w, Implementation impl, Accum& acc) {
   const int K = m.n_components_;
   const int D = m.n_features_;
   const Index T = s.rows;
@@ -481,8 +488,7 @@ void HmmInternals::Accumulate(const GaussianHmm& m, const SeqView& s, Scratch& w
   }
   acc.log_likelihood += ll;
   ++acc.n_sequences;
-  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> X(s.data, T, D,
-                                                                     Eigen::OuterStride<>(s.ld));
+  const Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>> X(s.data, T, D, Eigen::OuterStride<>(s.ld));
   auto gamma = w.gamma.topRows(T);
   acc.start += gamma.row(0).transpose();
   if (T > 1) acc.trans += w.xi;

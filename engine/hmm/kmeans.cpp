@@ -304,8 +304,7 @@ std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen:
   for (std::size_t i = 0; i < runs; ++i) {
     KMeansResult& r = out[i];
     r.iterations = state[i].iterations;
-    r.labels = Eigen::Map<const Eigen::Matrix<unsigned char, Eigen::Dynamic, 1>>(state[i].labels.data(), n)
-                   .cast<int>();
+    r.labels = Eigen::Map<const Eigen::Matrix<unsigned char, Eigen::Dynamic, 1>>(state[i].labels.data(), n).cast<int>();
     Finish(XT, state[i].CT, r);
   }
   return out;
@@ -313,17 +312,14 @@ std::vector<KMeansResult> LloydRuns(const Points& points, std::span<const Eigen:
 
 }  // namespace
 
-KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint64_t seed,
-                    int n_init, int max_iter, double tol, unsigned threads) {
+KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint64_t seed, int n_init, int max_iter,
+                    double tol, unsigned threads) {
   if (k < 1) throw std::invalid_argument(fmt::format("KMeans: k must be >= 1, got {}", k));
-  if (X.rows() < k)
-    throw std::invalid_argument(
-        fmt::format("KMeans: {} points cannot form {} clusters", X.rows(), k));
+  if (X.rows() < k) throw std::invalid_argument(fmt::format("KMeans: {} points cannot form {} clusters", X.rows(), k));
   if (n_init < 1) throw std::invalid_argument("KMeans: n_init must be >= 1");
   if (!X.allFinite()) throw std::invalid_argument("KMeans: data has non-finite entries");
   const Eigen::RowVectorXd mean = X.colwise().mean();
-  const double mean_var = (X.rowwise() - mean).colwise().squaredNorm().mean() /
-                          static_cast<double>(X.rows());
+  const double mean_var = (X.rowwise() - mean).colwise().squaredNorm().mean() / static_cast<double>(X.rows());
   const Eigen::MatrixXd XT = X.transpose();
   const Points points{XT, X.data(), X.outerStride(),
                       ActiveKernel() == Kernel::kAvx2Fma && X.cols() <= avx2::kMaxFeatures};
@@ -340,14 +336,13 @@ KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint
     const std::size_t groups = std::min<std::size_t>(runs.size(), threads == 0 ? DefaultThreadCount() : threads);
     ParallelFor(groups, threads, [&](std::size_t g, unsigned) {
       const std::size_t begin = g * runs.size() / groups, end = (g + 1) * runs.size() / groups;
-      std::vector<KMeansResult> part = LloydRuns(points, std::span(seeds).subspan(begin, end - begin), max_iter,
-                                                 tol * mean_var);
+      std::vector<KMeansResult> part =
+          LloydRuns(points, std::span(seeds).subspan(begin, end - begin), max_iter, tol * mean_var);
       for (std::size_t i = begin; i < end; ++i) runs[i] = std::move(part[i - begin]);
     });
   } else {
-    ParallelFor(runs.size(), threads, [&](std::size_t run, unsigned) {
-      runs[run] = Lloyd(points, seeds[run], max_iter, tol * mean_var);
-    });
+    ParallelFor(runs.size(), threads,
+                [&](std::size_t run, unsigned) { runs[run] = Lloyd(points, seeds[run], max_iter, tol * mean_var); });
   }
   for (KMeansResult& r : runs)
     if (r.inertia < best.inertia) best = std::move(r);

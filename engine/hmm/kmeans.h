@@ -13,10 +13,10 @@
 namespace intentscope::hmm {
 
 struct KMeansResult {
-  Eigen::MatrixXd centers;       ///< k × D, row = centre
-  Eigen::VectorXi labels;        ///< N, labels(n) in [0, k)
-  double inertia = 0.0;          ///< Σ_n |x_n − centre(labels(n))|²
-  int iterations = 0;            ///< Lloyd iterations of the winning restart
+  Eigen::MatrixXd centers;  ///< k × D, row = centre
+  Eigen::VectorXi labels;   ///< N, labels(n) in [0, k)
+  double inertia = 0.0;     ///< Σ_n |x_n − centre(labels(n))|²
+  int iterations = 0;       ///< Lloyd iterations of the winning restart
 };
 
 /// Clusters the rows of X (N × D, row = point). Stops a restart when labels no
@@ -27,7 +27,7 @@ struct KMeansResult {
 /// N < k, n_init < 1, or X has non-finite entries.
 /// The restarts run on `threads` workers (0 = all cores); the result does not
 /// depend on it.
-KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint64_t seed,
-                    int n_init = 10, int max_iter = 300, double tol = 1e-4, unsigned threads = 1);
+KMeansResult KMeans(const Eigen::Ref<const Eigen::MatrixXd>& X, int k, std::uint64_t seed, int n_init = 10,
+                    int max_iter = 300, double tol = 1e-4, unsigned threads = 1);
 
 }  // namespace intentscope::hmm

@@ -22,8 +22,8 @@
 
 namespace intentscope::hmm {
 
-inline void ExpOfDifference(const double* __restrict a, const double* __restrict b,
-                            double* __restrict out, std::ptrdiff_t n) {
+inline void ExpOfDifference(const double* __restrict a, const double* __restrict b, double* __restrict out,
+                            std::ptrdiff_t n) {
   constexpr double kLog2e = 1.4426950408889634073599;
   constexpr double kLn2Hi = 6.93147180369123816490e-01;
   constexpr double kLn2Lo = 1.90821492927058770002e-10;

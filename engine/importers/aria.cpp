@@ -41,7 +41,8 @@ std::optional<ClockOffset> DeriveClockOffset(const std::vector<std::int64_t>& gt
   // Closed-loop samples sorted by x, so each pose looks at a narrow band.
   std::vector<std::size_t> by_x(cl_us.size());
   std::iota(by_x.begin(), by_x.end(), std::size_t{0});
-  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return cl_positions[a].x() < cl_positions[b].x(); });
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t a, std::size_t b) { return cl_positions[a].x() < cl_positions[b].x(); });
   std::vector<std::int64_t> offsets;
   for (std::size_t g = 0; g < gt_ns.size(); ++g) {
     const Eigen::Vector3d& p = gt_positions[g];

@@ -50,8 +50,8 @@ GraspDerivation DeriveGrasps(const study::Trial& trial, const std::vector<Tracke
   const std::vector<double>& t = trial.time;
   for (const TrackedObject& o : objects)
     if (o.poses.size() != n)
-      throw std::invalid_argument(fmt::format("grasp rule: object '{}' has {} poses for {} frames", o.id,
-                                              o.poses.size(), n));
+      throw std::invalid_argument(
+          fmt::format("grasp rule: object '{}' has {} poses for {} frames", o.id, o.poses.size(), n));
   GraspDerivation out;
   for (auto& h : out.held) h.assign(n, false);
   if (n == 0) return out;
@@ -71,8 +71,10 @@ GraspDerivation DeriveGrasps(const study::Trial& trial, const std::vector<Tracke
       const std::size_t a = i >= k ? i - k : 0, b = std::min(n - 1, i + k);
       const double speed = b > a ? (o.poses[b].position - o.poses[a].position).norm() / (t[b] - t[a]) : 0.0;
       if (!(speed > rule.moving_speed)) continue;
-      if (!motions.empty() && t[i] - t[motions.back().second] < rule.rest_duration) motions.back().second = i;
-      else motions.emplace_back(i, i);
+      if (!motions.empty() && t[i] - t[motions.back().second] < rule.rest_duration)
+        motions.back().second = i;
+      else
+        motions.emplace_back(i, i);
     }
     std::erase_if(motions, [&](const auto& m) { return t[m.second] - t[m.first] < rule.min_motion_duration; });
 
@@ -145,12 +147,17 @@ GraspDerivation DeriveGrasps(const study::Trial& trial, const std::vector<Tracke
     if (!o.labelable) {
       missing.push_back(fmt::format("{} is not a pickable scene object", o.id));
     } else {
-      if (pick_start < g.start) g.pick = std::make_pair(pick_start, g.start);
-      else missing.push_back("grasp under way at the trial start: no pick segment");
-      if (g.release + 1 >= n) missing.push_back("still moving at the trial's end: no place segment");
-      else if (g.place_target.empty()) missing.push_back(regions.empty() ? "no place regions: no place segment"
-                                                                         : "rests outside every place region: no place segment");
-      else if (g.leaves > g.start) g.place = std::make_pair(g.start, g.leaves);
+      if (pick_start < g.start)
+        g.pick = std::make_pair(pick_start, g.start);
+      else
+        missing.push_back("grasp under way at the trial start: no pick segment");
+      if (g.release + 1 >= n)
+        missing.push_back("still moving at the trial's end: no place segment");
+      else if (g.place_target.empty())
+        missing.push_back(regions.empty() ? "no place regions: no place segment"
+                                          : "rests outside every place region: no place segment");
+      else if (g.leaves > g.start)
+        g.place = std::make_pair(g.start, g.leaves);
     }
     busy_until[h] = g.place ? g.place->second : g.release;
     for (const std::string& m : missing) g.note += (g.note.empty() ? "" : "; ") + m;

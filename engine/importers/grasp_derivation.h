@@ -56,35 +56,35 @@ struct GraspRule {
 /// One object's track on the frame timeline.
 struct TrackedObject {
   std::string id;
-  std::vector<scene::Pose> poses;  ///< per frame; the pose of the box centre (or the object origin)
+  std::vector<scene::Pose> poses;               ///< per frame; the pose of the box centre (or the object origin)
   std::optional<Eigen::Vector3d> half_extents;  ///< m, of its box in the pose's frame; nullopt: distances to the centre
-  bool labelable = true;           ///< a pickable scene object (may be a pick target)
+  bool labelable = true;                        ///< a pickable scene object (may be a pick target)
 };
 
 /// A named place region: an oriented box.
 struct PlaceRegion {
   std::string id;
-  scene::Pose pose;             ///< centre and orientation
+  scene::Pose pose;                                ///< centre and orientation
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< m, full edge lengths
 };
 
 struct DerivedGrasp {
   Hand hand = Hand::kLeft;
-  std::size_t object = 0;     ///< index into the objects given
-  std::size_t start = 0;      ///< frame: grasp start
-  std::size_t release = 0;    ///< frame: last moving frame
-  std::size_t leaves = 0;     ///< frame: the hand has left (or the last frame)
-  std::string place_target;   ///< region containing the object at rest; "" = none
+  std::size_t object = 0;                                    ///< index into the objects given
+  std::size_t start = 0;                                     ///< frame: grasp start
+  std::size_t release = 0;                                   ///< frame: last moving frame
+  std::size_t leaves = 0;                                    ///< frame: the hand has left (or the last frame)
+  std::string place_target;                                  ///< region containing the object at rest; "" = none
   std::optional<std::pair<std::size_t, std::size_t>> pick;   ///< frames of the pick segment
   std::optional<std::pair<std::size_t, std::size_t>> place;  ///< frames of the place segment
-  std::string note;           ///< why a segment is missing
+  std::string note;                                          ///< why a segment is missing
 };
 
 struct GraspDerivation {
-  std::vector<DerivedGrasp> grasps;           ///< by start frame
-  std::array<std::vector<bool>, 2> held;      ///< [Index(hand)][frame]: holding something
-  std::vector<double> moved;                  ///< per object: m, largest displacement of its centre from frame 0
-  std::vector<std::string> notes;             ///< motions without a hand, overlapping grasps
+  std::vector<DerivedGrasp> grasps;       ///< by start frame
+  std::array<std::vector<bool>, 2> held;  ///< [Index(hand)][frame]: holding something
+  std::vector<double> moved;              ///< per object: m, largest displacement of its centre from frame 0
+  std::vector<std::string> notes;         ///< motions without a hand, overlapping grasps
 };
 
 /// Derives the grasps of one trial from `trial.time` and `trial.hands`

@@ -199,8 +199,10 @@ std::array<RawHand, 2> ReadHands(const fs::path& path, double tolerance) {
     if (first == hand.valid.end()) continue;
     scene::Pose last = hand.pose[static_cast<std::size_t>(first - hand.valid.begin())];
     for (std::size_t k = 0; k < hand.pose.size(); ++k) {
-      if (hand.valid[k]) last = hand.pose[k];
-      else hand.pose[k] = last;
+      if (hand.valid[k])
+        last = hand.pose[k];
+      else
+        hand.pose[k] = last;
     }
   }
   if (hands[0].ns.empty()) throw InputError(path.string(), 0, 0, "", "no hand poses");
@@ -239,8 +241,8 @@ RawGaze ReadGaze(const fs::path& path) {
     const double a = t.At(r, yl), b = t.At(r, yr), p = t.At(r, pitch);
     Eigen::Vector3d left(t.At(r, eyes[0]), t.At(r, eyes[1]), t.At(r, eyes[2]));
     Eigen::Vector3d right(t.At(r, eyes[3]), t.At(r, eyes[4]), t.At(r, eyes[5]));
-    const Eigen::Vector3d origin = left.allFinite() && right.allFinite() ? Eigen::Vector3d(0.5 * (left + right))
-                                                                         : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d origin =
+        left.allFinite() && right.allFinite() ? Eigen::Vector3d(0.5 * (left + right)) : Eigen::Vector3d::Zero();
     const Eigen::Vector3d d = aria::CpfGazeDirection(a, b, p);
     const bool valid = d.allFinite();
     g.device_ns.push_back(ns);
@@ -292,24 +294,28 @@ std::string SceneId(std::string name) {
 struct SourceObject {
   std::string uid, name, id;
   RawPoses* raw = nullptr;
-  std::optional<Eigen::Vector3d> size;  // box, m
+  std::optional<Eigen::Vector3d> size;               // box, m
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // box centre in the object frame
-  std::string box;  // "mesh <file>", "option", "none"
-  std::vector<scene::Pose> frames;  // centre poses on the frame timeline, study frame
+  std::string box;                                   // "mesh <file>", "option", "none"
+  std::vector<scene::Pose> frames;                   // centre poses on the frame timeline, study frame
   double moved = 0.0;
   bool pickable = false;
 };
 
 void CheckOptions(const Hot3dOptions& o) {
   auto bad = [](const char* field, const std::string& problem) { throw InputError("<options>", 0, 0, field, problem); };
-  if (!(o.frame_rate >= 1.0 && o.frame_rate <= 10000.0)) bad("frame_rate", fmt::format("expected 1–10000 Hz, got {}", o.frame_rate));
-  if (!(o.quaternion_tolerance > 0.0 && o.quaternion_tolerance < 1.0)) bad("quaternion_tolerance", "expected a value in (0, 1)");
+  if (!(o.frame_rate >= 1.0 && o.frame_rate <= 10000.0))
+    bad("frame_rate", fmt::format("expected 1–10000 Hz, got {}", o.frame_rate));
+  if (!(o.quaternion_tolerance > 0.0 && o.quaternion_tolerance < 1.0))
+    bad("quaternion_tolerance", "expected a value in (0, 1)");
   if (!(o.clock_match_tolerance >= 0.0)) bad("clock_match_tolerance", "expected a value ≥ 0 m");
-  if (!(o.gaze_time_tolerance >= 0.0) || !std::isfinite(o.gaze_time_tolerance)) bad("gaze_time_tolerance", "expected a value ≥ 0 s");
+  if (!(o.gaze_time_tolerance >= 0.0) || !std::isfinite(o.gaze_time_tolerance))
+    bad("gaze_time_tolerance", "expected a value ≥ 0 s");
   if (!(o.moved_distance >= 0.0)) bad("moved_distance", "expected a value ≥ 0 m");
   if (!(o.hand_box.array() > 0.0).all() || !o.hand_box.allFinite()) bad("hand_box", "expected three sizes > 0 m");
   for (const auto& [name, size] : o.object_boxes)
-    if (!(size.array() > 0.0).all() || !size.allFinite()) bad("object_boxes", fmt::format("box of '{}': expected three sizes > 0 m", name));
+    if (!(size.array() > 0.0).all() || !size.allFinite())
+      bad("object_boxes", fmt::format("box of '{}': expected three sizes > 0 m", name));
   if (o.default_object_box && !(o.default_object_box->array() > 0.0).all())
     bad("default_object_box", "expected three sizes > 0 m");
   for (const PlaceRegion& r : o.place_regions)
@@ -369,15 +375,24 @@ ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, 
     const fs::path general = recording / "mps" / "eye_gaze" / "general_eye_gaze.csv";
     fs::path gaze_file;
     switch (options.gaze) {
-      case GazeModel::kAuto: gaze_file = fs::exists(personalized) ? personalized : general; break;
-      case GazeModel::kPersonalized: gaze_file = personalized; break;
-      case GazeModel::kGeneral: gaze_file = general; break;
+      case GazeModel::kAuto:
+        gaze_file = fs::exists(personalized) ? personalized : general;
+        break;
+      case GazeModel::kPersonalized:
+        gaze_file = personalized;
+        break;
+      case GazeModel::kGeneral:
+        gaze_file = general;
+        break;
     }
     if (!fs::exists(gaze_file))
-      throw InputError(gaze_file.string(), 0, 0, "gaze", "no MPS eye gaze file (expected mps/eye_gaze/personalized_eye_gaze.csv or general_eye_gaze.csv)");
+      throw InputError(
+          gaze_file.string(), 0, 0, "gaze",
+          "no MPS eye gaze file (expected mps/eye_gaze/personalized_eye_gaze.csv or general_eye_gaze.csv)");
     RawGaze raw_gaze = ReadGaze(gaze_file);
     out.sources.push_back(gaze_file);
-    summary.notes.push_back(fmt::format("gaze: MPS {} eye gaze ({})", gaze_file == personalized ? "personalized" : "general",
+    summary.notes.push_back(fmt::format("gaze: MPS {} eye gaze ({})",
+                                        gaze_file == personalized ? "personalized" : "general",
                                         gaze_file.filename().string()));
 
     // The clocks: MPS device time → HOT3D's time code.
@@ -393,16 +408,18 @@ ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, 
       const aria::ClockOffset o = DeriveOffset(closed_loop, headset, options.clock_match_tolerance);
       offset_ns = o.offset_ns;
       out.sources.push_back(closed_loop);
-      summary.notes.push_back(fmt::format("clock offset {} ns (device − time code), derived from {} of {} headset poses "
-                                          "found in the closed-loop trajectory (spread {:.2f} ms)",
-                                          offset_ns, o.matched, o.poses, o.spread * 1e3));
+      summary.notes.push_back(
+          fmt::format("clock offset {} ns (device − time code), derived from {} of {} headset poses "
+                      "found in the closed-loop trajectory (spread {:.2f} ms)",
+                      offset_ns, o.matched, o.poses, o.spread * 1e3));
     }
     next("reading");
 
     // Objects: names and mesh boxes.
     fs::path library = options.object_library;
     if (library.empty()) {
-      for (const fs::path& candidate : {recording / ".." / ".." / "object_library", recording / ".." / "object_library"})
+      for (const fs::path& candidate :
+           {recording / ".." / ".." / "object_library", recording / ".." / "object_library"})
         if (fs::is_directory(candidate)) {
           library = candidate.lexically_normal();
           break;
@@ -452,17 +469,20 @@ ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, 
     for (const SourceObject& o : objects) all_names.push_back(o.name);
     for (const auto& [name, size] : options.object_boxes)
       if (!known(name))
-        throw InputError("<options>", 0, 0, "object_boxes",
-                         fmt::format("no object '{}' in the recording (its objects: {})", name, fmt::join(all_names, ", ")));
+        throw InputError(
+            "<options>", 0, 0, "object_boxes",
+            fmt::format("no object '{}' in the recording (its objects: {})", name, fmt::join(all_names, ", ")));
     for (const std::string& name : options.pickable)
       if (!known(name))
-        throw InputError("<options>", 0, 0, "pickable",
-                         fmt::format("no object '{}' in the recording (its objects: {})", name, fmt::join(all_names, ", ")));
+        throw InputError(
+            "<options>", 0, 0, "pickable",
+            fmt::format("no object '{}' in the recording (its objects: {})", name, fmt::join(all_names, ", ")));
     for (const PlaceRegion& r : options.place_regions)
       if (!ids.insert(SceneId(r.id)).second || SceneId(r.id) != r.id)
         throw InputError("<options>", 0, 0, "place_regions",
                          fmt::format("region name '{}' is taken by an object or another region, or is not a plain "
-                                     "name (letters, digits, _ - .)", r.id));
+                                     "name (letters, digits, _ - .)",
+                                     r.id));
     next("aligning");
 
     // The frame timeline: where every ground-truth stream has samples.
@@ -550,11 +570,12 @@ ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, 
     for (std::size_t k = 0; k < raw_gaze.device_ns.size(); ++k) {
       const double t = seconds(raw_gaze.device_ns[k] - offset_ns);
       if (t < head_first - options.gaze_time_tolerance || t > head_last + options.gaze_time_tolerance) {
-        throw InputError(gaze_file.string(), raw_gaze.lines[k], raw_gaze.time_column, raw_gaze.time_name,
-                         fmt::format("gaze sample at {:.6f} s (time code) is outside the headset trajectory's time range "
-                                     "{:.6f}–{:.6f} s (tolerance {} s): check the clock offset",
-                                     static_cast<double>(t0) * 1e-9 + t, static_cast<double>(t0) * 1e-9 + head_first,
-                                     static_cast<double>(t0) * 1e-9 + head_last, options.gaze_time_tolerance));
+        throw InputError(
+            gaze_file.string(), raw_gaze.lines[k], raw_gaze.time_column, raw_gaze.time_name,
+            fmt::format("gaze sample at {:.6f} s (time code) is outside the headset trajectory's time range "
+                        "{:.6f}–{:.6f} s (tolerance {} s): check the clock offset",
+                        static_cast<double>(t0) * 1e-9 + t, static_cast<double>(t0) * 1e-9 + head_first,
+                        static_cast<double>(t0) * 1e-9 + head_last, options.gaze_time_tolerance));
       }
       const Eigen::Isometry3d world_cpf = detail::PoseAt(device, t).ToIsometry() * device_from_cpf;
       gaze.t.push_back(t);
@@ -597,10 +618,11 @@ ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, 
         SourceObject& o = objects[k];
         o.frames.resize(n);
         for (std::size_t i = 0; i < n; ++i) o.frames[i] = scratch.ObjectPose(i, k);
-        for (const scene::Pose& p : o.frames) o.moved = std::max(o.moved, (p.position - o.frames.front().position).norm());
-        o.pickable = options.pickable.empty()
-                         ? o.moved > options.moved_distance
-                         : std::find(options.pickable.begin(), options.pickable.end(), o.name) != options.pickable.end();
+        for (const scene::Pose& p : o.frames)
+          o.moved = std::max(o.moved, (p.position - o.frames.front().position).norm());
+        o.pickable = options.pickable.empty() ? o.moved > options.moved_distance
+                                              : std::find(options.pickable.begin(), options.pickable.end(), o.name) !=
+                                                    options.pickable.end();
       }
     }
     next("deriving");
@@ -685,8 +707,8 @@ ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, 
       gs.place_target = g.place_target;
       gs.note = g.note;
       if (g.pick) {
-        out.labels.push_back({trial_id, g.hand, study::Phase::kPick, trial.time[g.pick->first],
-                              trial.time[g.pick->second], gs.object});
+        out.labels.push_back(
+            {trial_id, g.hand, study::Phase::kPick, trial.time[g.pick->first], trial.time[g.pick->second], gs.object});
         gs.labeled_pick = true;
       }
       if (g.place) {
@@ -700,7 +722,8 @@ ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, 
     // The trial's block: the hand of its first grasp (the acting hand of
     // HandChoice::kActing); its targets: those of its first labelable grasp.
     if (!derived.grasps.empty())
-      trial.info.block = derived.grasps.front().hand == Hand::kLeft ? study::BlockType::kLeft : study::BlockType::kRight;
+      trial.info.block =
+          derived.grasps.front().hand == Hand::kLeft ? study::BlockType::kLeft : study::BlockType::kRight;
     for (const DerivedGrasp& g : derived.grasps) {
       if (!tracked[g.object].labelable) continue;
       trial.info.pick_target = tracked[g.object].id;
@@ -757,9 +780,9 @@ ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, 
     o["place_regions"] = rs;
     o["hand_box"] = {options.hand_box.x(), options.hand_box.y(), options.hand_box.z()};
     const GraspRule& g = options.grasp;
-    o["grasp"] = {{"speed_window", g.speed_window},         {"moving_speed", g.moving_speed},
-                  {"rest_duration", g.rest_duration},       {"min_motion_duration", g.min_motion_duration},
-                  {"grasp_distance", g.grasp_distance},     {"release_distance", g.release_distance},
+    o["grasp"] = {{"speed_window", g.speed_window},          {"moving_speed", g.moving_speed},
+                  {"rest_duration", g.rest_duration},        {"min_motion_duration", g.min_motion_duration},
+                  {"grasp_distance", g.grasp_distance},      {"release_distance", g.release_distance},
                   {"max_pick_duration", g.max_pick_duration}};
     out.options_json = o.dump();
   } catch (const Cancelled&) {

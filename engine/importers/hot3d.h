@@ -52,7 +52,8 @@ namespace intentscope::importers {
 enum class AriaSubtype { kDvtS, kDvtL };
 enum class GazeModel { kAuto, kPersonalized, kGeneral };  ///< kAuto: personalized when present
 enum class WorldFrame {
-  kAligned,  ///< z up kept; +y = the wearer's mean forward; origin below the mean eye position at the lowest object bottom
+  kAligned,  ///< z up kept; +y = the wearer's mean forward; origin below the mean eye position at the lowest object
+             ///< bottom
   kHot3d,    ///< HOT3D's world as it is
 };
 
@@ -70,19 +71,19 @@ struct Hot3dOptions {
   /// s: a gaze sample more than this outside the headset trajectory's time
   /// range is an error (a wrong clock offset).
   double gaze_time_tolerance = 0.1;
-  double frame_rate = 120.0;            ///< Hz of the study's frame timeline
+  double frame_rate = 120.0;  ///< Hz of the study's frame timeline
   WorldFrame world = WorldFrame::kAligned;
   /// Boxes (full edge lengths, m, in the object's frame, centred at its
   /// origin) by instance name, for objects without a mesh; then default_object_box.
   std::map<std::string, Eigen::Vector3d> object_boxes;
   std::optional<Eigen::Vector3d> default_object_box;
-  std::vector<std::string> pickable;    ///< instance names; empty = every object that moved
-  double moved_distance = 0.005;        ///< m: an object whose centre leaves its first position by more moved
+  std::vector<std::string> pickable;  ///< instance names; empty = every object that moved
+  double moved_distance = 0.005;      ///< m: an object whose centre leaves its first position by more moved
   /// Place regions in HOT3D world coordinates (m): id, centre, orientation, size.
   std::vector<PlaceRegion> place_regions;
   Eigen::Vector3d hand_box = Eigen::Vector3d::Constant(0.1);  ///< m: the grippers' AOI box, centred at the wrist
-  double quaternion_tolerance = 1e-3;   ///< a pose quaternion whose norm is off 1 by more is an error
-  GraspRule grasp;                      ///< thresholds of the derived grasps and segments
+  double quaternion_tolerance = 1e-3;  ///< a pose quaternion whose norm is off 1 by more is an error
+  GraspRule grasp;                     ///< thresholds of the derived grasps and segments
 };
 
 /// Reads the recording folder `recording` into memory. Throws

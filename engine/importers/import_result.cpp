@@ -39,11 +39,12 @@ std::vector<std::string> SummaryLines(const ImportSummary& s) {
     lines.push_back(std::move(line));
   }
   for (const GraspSummary& g : s.grasps) {
-    std::string line = fmt::format("grasp {}: the {} hand holds {} from {:.3f} to {:.3f} s, leaves it at {:.3f} s; "
-                                   "place target {}; labeled: pick {}, place {}",
-                                   g.trial, ToString(g.hand), g.object, g.start, g.release, g.hand_left,
-                                   g.place_target.empty() ? "none" : g.place_target, g.labeled_pick ? "yes" : "no",
-                                   g.labeled_place ? "yes" : "no");
+    std::string line = fmt::format(
+        "grasp {}: the {} hand holds {} from {:.3f} to {:.3f} s, leaves it at {:.3f} s; "
+        "place target {}; labeled: pick {}, place {}",
+        g.trial, ToString(g.hand), g.object, g.start, g.release, g.hand_left,
+        g.place_target.empty() ? "none" : g.place_target, g.labeled_pick ? "yes" : "no",
+        g.labeled_place ? "yes" : "no");
     if (!g.note.empty()) line += " (" + g.note + ")";
     lines.push_back(std::move(line));
   }
@@ -81,7 +82,8 @@ std::optional<ImportRecord> ReadImportRecord(const fs::path& study_dir) {
   };
   if (!j.is_object()) fail("", "expected a JSON object");
   if (string(j, "", "format") != "intentscope-import") fail("format", "expected \"intentscope-import\"");
-  if (!j.contains("schema_version") || j.at("schema_version") != 1) fail("schema_version", "unknown schema version (this build reads 1)");
+  if (!j.contains("schema_version") || j.at("schema_version") != 1)
+    fail("schema_version", "unknown schema version (this build reads 1)");
   ImportRecord r;
   r.format = string(j, "", "importer");
   r.source = string(j, "", "source");

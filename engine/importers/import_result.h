@@ -29,7 +29,7 @@ using ImportProgress = std::function<void(std::size_t done, std::size_t total, s
 
 /// Rows of one input stream that did not enter the study, for one reason.
 struct DroppedRows {
-  std::string reason;          ///< e.g. "duplicate time", "empty cells", "outside the trial's span"
+  std::string reason;  ///< e.g. "duplicate time", "empty cells", "outside the trial's span"
   std::size_t rows = 0;
   std::size_t first_line = 0;  ///< 1-based line of the first such row in the file; 0 = not applicable
 };
@@ -47,42 +47,42 @@ struct StreamSummary {
 
 /// One object of the source recording: in the scene, or left out and why.
 struct ObjectSummary {
-  std::string id;          ///< scene id (HOT3D: the instance name)
-  std::string role;        ///< "pickable", "placeable", "occluder" or "skipped"
-  std::string box;         ///< where its box came from: "mesh <file>", "option", "region", "scene", "none"
-  double moved = 0.0;      ///< m: largest displacement of its centre from its first pose
-  std::string note;        ///< e.g. why it was skipped
+  std::string id;      ///< scene id (HOT3D: the instance name)
+  std::string role;    ///< "pickable", "placeable", "occluder" or "skipped"
+  std::string box;     ///< where its box came from: "mesh <file>", "option", "region", "scene", "none"
+  double moved = 0.0;  ///< m: largest displacement of its centre from its first pose
+  std::string note;    ///< e.g. why it was skipped
 };
 
 /// A grasp derived from the data (grasp_derivation.h), in trial time.
 struct GraspSummary {
   std::string trial;
   Hand hand = Hand::kLeft;
-  std::string object;         ///< the object held
-  double start = 0.0;         ///< s: grasp starts (the held state's first frame)
-  double release = 0.0;       ///< s: the object's last moving frame (held until here)
-  double hand_left = 0.0;     ///< s: the hand is farther than the release distance (or the trial ends)
-  std::string place_target;   ///< the region it came to rest in; "" = none
-  bool labeled_pick = false;  ///< a pick segment was saved for it
-  bool labeled_place = false; ///< a place segment was saved for it
-  std::string note;           ///< why a segment was not saved
+  std::string object;          ///< the object held
+  double start = 0.0;          ///< s: grasp starts (the held state's first frame)
+  double release = 0.0;        ///< s: the object's last moving frame (held until here)
+  double hand_left = 0.0;      ///< s: the hand is farther than the release distance (or the trial ends)
+  std::string place_target;    ///< the region it came to rest in; "" = none
+  bool labeled_pick = false;   ///< a pick segment was saved for it
+  bool labeled_place = false;  ///< a place segment was saved for it
+  std::string note;            ///< why a segment was not saved
 };
 
 struct ImportSummary {
-  std::string format;                 ///< "hot3d" or "mapped"
-  std::filesystem::path source;       ///< the recording folder or the mapping file
-  std::filesystem::path study;        ///< the study written; empty until WriteImportedStudy
+  std::string format;            ///< "hot3d" or "mapped"
+  std::filesystem::path source;  ///< the recording folder or the mapping file
+  std::filesystem::path study;   ///< the study written; empty until WriteImportedStudy
   std::size_t trials = 0;
-  std::size_t frames = 0;             ///< over all trials
-  std::size_t segments = 0;           ///< labels saved
-  bool labels_derived = false;        ///< the labels come from a rule on the data, not from the recording
-  std::string labels_rule;            ///< that rule with its thresholds, one line
-  bool place_intentions = true;       ///< false: the scene has no placeables, place intentions are not estimated
+  std::size_t frames = 0;        ///< over all trials
+  std::size_t segments = 0;      ///< labels saved
+  bool labels_derived = false;   ///< the labels come from a rule on the data, not from the recording
+  std::string labels_rule;       ///< that rule with its thresholds, one line
+  bool place_intentions = true;  ///< false: the scene has no placeables, place intentions are not estimated
   std::vector<StreamSummary> streams;
   std::vector<ObjectSummary> objects;
   std::vector<GraspSummary> grasps;
-  std::vector<std::string> notes;     ///< study-level facts: clock offset, gaze model, world frame, …
-  bool cancelled = false;             ///< stopped at the cancel flag: nothing was returned or written
+  std::vector<std::string> notes;  ///< study-level facts: clock offset, gaze model, world frame, …
+  bool cancelled = false;          ///< stopped at the cancel flag: nothing was returned or written
 };
 
 /// The summary as text, one line per stream ("P1-00 gaze: 560 rows, 558 used
@@ -95,7 +95,7 @@ struct ImportedStudy {
   study::Study study;
   study::Labels labels;
   ImportSummary summary;
-  std::string options_json;  ///< the options used, as JSON (kept in import.json)
+  std::string options_json;                    ///< the options used, as JSON (kept in import.json)
   std::vector<std::filesystem::path> sources;  ///< every file read
 };
 
@@ -113,21 +113,20 @@ struct WriteOptions {
 /// over. On an error or a cancel `out` is as before. Returns false when cancelled. Throws InputError
 /// (file `out`, field "out") when `out` exists and may not be replaced, or
 /// when it is, or holds, one of imported.sources; std::runtime_error on I/O.
-bool WriteImportedStudy(ImportedStudy& imported, const std::filesystem::path& out,
-                        const WriteOptions& options = {}, const std::atomic<bool>* cancel = nullptr,
-                        const ImportProgress& progress = {});
+bool WriteImportedStudy(ImportedStudy& imported, const std::filesystem::path& out, const WriteOptions& options = {},
+                        const std::atomic<bool>* cancel = nullptr, const ImportProgress& progress = {});
 
 /// `import.json` in an imported study: where it came from and what was derived.
 inline constexpr const char* kImportRecordFileName = "import.json";
 
 struct ImportRecord {
-  std::string format;          ///< "hot3d" / "mapped"
-  std::string source;          ///< absolute path of the source at import time
-  std::string created;         ///< ISO 8601 UTC
+  std::string format;   ///< "hot3d" / "mapped"
+  std::string source;   ///< absolute path of the source at import time
+  std::string created;  ///< ISO 8601 UTC
   std::string engine_version;
   bool labels_derived = false;
   std::string labels_rule;
-  std::string labels_sha256;   ///< of labels.csv as imported: it is still the derived set iff this matches
+  std::string labels_sha256;  ///< of labels.csv as imported: it is still the derived set iff this matches
   bool place_intentions = true;
   std::vector<std::string> notes;
 };

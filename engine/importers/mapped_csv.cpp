@@ -120,8 +120,8 @@ struct Units {
   }
 };
 
-const std::vector<std::string_view> kUnitKeys = {"time_unit",  "time_offset", "length_unit", "angle_unit",
-                                                 "quaternion_order", "euler_order", "axes", "transform"};
+const std::vector<std::string_view> kUnitKeys = {"time_unit",        "time_offset", "length_unit", "angle_unit",
+                                                 "quaternion_order", "euler_order", "axes",        "transform"};
 
 void ReadUnits(const MappingReader& r, const json& obj, const std::string& path, Units& u) {
   if (const json* j = r.Find(obj, path, "time_unit")) {
@@ -146,7 +146,8 @@ void ReadUnits(const MappingReader& r, const json& obj, const std::string& path,
   if (const json* j = r.Find(obj, path, "quaternion_order")) {
     const std::string name = r.String(*j, r.Join(path, "quaternion_order"));
     if (name != "wxyz" && name != "xyzw")
-      r.Fail(r.Join(path, "quaternion_order"), fmt::format("unknown quaternion order '{}' (expected wxyz or xyzw)", name));
+      r.Fail(r.Join(path, "quaternion_order"),
+             fmt::format("unknown quaternion order '{}' (expected wxyz or xyzw)", name));
     u.quaternion_order = name;
   }
   if (const json* j = r.Find(obj, path, "euler_order")) {
@@ -154,7 +155,8 @@ void ReadUnits(const MappingReader& r, const json& obj, const std::string& path,
     if (!IsEulerOrder(name))
       r.Fail(r.Join(path, "euler_order"),
              fmt::format("unknown Euler order '{}' (expected three of x, y, z, e.g. \"zxy\" — lower case: "
-                         "extrinsic, upper case: intrinsic)", name));
+                         "extrinsic, upper case: intrinsic)",
+                         name));
     u.euler_order = name;
   }
   if (const json* j = r.Find(obj, path, "axes")) {
@@ -164,7 +166,8 @@ void ReadUnits(const MappingReader& r, const json& obj, const std::string& path,
       map = AxisMap::FromPreset(j->get<std::string>());
       if (!map)
         r.Fail(p, fmt::format("unknown axis convention '{}' (expected study, unity, ros, opengl, or an object "
-                              "{{\"x\": \"+x\", \"y\": \"+z\", \"z\": \"+y\"}})", j->get<std::string>()));
+                              "{{\"x\": \"+x\", \"y\": \"+z\", \"z\": \"+y\"}})",
+                              j->get<std::string>()));
     } else if (j->is_object()) {
       r.OnlyKeys(*j, p, {"x", "y", "z"});
       std::array<std::string, 3> spec;
@@ -186,7 +189,8 @@ void ReadUnits(const MappingReader& r, const json& obj, const std::string& path,
     if (const json* q = r.Find(*j, p, "rotation_wxyz")) {
       const std::string qp = r.Join(p, "rotation_wxyz");
       if (!q->is_array() || q->size() != 4) r.Fail(qp, "expected [w, x, y, z]");
-      Eigen::Quaterniond rot(r.Number((*q)[0], qp), r.Number((*q)[1], qp), r.Number((*q)[2], qp), r.Number((*q)[3], qp));
+      Eigen::Quaterniond rot(r.Number((*q)[0], qp), r.Number((*q)[1], qp), r.Number((*q)[2], qp),
+                             r.Number((*q)[3], qp));
       if (std::abs(rot.norm() - 1.0) > 1e-6) r.Fail(qp, "expected a unit quaternion");
       u.rotation = rot.normalized();
     }
@@ -258,13 +262,19 @@ StreamSpec ReadStream(const MappingReader& r, const json& s, std::string path, S
   std::vector<std::string_view> allowed = {"file", "time"};
   allowed.insert(allowed.end(), kUnitKeys.begin(), kUnitKeys.end());
   switch (kind) {
-    case StreamKind::kGaze: allowed.insert(allowed.end(), {"origin", "direction", "point", "valid", "frame"}); break;
+    case StreamKind::kGaze:
+      allowed.insert(allowed.end(), {"origin", "direction", "point", "valid", "frame"});
+      break;
     case StreamKind::kHead:
-    case StreamKind::kObject: allowed.insert(allowed.end(), {"position", "quaternion", "euler"}); break;
+    case StreamKind::kObject:
+      allowed.insert(allowed.end(), {"position", "quaternion", "euler"});
+      break;
     case StreamKind::kHand:
       allowed.insert(allowed.end(), {"position", "quaternion", "euler", "valid", "trigger", "trigger_threshold"});
       break;
-    case StreamKind::kTrigger: allowed.insert(allowed.end(), {"value", "threshold"}); break;
+    case StreamKind::kTrigger:
+      allowed.insert(allowed.end(), {"value", "threshold"});
+      break;
   }
   r.OnlyKeys(s, spec.path, allowed);
   ReadUnits(r, s, spec.path, spec.units);
@@ -305,7 +315,8 @@ StreamSpec ReadStream(const MappingReader& r, const json& s, std::string path, S
       break;
     case StreamKind::kTrigger:
       spec.value = r.String(r.Field(s, spec.path, "value"), r.Join(spec.path, "value"));
-      if (const json* t = r.Find(s, spec.path, "threshold")) spec.threshold = r.Number(*t, r.Join(spec.path, "threshold"));
+      if (const json* t = r.Find(s, spec.path, "threshold"))
+        spec.threshold = r.Number(*t, r.Join(spec.path, "threshold"));
       break;
   }
   return spec;
@@ -326,7 +337,8 @@ Mapping ReadMapping(const fs::path& file) {
     r.Fail("format", fmt::format("expected \"{}\"", kMappingFormat));
   const json& schema = r.Field(j, "", "schema_version");
   if (!schema.is_number_integer() || schema.get<long long>() != kMappingSchema)
-    r.Fail("schema_version", fmt::format("unknown schema version {} (this build reads {})", QuoteJson(schema), kMappingSchema));
+    r.Fail("schema_version",
+           fmt::format("unknown schema version {} (this build reads {})", QuoteJson(schema), kMappingSchema));
   m.name = r.Find(j, "", "name") ? r.String(j["name"], "name") : file.stem().string();
 
   const std::string scene_rel = r.String(r.Field(j, "", "scene"), "scene");
@@ -388,8 +400,9 @@ Mapping ReadMapping(const fs::path& file) {
     const bool head = std::any_of(m.streams.begin(), m.streams.end(),
                                   [](const StreamSpec& o) { return o.kind == StreamKind::kHead; });
     if ((s.head_frame || s.origin.empty()) && !head)
-      r.Fail(s.path, s.head_frame ? "a gaze stream in the head frame needs a head stream"
-                                  : "a gaze stream without 'origin' needs a head stream (the origin is the head's position)");
+      r.Fail(s.path, s.head_frame
+                         ? "a gaze stream in the head frame needs a head stream"
+                         : "a gaze stream without 'origin' needs a head stream (the origin is the head's position)");
   }
 
   if (const json* l = r.Find(j, "", "labels")) m.labels = m.dir / r.String(*l, "labels");
@@ -400,21 +413,25 @@ Mapping ReadMapping(const fs::path& file) {
   for (std::size_t t = 0; t < trials.size(); ++t) {
     const std::string tp = fmt::format("trials[{}]", t);
     const json& tj = trials[t];
-    r.OnlyKeys(tj, tp, {"id", "participant", "block", "index", "pick_target", "place_target", "cue_color", "start",
-                        "end", "time_zero", "vars"});
+    r.OnlyKeys(tj, tp,
+               {"id", "participant", "block", "index", "pick_target", "place_target", "cue_color", "start", "end",
+                "time_zero", "vars"});
     TrialSpec spec;
     spec.path = tp;
     study::TrialInfo& info = spec.info;
     info.id = r.String(r.Field(tj, tp, "id"), tp + ".id");
     if (!study::detail::UsableAsFileName(info.id))
-      r.Fail(tp + ".id", fmt::format("trial id '{}' cannot name a folder (no '/', '\\', ',', '\"', '.', '..')", info.id));
+      r.Fail(tp + ".id",
+             fmt::format("trial id '{}' cannot name a folder (no '/', '\\', ',', '\"', '.', '..')", info.id));
     if (!ids.insert(info.id).second) r.Fail(tp + ".id", fmt::format("trial id '{}' is not unique", info.id));
     info.participant = r.Find(tj, tp, "participant") ? r.String(tj["participant"], tp + ".participant") : "P01";
     if (info.participant.empty()) r.Fail(tp + ".participant", "empty participant id");
     if (r.Find(tj, tp, "block")) {
       const std::string b = r.String(tj["block"], tp + ".block");
       const auto type = study::ParseBlockType(b);
-      if (!type) r.Fail(tp + ".block", fmt::format("unknown block type '{}' (expected right, left, handover_rl or handover_lr)", b));
+      if (!type)
+        r.Fail(tp + ".block",
+               fmt::format("unknown block type '{}' (expected right, left, handover_rl or handover_lr)", b));
       info.block = *type;
     }
     if (const json* i = r.Find(tj, tp, "index")) {
@@ -440,9 +457,12 @@ Mapping ReadMapping(const fs::path& file) {
     if (const json* v = r.Find(tj, tp, "vars")) {
       if (!v->is_object()) r.Fail(tp + ".vars", "expected an object of strings or numbers");
       for (const auto& [key, value] : v->items()) {
-        if (value.is_string()) spec.vars[key] = value.get<std::string>();
-        else if (value.is_number_integer()) spec.vars[key] = std::to_string(value.get<long long>());
-        else r.Fail(fmt::format("{}.vars.{}", tp, key), "expected a string or an integer");
+        if (value.is_string())
+          spec.vars[key] = value.get<std::string>();
+        else if (value.is_number_integer())
+          spec.vars[key] = std::to_string(value.get<long long>());
+        else
+          r.Fail(fmt::format("{}.vars.{}", tp, key), "expected a string or an integer");
       }
     }
     m.trials.push_back(std::move(spec));
@@ -462,15 +482,21 @@ std::string Expand(const Mapping& m, const StreamSpec& s, const TrialSpec& t, in
     const std::size_t close = in.find('}', i);
     if (close == std::string::npos) m.reader->Fail(s.path + ".file", "unclosed '{' in the file name");
     const std::string key = in.substr(i + 1, close - i - 1);
-    if (key == "trial") out += t.info.id;
-    else if (key == "participant") out += t.info.participant;
-    else if (key == "block") out += study::ToString(t.info.block);
-    else if (key == "index") out += std::to_string(index);
-    else if (const auto v = t.vars.find(key); v != t.vars.end()) out += v->second;
+    if (key == "trial")
+      out += t.info.id;
+    else if (key == "participant")
+      out += t.info.participant;
+    else if (key == "block")
+      out += study::ToString(t.info.block);
+    else if (key == "index")
+      out += std::to_string(index);
+    else if (const auto v = t.vars.find(key); v != t.vars.end())
+      out += v->second;
     else
       m.reader->Fail(s.path + ".file",
                      fmt::format("unknown placeholder {{{}}} for {} (known: trial, participant, block, index and the "
-                                 "trial's vars)", key, t.path));
+                                 "trial's vars)",
+                                 key, t.path));
     i = close;
   }
   return (m.dir / out).lexically_normal().string();
@@ -570,7 +596,8 @@ class TrialReader {
         }
       }
       if (!s.euler.empty())
-        for (std::size_t k = 0; k < 3; ++k) c.slots.rotation[k] = need(s.euler[k], fmt::format("{}.euler[{}]", s.path, k));
+        for (std::size_t k = 0; k < 3; ++k)
+          c.slots.rotation[k] = need(s.euler[k], fmt::format("{}.euler[{}]", s.path, k));
       if (!s.valid.empty()) c.slots.valid = need(s.valid, s.path + ".valid");
       if (!s.trigger.empty()) c.slots.trigger = need(s.trigger, s.path + ".trigger");
       if (!s.value.empty()) c.slots.value = need(s.value, s.path + ".value");
@@ -592,8 +619,8 @@ class TrialReader {
       const double time = c.spec->units.Time(raw);
       if (time < previous) {
         throw InputError(t.file(), t.Line(row), t.Column(c.slots.time), t.Name(c.slots.time),
-                         fmt::format("time goes backwards: {} s after {} s at line {} (times must not decrease)",
-                                     time, previous, previous_line));
+                         fmt::format("time goes backwards: {} s after {} s at line {} (times must not decrease)", time,
+                                     previous, previous_line));
       }
       if (time == previous) {
         c.Drop("duplicate time", t.Line(row));
@@ -643,9 +670,9 @@ class TrialReader {
   }
 
   [[noreturn]] void NoRows(const Converted& c) const {
-    throw InputError(c.table->file(), 0, 0, c.spec->name,
-                     fmt::format("no usable rows for the {} of trial '{}' ({} read)", c.spec->name, spec_.info.id,
-                                 c.summary.rows));
+    throw InputError(
+        c.table->file(), 0, 0, c.spec->name,
+        fmt::format("no usable rows for the {} of trial '{}' ({} read)", c.spec->name, spec_.info.id, c.summary.rows));
   }
 
   // A rotation cell group → unit quaternion (w, x, y, z) in the source
@@ -738,7 +765,9 @@ class TrialReader {
           c.flags.value.push_back(v > s.threshold);
         }
         break;
-      case StreamKind::kGaze: ConvertGaze(c); break;
+      case StreamKind::kGaze:
+        ConvertGaze(c);
+        break;
     }
     c.summary.used = c.summary.rows;
     for (const DroppedRows& d : c.summary.dropped) c.summary.used -= d.rows;
@@ -751,8 +780,10 @@ class TrialReader {
     if (first == h.valid.end()) return;
     scene::Pose last = h.pose[static_cast<std::size_t>(first - h.valid.begin())];
     for (std::size_t k = 0; k < h.t.size(); ++k) {
-      if (h.valid[k]) last = h.pose[k];
-      else h.pose[k] = last;
+      if (h.valid[k])
+        last = h.pose[k];
+      else
+        h.pose[k] = last;
     }
   }
 
@@ -803,8 +834,10 @@ class TrialReader {
     const auto first = std::find_if(o.begin(), o.end(), [](const Eigen::Vector3d& v) { return Finite(v); });
     Eigen::Vector3d last = first == o.end() ? Eigen::Vector3d::Zero() : *first;
     for (Eigen::Vector3d& v : o) {
-      if (Finite(v)) last = v;
-      else v = last;
+      if (Finite(v))
+        last = v;
+      else
+        v = last;
     }
   }
 
@@ -824,9 +857,8 @@ class TrialReader {
       if (c.spec->kind != StreamKind::kGaze) continue;
       for (std::size_t k = 0; k < c.gaze.t.size(); ++k) {
         const double time = c.gaze.t[k];
-        const bool inside = std::any_of(ranges.begin(), ranges.end(), [&](const auto& r) {
-          return time >= r.first - tol && time <= r.second + tol;
-        });
+        const bool inside = std::any_of(ranges.begin(), ranges.end(),
+                                        [&](const auto& r) { return time >= r.first - tol && time <= r.second + tol; });
         if (inside) continue;
         const SourceTable& t = *c.table;
         throw InputError(t.file(), t.Line(c.rows[k]), t.Column(c.slots.time), t.Name(c.slots.time),
@@ -1013,8 +1045,8 @@ ImportedStudy ReadMappedCsv(const fs::path& mapping_file, const MappedCsvOptions
   out.summary.place_intentions = !s.scene.placeables().empty();
   if (!out.summary.place_intentions)
     out.summary.notes.push_back("the scene has no placeables: place intentions are not estimated");
-  out.summary.notes.push_back(fmt::format("labels: {}", m.labels ? "from " + m.labels->string()
-                                                                  : std::string("the default labels from the triggers")));
+  out.summary.notes.push_back(fmt::format(
+      "labels: {}", m.labels ? "from " + m.labels->string() : std::string("the default labels from the triggers")));
   std::size_t total_bytes = 0;
   for (std::size_t b : bytes) total_bytes += b;
   out.summary.notes.push_back(fmt::format("read {} files, {:.1f} MB; frame timeline {} Hz", out.sources.size(),

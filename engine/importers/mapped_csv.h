@@ -36,7 +36,7 @@ struct MappedCsvOptions {
   /// s: a gaze sample more than this outside every pose stream's time range
   /// is an error (the clocks or time units of the streams do not match).
   double gaze_time_tolerance = 0.1;
-  unsigned threads = 0;       ///< trials read in parallel; 0 = all cores
+  unsigned threads = 0;  ///< trials read in parallel; 0 = all cores
 };
 
 /// Reads the mapping and every file it names into memory. Throws

@@ -18,8 +18,7 @@ MeshBounds ReadMeshBounds(const std::filesystem::path& file) {
   // reader does anyway.
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TEXCOORDS | aiComponent_COLORS |
                                                           aiComponent_TEXTURES | aiComponent_MATERIALS);
-  const aiScene* scene =
-      importer.ReadFile(file.string(), aiProcess_PreTransformVertices | aiProcess_RemoveComponent);
+  const aiScene* scene = importer.ReadFile(file.string(), aiProcess_PreTransformVertices | aiProcess_RemoveComponent);
   if (scene == nullptr || scene->mNumMeshes == 0)
     throw InputError(file.string(), 0, 0, "", fmt::format("cannot read the mesh: {}", importer.GetErrorString()));
   const double inf = std::numeric_limits<double>::infinity();

@@ -78,9 +78,12 @@ void SourceTable::Parse() {
       const std::string_view cell = study::TrimCell(cells[c]);
       double v = 0.0;
       switch (study::ParseNumberCell(cell, v)) {
-        case study::CellParse::kOk: values_[base + s] = v; break;
+        case study::CellParse::kOk:
+          values_[base + s] = v;
+          break;
         case study::CellParse::kEmpty:
-        case study::CellParse::kNotFinite: break;  // a missing value
+        case study::CellParse::kNotFinite:
+          break;  // a missing value
         case study::CellParse::kNotNumber:
           if (EqualsIgnoringCase(cell, "true")) {
             values_[base + s] = 1.0;

@@ -49,7 +49,7 @@ class SourceTable {
   std::size_t body_ = 0;
   std::size_t bytes_ = 0;
   std::vector<Slot> slots_;
-  std::vector<double> values_;       // row-major, rows × slots
+  std::vector<double> values_;  // row-major, rows × slots
   std::vector<std::size_t> lines_;
 };
 

@@ -64,13 +64,12 @@ bool WriteImportedStudy(ImportedStudy& imported, const fs::path& out, const Writ
   if (target.filename().empty()) target = target.parent_path();  // "study/"
   for (const fs::path& source : imported.sources) {
     if (IsWithin(source, target))
-      throw InputError(out.string(), 0, 0, "out",
-                       fmt::format("the study would be written over the source file {}; choose another folder",
-                                   source.string()));
+      throw InputError(
+          out.string(), 0, 0, "out",
+          fmt::format("the study would be written over the source file {}; choose another folder", source.string()));
   }
   if (fs::exists(target)) {
-    if (!fs::is_directory(target))
-      throw InputError(out.string(), 0, 0, "out", "exists and is not a folder");
+    if (!fs::is_directory(target)) throw InputError(out.string(), 0, 0, "out", "exists and is not a folder");
     const bool empty = fs::is_empty(target);
     if (!options.overwrite && !empty)
       throw InputError(out.string(), 0, 0, "out", "exists; choose another folder or allow overwriting");

@@ -4,16 +4,19 @@ namespace intentscope::intent {
 
 std::string_view ToString(BimanualKind kind) {
   switch (kind) {
-    case BimanualKind::kNone: return "none";
-    case BimanualKind::kMultihandPick: return "multihand_pick";
-    case BimanualKind::kMultihandPlace: return "multihand_place";
-    case BimanualKind::kHandOver: return "hand_over";
+    case BimanualKind::kNone:
+      return "none";
+    case BimanualKind::kMultihandPick:
+      return "multihand_pick";
+    case BimanualKind::kMultihandPlace:
+      return "multihand_place";
+    case BimanualKind::kHandOver:
+      return "hand_over";
   }
   return "none";
 }
 
-BimanualIntention CombineHands(const std::array<HandIntention, 2>& intentions,
-                               const std::array<std::string, 2>& held,
+BimanualIntention CombineHands(const std::array<HandIntention, 2>& intentions, const std::array<std::string, 2>& held,
                                const std::array<std::string, 2>& gripper_id) {
   using study::Phase;
   const HandIntention& l = intentions[Index(Hand::kLeft)];

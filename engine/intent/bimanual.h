@@ -31,7 +31,7 @@ std::string_view ToString(BimanualKind kind);  ///< "none", "multihand_pick", "m
 
 struct BimanualIntention {
   BimanualKind kind = BimanualKind::kNone;
-  std::string target;       ///< the object (pick), the location (place) or the object handed over
+  std::string target;        ///< the object (pick), the location (place) or the object handed over
   std::optional<Hand> from;  ///< hand over: the giving hand
   std::optional<Hand> to;    ///< hand over: the receiving hand
 };
@@ -43,8 +43,7 @@ struct BimanualIntention {
 /// for a hand the scene has no gripper for): CombineHands' `gripper_id`.
 std::array<std::string, 2> GripperIds(const scene::Scene& scene);
 
-BimanualIntention CombineHands(const std::array<HandIntention, 2>& intentions,
-                               const std::array<std::string, 2>& held,
+BimanualIntention CombineHands(const std::array<HandIntention, 2>& intentions, const std::array<std::string, 2>& held,
                                const std::array<std::string, 2>& gripper_id);
 
 }  // namespace intentscope::intent

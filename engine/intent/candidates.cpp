@@ -11,22 +11,18 @@ int ColumnOf(const std::vector<std::string>& columns, const std::string& name) {
   return -1;
 }
 
-double At(const Eigen::Ref<const Eigen::RowVectorXd>& row, int column) {
-  return column < 0 ? 0.0 : row[column];
-}
+double At(const Eigen::Ref<const Eigen::RowVectorXd>& row, int column) { return column < 0 ? 0.0 : row[column]; }
 
 }  // namespace
 
-CandidateLayout CandidateLayout::Create(const scene::Scene& scene, Hand hand,
-                                        const std::vector<std::string>& columns,
+CandidateLayout CandidateLayout::Create(const scene::Scene& scene, Hand hand, const std::vector<std::string>& columns,
                                         bool other_hand_as_place_target) {
   CandidateLayout layout;
   layout.hand_ = hand;
   layout.gs_column_ = ColumnOf(columns, "gs");
   if (layout.gs_column_ < 0) throw std::invalid_argument("feature columns have no 'gs' column");
   auto add = [&](const std::string& id, study::Phase phase) {
-    layout.candidates_.push_back(
-        {id, phase, ColumnOf(columns, "aoi_" + id), ColumnOf(columns, "tpa_" + id)});
+    layout.candidates_.push_back({id, phase, ColumnOf(columns, "aoi_" + id), ColumnOf(columns, "tpa_" + id)});
   };
   for (std::size_t i : scene.pickables()) add(scene.object(i).id, study::Phase::kPick);
   layout.pick_count_ = static_cast<int>(layout.candidates_.size());
@@ -58,8 +54,7 @@ FrameSums ComputeFrameSums(const CandidateLayout& layout, const Eigen::Ref<const
 }
 
 Eigen::Matrix<double, kFullDims, 1> Rearrange(const CandidateLayout& layout, int c,
-                                              const Eigen::Ref<const Eigen::RowVectorXd>& row,
-                                              const FrameSums& s) {
+                                              const Eigen::Ref<const Eigen::RowVectorXd>& row, const FrameSums& s) {
   const Candidate& cand = layout.candidates()[c];
   const bool pick = c < layout.pick_count();
   const double aoi = At(row, cand.aoi_column);
@@ -70,8 +65,7 @@ Eigen::Matrix<double, kFullDims, 1> Rearrange(const CandidateLayout& layout, int
   const double other_tpa = pick ? s.place_tpa : s.pick_tpa;
   Eigen::Matrix<double, kFullDims, 1> x;
   // Clamp at 0: the sum-minus-one shortcut may leave −1e-17 where the exact sum is 0.
-  x << s.gs, aoi, std::max(0.0, same_aoi - aoi), other_aoi, s.own_aoi, tpa,
-      std::max(0.0, same_tpa - tpa), other_tpa;
+  x << s.gs, aoi, std::max(0.0, same_aoi - aoi), other_aoi, s.own_aoi, tpa, std::max(0.0, same_tpa - tpa), other_tpa;
   return x;
 }
 

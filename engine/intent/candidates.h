@@ -24,10 +24,10 @@
 namespace intentscope::intent {
 
 struct Candidate {
-  std::string id;      ///< scene object id of the target
-  study::Phase phase;  ///< pick or place
-  int aoi_column = -1; ///< column of AOI(id) in the raw row, -1 if absent
-  int tpa_column = -1; ///< column of TPA(id) in the raw row, -1 if absent
+  std::string id;       ///< scene object id of the target
+  study::Phase phase;   ///< pick or place
+  int aoi_column = -1;  ///< column of AOI(id) in the raw row, -1 if absent
+  int tpa_column = -1;  ///< column of TPA(id) in the raw row, -1 if absent
 };
 
 /// The candidates of one hand and the column indices that the rearrangement
@@ -35,8 +35,7 @@ struct Candidate {
 class CandidateLayout {
  public:
   /// Throws std::invalid_argument if `columns` has no "gs" column.
-  static CandidateLayout Create(const scene::Scene& scene, Hand hand,
-                                const std::vector<std::string>& columns,
+  static CandidateLayout Create(const scene::Scene& scene, Hand hand, const std::vector<std::string>& columns,
                                 bool other_hand_as_place_target);
 
   Hand hand() const { return hand_; }
@@ -73,7 +72,6 @@ FrameSums ComputeFrameSums(const CandidateLayout& layout, const Eigen::Ref<const
 
 /// The full 8-vector of SPEC §6 for candidate `c` (index into candidates()).
 Eigen::Matrix<double, kFullDims, 1> Rearrange(const CandidateLayout& layout, int c,
-                                              const Eigen::Ref<const Eigen::RowVectorXd>& row,
-                                              const FrameSums& sums);
+                                              const Eigen::Ref<const Eigen::RowVectorXd>& row, const FrameSums& sums);
 
 }  // namespace intentscope::intent

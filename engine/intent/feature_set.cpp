@@ -4,10 +4,14 @@ namespace intentscope::intent {
 
 std::string_view ToString(FeatureSet set) {
   switch (set) {
-    case FeatureSet::kAll: return "all";
-    case FeatureSet::kAoiGs: return "aoi+gs";
-    case FeatureSet::kTpaGs: return "tpa+gs";
-    case FeatureSet::kAoiTpa: return "aoi+tpa";
+    case FeatureSet::kAll:
+      return "all";
+    case FeatureSet::kAoiGs:
+      return "aoi+gs";
+    case FeatureSet::kTpaGs:
+      return "tpa+gs";
+    case FeatureSet::kAoiTpa:
+      return "aoi+tpa";
   }
   return "all";
 }
@@ -24,10 +28,14 @@ const std::vector<int>& Dims(FeatureSet set) {
   static const std::vector<int> tpa_gs = {0, 5, 6, 7};
   static const std::vector<int> aoi_tpa = {1, 2, 3, 4, 5, 6, 7};
   switch (set) {
-    case FeatureSet::kAll: return all;
-    case FeatureSet::kAoiGs: return aoi_gs;
-    case FeatureSet::kTpaGs: return tpa_gs;
-    case FeatureSet::kAoiTpa: return aoi_tpa;
+    case FeatureSet::kAll:
+      return all;
+    case FeatureSet::kAoiGs:
+      return aoi_gs;
+    case FeatureSet::kTpaGs:
+      return tpa_gs;
+    case FeatureSet::kAoiTpa:
+      return aoi_tpa;
   }
   return all;
 }

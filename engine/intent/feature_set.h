@@ -23,8 +23,8 @@ enum class FeatureSet {
   kAoiTpa,  ///< dims 1–7
 };
 
-inline constexpr std::array<FeatureSet, 4> kAllFeatureSets = {
-    FeatureSet::kAll, FeatureSet::kAoiGs, FeatureSet::kTpaGs, FeatureSet::kAoiTpa};
+inline constexpr std::array<FeatureSet, 4> kAllFeatureSets = {FeatureSet::kAll, FeatureSet::kAoiGs, FeatureSet::kTpaGs,
+                                                              FeatureSet::kAoiTpa};
 
 /// "all", "aoi+gs", "tpa+gs", "aoi+tpa" — the spelling of the CLI, model
 /// files and reports.

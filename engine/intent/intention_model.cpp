@@ -51,7 +51,8 @@ class Reader {
   }
   std::string String(const json& obj, const std::string& prefix, const char* key) const {
     const json& v = Get(obj, prefix, key);
-    if (!v.is_string()) Fail(prefix.empty() ? key : prefix + "." + key, fmt::format("expected a string, got {}", QuoteJson(v)));
+    if (!v.is_string())
+      Fail(prefix.empty() ? key : prefix + "." + key, fmt::format("expected a string, got {}", QuoteJson(v)));
     return v.get<std::string>();
   }
   FitSummary Summary(const json& obj, const std::string& field) const {
@@ -95,8 +96,8 @@ class Reader {
 std::vector<double> ToVector(const Eigen::VectorXd& v) { return std::vector<double>(v.begin(), v.end()); }
 
 // An empty window start means startprob; written out, so the file says so.
-json WindowStartJson(const Eigen::VectorXd& pick_start, const hmm::GaussianHmm& pick, const Eigen::VectorXd& place_start,
-                     const hmm::GaussianHmm& place) {
+json WindowStartJson(const Eigen::VectorXd& pick_start, const hmm::GaussianHmm& pick,
+                     const Eigen::VectorXd& place_start, const hmm::GaussianHmm& place) {
   return {{"pick", ToVector(pick_start.size() > 0 ? pick_start : pick.startprob())},
           {"place", ToVector(place_start.size() > 0 ? place_start : place.startprob())}};
 }
@@ -141,23 +142,22 @@ IntentionModel WithoutBackground(IntentionModel model) {
 
 void SaveIntentionModel(const IntentionModel& m, const std::filesystem::path& file) {
   const Provenance& p = m.provenance;
-  json j = {
-      {"format", kFormat},
-      {"schema_version", kModelSchemaVersion},
-      {"feature_set", std::string(ToString(m.feature_set))},
-      {"window_s", m.window_s},
-      {"threshold", m.threshold},
-      {"other_hand_as_place_target", m.other_hand_as_place_target},
-      {"pick", hmm::HmmToJson(m.pick)},
-      {"place", hmm::HmmToJson(m.place)},
-      {"provenance",
-       {{"study", p.study},
-        {"participants", p.participants},
-        {"hands", p.hands},
-        {"created", p.created},
-        {"engine_version", p.engine_version},
-        {"pick", SummaryToJson(p.pick)},
-        {"place", SummaryToJson(p.place)}}}};
+  json j = {{"format", kFormat},
+            {"schema_version", kModelSchemaVersion},
+            {"feature_set", std::string(ToString(m.feature_set))},
+            {"window_s", m.window_s},
+            {"threshold", m.threshold},
+            {"other_hand_as_place_target", m.other_hand_as_place_target},
+            {"pick", hmm::HmmToJson(m.pick)},
+            {"place", hmm::HmmToJson(m.place)},
+            {"provenance",
+             {{"study", p.study},
+              {"participants", p.participants},
+              {"hands", p.hands},
+              {"created", p.created},
+              {"engine_version", p.engine_version},
+              {"pick", SummaryToJson(p.pick)},
+              {"place", SummaryToJson(p.place)}}}};
   const study::LabelsProvenance& labels = p.labels;
   if (!labels.version.empty() || !labels.file.empty())  // else unknown, as in files from before label versions
     j["provenance"]["labels"] = {{"version", labels.version}, {"file", labels.file}, {"sha256", labels.sha256}};
@@ -193,12 +193,13 @@ IntentionModel IntentionModelFromJson(const nlohmann::json& j, const std::string
   IntentionModel m;
   const std::string set = r.String(j, "", "feature_set");
   const auto parsed = ParseFeatureSet(set);
-  if (!parsed) r.Fail("feature_set", fmt::format("unknown feature set '{}' (all, aoi+gs, tpa+gs, aoi+tpa)", Excerpt(set)));
+  if (!parsed)
+    r.Fail("feature_set", fmt::format("unknown feature set '{}' (all, aoi+gs, tpa+gs, aoi+tpa)", Excerpt(set)));
   m.feature_set = *parsed;
   m.window_s = r.Number(j, "", "window_s");
   if (!(m.window_s > 0 && m.window_s <= kMaxWindowSeconds))
-    r.Fail("window_s", fmt::format("expected a positive window of at most {:g} s, got {}", kMaxWindowSeconds,
-                                   m.window_s));
+    r.Fail("window_s",
+           fmt::format("expected a positive window of at most {:g} s, got {}", kMaxWindowSeconds, m.window_s));
   m.threshold = r.Number(j, "", "threshold");
   if (!(std::abs(m.threshold) <= kMaxAbsThreshold))
     r.Fail("threshold", fmt::format("expected a log-likelihood threshold from {:g} to {:g}, got {}", -kMaxAbsThreshold,
@@ -215,7 +216,8 @@ IntentionModel IntentionModelFromJson(const nlohmann::json& j, const std::string
   if (*version >= 3) {
     const std::string scoring = r.String(j, "", "scoring");
     const auto parsed_scoring = ParseScoring(scoring);
-    if (!parsed_scoring) r.Fail("scoring", fmt::format("expected likelihood or likelihood-ratio, got '{}'", Excerpt(scoring)));
+    if (!parsed_scoring)
+      r.Fail("scoring", fmt::format("expected likelihood or likelihood-ratio, got '{}'", Excerpt(scoring)));
     m.scoring = *parsed_scoring;
   }
   if (*version >= 4) {

@@ -84,7 +84,7 @@ inline constexpr double kDefaultWindowS = 0.45;
 struct IntentionModel {
   FeatureSet feature_set = FeatureSet::kAll;
   double window_s = kDefaultWindowS;  ///< Δt of the scoring window
-  double threshold = 0.0;  ///< a candidate is predicted only if its score exceeds this
+  double threshold = 0.0;             ///< a candidate is predicted only if its score exceeds this
   /// Whether the other hand's gripper is a place candidate (SPEC §10).
   bool other_hand_as_place_target = true;
   hmm::GaussianHmm pick{4, 8};

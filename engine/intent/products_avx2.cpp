@@ -21,7 +21,8 @@ inline V Times(const V m[4], const double* c) {
 void PrefixStep(const double* p, const double* a, const double* b, double* out) {
   V cols[4];
   for (int k = 0; k < 4; ++k) cols[k] = _mm256_loadu_pd(p + 4 * k);
-  for (int j = 0; j < 4; ++j) _mm256_storeu_pd(out + 4 * j, _mm256_mul_pd(Times(cols, a + 4 * j), _mm256_broadcast_sd(b + j)));
+  for (int j = 0; j < 4; ++j)
+    _mm256_storeu_pd(out + 4 * j, _mm256_mul_pd(Times(cols, a + 4 * j), _mm256_broadcast_sd(b + j)));
 }
 
 void SuffixStep(const double* a, const double* b, const double* n, double* out) {

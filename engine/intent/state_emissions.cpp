@@ -15,8 +15,8 @@ StateEmissions::StateEmissions(const hmm::GaussianHmm& model, const Eigen::Vecto
       window_start_(window_start.size() == 0 ? model.startprob() : window_start),
       transmat_(model.transmat()) {
   if (window_start_.size() != n_states_)
-    throw std::invalid_argument(fmt::format("window start distribution has {} values for {} states",
-                                            window_start_.size(), n_states_));
+    throw std::invalid_argument(
+        fmt::format("window start distribution has {} values for {} states", window_start_.size(), n_states_));
   if (n_states_ > kMaxStates || n_features_ > kFullDims)
     throw std::invalid_argument(fmt::format("intention models support at most {} states and {} features, got {} and {}",
                                             kMaxStates, kFullDims, n_states_, n_features_));

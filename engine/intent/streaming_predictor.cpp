@@ -79,8 +79,8 @@ const StreamingOutput& StreamingPredictor::Push(const features::FrameInput& fram
     }
     HandPrediction& out = output_.hands[Index(h)];
     out.scores = scores;
-    out.candidate = Predict(Eigen::Map<const Eigen::VectorXd>(scores.data(), static_cast<Eigen::Index>(scores.size())),
-                            threshold_);
+    out.candidate =
+        Predict(Eigen::Map<const Eigen::VectorXd>(scores.data(), static_cast<Eigen::Index>(scores.size())), threshold_);
     out.intention.target.clear();
     if (out.candidate != kNoCandidate) {
       out.intention.phase = layout.candidates()[static_cast<std::size_t>(out.candidate)].phase;

@@ -102,9 +102,11 @@ void AddJobs(const ModelTraining& t, PendingModel& pending, std::vector<FitJob>&
   const TrainingOptions* o = &t.options;
   const bool ratio = t.options.scoring == Scoring::kLikelihoodRatio;
   jobs.push_back({&t.place->target, "place", o, &model.place, &model.place_window_start, &p.place});
-  if (ratio) jobs.push_back({&t.place->background, "background place", o, &b.place, &b.place_window_start, &p.background_place});
+  if (ratio)
+    jobs.push_back({&t.place->background, "background place", o, &b.place, &b.place_window_start, &p.background_place});
   jobs.push_back({&t.pick->target, "pick", o, &model.pick, &model.pick_window_start, &p.pick});
-  if (ratio) jobs.push_back({&t.pick->background, "background pick", o, &b.pick, &b.pick_window_start, &p.background_pick});
+  if (ratio)
+    jobs.push_back({&t.pick->background, "background pick", o, &b.pick, &b.pick_window_start, &p.background_pick});
 }
 
 }  // namespace

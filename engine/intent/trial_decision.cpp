@@ -30,12 +30,14 @@ double Floor(const WindowClassifier& classifier, ScoredWindows scored) {
 
 FrameDecisions DecideFrames(const WindowClassifier& classifier, const Eigen::Ref<const Eigen::MatrixXd>& features,
                             const std::vector<int>& frames, ScoredWindows scored) {
-  return Decided(classifier.scoring(), classifier.threshold(), classifier.Score(features, frames, Floor(classifier, scored)));
+  return Decided(classifier.scoring(), classifier.threshold(),
+                 classifier.Score(features, frames, Floor(classifier, scored)));
 }
 
 FrameDecisions DecideTrial(const WindowClassifier& classifier, const Eigen::Ref<const Eigen::MatrixXd>& features,
                            ScoredWindows scored) {
-  return Decided(classifier.scoring(), classifier.threshold(), classifier.ScoreAll(features, Floor(classifier, scored)));
+  return Decided(classifier.scoring(), classifier.threshold(),
+                 classifier.ScoreAll(features, Floor(classifier, scored)));
 }
 
 std::array<FrameDecisions, 2> DecideFramesBothRules(const WindowClassifier& classifier,

@@ -41,7 +41,7 @@ struct FrameDecisions {
 
 /// Which windows get their full score. The decisions are the same either way.
 enum class ScoredWindows {
-  kAll,            ///< every window (what `predict` writes and the timelines plot)
+  kAll,              ///< every window (what `predict` writes and the timelines plot)
   kPossibleWinners,  ///< a window that cannot exceed the threshold is abandoned early and
                      ///< reported as −inf (the evaluation: most wrong-phase windows cost nothing)
 };
@@ -72,15 +72,14 @@ HandIntention IntentionOf(const CandidateLayout& layout, int c);
 /// rules (SPEC §10) applied to the two predictions and what each hand holds
 /// (features::HeldObjects).
 struct BimanualDecisions {
-  std::array<FrameDecisions, 2> hands;       ///< indexed by Index(Hand)
-  std::vector<BimanualIntention> bimanual;   ///< per frame
+  std::array<FrameDecisions, 2> hands;      ///< indexed by Index(Hand)
+  std::vector<BimanualIntention> bimanual;  ///< per frame
 };
 
 /// `classifiers` and `features` are indexed by Index(Hand); both hands'
 /// feature rows must have trial.FrameCount() rows.
 BimanualDecisions DecideBimanualTrial(const study::Trial& trial,
                                       const std::array<const WindowClassifier*, 2>& classifiers,
-                                      const std::array<const Eigen::MatrixXd*, 2>& features,
-                                      const scene::Scene& scene);
+                                      const std::array<const Eigen::MatrixXd*, 2>& features, const scene::Scene& scene);
 
 }  // namespace intentscope::intent

@@ -119,8 +119,9 @@ class SpanWindows {
       AdvancePrefix(p, u, w_, a, emission(u));
     }
     for (int end = BlockEnd(std::max(first_, 1), w_); end <= last; end += w_)
-      BuildSuffixes(end, std::max(first_, BlockStart(end, w_)), a,
-                    [&](int u) -> BlockProduct& { return suffix_[static_cast<std::size_t>(u - first_)]; }, emission);
+      BuildSuffixes(
+          end, std::max(first_, BlockStart(end, w_)), a,
+          [&](int u) -> BlockProduct& { return suffix_[static_cast<std::size_t>(u - first_)]; }, emission);
     built_ = true;
   }
 

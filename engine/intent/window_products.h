@@ -68,7 +68,9 @@ inline void Renormalize(BlockProduct& p) {
   p.exponent += e;
 }
 
-inline Eigen::Map<const Eigen::Vector4d> B4(const ScaledEmission& e) { return Eigen::Map<const Eigen::Vector4d>(e.b.data()); }
+inline Eigen::Map<const Eigen::Vector4d> B4(const ScaledEmission& e) {
+  return Eigen::Map<const Eigen::Vector4d>(e.b.data());
+}
 
 }  // namespace detail
 
@@ -176,8 +178,9 @@ inline double WindowFromProducts(const Eigen::Ref<const Eigen::VectorXd>& start,
 /// log-space recursion where they vanish. `emission(u)` returns frame u's
 /// `const ScaledEmission&` (trial frame index).
 template <typename EmissionAt>
-double WindowLogLikelihood(const Eigen::Ref<const Eigen::VectorXd>& start, const Eigen::Ref<const Eigen::MatrixXd>& transmat,
-                           int s, int t, const BlockProduct* suffix, const BlockProduct* prefix, EmissionAt&& emission) {
+double WindowLogLikelihood(const Eigen::Ref<const Eigen::VectorXd>& start,
+                           const Eigen::Ref<const Eigen::MatrixXd>& transmat, int s, int t, const BlockProduct* suffix,
+                           const BlockProduct* prefix, EmissionAt&& emission) {
   const double ll = WindowFromProducts(start, emission(s), suffix, prefix);
   if (!std::isnan(ll)) return ll;
   return ForwardWindowLogSpace(start, transmat, t - s + 1,

@@ -32,9 +32,8 @@ double LogDetFromCholesky(const Eigen::LLT<Eigen::Matrix<double, N, N>>& llt) {
 /// factorizations. Precondition (asserted in debug builds): covariances are
 /// positive definite; with a semidefinite one the result is not finite.
 template <int N>
-double BhattacharyyaDistance(const Eigen::Matrix<double, N, 1>& mean1,
-                             const Eigen::Matrix<double, N, N>& cov1, double log_det1,
-                             const Eigen::Matrix<double, N, 1>& mean2,
+double BhattacharyyaDistance(const Eigen::Matrix<double, N, 1>& mean1, const Eigen::Matrix<double, N, N>& cov1,
+                             double log_det1, const Eigen::Matrix<double, N, 1>& mean2,
                              const Eigen::Matrix<double, N, N>& cov2, double log_det2) {
   const Eigen::Matrix<double, N, N> cov = 0.5 * (cov1 + cov2);
   const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(cov);
@@ -44,10 +43,8 @@ double BhattacharyyaDistance(const Eigen::Matrix<double, N, 1>& mean1,
 }
 
 template <int N>
-double BhattacharyyaDistance(const Eigen::Matrix<double, N, 1>& mean1,
-                             const Eigen::Matrix<double, N, N>& cov1,
-                             const Eigen::Matrix<double, N, 1>& mean2,
-                             const Eigen::Matrix<double, N, N>& cov2) {
+double BhattacharyyaDistance(const Eigen::Matrix<double, N, 1>& mean1, const Eigen::Matrix<double, N, N>& cov1,
+                             const Eigen::Matrix<double, N, 1>& mean2, const Eigen::Matrix<double, N, N>& cov2) {
   const double log_det1 = LogDetFromCholesky<N>(Eigen::LLT<Eigen::Matrix<double, N, N>>(cov1));
   const double log_det2 = LogDetFromCholesky<N>(Eigen::LLT<Eigen::Matrix<double, N, N>>(cov2));
   return BhattacharyyaDistance<N>(mean1, cov1, log_det1, mean2, cov2, log_det2);

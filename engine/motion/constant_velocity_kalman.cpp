@@ -13,8 +13,7 @@ namespace {
 
 void RequirePositive(double value, const char* field) {
   if (!std::isfinite(value) || value <= 0.0) {
-    throw InputError("<kalman noise>", 0, 0, field,
-                     "expected a finite positive number, got " + std::to_string(value));
+    throw InputError("<kalman noise>", 0, 0, field, "expected a finite positive number, got " + std::to_string(value));
   }
 }
 
@@ -53,8 +52,7 @@ void ConstantVelocityKalman::Predict(double dt) {
   const Eigen::Matrix3d vv = covariance_.bottomRightCorner<3, 3>();
   const double q = noise_.acceleration_psd;
   const Eigen::Matrix3d eye = Eigen::Matrix3d::Identity();
-  covariance_.topLeftCorner<3, 3>() =
-      pp + dt * (pv + vp) + dt * dt * vv + (q * dt * dt * dt / 3.0) * eye;
+  covariance_.topLeftCorner<3, 3>() = pp + dt * (pv + vp) + dt * dt * vv + (q * dt * dt * dt / 3.0) * eye;
   covariance_.topRightCorner<3, 3>() = pv + dt * vv + (q * dt * dt / 2.0) * eye;
   covariance_.bottomLeftCorner<3, 3>() = vp + dt * vv + (q * dt * dt / 2.0) * eye;
   covariance_.bottomRightCorner<3, 3>() = vv + (q * dt) * eye;

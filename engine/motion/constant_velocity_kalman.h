@@ -27,9 +27,9 @@ namespace intentscope::motion {
 
 /// Noise parameters (defaults in docs/FEATURES.md, "TPA").
 struct KalmanNoise {
-  double acceleration_psd = 0.5;        ///< q, m²/s³ (white acceleration)
-  double measurement_std = 0.002;       ///< σ_m, m (VR tracker position noise)
-  double initial_velocity_std = 0.5;    ///< σ_v0, m/s, velocity prior at the first fix
+  double acceleration_psd = 0.5;      ///< q, m²/s³ (white acceleration)
+  double measurement_std = 0.002;     ///< σ_m, m (VR tracker position noise)
+  double initial_velocity_std = 0.5;  ///< σ_v0, m/s, velocity prior at the first fix
 };
 
 class ConstantVelocityKalman {

@@ -44,9 +44,9 @@ void RequireTension(const HobbyTension& t) {
 // The angles of a segment relative to its chord, in the form the velocity
 // function needs; 2D and 3D reduce to this.
 struct ChordAngles {
-  double ct, cf;        // cos θ, cos φ
-  double st_sf;         // sin θ · sin φ (signed; 3D: −p0·p1)
-  double st2, sf2;      // sin² θ, sin² φ
+  double ct, cf;    // cos θ, cos φ
+  double st_sf;     // sin θ · sin φ (signed; 3D: −p0·p1)
+  double st2, sf2;  // sin² θ, sin² φ
   double abs_st, abs_sf;
 };
 
@@ -100,15 +100,15 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() 
 
 template <int D>
 CubicBezier<D> Assemble(const Eigen::Matrix<double, D, 1>& z0, const Eigen::Matrix<double, D, 1>& u0,
-                        const Eigen::Matrix<double, D, 1>& z1, const Eigen::Matrix<double, D, 1>& u1,
-                        double length, double rr, double ss) {
+                        const Eigen::Matrix<double, D, 1>& z1, const Eigen::Matrix<double, D, 1>& u1, double length,
+                        double rr, double ss) {
   return CubicBezier<D>{z0, z0 + (rr * length) * u0, z1 - (ss * length) * u1, z1};
 }
 
 }  // namespace
 
 double HobbyVelocity(double sin_theta, double cos_theta, double sin_phi, double cos_phi, double tension) {
-  ChordAngles a{cos_theta, cos_phi, sin_theta * sin_phi, sin_theta * sin_theta, sin_phi * sin_phi,
+  ChordAngles a{cos_theta,           cos_phi,          sin_theta * sin_phi, sin_theta * sin_theta, sin_phi * sin_phi,
                 std::abs(sin_theta), std::abs(sin_phi)};
   double rr = 0.0, ss = 0.0;
   Velocities(a, HobbyTension{tension, tension, false, false}, rr, ss);
@@ -126,8 +126,8 @@ CubicBezier2d HobbySegment(const Eigen::Vector2d& z0, const Eigen::Vector2d& d0,
   const double length = chord.norm();
   if (!(length > 0.0)) return CubicBezier2d{z0, z0, z0, z0};
   const Eigen::Vector2d c = chord / length;
-  const double st = Cross(c, u0);   // sin θ: chord → d0
-  const double sf = Cross(u1, c);   // sin φ: d1 → chord
+  const double st = Cross(c, u0);  // sin θ: chord → d0
+  const double sf = Cross(u1, c);  // sin φ: d1 → chord
   ChordAngles a{c.dot(u0), c.dot(u1), st * sf, st * st, sf * sf, std::abs(st), std::abs(sf)};
   double rr = 0.0, ss = 0.0;
   Velocities(a, tension, rr, ss);
@@ -164,8 +164,8 @@ namespace {
 template <int D>
 CubicBezier<D> FreeEnd(const Eigen::Matrix<double, D, 1>& z0, const Eigen::Matrix<double, D, 1>& u0,
                        const Eigen::Matrix<double, D, 1>& z1, const Eigen::Matrix<double, D, 1>& c,
-                       const Eigen::Matrix<double, D, 1>& normal, double length, double st, double ct,
-                       double curl, const HobbyTension& tension) {
+                       const Eigen::Matrix<double, D, 1>& normal, double length, double st, double ct, double curl,
+                       const HobbyTension& tension) {
   const double ff = CurlRatio(curl, tension.end, tension.start);
   const double phi = ff * std::atan2(st, ct);
   const double sf = std::sin(phi);
@@ -186,8 +186,8 @@ void RequireCurl(double curl) {
 
 }  // namespace
 
-CubicBezier2d HobbySegmentFreeEnd(const Eigen::Vector2d& z0, const Eigen::Vector2d& d0,
-                                  const Eigen::Vector2d& z1, double curl, const HobbyTension& tension) {
+CubicBezier2d HobbySegmentFreeEnd(const Eigen::Vector2d& z0, const Eigen::Vector2d& d0, const Eigen::Vector2d& z1,
+                                  double curl, const HobbyTension& tension) {
   RequireFinite(z0, "p0");
   RequireFinite(z1, "p1");
   const Eigen::Vector2d u0 = UnitDirection(d0, "d0");
@@ -201,8 +201,8 @@ CubicBezier2d HobbySegmentFreeEnd(const Eigen::Vector2d& z0, const Eigen::Vector
   return FreeEnd<2>(z0, u0, z1, c, normal, length, Cross(c, u0), c.dot(u0), curl, tension);
 }
 
-CubicBezier3d HobbySegmentFreeEnd(const Eigen::Vector3d& z0, const Eigen::Vector3d& d0,
-                                  const Eigen::Vector3d& z1, double curl, const HobbyTension& tension) {
+CubicBezier3d HobbySegmentFreeEnd(const Eigen::Vector3d& z0, const Eigen::Vector3d& d0, const Eigen::Vector3d& z1,
+                                  double curl, const HobbyTension& tension) {
   RequireFinite(z0, "p0");
   RequireFinite(z1, "p1");
   const Eigen::Vector3d u0 = UnitDirection(d0, "d0");

@@ -71,25 +71,20 @@ using CubicBezier2d = CubicBezier<2>;
 using CubicBezier3d = CubicBezier<3>;
 
 /// Both end directions given: z0{d0}..{d1}z1.
-CubicBezier2d HobbySegment(const Eigen::Vector2d& z0, const Eigen::Vector2d& d0,
-                           const Eigen::Vector2d& z1, const Eigen::Vector2d& d1,
-                           const HobbyTension& tension = {});
-CubicBezier3d HobbySegment(const Eigen::Vector3d& z0, const Eigen::Vector3d& d0,
-                           const Eigen::Vector3d& z1, const Eigen::Vector3d& d1,
-                           const HobbyTension& tension = {});
+CubicBezier2d HobbySegment(const Eigen::Vector2d& z0, const Eigen::Vector2d& d0, const Eigen::Vector2d& z1,
+                           const Eigen::Vector2d& d1, const HobbyTension& tension = {});
+CubicBezier3d HobbySegment(const Eigen::Vector3d& z0, const Eigen::Vector3d& d0, const Eigen::Vector3d& z1,
+                           const Eigen::Vector3d& d1, const HobbyTension& tension = {});
 
 /// Free end: z0{d0}..{curl γ}z1. In 3D the end direction lies in the plane of
 /// the chord and d0 (a straight line when d0 is along the chord).
-CubicBezier2d HobbySegmentFreeEnd(const Eigen::Vector2d& z0, const Eigen::Vector2d& d0,
-                                  const Eigen::Vector2d& z1, double curl = 1.0,
-                                  const HobbyTension& tension = {});
-CubicBezier3d HobbySegmentFreeEnd(const Eigen::Vector3d& z0, const Eigen::Vector3d& d0,
-                                  const Eigen::Vector3d& z1, double curl = 1.0,
-                                  const HobbyTension& tension = {});
+CubicBezier2d HobbySegmentFreeEnd(const Eigen::Vector2d& z0, const Eigen::Vector2d& d0, const Eigen::Vector2d& z1,
+                                  double curl = 1.0, const HobbyTension& tension = {});
+CubicBezier3d HobbySegmentFreeEnd(const Eigen::Vector3d& z0, const Eigen::Vector3d& d0, const Eigen::Vector3d& z1,
+                                  double curl = 1.0, const HobbyTension& tension = {});
 
 /// MetaPost's velocity function f above (the tension t > 0 already absolute).
-double HobbyVelocity(double sin_theta, double cos_theta, double sin_phi, double cos_phi,
-                     double tension);
+double HobbyVelocity(double sin_theta, double cos_theta, double sin_phi, double cos_phi, double tension);
 
 /// `kSamples` points at equal arc length along a Bézier segment, excluding
 /// its start: out[j] ≈ the point at arc length (j+1)/kSamples · length, the

@@ -33,16 +33,14 @@ void Validate(const TpaParams& p) {
   RequirePositive(p.max_coast, "max_coast");
   if (p.horizon_max < p.horizon_min) {
     throw InputError(kSource, 0, 0, "horizon_max",
-                     fmt::format("expected horizon_max >= horizon_min ({}), got {}", p.horizon_min,
-                                 p.horizon_max));
+                     fmt::format("expected horizon_max >= horizon_min ({}), got {}", p.horizon_min, p.horizon_max));
   }
   if (!std::isfinite(p.held_object_margin) || p.held_object_margin < 1.0) {
     throw InputError(kSource, 0, 0, "held_object_margin",
                      fmt::format("expected a finite number >= 1, got {}", p.held_object_margin));
   }
   if (!std::isfinite(p.tension) || p.tension < 0.75) {
-    throw InputError(kSource, 0, 0, "tension",
-                     fmt::format("expected a tension of at least 0.75, got {}", p.tension));
+    throw InputError(kSource, 0, 0, "tension", fmt::format("expected a tension of at least 0.75, got {}", p.tension));
   }
 }
 
@@ -110,8 +108,7 @@ void TpaExtractor::Reset(std::span<const std::string> object_columns) {
 std::span<const double> TpaExtractor::Update(const TpaFrame& frame) {
   if (!std::isfinite(frame.time) || (last_time_ && !(frame.time > *last_time_))) {
     throw InputError("<tpa frame>", 0, 0, "time",
-                     fmt::format("expected a finite time after {} s, got {} s", last_time_.value_or(0.0),
-                                 frame.time));
+                     fmt::format("expected a finite time after {} s, got {} s", last_time_.value_or(0.0), frame.time));
   }
   if (frame.hand_valid && !frame.hand_position.allFinite()) {
     throw InputError("<tpa frame>", 0, 0, "hand_position", "expected finite coordinates");
@@ -203,8 +200,8 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
     const double scale = std::abs(block(0, 0)) + 1e-300;
     return (block - block(0, 0) * Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-12 * scale;
   };
-  const bool isotropic = is_scalar_block(0, 0) && is_scalar_block(0, 3) && is_scalar_block(3, 0) &&
-                         is_scalar_block(3, 3);
+  const bool isotropic =
+      is_scalar_block(0, 0) && is_scalar_block(0, 3) && is_scalar_block(3, 0) && is_scalar_block(3, 3);
 
   // Every target's splines first, then their arc-length tables in one batch.
   std::size_t count = 0;
@@ -228,7 +225,8 @@ void TpaExtractor::ComputeDistances(const TpaFrame& frame) {
       } else {
         const Eigen::Vector3d to_goal = centre - p;
         const double d = to_goal.norm();
-        arrive = d > 1e-9 ? Eigen::Vector3d(to_goal / d) : (moving ? v_unit : Eigen::Vector3d(-Eigen::Vector3d::UnitZ()));
+        arrive =
+            d > 1e-9 ? Eigen::Vector3d(to_goal / d) : (moving ? v_unit : Eigen::Vector3d(-Eigen::Vector3d::UnitZ()));
       }
       Eigen::Vector3d depart = v_unit;
       if (!moving) {

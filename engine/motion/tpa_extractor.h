@@ -68,7 +68,7 @@ struct TpaParams {
 
 /// One frame of input for one hand.
 struct TpaFrame {
-  double time = 0.0;                    ///< s, strictly increasing within a trial
+  double time = 0.0;                                        ///< s, strictly increasing within a trial
   Eigen::Vector3d hand_position = Eigen::Vector3d::Zero();  ///< m, world
   bool hand_valid = false;
   /// Poses of the movable objects this frame, in the column order passed to
@@ -76,19 +76,19 @@ struct TpaFrame {
   /// scene pose. May be empty.
   std::span<const scene::Pose> object_poses;
   Eigen::Vector3d other_hand_position = Eigen::Vector3d::Zero();  ///< m, world
-  bool other_hand_valid = false;        ///< if false, the last valid position is kept
-  std::optional<std::size_t> held_object;  ///< scene index of the object in this hand
+  bool other_hand_valid = false;                                  ///< if false, the last valid position is kept
+  std::optional<std::size_t> held_object;                         ///< scene index of the object in this hand
 };
 
 /// The best approach of one target in the last frame (for drawing).
 struct TpaTargetPath {
   bool valid = false;
   ApproachKind approach = ApproachKind::kLine;
-  double horizon = 0.0;                              ///< T, s
-  CubicBezier3d segment;                             ///< the Hobby spline, m
-  std::array<Eigen::Vector3d, kTpaPoints> spline;    ///< sample points j = 1..8
-  std::array<Eigen::Vector3d, kTpaPoints> tangent;   ///< unit spline tangents there
-  std::array<Eigen::Vector3d, kTpaPoints> hand;      ///< predicted hand at τ_j
+  double horizon = 0.0;                                      ///< T, s
+  CubicBezier3d segment;                                     ///< the Hobby spline, m
+  std::array<Eigen::Vector3d, kTpaPoints> spline;            ///< sample points j = 1..8
+  std::array<Eigen::Vector3d, kTpaPoints> tangent;           ///< unit spline tangents there
+  std::array<Eigen::Vector3d, kTpaPoints> hand;              ///< predicted hand at τ_j
   Eigen::Vector3d hand_direction = Eigen::Vector3d::Zero();  ///< v̂ (or the start tangent)
 };
 
@@ -143,9 +143,9 @@ class TpaExtractor {
   std::vector<std::string> target_ids_;
   std::vector<std::size_t> target_scene_indices_;
   std::vector<std::optional<std::size_t>> target_of_scene_;
-  std::vector<scene::Pose> scene_poses_;           ///< initial pose per target
-  std::vector<Eigen::Vector3d> half_extents_;      ///< local half extents per target
-  std::vector<int> column_of_target_;              ///< −1: not in the frame's poses
+  std::vector<scene::Pose> scene_poses_;       ///< initial pose per target
+  std::vector<Eigen::Vector3d> half_extents_;  ///< local half extents per target
+  std::vector<int> column_of_target_;          ///< −1: not in the frame's poses
   std::optional<std::size_t> other_hand_target_;
   Eigen::Vector3d other_hand_position_ = Eigen::Vector3d::Zero();
   std::optional<double> last_time_;

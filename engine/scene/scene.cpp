@@ -18,10 +18,14 @@ Eigen::Isometry3d Pose::ToIsometry() const {
 
 std::string_view ToString(ObjectKind kind) {
   switch (kind) {
-    case ObjectKind::kPickable: return "pickable";
-    case ObjectKind::kPlaceable: return "placeable";
-    case ObjectKind::kHand: return "hand";
-    case ObjectKind::kOccluder: return "occluder";
+    case ObjectKind::kPickable:
+      return "pickable";
+    case ObjectKind::kPlaceable:
+      return "placeable";
+    case ObjectKind::kHand:
+      return "hand";
+    case ObjectKind::kOccluder:
+      return "occluder";
   }
   return "occluder";
 }
@@ -52,7 +56,8 @@ Scene Scene::Create(std::string name, std::vector<SceneObject> objects, const st
     if (o.id.empty()) fail(".id", "object id must not be empty");
     if (!ids.insert(o.id).second) fail(".id", fmt::format("duplicate object id '{}'", Excerpt(o.id)));
     if (!(o.shape.size.array() > 0).all() || !(o.shape.size.array() <= kMaxAbsCoordinate).all())
-      fail(".shape", fmt::format("object '{}' needs positive sizes of at most {:g} m", Excerpt(o.id), kMaxAbsCoordinate));
+      fail(".shape",
+           fmt::format("object '{}' needs positive sizes of at most {:g} m", Excerpt(o.id), kMaxAbsCoordinate));
     if (o.shape.type == ShapeType::kCylinder && o.shape.size.x() != o.shape.size.y())
       fail(".shape", fmt::format("cylinder '{}' must have equal x and y extents", Excerpt(o.id)));
     if (!(o.pose.position.array().abs() <= kMaxAbsCoordinate).all())
@@ -63,7 +68,8 @@ Scene Scene::Create(std::string name, std::vector<SceneObject> objects, const st
     o.pose.orientation.normalize();
     if ((o.kind == ObjectKind::kHand) != o.hand.has_value())
       fail(".hand", fmt::format("'{}': a hand object needs \"hand\": \"left\"|\"right\", and only "
-                                "hand objects may have one", Excerpt(o.id)));
+                                "hand objects may have one",
+                                Excerpt(o.id)));
     if (o.hand) {
       bool& seen = hand_seen[Index(*o.hand)];
       if (seen) fail(".hand", fmt::format("second {} hand object '{}'", ToString(*o.hand), Excerpt(o.id)));

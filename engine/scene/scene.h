@@ -69,11 +69,11 @@ struct Shape {
 };
 
 struct SceneObject {
-  std::string id;     ///< unique, e.g. "a3", "b0", "hand_right", "table"
+  std::string id;  ///< unique, e.g. "a3", "b0", "hand_right", "table"
   ObjectKind kind = ObjectKind::kOccluder;
   Shape shape;
-  Pose pose;          ///< initial pose
-  std::string color;  ///< "#rrggbb" for display; empty means the viewer's default
+  Pose pose;                 ///< initial pose
+  std::string color;         ///< "#rrggbb" for display; empty means the viewer's default
   std::optional<Hand> hand;  ///< set exactly for kind == kHand
 };
 
@@ -87,8 +87,7 @@ class Scene {
   /// orientations (renormalized within 1e-6, rejected beyond); at most one
   /// hand object per side, and `hand` set iff kind is kHand.
   /// Throws intentscope::InputError naming `source` and the offending object.
-  static Scene Create(std::string name, std::vector<SceneObject> objects,
-                      const std::string& source = "<scene>");
+  static Scene Create(std::string name, std::vector<SceneObject> objects, const std::string& source = "<scene>");
 
   const std::string& name() const { return name_; }
   const std::vector<SceneObject>& objects() const { return objects_; }

@@ -64,8 +64,8 @@ Scene SceneFromJson(const json& j, const std::string& source) {
   Reader r(source);
   const json& schema = r.Field(j, "", "schema_version");
   if (JsonInteger(schema) != kSceneSchemaVersion)
-    r.Fail("schema_version", fmt::format("unsupported scene schema version {} (this build reads {})",
-                                         QuoteJson(schema), kSceneSchemaVersion));
+    r.Fail("schema_version", fmt::format("unsupported scene schema version {} (this build reads {})", QuoteJson(schema),
+                                         kSceneSchemaVersion));
   std::string name = j.contains("name") ? r.String(j["name"], "name") : std::string();
   const json& objs = r.Field(j, "", "objects");
   if (!objs.is_array()) r.Fail("objects", "expected an array");
@@ -80,7 +80,8 @@ Scene SceneFromJson(const json& j, const std::string& source) {
     auto parsed = ParseObjectKind(kind);
     if (!parsed)
       r.Fail(path + ".kind", fmt::format("unknown kind '{}' (expected pickable, placeable, hand or "
-                                         "occluder)", Excerpt(kind)));
+                                         "occluder)",
+                                         Excerpt(kind)));
     obj.kind = *parsed;
     obj.shape = ParseShape(r, r.Field(o, path, "shape"), path + ".shape");
     obj.pose.position = r.Vector<3>(r.Field(o, path, "position"), path + ".position");

@@ -38,19 +38,16 @@ bool IsComplete(const fs::path& dir, const std::string& marker) {
 
 fs::path UniqueSibling(const fs::path& dir, const char* tag) {
   static std::atomic<unsigned> counter{0};
-  return dir.parent_path() /
-         fmt::format("{}.{}-{}-{}", dir.filename().string(), tag, ::getpid(), counter++);
+  return dir.parent_path() / fmt::format("{}.{}-{}-{}", dir.filename().string(), tag, ::getpid(), counter++);
 }
 
 }  // namespace
 
 fs::path DemoStudyDir() {
   const char* xdg = std::getenv("XDG_DATA_HOME");
-  if (xdg && *xdg && fs::path(xdg).is_absolute())
-    return fs::path(xdg) / "intentscope" / "demo-study";
+  if (xdg && *xdg && fs::path(xdg).is_absolute()) return fs::path(xdg) / "intentscope" / "demo-study";
   const char* home = std::getenv("HOME");
-  if (!home || !*home)
-    throw std::runtime_error("cannot locate the demo study: neither XDG_DATA_HOME nor HOME is set");
+  if (!home || !*home) throw std::runtime_error("cannot locate the demo study: neither XDG_DATA_HOME nor HOME is set");
   return fs::path(home) / ".local" / "share" / "intentscope" / "demo-study";
 }
 
@@ -82,8 +79,7 @@ fs::path EnsureDemoStudy(const fs::path& dir, const SimulationOptions& options) 
         fs::remove_all(tmp);
         return dir;
       }
-      throw std::runtime_error(
-          fmt::format("cannot move {} to {}: {}", tmp.string(), dir.string(), ec.message()));
+      throw std::runtime_error(fmt::format("cannot move {} to {}: {}", tmp.string(), dir.string(), ec.message()));
     }
   } catch (...) {
     std::error_code ignore;

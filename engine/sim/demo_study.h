@@ -34,8 +34,7 @@ std::filesystem::path DemoStudyDir();
 ///
 /// Throws what SimulateStudy / SaveStudy throw, std::runtime_error on
 /// file-system failures.
-std::filesystem::path EnsureDemoStudy(const std::filesystem::path& dir,
-                                      const SimulationOptions& options);
+std::filesystem::path EnsureDemoStudy(const std::filesystem::path& dir, const SimulationOptions& options);
 
 /// EnsureDemoStudy(DemoStudyDir(), default options with the paper's scene
 /// from DefaultScenePath() and kDemoSeed).

@@ -13,8 +13,7 @@ SceneLayout AnalyzeScene(const scene::Scene& scene) {
   SceneLayout layout;
   layout.hand_rest = {Eigen::Vector3d(-0.25, -0.05, 0.15), Eigen::Vector3d(0.25, -0.05, 0.15)};
   for (Hand hand : kBothHands)
-    if (auto index = scene.HandIndex(hand))
-      layout.hand_rest[Index(hand)] = scene.object(*index).pose.position;
+    if (auto index = scene.HandIndex(hand)) layout.hand_rest[Index(hand)] = scene.object(*index).pose.position;
 
   for (std::size_t index : scene.pickables()) {
     const scene::SceneObject& o = scene.object(index);
@@ -27,19 +26,16 @@ SceneLayout AnalyzeScene(const scene::Scene& scene) {
     p.id = o.id;
     p.centre = o.pose.position;
     p.height = o.shape.size.z();
-    p.radius = o.shape.type == scene::ShapeType::kCylinder
-                   ? o.shape.radius()
-                   : 0.5 * std::hypot(o.shape.size.x(), o.shape.size.y());
+    p.radius = o.shape.type == scene::ShapeType::kCylinder ? o.shape.radius()
+                                                           : 0.5 * std::hypot(o.shape.size.x(), o.shape.size.y());
     layout.pickables.push_back(p);
   }
   for (std::size_t index : scene.placeables()) {
     const scene::SceneObject& o = scene.object(index);
-    layout.placeables.push_back(
-        {index, o.id, o.pose.position, o.pose.position.z() + 0.5 * o.shape.size.z()});
+    layout.placeables.push_back({index, o.id, o.pose.position, o.pose.position.z() + 0.5 * o.shape.size.z()});
   }
   if (layout.pickables.empty() || layout.placeables.empty())
-    throw InputError("<scene>", 0, 0, "objects",
-                     "the simulator needs at least one pickable and one placeable object");
+    throw InputError("<scene>", 0, 0, "objects", "the simulator needs at least one pickable and one placeable object");
 
   auto& ps = layout.pickables;
   for (const PickableInfo& p : ps) layout.pickable_centroid += p.centre;
@@ -50,8 +46,7 @@ SceneLayout AnalyzeScene(const scene::Scene& scene) {
       if (j == i) continue;
       const Eigen::Vector2d d = (ps[j].centre - ps[i].centre).head<2>();
       const double reach = ps[i].radius + ps[j].radius;
-      if (d.y() < 0 && -d.y() < 1.25 * reach && std::abs(d.x()) < 1.3 * reach)
-        ps[i].top_grasp = true;
+      if (d.y() < 0 && -d.y() < 1.25 * reach && std::abs(d.x()) < 1.3 * reach) ps[i].top_grasp = true;
       if (d.norm() < 0.2) near.emplace_back(d.norm(), j);
     }
     std::sort(near.begin(), near.end());
@@ -60,10 +55,8 @@ SceneLayout AnalyzeScene(const scene::Scene& scene) {
   return layout;
 }
 
-std::optional<double> RayUprightCylinder(const Eigen::Vector3d& origin,
-                                         const Eigen::Vector3d& direction,
-                                         const Eigen::Vector3d& centre, double radius,
-                                         double height) {
+std::optional<double> RayUprightCylinder(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                         const Eigen::Vector3d& centre, double radius, double height) {
   const Eigen::Vector3d o = origin - centre;
   const double half = 0.5 * height;
   double best = std::numeric_limits<double>::infinity();
@@ -95,8 +88,7 @@ std::optional<double> RayUprightCylinder(const Eigen::Vector3d& origin,
   return best;
 }
 
-OcclusionStats MeasureOcclusion(const SceneLayout& layout, std::size_t target,
-                                const Eigen::Vector3d& eye) {
+OcclusionStats MeasureOcclusion(const SceneLayout& layout, std::size_t target, const Eigen::Vector3d& eye) {
   const PickableInfo& p = layout.pickables[target];
   OcclusionStats stats;
   const Eigen::Vector3d to_centre = p.centre - eye;

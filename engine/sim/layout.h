@@ -66,20 +66,17 @@ SceneLayout AnalyzeScene(const scene::Scene& scene);
 /// intersection with a capped cylinder of `radius` and `height` standing
 /// upright with its centre at `centre`; nullopt if it misses (or only hits
 /// behind the origin).
-std::optional<double> RayUprightCylinder(const Eigen::Vector3d& origin,
-                                         const Eigen::Vector3d& direction,
-                                         const Eigen::Vector3d& centre, double radius,
-                                         double height);
+std::optional<double> RayUprightCylinder(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                         const Eigen::Vector3d& centre, double radius, double height);
 
 /// How much of pickable `target` the other pickables hide from `eye`, by a
 /// 61 × 61 ray grid over the target's angular extent (the same ray-cast
 /// depth test as an AOI renderer, restricted to cylinders).
 struct OcclusionStats {
-  double hidden_fraction = 0.0;          ///< hidden / silhouette, by ray count
-  Eigen::Vector3d centre_direction;      ///< unit, eye → target centre
-  Eigen::Vector3d visible_direction;     ///< unit, mean direction of visible rays
+  double hidden_fraction = 0.0;       ///< hidden / silhouette, by ray count
+  Eigen::Vector3d centre_direction;   ///< unit, eye → target centre
+  Eigen::Vector3d visible_direction;  ///< unit, mean direction of visible rays
 };
-OcclusionStats MeasureOcclusion(const SceneLayout& layout, std::size_t target,
-                                const Eigen::Vector3d& eye);
+OcclusionStats MeasureOcclusion(const SceneLayout& layout, std::size_t target, const Eigen::Vector3d& eye);
 
 }  // namespace intentscope::sim

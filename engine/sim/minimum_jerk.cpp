@@ -32,10 +32,8 @@ MinimumJerkPath::MinimumJerkPath() {
   coefficients_[0].setZero();
 }
 
-MinimumJerkPath::MinimumJerkPath(std::span<const Eigen::Vector3d> points,
-                                 std::span<const double> times) {
-  if (points.size() != times.size() || points.size() < 2 ||
-      points.size() > static_cast<std::size_t>(kMaxPoints))
+MinimumJerkPath::MinimumJerkPath(std::span<const Eigen::Vector3d> points, std::span<const double> times) {
+  if (points.size() != times.size() || points.size() < 2 || points.size() > static_cast<std::size_t>(kMaxPoints))
     throw std::invalid_argument("MinimumJerkPath: need 2..6 points with one time each");
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (!std::isfinite(times[i]) || !points[i].allFinite() || (i > 0 && !(times[i] > times[i - 1])))

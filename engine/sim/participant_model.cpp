@@ -10,7 +10,6 @@
 namespace intentscope::sim {
 namespace {
 
-
 double MeanHiddenFraction(const SceneLayout& layout, const Eigen::Vector3d& eye) {
   double sum = 0.0;
   int n = 0;
@@ -24,8 +23,8 @@ double MeanHiddenFraction(const SceneLayout& layout, const Eigen::Vector3d& eye)
 
 }  // namespace
 
-Eigen::Vector3d FarRowGraspSite(const SceneLayout& layout, std::size_t index,
-                                const Eigen::Vector3d& eye, double rim_drop) {
+Eigen::Vector3d FarRowGraspSite(const SceneLayout& layout, std::size_t index, const Eigen::Vector3d& eye,
+                                double rim_drop) {
   const PickableInfo& p = layout.pickables[index];
   const double dz = 0.5 * p.height - std::clamp(rim_drop, 0.0, p.height);
   const double facing = std::atan2(eye.y() - p.centre.y(), eye.x() - p.centre.x());
@@ -48,9 +47,8 @@ Eigen::Vector3d FarRowGraspSite(const SceneLayout& layout, std::size_t index,
   for (int step = -90; step <= 91; ++step) {
     const double delta = step * M_PI / 180.0;
     const double azimuth = facing + delta;
-    const bool seen =
-        step <= 90 && visible(p.centre + Eigen::Vector3d(p.radius * std::cos(azimuth),
-                                                         p.radius * std::sin(azimuth), dz));
+    const bool seen = step <= 90 && visible(p.centre + Eigen::Vector3d(p.radius * std::cos(azimuth),
+                                                                       p.radius * std::sin(azimuth), dz));
     if (seen) {
       run_weight += std::cos(delta);
       run_moment += std::cos(delta) * delta;
@@ -87,8 +85,7 @@ ParticipantModel DrawParticipant(const SceneLayout& layout, std::uint64_t seed, 
   if (any_far) {
     for (int it = 0; it < 30; ++it) {
       const double mid = 0.5 * (lo + hi);
-      (MeanHiddenFraction(layout, Eigen::Vector3d(eye_x, eye_y, mid)) > m.hidden_target ? lo : hi) =
-          mid;
+      (MeanHiddenFraction(layout, Eigen::Vector3d(eye_x, eye_y, mid)) > m.hidden_target ? lo : hi) = mid;
     }
     eye_z = 0.5 * (lo + hi);
   }
@@ -97,8 +94,7 @@ ParticipantModel DrawParticipant(const SceneLayout& layout, std::uint64_t seed, 
   m.head_lag = rng.Uniform(0.12, 0.25);
   for (Hand h : kBothHands)
     m.hand_rest[Index(h)] =
-        layout.hand_rest[Index(h)] +
-        Eigen::Vector3d(rng.Normal(0, 0.015), rng.Normal(0, 0.015), rng.Normal(0, 0.01));
+        layout.hand_rest[Index(h)] + Eigen::Vector3d(rng.Normal(0, 0.015), rng.Normal(0, 0.015), rng.Normal(0, 0.01));
 
   m.latency_mean = rng.Uniform(0.17, 0.24);
   m.main_sequence_intercept = rng.ClampedNormal(0.021, 0.002, 0.016, 0.026);
@@ -147,8 +143,7 @@ ParticipantModel DrawParticipant(const SceneLayout& layout, std::uint64_t seed, 
     }
     const OcclusionStats occ = MeasureOcclusion(layout, i, m.eye);
     const Eigen::Vector3d aim =
-        (occ.centre_direction + m.silhouette_aim_bias * (occ.visible_direction - occ.centre_direction))
-            .normalized();
+        (occ.centre_direction + m.silhouette_aim_bias * (occ.visible_direction - occ.centre_direction)).normalized();
     const double distance = (p.centre - m.eye).norm();
     m.pickable_aim_offset.push_back(m.eye + aim * distance - p.centre +
                                     Eigen::Vector3d(0, 0, occ.hidden_fraction < 0.05 ? m.grasp_site_raise : 0.0));

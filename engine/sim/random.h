@@ -25,8 +25,8 @@ constexpr std::uint64_t Mix64(std::uint64_t x) {
 }
 
 /// Seed of a sub-stream: Mix64 folded over the path of indices.
-constexpr std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0,
-                                   std::uint64_t c = 0, std::uint64_t d = 0) {
+constexpr std::uint64_t StreamSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0, std::uint64_t c = 0,
+                                   std::uint64_t d = 0) {
   std::uint64_t h = Mix64(seed);
   h = Mix64(h ^ (a + 0x1000));
   h = Mix64(h ^ (b + 0x2000));

@@ -17,9 +17,9 @@
 namespace intentscope::sim {
 namespace {
 
-constexpr std::array<study::BlockType, 4> kBlockOrder = {
-    study::BlockType::kRight, study::BlockType::kLeft, study::BlockType::kHandoverRightToLeft,
-    study::BlockType::kHandoverLeftToRight};
+constexpr std::array<study::BlockType, 4> kBlockOrder = {study::BlockType::kRight, study::BlockType::kLeft,
+                                                         study::BlockType::kHandoverRightToLeft,
+                                                         study::BlockType::kHandoverLeftToRight};
 
 // Colour words of the cue; the cued cylinder and coaster wear this colour in
 // the trial (the paper randomized colours over positions in every trial).
@@ -42,9 +42,8 @@ study::Study SimulateStudy(const SimulationOptions& options) {
 
   const auto participants = static_cast<std::size_t>(options.participants);
   std::vector<ParticipantModel> models(participants);
-  ParallelFor(participants, options.threads, [&](std::size_t p, unsigned) {
-    models[p] = DrawParticipant(layout, options.seed, static_cast<int>(p));
-  });
+  ParallelFor(participants, options.threads,
+              [&](std::size_t p, unsigned) { models[p] = DrawParticipant(layout, options.seed, static_cast<int>(p)); });
 
   // Trial specs: per block, the (pick, place) pairs in a shuffled order.
   const std::size_t pairs = layout.pickables.size() * layout.placeables.size();

@@ -41,7 +41,7 @@ struct SimulationOptions {
   /// The scene to act in; see LoadDefaultScene(). Needs at least one
   /// pickable and one placeable, pickables upright.
   scene::Scene scene;
-  int participants = 10;      ///< >= 1
+  int participants = 10;  ///< >= 1
   /// Trials per block; 0 = every (pickable, placeable) pair once (36 in the
   /// paper's scene). Otherwise the pairs are cycled in a shuffled order.
   int trials_per_block = 0;

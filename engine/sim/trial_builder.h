@@ -78,8 +78,7 @@ class HandTimeline {
 
   /// Adds a move through `points` at `times`, turning from the current end
   /// orientation to `q1` by `turn_end` of the move.
-  void Add(std::vector<Vector3d> points, std::vector<double> times, const Quaterniond& q1,
-           double turn_end = 1.0);
+  void Add(std::vector<Vector3d> points, std::vector<double> times, const Quaterniond& q1, double turn_end = 1.0);
   Vector3d EndPosition() const { return moves_.empty() ? rest_ : moves_.back().path.Position(kInf); }
   Quaterniond EndOrientation() const { return moves_.empty() ? rest_q_ : moves_.back().q1; }
   Vector3d Position(double t) const;
@@ -100,7 +99,7 @@ struct GazeTarget {
 };
 
 struct GazeEvent {
-  double onset = 0;   // saccade onset, s
+  double onset = 0;  // saccade onset, s
   GazeTarget target;
   bool refixation = false;  // a small saccade within the same object (no undershoot)
 };

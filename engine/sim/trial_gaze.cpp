@@ -25,9 +25,7 @@ GazeTarget TrialBuilder::CoasterTarget() const {
   return {GazeTarget::Kind::kPoint, coaster_.centre + Vector3d(0, 0, 0.002), 0};
 }
 
-double TrialBuilder::FixationDuration() {
-  return std::clamp(rng_.GammaInt(4, pm_.fixation_mean / 4.0), 0.15, 0.40);
-}
+double TrialBuilder::FixationDuration() { return std::clamp(rng_.GammaInt(4, pm_.fixation_mean / 4.0), 0.15, 0.40); }
 
 // Fixations on one target from `from` until `to`, refixating within it
 // every 150–400 ms (the first event is the primary saccade).
@@ -62,7 +60,6 @@ std::optional<std::size_t> TrialBuilder::ObstacleNeighbour(std::size_t avoid) {
   std::sort(scored.begin(), scored.end());
   return scored.front().second;
 }
-
 
 void TrialBuilder::PlanGaze() {
   const Vector3d start_point = layout_.pickable_centroid + Vector3d(0, 0.15, 0.28) +
@@ -129,21 +126,17 @@ void TrialBuilder::PlanGaze() {
   const double t_monitor = t_press + rng_.ClampedNormal(pm_.monitor_mean, 0.08, 0.15, 0.8);
   // Place: monitor the held object, then the destination well before the
   // hand, back to the object when it covers the coaster.
-  const double t_return =
-      contact_ - rng_.ClampedNormal(pm_.return_mean, 0.07, 0.2, 0.7);
+  const double t_return = contact_ - rng_.ClampedNormal(pm_.return_mean, 0.07, 0.2, 0.7);
   double t_coaster = t_monitor;
   if (picker_ == placer_) {
-    Dwell(HeldObjectTarget(rng_.Uniform(-0.03, 0.03)), t_press + rng_.Uniform(0.03, 0.1), t_monitor,
-          false);
+    Dwell(HeldObjectTarget(rng_.Uniform(-0.03, 0.03)), t_press + rng_.Uniform(0.03, 0.1), t_monitor, false);
   } else {
     // Hand-over: the eyes go to the receiving hand, and on to the
     // destination once it has the object.
     const double t_hand = std::max(t_press + 0.15, std::min(t_monitor, handover_ - 0.3));
-    Dwell(HeldObjectTarget(rng_.Uniform(-0.03, 0.03)), t_press + rng_.Uniform(0.03, 0.1), t_hand,
-          false);
+    Dwell(HeldObjectTarget(rng_.Uniform(-0.03, 0.03)), t_press + rng_.Uniform(0.03, 0.1), t_hand, false);
     t_coaster = handover_ + rng_.Uniform(0.05, 0.2);
-    Dwell({GazeTarget::Kind::kHand, Vector3d::Zero(), static_cast<std::size_t>(Index(placer_))},
-          t_hand, t_coaster);
+    Dwell({GazeTarget::Kind::kHand, Vector3d::Zero(), static_cast<std::size_t>(Index(placer_))}, t_hand, t_coaster);
   }
   const double t_back = std::max(t_return, t_coaster + 0.3);
   if (t_back - t_coaster > 1.1 && rng_.Bernoulli(pm_.p_mid_check)) {
@@ -159,10 +152,10 @@ void TrialBuilder::PlanGaze() {
                    [](const GazeEvent& a, const GazeEvent& b) { return a.onset < b.onset; });
 }
 
-
 Vector3d TrialBuilder::TargetPoint(const GazeTarget& g, std::size_t frame) const {
   switch (g.kind) {
-    case GazeTarget::Kind::kPoint: return g.point;
+    case GazeTarget::Kind::kPoint:
+      return g.point;
     case GazeTarget::Kind::kPickable: {
       const Pose& p = trial_.ObjectPose(frame, g.index);
       return p.position + p.orientation * g.point;
@@ -175,7 +168,6 @@ Vector3d TrialBuilder::TargetPoint(const GazeTarget& g, std::size_t frame) const
   return g.point;
 }
 
-
 // Head: turns towards the current gaze target by head_gain of the gaze
 // angle with a first-order lag, rotating about the neck, plus sway. The
 // cyclopean eye sits 9 cm in front of and 11 cm above the neck pivot; the
@@ -187,8 +179,7 @@ void TrialBuilder::RecordHeadAndGaze() {
   std::vector<Vector3d> eye(n);
   const Vector3d pivot_to_eye(0, 0.09, 0.11), eye_to_headset(0, 0.06, 0.02);
   auto head_rotation = [](double yaw, double pitch, double roll) {
-    return Quaterniond(Eigen::AngleAxisd(-yaw, Vector3d::UnitZ()) *
-                       Eigen::AngleAxisd(pitch, Vector3d::UnitX()) *
+    return Quaterniond(Eigen::AngleAxisd(-yaw, Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Vector3d::UnitX()) *
                        Eigen::AngleAxisd(roll, Vector3d::UnitY()));
   };
   auto angles = [&](const Vector3d& point) {

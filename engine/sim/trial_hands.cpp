@@ -44,8 +44,8 @@ double TrialBuilder::Factor(Hand hand) const {
 }
 
 Vector3d TrialBuilder::RestPosition(Hand hand) {
-  rest_[Index(hand)] = pm_.hand_rest[Index(hand)] +
-                       Vector3d(rng_.Normal(0, 0.005), rng_.Normal(0, 0.005), rng_.Normal(0, 0.004));
+  rest_[Index(hand)] =
+      pm_.hand_rest[Index(hand)] + Vector3d(rng_.Normal(0, 0.005), rng_.Normal(0, 0.005), rng_.Normal(0, 0.004));
   return rest_[Index(hand)];
 }
 
@@ -55,9 +55,7 @@ Quaterniond TrialBuilder::RestOrientation(Hand hand) const {
 
 double TrialBuilder::Wobble(Hand hand) { return rng_.Normal(0.0, pm_.path_wobble[Index(hand)]); }
 
-Vector3d TrialBuilder::WobbleVector(Hand hand) {
-  return Vector3d(Wobble(hand), Wobble(hand), 0.5 * Wobble(hand));
-}
+Vector3d TrialBuilder::WobbleVector(Hand hand) { return Vector3d(Wobble(hand), Wobble(hand), 0.5 * Wobble(hand)); }
 
 double TrialBuilder::MaxPickableTop() const {
   double top = layout_.table_top;
@@ -73,16 +71,13 @@ double TrialBuilder::ClearanceBottom(const Vector3d& a, const Vector3d& b, doubl
   for (std::size_t k = 0; k < layout_.pickables.size(); ++k) {
     if (k == spec_.pick) continue;
     const PickableInfo& q = layout_.pickables[k];
-    const double s = ab.squaredNorm() > 0
-                         ? std::clamp((q.centre.head<2>() - a2).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
-                         : 0.0;
+    const double s =
+        ab.squaredNorm() > 0 ? std::clamp((q.centre.head<2>() - a2).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
     const double dist = (a2 + s * ab - q.centre.head<2>()).norm();
-    if (dist < q.radius + target_.radius + 0.03)
-      bottom = std::max(bottom, q.Top() + rng_.Uniform(0.03, 0.06));
+    if (dist < q.radius + target_.radius + 0.03) bottom = std::max(bottom, q.Top() + rng_.Uniform(0.03, 0.06));
   }
   return bottom;
 }
-
 
 // The reach of `hand` from rest, starting at t_on and arriving at
 // t_arrive at the grasp pose. Returns the grasp position.
@@ -110,9 +105,9 @@ Vector3d TrialBuilder::PlanPickReach(Hand hand, double t_on, double t_arrive) {
   double front = kInf;
   for (const PickableInfo& q : layout_.pickables) front = std::min(front, q.centre.y() - q.radius);
   const Vector3d rest = rest_[Index(hand)];
-  const Vector3d generic(0.7 * rest.x() + 0.3 * p.centre.x(), front - 0.10,
-                         p.top_grasp ? MaxPickableTop() + rng_.Uniform(0.09, 0.12)
-                                     : p.centre.z() + rng_.Uniform(0.06, 0.10));
+  const Vector3d generic(
+      0.7 * rest.x() + 0.3 * p.centre.x(), front - 0.10,
+      p.top_grasp ? MaxPickableTop() + rng_.Uniform(0.09, 0.12) : p.centre.z() + rng_.Uniform(0.06, 0.10));
   const double beta = rng_.Uniform(0.2, 0.45);
   Vector3d via = (1 - beta) * generic + beta * pre + WobbleVector(hand);
   if (p.top_grasp) via.z() = std::max(via.z(), MaxPickableTop() + 0.09);
@@ -124,42 +119,38 @@ Vector3d TrialBuilder::PlanPickReach(Hand hand, double t_on, double t_arrive) {
   return grasp;
 }
 
-
 // Moves the object (centre path `object_points`) held by `hand` with the
 // planned centre offset `offset` (object centre − hand position).
-void TrialBuilder::PlanCarry(Hand hand, const std::vector<Vector3d>& object_points,
-                             const std::vector<double>& times, const Vector3d& offset) {
+void TrialBuilder::PlanCarry(Hand hand, const std::vector<Vector3d>& object_points, const std::vector<double>& times,
+                             const Vector3d& offset) {
   std::vector<Vector3d> hand_points;
   for (const Vector3d& o : object_points) hand_points.push_back(o - offset);
   HandTimeline& tl = timelines_[Index(hand)];
   tl.Add(hand_points, times, tl.EndOrientation());
 }
 
-
 void TrialBuilder::PlanRetract(Hand hand, double t0, double duration, bool to_rest) {
   HandTimeline& tl = timelines_[Index(hand)];
   const Vector3d e = tl.EndPosition();
   if (to_rest) {
     const Vector3d rest = rest_[Index(hand)];
-    tl.Add({e, e + Vector3d(Side(hand) * 0.05, -0.05, 0.03), rest},
-           {t0, t0 + 0.45 * duration, t0 + duration}, RestOrientation(hand));
+    tl.Add({e, e + Vector3d(Side(hand) * 0.05, -0.05, 0.03), rest}, {t0, t0 + 0.45 * duration, t0 + duration},
+           RestOrientation(hand));
   } else {
     tl.Add({e, e + Vector3d(0, -0.03, 0.07)}, {t0, t0 + duration}, tl.EndOrientation());
   }
 }
 
-
 // Object centre path to the coaster from `start` (object centre), beginning
 // at t0 and touching down at t_contact.
-void TrialBuilder::PlanPlace(Hand hand, const Vector3d& start, double t0, double t_contact,
-                             const Vector3d& offset, bool lift_from_table) {
+void TrialBuilder::PlanPlace(Hand hand, const Vector3d& start, double t0, double t_contact, const Vector3d& offset,
+                             bool lift_from_table) {
   const double half = 0.5 * target_.height;
   const Vector3d c = coaster_.centre;
   Vector3d above(c.x() + 0.15 * (start.x() - c.x()), c.y() + 0.15 * (start.y() - c.y()),
                  coaster_.top_z + half + rng_.Uniform(0.05, 0.08));
   above.head<2>() += Vector2d(Wobble(hand), Wobble(hand)) * 0.5;
-  const Vector3d end(c.x() + rng_.Normal(0, 0.005), c.y() + rng_.Normal(0, 0.005),
-                     coaster_.top_z + half);
+  const Vector3d end(c.x() + rng_.Normal(0, 0.005), c.y() + rng_.Normal(0, 0.005), coaster_.top_z + half);
   const double move = t_contact - t0;
   std::vector<Vector3d> points{start};
   std::vector<double> times{t0};
@@ -186,20 +177,16 @@ void TrialBuilder::PlanPlace(Hand hand, const Vector3d& start, double t0, double
   PlanCarry(hand, points, times, offset);
 }
 
-
 double TrialBuilder::PlaceDuration(Hand hand, const Vector3d& from, double reference) {
   const double d = (from.head<2>() - coaster_.centre.head<2>()).norm();
-  return pm_.place_median * Factor(hand) * std::pow(d / reference, 0.3) *
-         rng_.LogNormal(1.0, 0.07);
+  return pm_.place_median * Factor(hand) * std::pow(d / reference, 0.3) * rng_.LogNormal(1.0, 0.07);
 }
-
 
 void TrialBuilder::PlanHands() {
   const Hand picker = picker_;
   // Pick: the trigger press ends it.
   const double d_pick = (rest_[Index(picker)].head<2>() - target_.centre.head<2>()).norm();
-  press_[Index(picker)] = pm_.pick_median * Factor(picker) *
-                          std::pow(d_pick / ctx_.pick_reference, 0.35) *
+  press_[Index(picker)] = pm_.pick_median * Factor(picker) * std::pow(d_pick / ctx_.pick_reference, 0.35) *
                           (target_.top_grasp ? 1.04 : 0.96) * rng_.LogNormal(1.0, 0.09);
   const double close_delay = rng_.Uniform(0.04, 0.10);
   double t_on = rng_.ClampedNormal(pm_.onset_mean, 0.05, 0.15, 0.7);
@@ -218,8 +205,7 @@ void TrialBuilder::PlanHands() {
     PlanPlace(placer_, target_.centre, t_press + hold, t_contact, offset, true);
     release_[Index(placer_)] = t_contact + release_delay;
     contact_ = t_contact;
-    PlanRetract(placer_, release_[Index(placer_)] + rng_.Uniform(0.03, 0.08),
-                rng_.Uniform(0.3, 0.45), false);
+    PlanRetract(placer_, release_[Index(placer_)] + rng_.Uniform(0.03, 0.08), rng_.Uniform(0.3, 0.45), false);
     end_time_ = release_[Index(placer_)] + rng_.Uniform(0.3, 0.5);
     return;
   }
@@ -228,12 +214,10 @@ void TrialBuilder::PlanHands() {
   // midline, the receiver grasps it there, the giver lets go.
   const Hand giver = picker_, receiver = placer_;
   const double half = 0.5 * target_.height;
-  const Vector3d meet(rng_.Normal(0.0, 0.02), rng_.Uniform(kMeetY - 0.04, kMeetY + 0.04),
-                      rng_.Uniform(0.26, 0.32));
+  const Vector3d meet(rng_.Normal(0.0, 0.02), rng_.Uniform(kMeetY - 0.04, kMeetY + 0.04), rng_.Uniform(0.26, 0.32));
   const double t_carry = t_press + rng_.Uniform(0.08, 0.16);
   const double carry = rng_.Uniform(0.75, 1.0) * Factor(giver) * rng_.LogNormal(1.0, 0.06);
-  const double bottom =
-      ClearanceBottom(target_.centre, meet, layout_.table_top + rng_.Uniform(0.05, 0.09));
+  const double bottom = ClearanceBottom(target_.centre, meet, layout_.table_top + rng_.Uniform(0.05, 0.09));
   Vector3d lift = target_.centre + 0.15 * (meet - target_.centre);
   lift.z() = std::max(bottom + half, lift.z());
   const double t_meet_giver = t_carry + carry;
@@ -244,21 +228,18 @@ void TrialBuilder::PlanHands() {
   const Vector3d receive = meet + Vector3d(sr * 0.025, 0.0, grasp_top_ ? -0.04 : 0.06);
   const Vector3d receive_pre = receive + Vector3d(sr * rng_.Uniform(0.08, 0.12), -0.03, 0.02);
   const double t_r_on = t_press + rng_.Uniform(0.10, 0.35);
-  const double t_meet_r =
-      std::max(t_meet_giver + rng_.Uniform(0.03, 0.2), t_r_on + 0.6 * Factor(receiver));
+  const double t_meet_r = std::max(t_meet_giver + rng_.Uniform(0.03, 0.2), t_r_on + 0.6 * Factor(receiver));
   const Vector3d rest_r = rest_[Index(receiver)];
   const Vector3d via_r = 0.5 * (rest_r + receive_pre) + Vector3d(0, 0, 0.03) + WobbleVector(receiver);
   const double rr = t_meet_r - t_r_on;
-  timelines_[Index(receiver)].Add(
-      {rest_r, via_r, receive_pre, receive},
-      {t_r_on, t_r_on + 0.4 * rr, t_r_on + 0.75 * rr, t_meet_r},
-      FromApproach(Vector3d(-sr, 0.2, -0.1)), 0.75);
+  timelines_[Index(receiver)].Add({rest_r, via_r, receive_pre, receive},
+                                  {t_r_on, t_r_on + 0.4 * rr, t_r_on + 0.75 * rr, t_meet_r},
+                                  FromApproach(Vector3d(-sr, 0.2, -0.1)), 0.75);
   const double t_press_r = t_meet_r + rng_.Uniform(0.04, 0.10);
   press_[Index(receiver)] = t_press_r;
   release_[Index(giver)] = t_press_r + rng_.Uniform(0.12, 0.3);
   handover_ = t_press_r;
-  PlanRetract(giver, release_[Index(giver)] + rng_.Uniform(0.04, 0.1),
-              rng_.Uniform(0.6, 0.8) * Factor(giver), true);
+  PlanRetract(giver, release_[Index(giver)] + rng_.Uniform(0.04, 0.1), rng_.Uniform(0.6, 0.8) * Factor(giver), true);
 
   const double place = PlaceDuration(receiver, meet, ctx_.handover_reference);
   const double hold = release_[Index(giver)] - t_press_r + rng_.Uniform(0.04, 0.1);
@@ -267,11 +248,9 @@ void TrialBuilder::PlanHands() {
   PlanPlace(receiver, meet, t_press_r + hold, t_contact, meet - receive, false);
   release_[Index(receiver)] = t_contact + release_delay;
   contact_ = t_contact;
-  PlanRetract(receiver, release_[Index(receiver)] + rng_.Uniform(0.03, 0.08),
-              rng_.Uniform(0.3, 0.45), false);
+  PlanRetract(receiver, release_[Index(receiver)] + rng_.Uniform(0.03, 0.08), rng_.Uniform(0.3, 0.45), false);
   end_time_ = release_[Index(receiver)] + rng_.Uniform(0.3, 0.5);
 }
-
 
 // Tracked hand poses: the planned motion plus physiological sway and
 // tracker jitter; the non-acting hand rests with a slower, larger drift.
@@ -282,10 +261,9 @@ void TrialBuilder::RecordHands() {
     const bool idle = one_handed && hand != picker_;
     auto& samples = trial_.hands[Index(hand)];
     samples.resize(n);
-    std::array<OrnsteinUhlenbeck, 3> sway{
-        OrnsteinUhlenbeck(idle ? 0.003 : 0.0015, idle ? 1.5 : 0.4, dt_, rng_),
-        OrnsteinUhlenbeck(idle ? 0.003 : 0.0015, idle ? 1.5 : 0.4, dt_, rng_),
-        OrnsteinUhlenbeck(idle ? 0.002 : 0.0015, idle ? 1.5 : 0.4, dt_, rng_)};
+    std::array<OrnsteinUhlenbeck, 3> sway{OrnsteinUhlenbeck(idle ? 0.003 : 0.0015, idle ? 1.5 : 0.4, dt_, rng_),
+                                          OrnsteinUhlenbeck(idle ? 0.003 : 0.0015, idle ? 1.5 : 0.4, dt_, rng_),
+                                          OrnsteinUhlenbeck(idle ? 0.002 : 0.0015, idle ? 1.5 : 0.4, dt_, rng_)};
     std::array<OrnsteinUhlenbeck, 3> wobble{OrnsteinUhlenbeck(0.6 * kDeg, 0.5, dt_, rng_),
                                             OrnsteinUhlenbeck(0.6 * kDeg, 0.5, dt_, rng_),
                                             OrnsteinUhlenbeck(0.6 * kDeg, 0.5, dt_, rng_)};
@@ -296,8 +274,7 @@ void TrialBuilder::RecordHands() {
       for (int k = 0; k < 3; ++k) p[k] += sway[k].Step(rng_) + rng_.Normal(0, 0.0003);
       Vector3d w;
       for (int k = 0; k < 3; ++k) w[k] = wobble[k].Step(rng_) + rng_.Normal(0, 0.1 * kDeg);
-      const Quaterniond q =
-          (tl.Orientation(t) * Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized()))).normalized();
+      const Quaterniond q = (tl.Orientation(t) * Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized()))).normalized();
       HandSampleAt(hand, i) = {Pose{p, w.norm() > 0 ? q : tl.Orientation(t)},
                                t >= press_[Index(hand)] && t < release_[Index(hand)], true};
     }
@@ -305,7 +282,6 @@ void TrialBuilder::RecordHands() {
 }
 
 study::HandSample& TrialBuilder::HandSampleAt(Hand hand, std::size_t i) { return trial_.hands[Index(hand)][i]; }
-
 
 // Object poses: every pickable stands still except the target, which
 // follows the hand holding it with the offset it had at the press (the
@@ -318,13 +294,16 @@ void TrialBuilder::RecordObjects() {
   for (const PickableInfo& p : layout_.pickables) trial_.object_ids.push_back(p.id);
   trial_.object_poses.resize(n * m);
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t k = 0; k < m; ++k) trial_.object_poses[i * m + k] = Pose{layout_.pickables[k].centre, Quaterniond::Identity()};
+    for (std::size_t k = 0; k < m; ++k)
+      trial_.object_poses[i * m + k] = Pose{layout_.pickables[k].centre, Quaterniond::Identity()};
 
   auto first_frame = [&](double t) {
-    return static_cast<std::size_t>(
-        std::lower_bound(trial_.time.begin(), trial_.time.end(), t) - trial_.time.begin());
+    return static_cast<std::size_t>(std::lower_bound(trial_.time.begin(), trial_.time.end(), t) - trial_.time.begin());
   };
-  struct Hold { Hand hand; std::size_t from, to; };
+  struct Hold {
+    Hand hand;
+    std::size_t from, to;
+  };
   std::vector<Hold> holds;
   if (picker_ == placer_) {
     holds.push_back({picker_, first_frame(press_[Index(picker_)]), first_frame(release_[Index(picker_)])});
@@ -356,11 +335,10 @@ void TrialBuilder::RecordObjects() {
   const std::size_t settle = holds.back().to;
   const Vector3d x_axis = pose.orientation * Vector3d::UnitX();
   const double yaw = std::atan2(x_axis.y(), x_axis.x());
-  const bool on_coaster =
-      (pose.position.head<2>() - coaster_.centre.head<2>()).norm() < target_.radius + 0.05;
-  const Pose rest{Vector3d(pose.position.x(), pose.position.y(),
-                           (on_coaster ? coaster_.top_z : layout_.table_top) + half),
-                  Quaterniond(Eigen::AngleAxisd(yaw, Vector3d::UnitZ()))};
+  const bool on_coaster = (pose.position.head<2>() - coaster_.centre.head<2>()).norm() < target_.radius + 0.05;
+  const Pose rest{
+      Vector3d(pose.position.x(), pose.position.y(), (on_coaster ? coaster_.top_z : layout_.table_top) + half),
+      Quaterniond(Eigen::AngleAxisd(yaw, Vector3d::UnitZ()))};
   for (std::size_t i = settle; i < n; ++i) trial_.object_poses[i * m + k] = rest;
 }
 

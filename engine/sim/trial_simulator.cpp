@@ -39,9 +39,7 @@ Vector2d TangentCoordinates(const Vector3d& d, const Vector3d& x) {
   return Vector2d(std::atan2(x.dot(u), c), std::atan2(x.dot(v), c));
 }
 
-double AngleBetween(const Vector3d& a, const Vector3d& b) {
-  return std::atan2(a.cross(b).norm(), a.dot(b));
-}
+double AngleBetween(const Vector3d& a, const Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 
 Vector3d SlerpDirection(const Vector3d& a, const Vector3d& b, double s) {
   const double angle = AngleBetween(a, b);
@@ -50,8 +48,7 @@ Vector3d SlerpDirection(const Vector3d& a, const Vector3d& b, double s) {
   return (std::sin((1 - s) * angle) / sa * a + std::sin(s * angle) / sa * b).normalized();
 }
 
-TrialBuilder::TrialBuilder(const StudyContext& context, const ParticipantModel& participant,
-                           const TrialSpec& spec)
+TrialBuilder::TrialBuilder(const StudyContext& context, const ParticipantModel& participant, const TrialSpec& spec)
     : ctx_(context),
       layout_(*context.layout),
       pm_(participant),
@@ -108,8 +105,7 @@ StudyContext MakeStudyContext(const SceneLayout& layout, double frame_rate) {
   return ctx;
 }
 
-study::Trial SimulateTrial(const StudyContext& context, const ParticipantModel& participant,
-                           const TrialSpec& spec) {
+study::Trial SimulateTrial(const StudyContext& context, const ParticipantModel& participant, const TrialSpec& spec) {
   return detail::TrialBuilder(context, participant, spec).Build();
 }
 

@@ -30,15 +30,14 @@ StudyContext MakeStudyContext(const SceneLayout& layout, double frame_rate);
 
 struct TrialSpec {
   study::BlockType block = study::BlockType::kRight;
-  int index = 0;             ///< position in the block
-  std::size_t pick = 0;      ///< index into layout.pickables
-  std::size_t place = 0;     ///< index into layout.placeables
+  int index = 0;          ///< position in the block
+  std::size_t pick = 0;   ///< index into layout.pickables
+  std::size_t place = 0;  ///< index into layout.placeables
   std::string cue_color;
-  std::uint64_t seed = 0;    ///< the trial's own stream
+  std::uint64_t seed = 0;  ///< the trial's own stream
 };
 
 /// Simulates one trial; deterministic in (context, participant, spec).
-study::Trial SimulateTrial(const StudyContext& context, const ParticipantModel& participant,
-                           const TrialSpec& spec);
+study::Trial SimulateTrial(const StudyContext& context, const ParticipantModel& participant, const TrialSpec& spec);
 
 }  // namespace intentscope::sim

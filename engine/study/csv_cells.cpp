@@ -41,9 +41,8 @@ bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 bool OnlyBlankLines(const char* p, const char* end) { return std::all_of(p, end, IsBlank); }
 
 bool EqualsIgnoringCase(std::string_view a, std::string_view b) {
-  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return (x | 0x20) == (y | 0x20);
-         });
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return (x | 0x20) == (y | 0x20); });
 }
 
 // 0/1 flag; returns -1 if the cell is not one.
@@ -57,8 +56,8 @@ int ParseBoolCell(std::string_view cell) {
   return -1;
 }
 
-void SplitRow(const std::string& file, std::size_t line_number, std::string_view line,
-              std::size_t columns, std::vector<std::string_view>& cells) {
+void SplitRow(const std::string& file, std::size_t line_number, std::string_view line, std::size_t columns,
+              std::vector<std::string_view>& cells) {
   Split(line, cells);
   if (cells.size() < columns) {
     throw InputError(file, line_number, cells.size() + 1, "",
@@ -75,8 +74,7 @@ void SplitRow(const std::string& file, std::size_t line_number, std::string_view
   }
 }
 
-constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8,
-                             1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+constexpr double kPow10[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
 
 // The fast path for the cells we write ("-12.345678"): at most 15 digits, no
 // exponent. The mantissa and the power of ten are exact doubles, so the one
@@ -183,9 +181,12 @@ CellParse ParseNumberCell(std::string_view cell, double& value) {
 
 std::string DescribeCellProblem(CellParse problem, std::string_view cell) {
   switch (problem) {
-    case CellParse::kOk: return "ok";
-    case CellParse::kEmpty: return "empty cell (expected a number)";
-    case CellParse::kNotNumber: return fmt::format("expected a number, got '{}' (non-numeric)", Excerpt(cell));
+    case CellParse::kOk:
+      return "ok";
+    case CellParse::kEmpty:
+      return "empty cell (expected a number)";
+    case CellParse::kNotNumber:
+      return fmt::format("expected a number, got '{}' (non-numeric)", Excerpt(cell));
     case CellParse::kNotFinite:
       return fmt::format("NaN/Inf or out-of-range value '{}' is not allowed here", Excerpt(cell));
   }
@@ -204,8 +205,8 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
   table.file_columns.assign(n_canon, 0);
   std::vector<std::size_t> canon_of(n_file, kUnset);
   for (std::size_t c = 0; c < n_file; ++c) {
-    const auto it = std::find_if(layout.begin(), layout.end(),
-                                 [&](const ColumnSpec& s) { return s.name == header.names[c]; });
+    const auto it =
+        std::find_if(layout.begin(), layout.end(), [&](const ColumnSpec& s) { return s.name == header.names[c]; });
     if (it == layout.end()) {
       std::string expected;
       for (const ColumnSpec& s : layout) expected += (expected.empty() ? "" : ", ") + s.name;
@@ -225,8 +226,9 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
       validity_column < 0 ? kUnset : table.file_columns[static_cast<std::size_t>(validity_column)] - 1;
 
   // One row per line: reserve for all of them at once.
-  const std::size_t lines = static_cast<std::size_t>(
-      std::count(text.begin() + static_cast<std::ptrdiff_t>(header.body), text.end(), '\n')) + 1;
+  const std::size_t lines =
+      static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(header.body), text.end(), '\n')) +
+      1;
   if (table.values.size() < lines * n_canon) table.values.resize(lines * n_canon);
 
   std::vector<std::string_view>& cells = table.cells;
@@ -258,12 +260,15 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
         break;
       }
       switch (kind_of[c]) {
-        case CellKind::kBool: fast = v == 0.0 || v == 1.0; break;
+        case CellKind::kBool:
+          fast = v == 0.0 || v == 1.0;
+          break;
         case CellKind::kTime:
           fast = table.rows == 0 || v > previous_time;
           previous_time = v;
           break;
-        default: break;
+        default:
+          break;
       }
       out[canon_of[c]] = v;
       p = q + 1;
@@ -315,7 +320,8 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
           if (table.rows > 0 && v < previous_time)
             throw InputError(file, line, c + 1, spec.name,
                              fmt::format("time {} is before the previous row's {} (non-monotonic; "
-                                         "time must increase strictly)", Excerpt(cell), previous_time));
+                                         "time must increase strictly)",
+                                         Excerpt(cell), previous_time));
           previous_time = v;
         }
         out[k] = v;
@@ -324,8 +330,7 @@ void ParseCsv(const std::string& file, std::string_view text, const std::vector<
     ++table.rows;
     row = eol + 1;
   }
-  if (table.rows == 0)
-    throw InputError(file, 2, 0, "", "no samples (expected at least one row after the header)");
+  if (table.rows == 0) throw InputError(file, 2, 0, "", "no samples (expected at least one row after the header)");
   CheckLimits(table, text, header.body);
 }
 

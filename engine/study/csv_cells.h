@@ -94,8 +94,8 @@ struct CsvTable {
 /// field) for unknown, duplicate or missing columns, truncated or long
 /// rows, bad cells, values outside a column's `limit`, non-increasing time,
 /// and a file without rows. Cells are quoted with Excerpt.
-void ParseCsv(const std::string& file, std::string_view text,
-              const std::vector<ColumnSpec>& layout, int validity_column, CsvTable& table);
+void ParseCsv(const std::string& file, std::string_view text, const std::vector<ColumnSpec>& layout,
+              int validity_column, CsvTable& table);
 
 /// Appends `value` (finite) with 6 decimals, trailing zeros and a trailing
 /// point dropped ("0.25", "-1", "0.000001"); values rounding to zero print "0".

@@ -41,15 +41,32 @@ constexpr const char* kOriginProperty = "intentscope_time_origin";
 void AppendEscaped(std::string& out, std::string_view text) {
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      case '\t': out += "&#9;"; break;
-      case '\n': out += "&#10;"; break;
-      case '\r': out += "&#13;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '\t':
+        out += "&#9;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\r':
+        out += "&#13;";
+        break;
+      default:
+        out += c;
     }
   }
 }
@@ -59,7 +76,6 @@ std::string Esc(std::string_view text) {
   AppendEscaped(out, text);
   return out;
 }
-
 
 std::string MimeType(std::string_view url) {
   const auto dot = url.rfind('.');
@@ -73,9 +89,7 @@ std::string MimeType(std::string_view url) {
   return "unknown";
 }
 
-std::int64_t ToMs(double t, double t0) {
-  return std::max<std::int64_t>(0, std::llround((t - t0) * 1000.0));
-}
+std::int64_t ToMs(double t, double t0) { return std::max<std::int64_t>(0, std::llround((t - t0) * 1000.0)); }
 
 // ---------------------------------------------------------------- reading --
 
@@ -89,7 +103,7 @@ struct XmlElement {
   std::string name;
   std::vector<XmlAttr> attrs;
   std::vector<std::unique_ptr<XmlElement>> children;
-  std::string text;  // concatenated character data directly inside
+  std::string text;        // concatenated character data directly inside
   std::size_t offset = 0;  // of the '<'
 
   const XmlAttr* Attr(std::string_view n) const {
@@ -103,8 +117,7 @@ class Xml {
  public:
   Xml(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
-  [[noreturn]] void Fail(std::size_t offset, const std::string& field,
-                         const std::string& problem) const {
+  [[noreturn]] void Fail(std::size_t offset, const std::string& field, const std::string& problem) const {
     std::size_t line = 1, column = 1;
     for (std::size_t i = 0; i < offset && i < text_.size(); ++i) {
       if (text_[i] == '\n') {
@@ -120,8 +133,7 @@ class Xml {
   std::unique_ptr<XmlElement> ParseDocument() {
     if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
     SkipMisc(true);
-    if (pos_ >= text_.size() || text_[pos_] != '<')
-      Fail(pos_, "", "expected the root element <ANNOTATION_DOCUMENT>");
+    if (pos_ >= text_.size() || text_[pos_] != '<') Fail(pos_, "", "expected the root element <ANNOTATION_DOCUMENT>");
     auto root = ParseElement(0);
     SkipMisc(false);
     if (pos_ < text_.size()) Fail(pos_, "", "unexpected content after the root element");
@@ -151,18 +163,16 @@ class Xml {
         const std::size_t end = text_.find("?>", pos_ + 2);
         if (end == std::string_view::npos) Fail(start, "", "unterminated processing instruction");
         const std::string_view pi = text_.substr(pos_ + 2, end - pos_ - 2);
-        if (prolog && pi.substr(0, 4) == "xml " ) {
+        if (prolog && pi.substr(0, 4) == "xml ") {
           const auto enc = pi.find("encoding");
           if (enc != std::string_view::npos) {
             const auto q = pi.find_first_of("\"'", enc);
             const auto q2 = q == std::string_view::npos ? q : pi.find(pi[q], q + 1);
-            std::string value(q2 == std::string_view::npos ? std::string_view{}
-                                                            : pi.substr(q + 1, q2 - q - 1));
+            std::string value(q2 == std::string_view::npos ? std::string_view{} : pi.substr(q + 1, q2 - q - 1));
             std::transform(value.begin(), value.end(), value.begin(),
                            [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
             if (value != "UTF-8" && value != "UTF8")
-              Fail(start, "encoding",
-                   fmt::format("unsupported encoding '{}' (expected UTF-8)", value));
+              Fail(start, "encoding", fmt::format("unsupported encoding '{}' (expected UTF-8)", value));
           }
         }
         pos_ = end + 2;
@@ -213,11 +223,16 @@ class Xml {
       Fail(start, field, "'&' that starts no entity reference (write &amp;)");
     const std::string_view name = text_.substr(pos_ + 1, semi - pos_ - 1);
     pos_ = semi + 1;
-    if (name == "lt") out += '<';
-    else if (name == "gt") out += '>';
-    else if (name == "amp") out += '&';
-    else if (name == "quot") out += '"';
-    else if (name == "apos") out += '\'';
+    if (name == "lt")
+      out += '<';
+    else if (name == "gt")
+      out += '>';
+    else if (name == "amp")
+      out += '&';
+    else if (name == "quot")
+      out += '"';
+    else if (name == "apos")
+      out += '\'';
     else if (name.size() >= 2 && name[0] == '#') {
       const bool hex = name[1] == 'x';
       const std::string_view digits = name.substr(hex ? 2 : 1);
@@ -225,10 +240,16 @@ class Xml {
       bool ok = !digits.empty();
       for (const char c : digits) {
         int d = -1;
-        if (c >= '0' && c <= '9') d = c - '0';
-        else if (hex && c >= 'a' && c <= 'f') d = c - 'a' + 10;
-        else if (hex && c >= 'A' && c <= 'F') d = c - 'A' + 10;
-        if (d < 0 || cp > 0x10FFFF) { ok = false; break; }
+        if (c >= '0' && c <= '9')
+          d = c - '0';
+        else if (hex && c >= 'a' && c <= 'f')
+          d = c - 'a' + 10;
+        else if (hex && c >= 'A' && c <= 'F')
+          d = c - 'A' + 10;
+        if (d < 0 || cp > 0x10FFFF) {
+          ok = false;
+          break;
+        }
         cp = cp * (hex ? 16 : 10) + static_cast<std::uint32_t>(d);
       }
       if (!ok || cp == 0 || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
@@ -261,11 +282,9 @@ class Xml {
       XmlAttr attr;
       attr.offset = pos_;
       attr.name = ParseName("an attribute");
-      if (element->Attr(attr.name))
-        Fail(attr.offset, attr.name, fmt::format("duplicate attribute {}", attr.name));
+      if (element->Attr(attr.name)) Fail(attr.offset, attr.name, fmt::format("duplicate attribute {}", attr.name));
       SkipSpace();
-      if (pos_ >= text_.size() || text_[pos_] != '=')
-        Fail(pos_, attr.name, "expected '=' after the attribute name");
+      if (pos_ >= text_.size() || text_[pos_] != '=') Fail(pos_, attr.name, "expected '=' after the attribute name");
       ++pos_;
       SkipSpace();
       if (pos_ >= text_.size() || (text_[pos_] != '"' && text_[pos_] != '\''))
@@ -291,8 +310,7 @@ class Xml {
     // Content.
     for (;;) {
       if (pos_ >= text_.size())
-        Fail(element->offset, element->name,
-             fmt::format("element <{}> is not closed", element->name));
+        Fail(element->offset, element->name, fmt::format("element <{}> is not closed", element->name));
       if (StartsWith("</")) {
         const std::size_t at = pos_;
         pos_ += 2;
@@ -373,13 +391,12 @@ std::string LabelsToEaf(const Labels& labels, const Study& study, std::string_vi
   for (const Segment& s : labels) {
     if (s.trial != trial_id) continue;
     if (!std::isfinite(s.start) || !std::isfinite(s.end))
-      throw std::invalid_argument(
-          fmt::format("LabelsToEaf: segment of trial '{}' has non-finite times", trial_id));
+      throw std::invalid_argument(fmt::format("LabelsToEaf: segment of trial '{}' has non-finite times", trial_id));
     Annotation a{&s, ToMs(s.start, t0), ToMs(s.end, t0)};
     if (a.start_ms >= a.end_ms)
-      throw std::invalid_argument(fmt::format(
-          "LabelsToEaf: {} {} segment of trial '{}' at {} s is shorter than 1 ms in ELAN",
-          ToString(s.hand), ToString(s.phase), trial_id, s.start));
+      throw std::invalid_argument(
+          fmt::format("LabelsToEaf: {} {} segment of trial '{}' at {} s is shorter than 1 ms in ELAN", ToString(s.hand),
+                      ToString(s.phase), trial_id, s.start));
     tiers[Index(s.hand)].push_back(a);
   }
   // Time slots, numbered in time order as ELAN numbers them.
@@ -390,22 +407,20 @@ std::string LabelsToEaf(const Labels& labels, const Study& study, std::string_vi
   };
   std::vector<Slot> slots;
   for (auto& tier : tiers) {
-    std::stable_sort(tier.begin(), tier.end(), [](const Annotation& a, const Annotation& b) {
-      return a.start_ms < b.start_ms;
-    });
+    std::stable_sort(tier.begin(), tier.end(),
+                     [](const Annotation& a, const Annotation& b) { return a.start_ms < b.start_ms; });
     for (std::size_t k = 1; k < tier.size(); ++k)
       if (tier[k].start_ms < tier[k - 1].end_ms)
-        throw std::invalid_argument(fmt::format(
-            "LabelsToEaf: {} segments of trial '{}' overlap at {} s (an ELAN tier cannot hold "
-            "overlapping annotations)",
-            ToString(tier[k].segment->hand), trial_id, tier[k].segment->start));
+        throw std::invalid_argument(
+            fmt::format("LabelsToEaf: {} segments of trial '{}' overlap at {} s (an ELAN tier cannot hold "
+                        "overlapping annotations)",
+                        ToString(tier[k].segment->hand), trial_id, tier[k].segment->start));
     for (Annotation& a : tier) {
       slots.push_back({a.start_ms, &a, false});
       slots.push_back({a.end_ms, &a, true});
     }
   }
-  std::stable_sort(slots.begin(), slots.end(),
-                   [](const Slot& a, const Slot& b) { return a.ms < b.ms; });
+  std::stable_sort(slots.begin(), slots.end(), [](const Slot& a, const Slot& b) { return a.ms < b.ms; });
   for (std::size_t k = 0; k < slots.size(); ++k)
     (slots[k].is_end ? slots[k].annotation->end_slot : slots[k].annotation->start_slot) = k + 1;
   const std::size_t annotation_count = tiers[0].size() + tiers[1].size();
@@ -419,31 +434,27 @@ std::string LabelsToEaf(const Labels& labels, const Study& study, std::string_vi
       Esc(options.author), Esc(options.date.empty() ? UtcNowIso8601("+00:00") : options.date));
   out += "    <HEADER MEDIA_FILE=\"\" TIME_UNITS=\"milliseconds\">\n";
   if (!options.media_url.empty())
-    out += fmt::format("        <MEDIA_DESCRIPTOR MEDIA_URL=\"{}\" MIME_TYPE=\"{}\"/>\n",
-                       Esc(options.media_url), MimeType(options.media_url));
+    out += fmt::format("        <MEDIA_DESCRIPTOR MEDIA_URL=\"{}\" MIME_TYPE=\"{}\"/>\n", Esc(options.media_url),
+                       MimeType(options.media_url));
   std::string origin;
   AppendDecimal(origin, t0);
-  out += fmt::format("        <PROPERTY NAME=\"{}\">{}</PROPERTY>\n", kTrialProperty,
-                     Esc(trial_id));
+  out += fmt::format("        <PROPERTY NAME=\"{}\">{}</PROPERTY>\n", kTrialProperty, Esc(trial_id));
   out += fmt::format("        <PROPERTY NAME=\"{}\">{}</PROPERTY>\n", kOriginProperty, origin);
-  out += fmt::format("        <PROPERTY NAME=\"lastUsedAnnotationId\">{}</PROPERTY>\n",
-                     annotation_count);
+  out += fmt::format("        <PROPERTY NAME=\"lastUsedAnnotationId\">{}</PROPERTY>\n", annotation_count);
   out += "    </HEADER>\n";
   if (slots.empty()) {
     out += "    <TIME_ORDER/>\n";
   } else {
     out += "    <TIME_ORDER>\n";
     for (std::size_t k = 0; k < slots.size(); ++k)
-      out += fmt::format("        <TIME_SLOT TIME_SLOT_ID=\"ts{}\" TIME_VALUE=\"{}\"/>\n", k + 1,
-                         slots[k].ms);
+      out += fmt::format("        <TIME_SLOT TIME_SLOT_ID=\"ts{}\" TIME_VALUE=\"{}\"/>\n", k + 1, slots[k].ms);
     out += "    </TIME_ORDER>\n";
   }
   std::size_t annotation_id = 0;
   for (const Hand hand : kBothHands) {
     const auto& tier = tiers[Index(hand)];
-    const std::string head = fmt::format(
-        "    <TIER LINGUISTIC_TYPE_REF=\"{}\" PARTICIPANT=\"{}\" TIER_ID=\"{}\"", kTypeId,
-        Esc(trial->info.participant), ToString(hand));
+    const std::string head = fmt::format("    <TIER LINGUISTIC_TYPE_REF=\"{}\" PARTICIPANT=\"{}\" TIER_ID=\"{}\"",
+                                         kTypeId, Esc(trial->info.participant), ToString(hand));
     if (tier.empty()) {
       out += head + "/>\n";
       continue;
@@ -455,8 +466,8 @@ std::string LabelsToEaf(const Labels& labels, const Study& study, std::string_vi
           "            <ALIGNABLE_ANNOTATION ANNOTATION_ID=\"a{}\" TIME_SLOT_REF1=\"ts{}\" "
           "TIME_SLOT_REF2=\"ts{}\">\n",
           ++annotation_id, a.start_slot, a.end_slot);
-      out += fmt::format("                <ANNOTATION_VALUE>{} {}</ANNOTATION_VALUE>\n",
-                         ToString(a.segment->phase), Esc(a.segment->target));
+      out += fmt::format("                <ANNOTATION_VALUE>{} {}</ANNOTATION_VALUE>\n", ToString(a.segment->phase),
+                         Esc(a.segment->target));
       out += "            </ALIGNABLE_ANNOTATION>\n";
       out += "        </ANNOTATION>\n";
     }
@@ -466,37 +477,40 @@ std::string LabelsToEaf(const Labels& labels, const Study& study, std::string_vi
       "    <LINGUISTIC_TYPE CONTROLLED_VOCABULARY_REF=\"{0}\" GRAPHIC_REFERENCES=\"false\" "
       "LINGUISTIC_TYPE_ID=\"{0}\" TIME_ALIGNABLE=\"true\"/>\n",
       kTypeId);
-  out += "    <LANGUAGE LANG_DEF=\"http://cdb.iso.org/lg/CDB-00130975-001\" LANG_ID=\"und\" "
-         "LANG_LABEL=\"undetermined (und)\"/>\n";
-  out += "    <CONSTRAINT DESCRIPTION=\"Time subdivision of parent annotation's time interval, "
-         "no time gaps allowed within this interval\" STEREOTYPE=\"Time_Subdivision\"/>\n";
-  out += "    <CONSTRAINT DESCRIPTION=\"Symbolic subdivision of a parent annotation. "
-         "Annotations refering to the same parent are ordered\" "
-         "STEREOTYPE=\"Symbolic_Subdivision\"/>\n";
-  out += "    <CONSTRAINT DESCRIPTION=\"1-1 association with a parent annotation\" "
-         "STEREOTYPE=\"Symbolic_Association\"/>\n";
-  out += "    <CONSTRAINT DESCRIPTION=\"Time alignable annotations within the parent "
-         "annotation's time interval, gaps are allowed\" STEREOTYPE=\"Included_In\"/>\n";
+  out +=
+      "    <LANGUAGE LANG_DEF=\"http://cdb.iso.org/lg/CDB-00130975-001\" LANG_ID=\"und\" "
+      "LANG_LABEL=\"undetermined (und)\"/>\n";
+  out +=
+      "    <CONSTRAINT DESCRIPTION=\"Time subdivision of parent annotation's time interval, "
+      "no time gaps allowed within this interval\" STEREOTYPE=\"Time_Subdivision\"/>\n";
+  out +=
+      "    <CONSTRAINT DESCRIPTION=\"Symbolic subdivision of a parent annotation. "
+      "Annotations refering to the same parent are ordered\" "
+      "STEREOTYPE=\"Symbolic_Subdivision\"/>\n";
+  out +=
+      "    <CONSTRAINT DESCRIPTION=\"1-1 association with a parent annotation\" "
+      "STEREOTYPE=\"Symbolic_Association\"/>\n";
+  out +=
+      "    <CONSTRAINT DESCRIPTION=\"Time alignable annotations within the parent "
+      "annotation's time interval, gaps are allowed\" STEREOTYPE=\"Included_In\"/>\n";
   out += fmt::format("    <CONTROLLED_VOCABULARY CV_ID=\"{}\">\n", kTypeId);
-  out += "        <DESCRIPTION LANG_REF=\"und\">Intentscope segment: &lt;phase&gt; "
-         "&lt;target&gt;</DESCRIPTION>\n";
+  out +=
+      "        <DESCRIPTION LANG_REF=\"und\">Intentscope segment: &lt;phase&gt; "
+      "&lt;target&gt;</DESCRIPTION>\n";
   std::size_t entry = 0;
   auto add_entry = [&](Phase phase, const scene::SceneObject& object) {
     const std::string description =
         object.kind == scene::ObjectKind::kHand
-            ? fmt::format("hand-over to the {} gripper (on the {} tier only)",
-                          ToString(*object.hand), ToString(Other(*object.hand)))
-            : fmt::format("{} the {}", ToString(phase),
-                          phase == Phase::kPick ? "pickable" : "placeable");
+            ? fmt::format("hand-over to the {} gripper (on the {} tier only)", ToString(*object.hand),
+                          ToString(Other(*object.hand)))
+            : fmt::format("{} the {}", ToString(phase), phase == Phase::kPick ? "pickable" : "placeable");
     out += fmt::format("        <CV_ENTRY_ML CVE_ID=\"cveid{}\">\n", ++entry);
-    out += fmt::format(
-        "            <CVE_VALUE DESCRIPTION=\"{}\" LANG_REF=\"und\">{} {}</CVE_VALUE>\n",
-        Esc(description), ToString(phase), Esc(object.id));
+    out += fmt::format("            <CVE_VALUE DESCRIPTION=\"{}\" LANG_REF=\"und\">{} {}</CVE_VALUE>\n",
+                       Esc(description), ToString(phase), Esc(object.id));
     out += "        </CV_ENTRY_ML>\n";
   };
   for (const std::size_t i : study.scene.pickables()) add_entry(Phase::kPick, study.scene.object(i));
-  for (const std::size_t i : study.scene.placeables())
-    add_entry(Phase::kPlace, study.scene.object(i));
+  for (const std::size_t i : study.scene.placeables()) add_entry(Phase::kPlace, study.scene.object(i));
   for (const Hand hand : kBothHands)
     if (const auto i = study.scene.HandIndex(hand)) add_entry(Phase::kPlace, study.scene.object(*i));
   out += "    </CONTROLLED_VOCABULARY>\n";
@@ -504,13 +518,11 @@ std::string LabelsToEaf(const Labels& labels, const Study& study, std::string_vi
   return out;
 }
 
-Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view trial_id,
-                     const std::string& file) {
+Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view trial_id, const std::string& file) {
   Xml xml(text, file);
   const std::unique_ptr<XmlElement> root = xml.ParseDocument();
   if (root->name != "ANNOTATION_DOCUMENT")
-    xml.Fail(root->offset, root->name,
-             fmt::format("root element <{}> (expected <ANNOTATION_DOCUMENT>)", root->name));
+    xml.Fail(root->offset, root->name, fmt::format("root element <{}> (expected <ANNOTATION_DOCUMENT>)", root->name));
 
   // Header: time units and the trial property.
   std::string property_trial;
@@ -525,8 +537,7 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
   for (const auto& child : root->children) {
     if (child->name == "HEADER") {
       if (const XmlAttr* units = child->Attr("TIME_UNITS"); units && units->value != "milliseconds")
-        xml.Fail(units->offset, "TIME_UNITS",
-                 fmt::format("time units '{}' (expected milliseconds)", units->value));
+        xml.Fail(units->offset, "TIME_UNITS", fmt::format("time units '{}' (expected milliseconds)", units->value));
       for (const auto& p : child->children)
         if (p->name == "PROPERTY")
           if (const XmlAttr* name = p->Attr("NAME"); name && name->value == kTrialProperty) {
@@ -540,8 +551,7 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
         if (!id) xml.Fail(s->offset, "TIME_SLOT_ID", "TIME_SLOT without TIME_SLOT_ID");
         for (const TimeSlot& other : slots)
           if (other.id == id->value)
-            xml.Fail(id->offset, "TIME_SLOT_ID",
-                     fmt::format("duplicate time slot id '{}'", id->value));
+            xml.Fail(id->offset, "TIME_SLOT_ID", fmt::format("duplicate time slot id '{}'", id->value));
         TimeSlot slot{id->value, false, 0};
         if (const XmlAttr* value = s->Attr("TIME_VALUE")) {
           const std::string_view v = Trim(value->value);
@@ -554,7 +564,8 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
           if (!ok)
             xml.Fail(value->offset, "TIME_VALUE",
                      fmt::format("time value '{}' (expected a non-negative integer of "
-                                 "milliseconds)", value->value));
+                                 "milliseconds)",
+                                 value->value));
           slot.has_value = true;
           slot.ms = ms;
         }
@@ -570,8 +581,7 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
   if (trial_name.empty()) {
     if (!property_element)
       xml.Fail(root->offset, kTrialProperty,
-               fmt::format("no trial given and no HEADER PROPERTY NAME=\"{}\" naming it",
-                           kTrialProperty));
+               fmt::format("no trial given and no HEADER PROPERTY NAME=\"{}\" naming it", kTrialProperty));
     trial_name = property_trial;
   } else if (property_element && property_trial != trial_name) {
     xml.Fail(property_element->offset, kTrialProperty,
@@ -581,8 +591,7 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
   if (trial == nullptr || trial->time.empty()) {
     if (!trial_id.empty())  // the caller's argument, not a place in the file
       throw InputError(file, 0, 0, "trial", fmt::format("no trial '{}' in the study", trial_name));
-    xml.Fail(property_element->offset, kTrialProperty,
-             fmt::format("no trial '{}' in the study", trial_name));
+    xml.Fail(property_element->offset, kTrialProperty, fmt::format("no trial '{}' in the study", trial_name));
   }
   const double t0 = trial->time.front();
 
@@ -598,10 +607,8 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
     const auto hand = ParseHand(id->value);
     if (!hand)
       xml.Fail(id->offset, "TIER_ID",
-               fmt::format("unknown tier '{}' (expected the hand tiers left and right)",
-                           id->value));
-    if (seen[Index(*hand)])
-      xml.Fail(id->offset, "TIER_ID", fmt::format("tier '{}' appears twice", id->value));
+               fmt::format("unknown tier '{}' (expected the hand tiers left and right)", id->value));
+    if (seen[Index(*hand)]) xml.Fail(id->offset, "TIER_ID", fmt::format("tier '{}' appears twice", id->value));
     seen[Index(*hand)] = true;
     std::vector<Read> tier_reads;
     for (const auto& annotation : tier->children) {
@@ -613,7 +620,8 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
         } else if (inner->name == "REF_ANNOTATION") {
           xml.Fail(inner->offset, inner->name,
                    fmt::format("REF_ANNOTATION on tier '{}' (expected time-aligned "
-                               "ALIGNABLE_ANNOTATION)", id->value));
+                               "ALIGNABLE_ANNOTATION)",
+                               id->value));
         }
       }
       if (!a) xml.Fail(annotation->offset, "ANNOTATION", "ANNOTATION without ALIGNABLE_ANNOTATION");
@@ -622,14 +630,12 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
         const char* ref_name = k == 0 ? "TIME_SLOT_REF1" : "TIME_SLOT_REF2";
         const XmlAttr* ref = a->Attr(ref_name);
         if (!ref) xml.Fail(a->offset, ref_name, fmt::format("missing attribute {}", ref_name));
-        const auto slot = std::find_if(slots.begin(), slots.end(),
-                                       [&](const TimeSlot& s) { return s.id == ref->value; });
+        const auto slot =
+            std::find_if(slots.begin(), slots.end(), [&](const TimeSlot& s) { return s.id == ref->value; });
         if (slot == slots.end())
-          xml.Fail(ref->offset, ref_name,
-                   fmt::format("no time slot '{}' in TIME_ORDER", ref->value));
+          xml.Fail(ref->offset, ref_name, fmt::format("no time slot '{}' in TIME_ORDER", ref->value));
         if (!slot->has_value)
-          xml.Fail(ref->offset, ref_name,
-                   fmt::format("time slot '{}' has no TIME_VALUE", ref->value));
+          xml.Fail(ref->offset, ref_name, fmt::format("time slot '{}' has no TIME_VALUE", ref->value));
         times[k] = SnapToFrame(*trial, t0 + static_cast<double>(slot->ms) / 1000.0);
       }
       const XmlElement* value = nullptr;
@@ -639,8 +645,7 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
       const std::string_view v = Trim(value->text);
       const auto space = v.find_first_of(" \t\n\r");
       const auto phase = ParsePhase(v.substr(0, space));
-      const std::string_view target =
-          space == std::string_view::npos ? std::string_view{} : Trim(v.substr(space));
+      const std::string_view target = space == std::string_view::npos ? std::string_view{} : Trim(v.substr(space));
       if (!phase || target.empty())
         xml.Fail(value->offset, "ANNOTATION_VALUE",
                  fmt::format("value '{}' (expected '<pick|place> <target>', e.g. 'pick a3')", v));
@@ -648,29 +653,25 @@ Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view
       if (!IsValidTarget(study.scene, s.target, s.hand, s.phase))
         xml.Fail(value->offset, "ANNOTATION_VALUE",
                  fmt::format("unknown target '{}' (expected {})", s.target,
-                             s.phase == Phase::kPick
-                                 ? "a pickable object of the scene"
-                                 : "a placeable object of the scene or the other hand's gripper"));
+                             s.phase == Phase::kPick ? "a pickable object of the scene"
+                                                     : "a placeable object of the scene or the other hand's gripper"));
       constexpr double kTolerance = 1e-6;
       if (s.end > trial->time.back() + kTolerance)
         xml.Fail(a->offset, "TIME_SLOT_REF2",
-                 fmt::format("end {} s is after the trial's last frame at {} s", s.end,
-                             trial->time.back()));
+                 fmt::format("end {} s is after the trial's last frame at {} s", s.end, trial->time.back()));
       if (!(s.start < s.end))
         xml.Fail(a->offset, "TIME_SLOT_REF2",
-                 fmt::format("end {} s is not after start {} s (a segment needs start < end)",
-                             s.end, s.start));
+                 fmt::format("end {} s is not after start {} s (a segment needs start < end)", s.end, s.start));
       tier_reads.push_back({std::move(s), a->offset});
     }
-    std::stable_sort(tier_reads.begin(), tier_reads.end(), [](const Read& a, const Read& b) {
-      return a.segment.start < b.segment.start;
-    });
+    std::stable_sort(tier_reads.begin(), tier_reads.end(),
+                     [](const Read& a, const Read& b) { return a.segment.start < b.segment.start; });
     for (std::size_t k = 1; k < tier_reads.size(); ++k)
       if (tier_reads[k].segment.start < tier_reads[k - 1].segment.end - 1e-9)
         xml.Fail(tier_reads[k].offset, "ALIGNABLE_ANNOTATION",
                  fmt::format("annotation at {} s overlaps the previous one of tier '{}' (ending "
-                             "at {} s)", tier_reads[k].segment.start, id->value,
-                             tier_reads[k - 1].segment.end));
+                             "at {} s)",
+                             tier_reads[k].segment.start, id->value, tier_reads[k - 1].segment.end));
     for (Read& r : tier_reads) reads.push_back(std::move(r));
   }
   std::stable_sort(reads.begin(), reads.end(), [](const Read& a, const Read& b) {

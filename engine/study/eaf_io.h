@@ -40,7 +40,7 @@
 namespace intentscope::study {
 
 struct EafExportOptions {
-  std::string author;     ///< ANNOTATION_DOCUMENT AUTHOR (may be empty)
+  std::string author;  ///< ANNOTATION_DOCUMENT AUTHOR (may be empty)
   /// ANNOTATION_DOCUMENT DATE, xs:dateTime ("2026-12-24T10:00:00+00:00");
   /// empty = the current UTC time.
   std::string date;
@@ -82,8 +82,7 @@ std::string LabelsToEaf(const Labels& labels, const Study& study, std::string_vi
 /// last frame + 1 µs), overlapping annotations of a tier, and an unknown trial
 /// (a `trial` argument not in the study: line 0, field "trial"; a header
 /// property naming none: the property's line). Never returns partial labels.
-Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view trial,
-                     const std::string& file);
+Labels LabelsFromEaf(std::string_view text, const Study& study, std::string_view trial, const std::string& file);
 
 /// LabelsFromEaf on the contents of `path` (read as every study file is:
 /// a regular file, InputError naming it when it cannot be read).

@@ -51,7 +51,10 @@ class Scanner {
         if (n == *index) return Find(tokens, k + 1);
         SkipValue();
         SkipSpace();
-        if (i_ < s_.size() && s_[i_] == ',') ++i_; else return here;
+        if (i_ < s_.size() && s_[i_] == ',')
+          ++i_;
+        else
+          return here;
       }
     }
     const std::string& key = std::get<std::string>(tokens[k]);
@@ -67,7 +70,10 @@ class Scanner {
       if (name == key) return Find(tokens, k + 1);
       SkipValue();
       SkipSpace();
-      if (i_ < s_.size() && s_[i_] == ',') ++i_; else return here;
+      if (i_ < s_.size() && s_[i_] == ',')
+        ++i_;
+      else
+        return here;
     }
   }
 

@@ -13,10 +13,14 @@ bool InRange(const std::vector<Segment>& segments, std::size_t index) { return i
 
 std::string_view ToString(SnapKind kind) {
   switch (kind) {
-    case SnapKind::kFrame: return "frame";
-    case SnapKind::kTriggerPress: return "trigger press";
-    case SnapKind::kTriggerRelease: return "trigger release";
-    case SnapKind::kGazeOnTarget: return "gaze on target";
+    case SnapKind::kFrame:
+      return "frame";
+    case SnapKind::kTriggerPress:
+      return "trigger press";
+    case SnapKind::kTriggerRelease:
+      return "trigger release";
+    case SnapKind::kGazeOnTarget:
+      return "gaze on target";
   }
   return "?";
 }
@@ -109,8 +113,7 @@ std::optional<std::vector<Segment>> SetBounds(std::vector<Segment> segments, std
   return segments;
 }
 
-std::optional<std::vector<Segment>> SetTarget(std::vector<Segment> segments, std::size_t index,
-                                              std::string target) {
+std::optional<std::vector<Segment>> SetTarget(std::vector<Segment> segments, std::size_t index, std::string target) {
   if (!InRange(segments, index)) return std::nullopt;
   segments[index].target = std::move(target);
   return segments;

@@ -32,8 +32,7 @@ struct SnapPoint {
 std::vector<SnapPoint> TriggerSnapPoints(const Trial& trial, Hand hand);
 /// The first frame at which `aoi` (one value per frame: the P(AOI) of a
 /// segment's target) exceeds `threshold`, as a kGazeOnTarget point.
-std::optional<SnapPoint> GazeOnTargetPoint(const Trial& trial, std::span<const double> aoi,
-                                           double threshold = 0.5);
+std::optional<SnapPoint> GazeOnTargetPoint(const Trial& trial, std::span<const double> aoi, double threshold = 0.5);
 /// The frame time nearest `t` (clamped to the trial's first and last frame).
 double NearestFrameTime(const Trial& trial, double t);
 /// Where a boundary dragged to `t` lands: the nearest of `points` within
@@ -56,8 +55,7 @@ std::optional<std::vector<Segment>> DeleteSegment(std::vector<Segment> segments,
 /// Segment `index` with new boundaries (a drag of either or both).
 std::optional<std::vector<Segment>> SetBounds(std::vector<Segment> segments, std::size_t index, double start,
                                               double end);
-std::optional<std::vector<Segment>> SetTarget(std::vector<Segment> segments, std::size_t index,
-                                              std::string target);
+std::optional<std::vector<Segment>> SetTarget(std::vector<Segment> segments, std::size_t index, std::string target);
 /// Pick ↔ place; the target stays (the caller's check refuses a misfit).
 std::optional<std::vector<Segment>> TogglePhase(std::vector<Segment> segments, std::size_t index);
 /// Segment `index` carried out by the other hand.

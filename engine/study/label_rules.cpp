@@ -18,9 +18,7 @@ namespace {
 
 constexpr double kMicrosecond = 1e-6;  // s: the printed precision of label times
 
-double Overlap(const Segment& x, const Segment& y) {
-  return std::min(x.end, y.end) - std::max(x.start, y.start);
-}
+double Overlap(const Segment& x, const Segment& y) { return std::min(x.end, y.end) - std::max(x.start, y.start); }
 
 // Segments grouped by (trial, hand, phase), indices in input order.
 using GroupKey = std::tuple<std::string, int, int>;
@@ -30,28 +28,37 @@ GroupKey KeyOf(const Segment& s) { return {s.trial, Index(s.hand), static_cast<i
 
 std::string_view ToString(LabelRule rule) {
   switch (rule) {
-    case LabelRule::kTrialExists: return "trial exists";
-    case LabelRule::kStartBeforeEnd: return "start before end";
-    case LabelRule::kInsideTrial: return "inside trial";
-    case LabelRule::kTargetExists: return "target exists";
-    case LabelRule::kTargetFitsPhase: return "target fits phase";
-    case LabelRule::kNoOverlap: return "no overlap";
+    case LabelRule::kTrialExists:
+      return "trial exists";
+    case LabelRule::kStartBeforeEnd:
+      return "start before end";
+    case LabelRule::kInsideTrial:
+      return "inside trial";
+    case LabelRule::kTargetExists:
+      return "target exists";
+    case LabelRule::kTargetFitsPhase:
+      return "target fits phase";
+    case LabelRule::kNoOverlap:
+      return "no overlap";
   }
   return "?";
 }
 
 std::string_view ToString(LabelChange change) {
   switch (change) {
-    case LabelChange::kAdded: return "added";
-    case LabelChange::kRemoved: return "removed";
-    case LabelChange::kRetargeted: return "retargeted";
-    case LabelChange::kMoved: return "moved";
+    case LabelChange::kAdded:
+      return "added";
+    case LabelChange::kRemoved:
+      return "removed";
+    case LabelChange::kRetargeted:
+      return "retargeted";
+    case LabelChange::kMoved:
+      return "moved";
   }
   return "?";
 }
 
-std::vector<LabelViolation> CheckLabels(const Study& study, const Labels& labels,
-                                        const CheckOptions& options) {
+std::vector<LabelViolation> CheckLabels(const Study& study, const Labels& labels, const CheckOptions& options) {
   std::unordered_map<std::string_view, const Trial*> trials;
   for (const Participant& p : study.participants)
     for (const Block& b : p.blocks)
@@ -59,8 +66,7 @@ std::vector<LabelViolation> CheckLabels(const Study& study, const Labels& labels
 
   // Per segment, its violations in rule order; merged at the end.
   std::vector<std::vector<LabelViolation>> found(labels.size());
-  auto report = [&](std::size_t i, LabelRule rule, std::string detail,
-                    std::size_t other = LabelViolation::kNoOther) {
+  auto report = [&](std::size_t i, LabelRule rule, std::string detail, std::size_t other = LabelViolation::kNoOther) {
     found[i].push_back({i, labels[i].trial, labels[i].hand, rule, std::move(detail), other});
   };
   const double slack = options.inside_tolerance_frames / study.frame_rate;
@@ -77,27 +83,24 @@ std::vector<LabelViolation> CheckLabels(const Study& study, const Labels& labels
         report(i, LabelRule::kInsideTrial,
                fmt::format("start {} is before the trial's first frame at {} s", s.start, first));
       else if (s.end > last + slack)
-        report(i, LabelRule::kInsideTrial,
-               fmt::format("end {} is after the trial's last frame at {} s", s.end, last));
+        report(i, LabelRule::kInsideTrial, fmt::format("end {} is after the trial's last frame at {} s", s.end, last));
     }
     if (!study.scene.IndexOf(s.target))
       report(i, LabelRule::kTargetExists, fmt::format("no object '{}' in the scene", s.target));
     else if (!IsValidTarget(study.scene, s.target, s.hand, s.phase))
       report(i, LabelRule::kTargetFitsPhase,
-             fmt::format("'{}' cannot be the target of a {} of the {} hand (expected {})", s.target,
-                         ToString(s.phase), ToString(s.hand),
-                         s.phase == Phase::kPick ? "a pickable object"
-                                                 : "a placeable object or the other hand's gripper"));
+             fmt::format(
+                 "'{}' cannot be the target of a {} of the {} hand (expected {})", s.target, ToString(s.phase),
+                 ToString(s.hand),
+                 s.phase == Phase::kPick ? "a pickable object" : "a placeable object or the other hand's gripper"));
   }
 
   // Overlap, per (trial, hand), in order of start.
   std::map<std::pair<std::string, int>, std::vector<std::size_t>> by_hand;
-  for (std::size_t i = 0; i < labels.size(); ++i)
-    by_hand[{labels[i].trial, Index(labels[i].hand)}].push_back(i);
+  for (std::size_t i = 0; i < labels.size(); ++i) by_hand[{labels[i].trial, Index(labels[i].hand)}].push_back(i);
   for (auto& [key, members] : by_hand) {
-    std::stable_sort(members.begin(), members.end(), [&](std::size_t x, std::size_t y) {
-      return labels[x].start < labels[y].start;
-    });
+    std::stable_sort(members.begin(), members.end(),
+                     [&](std::size_t x, std::size_t y) { return labels[x].start < labels[y].start; });
     for (std::size_t m = 1; m < members.size(); ++m) {
       const std::size_t later = members[m];
       for (std::size_t k = 0; k < m; ++k) {
@@ -107,8 +110,7 @@ std::vector<LabelViolation> CheckLabels(const Study& study, const Labels& labels
         if (!(e.start < e.end) || !(l.start < l.end)) continue;  // already reported
         if (Overlap(e, l) > kMicrosecond)
           report(later, LabelRule::kNoOverlap,
-                 fmt::format("overlaps the {} {} [{}, {}]", ToString(e.phase), e.target, e.start, e.end),
-                 earlier);
+                 fmt::format("overlaps the {} {} [{}, {}]", ToString(e.phase), e.target, e.start, e.end), earlier);
       }
     }
   }
@@ -142,8 +144,7 @@ LabelsDiff DiffLabels(const Labels& a, const Labels& b, double frame_rate) {
           if (b_matched[j]) continue;
           const bool same_target = a[i].target == b[j].target;
           const double overlap = Overlap(a[i], b[j]);
-          if (pass == 1 ? same_target : (!same_target && overlap > kMicrosecond))
-            pairs.push_back({overlap, i, j});
+          if (pass == 1 ? same_target : (!same_target && overlap > kMicrosecond)) pairs.push_back({overlap, i, j});
         }
       }
       std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) {

@@ -20,10 +20,10 @@ namespace intentscope::study {
 
 /// The rules of a segment, in the order CheckLabels tests them.
 enum class LabelRule {
-  kTrialExists,      ///< `trial` is a trial of the study
-  kStartBeforeEnd,   ///< start < end
-  kInsideTrial,      ///< [start, end] within the trial's frame times, ± tolerance
-  kTargetExists,     ///< `target` is an object of the scene
+  kTrialExists,     ///< `trial` is a trial of the study
+  kStartBeforeEnd,  ///< start < end
+  kInsideTrial,     ///< [start, end] within the trial's frame times, ± tolerance
+  kTargetExists,    ///< `target` is an object of the scene
   kTargetFitsPhase,  ///< IsValidTarget: pick → a pickable; place → a placeable or the other hand's gripper (SPEC §10)
   kNoOverlap,        ///< no two segments of one hand in one trial overlap (touching is fine)
 };
@@ -37,7 +37,7 @@ struct LabelViolation {
   std::string trial;
   Hand hand = Hand::kRight;
   LabelRule rule = LabelRule::kTrialExists;
-  std::string detail;     ///< e.g. "end 1.2 is not after start 1.5"
+  std::string detail;  ///< e.g. "end 1.2 is not after start 1.5"
   static constexpr std::size_t kNoOther = std::size_t(-1);
   std::size_t other = kNoOther;  ///< kNoOverlap: index of the segment it overlaps
 };
@@ -56,8 +56,7 @@ struct CheckOptions {
 /// `other`. Two segments overlap when the shared
 /// interval exceeds 1 µs (the printed precision), so touching ones (pick
 /// end = place start) do not.
-std::vector<LabelViolation> CheckLabels(const Study& study, const Labels& labels,
-                                        const CheckOptions& options = {});
+std::vector<LabelViolation> CheckLabels(const Study& study, const Labels& labels, const CheckOptions& options = {});
 
 /// A labels CSV read for checking: the syntax of LoadLabels (columns, hand,
 /// phase, numbers; InputError with file, line, column, field) but none of its

@@ -64,9 +64,8 @@ class ManifestReader {
 };
 
 bool IsSha256Hex(const std::string& s) {
-  return s.size() == 64 && std::all_of(s.begin(), s.end(), [](char c) {
-           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
-         });
+  return s.size() == 64 &&
+         std::all_of(s.begin(), s.end(), [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); });
 }
 
 // The manifest's entries; empty if there is no manifest.
@@ -99,7 +98,8 @@ std::vector<LabelVersion> ReadManifest(const fs::path& studyDir) {
     v.based_on = r.String(versions[i], at, "based_on");
     const json& segments = r.Field(versions[i], at, "segments");
     const std::optional<std::int64_t> count = JsonInteger(segments);
-    if (!count || *count < 0) r.Fail(at + ".segments", fmt::format("expected a count ≥ 0, got {}", QuoteJson(segments)));
+    if (!count || *count < 0)
+      r.Fail(at + ".segments", fmt::format("expected a count ≥ 0, got {}", QuoteJson(segments)));
     v.segments = static_cast<std::size_t>(*count);
     v.sha256 = r.String(versions[i], at, "sha256");
     if (!IsSha256Hex(v.sha256)) r.Fail(at + ".sha256", "expected 64 lower-case hex digits");
@@ -112,8 +112,12 @@ void WriteManifest(const fs::path& studyDir, const std::vector<LabelVersion>& ve
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const LabelVersion& v : versions) {
     if (!v.listed) continue;
-    list.push_back({{"name", v.name}, {"file", v.file}, {"created", v.created}, {"based_on", v.based_on},
-                    {"segments", v.segments.value_or(0)}, {"sha256", v.sha256}});
+    list.push_back({{"name", v.name},
+                    {"file", v.file},
+                    {"created", v.created},
+                    {"based_on", v.based_on},
+                    {"segments", v.segments.value_or(0)},
+                    {"sha256", v.sha256}});
   }
   const nlohmann::ordered_json j = {{"schema", kLabelVersionsSchema}, {"versions", std::move(list)}};
   WriteFileAtomically(ManifestPath(studyDir), j.dump(2) + "\n");
@@ -138,9 +142,11 @@ std::optional<std::string> LabelVersionNameProblem(std::string_view name) {
            c == '.';
   });
   if (bad != name.end())
-    return fmt::format("label version name '{}' has '{}' (allowed: letters, digits, '-', '_', '.')", Excerpt(name), *bad);
+    return fmt::format("label version name '{}' has '{}' (allowed: letters, digits, '-', '_', '.')", Excerpt(name),
+                       *bad);
   if (name.front() == '.') return fmt::format("label version name '{}' starts with '.'", Excerpt(name));
-  if (name == "manifest" || name == "default") return fmt::format("'{}' is reserved, not a label version name", Excerpt(name));
+  if (name == "manifest" || name == "default")
+    return fmt::format("'{}' is reserved, not a label version name", Excerpt(name));
   return std::nullopt;
 }
 
@@ -192,8 +198,10 @@ LabelVersion SaveLabelVersion(const fs::path& studyDir, std::string_view name, c
   v.segments = labels.size();
   v.sha256 = Sha256OfFile(path);
   const auto it = std::find_if(versions.begin(), versions.end(), [&](const auto& e) { return e.name == name; });
-  if (it != versions.end()) *it = v;
-  else versions.push_back(v);
+  if (it != versions.end())
+    *it = v;
+  else
+    versions.push_back(v);
   WriteManifest(studyDir, versions);
   return v;
 }

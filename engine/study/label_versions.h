@@ -19,18 +19,18 @@
 
 namespace intentscope::study {
 
-inline constexpr const char* kLabelVersionsDir = "labels";                  ///< inside the study directory
+inline constexpr const char* kLabelVersionsDir = "labels";                      ///< inside the study directory
 inline constexpr const char* kLabelVersionsManifestFileName = "manifest.json";  ///< inside kLabelVersionsDir
 inline constexpr int kLabelVersionsSchema = 1;
 
 struct LabelVersion {
   std::string name;
-  std::string file;      ///< relative to the study: "labels/<name>.csv"
-  std::string created;   ///< ISO 8601 UTC; "" = unknown (a CSV the manifest does not list)
-  std::string based_on;  ///< the version, or "labels.csv", it was derived from; "" = none or unknown
+  std::string file;                     ///< relative to the study: "labels/<name>.csv"
+  std::string created;                  ///< ISO 8601 UTC; "" = unknown (a CSV the manifest does not list)
+  std::string based_on;                 ///< the version, or "labels.csv", it was derived from; "" = none or unknown
   std::optional<std::size_t> segments;  ///< unknown only for an unlisted CSV that does not parse
-  std::string sha256;    ///< of the CSV: the manifest's, or computed for an unlisted CSV
-  bool listed = true;    ///< false: a CSV in labels/ without a manifest entry (made by hand)
+  std::string sha256;                   ///< of the CSV: the manifest's, or computed for an unlisted CSV
+  bool listed = true;                   ///< false: a CSV in labels/ without a manifest entry (made by hand)
 };
 
 /// Why `name` cannot name a version, or nullopt if it can: non-empty, at most

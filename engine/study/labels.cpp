@@ -43,18 +43,17 @@ Labels DefaultLabels(const Trial& trial) {
   const auto pick_press = FindEdge(trial, picker, 0, true);
   if (!pick_press || *pick_press == 0) return labels;
   if (!trial.info.pick_target.empty())
-    labels.push_back({trial.info.id, picker, Phase::kPick, trial.time.front(),
-                      trial.time[*pick_press], trial.info.pick_target});
+    labels.push_back(
+        {trial.info.id, picker, Phase::kPick, trial.time.front(), trial.time[*pick_press], trial.info.pick_target});
 
   // One-handed: place runs from the pick press to the release. Handover: from
   // the receiving hand's press to its release.
-  const auto place_press =
-      picker == placer ? pick_press : FindEdge(trial, placer, *pick_press, true);
+  const auto place_press = picker == placer ? pick_press : FindEdge(trial, placer, *pick_press, true);
   if (!place_press) return labels;
   const auto release = FindEdge(trial, placer, *place_press + 1, false);
   if (!release || trial.info.place_target.empty()) return labels;
-  labels.push_back({trial.info.id, placer, Phase::kPlace, trial.time[*place_press],
-                    trial.time[*release], trial.info.place_target});
+  labels.push_back(
+      {trial.info.id, placer, Phase::kPlace, trial.time[*place_press], trial.time[*release], trial.info.place_target});
   return labels;
 }
 

@@ -48,7 +48,8 @@ LabelsFile LabelsFileFromCsv(std::string_view text, const std::string& source) {
     if (it == std::end(kLabelColumns))
       throw InputError(file, 1, c + 1, std::string(header[c]),
                        fmt::format("unknown column '{}' (expected trial, hand, phase, start, end, "
-                                   "target)", Excerpt(header[c])));
+                                   "target)",
+                                   Excerpt(header[c])));
     std::size_t& slot = col_of[it - std::begin(kLabelColumns)];
     if (slot != std::size_t(-1))
       throw InputError(file, 1, c + 1, std::string(header[c]),
@@ -113,19 +114,15 @@ Labels LabelsFromCsv(std::string_view text, const std::string& source, const Stu
     const Trial& trial = *trial_it->second;
     if (!IsValidTarget(study.scene, s.target, s.hand, s.phase))
       fail(5, fmt::format("unknown target '{}' (expected {})", Excerpt(s.target),
-                          s.phase == Phase::kPick
-                              ? "a pickable object of the scene"
-                              : "a placeable object of the scene or the other hand's gripper"));
+                          s.phase == Phase::kPick ? "a pickable object of the scene"
+                                                  : "a placeable object of the scene or the other hand's gripper"));
     constexpr double kTolerance = 1e-6;  // s: the printed precision
     if (s.start < trial.time.front() - kTolerance)
-      fail(3, fmt::format("start {} is before the trial's first frame at {} s", s.start,
-                          trial.time.front()));
+      fail(3, fmt::format("start {} is before the trial's first frame at {} s", s.start, trial.time.front()));
     if (s.end > trial.time.back() + kTolerance)
-      fail(4, fmt::format("end {} is after the trial's last frame at {} s", s.end,
-                          trial.time.back()));
+      fail(4, fmt::format("end {} is after the trial's last frame at {} s", s.end, trial.time.back()));
     if (!(s.start < s.end))
-      fail(4, fmt::format("end {} is not after start {} (a segment needs start < end)", s.end,
-                          s.start));
+      fail(4, fmt::format("end {} is not after start {} (a segment needs start < end)", s.end, s.start));
   }
   // The one rule left, as `labels check` reports it: duplicates and
   // contradicting segments of one hand (two targets at once) overlap.
@@ -134,8 +131,7 @@ Labels LabelsFromCsv(std::string_view text, const std::string& source, const Stu
     throw InputError(read.file, read.lines[v.index], read.columns[3], kLabelColumns[3],
                      fmt::format("{} {}: {}: {} (this segment and line {}; `intentscope-cli labels check` lists "
                                  "every broken rule)",
-                                 Excerpt(v.trial), ToString(v.hand), ToString(v.rule), v.detail,
-                                 read.lines[v.other]));
+                                 Excerpt(v.trial), ToString(v.hand), ToString(v.rule), v.detail, read.lines[v.other]));
   }
   return std::move(read.labels);
 }
@@ -145,8 +141,7 @@ std::string LabelsToCsv(const Labels& labels) {
   for (const Segment& s : labels) {
     if (!UsableAsFileName(s.trial) || s.target.find_first_of(",\"\n\r") != std::string::npos ||
         !std::isfinite(s.start) || !std::isfinite(s.end)) {
-      throw std::invalid_argument(
-          fmt::format("labels: segment of trial '{}' cannot be written as CSV", s.trial));
+      throw std::invalid_argument(fmt::format("labels: segment of trial '{}' cannot be written as CSV", s.trial));
     }
     out += s.trial;
     (out += ',') += ToString(s.hand);

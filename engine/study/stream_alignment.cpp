@@ -24,13 +24,12 @@ class Bracketer {
  public:
   static constexpr double kSnap = 1e-6;  // s
 
-  Bracketer(const double* table, std::size_t rows, std::size_t stride)
-      : table_(table), rows_(rows), stride_(stride) {}
+  Bracketer(const double* table, std::size_t rows, std::size_t stride) : table_(table), rows_(rows), stride_(stride) {}
 
   Bracket At(double t) {
     while (j_ + 1 < rows_ && Time(j_ + 1) <= t + kSnap) ++j_;
     const double tj = Time(j_);
-    if (t < tj - kSnap) return {0, 0, 0.0};                      // before the first sample
+    if (t < tj - kSnap) return {0, 0, 0.0};                        // before the first sample
     if (tj >= t - kSnap || j_ + 1 == rows_) return {j_, j_, 0.0};  // exact, or after the last
     return {j_, j_ + 1, (t - tj) / (Time(j_ + 1) - tj)};
   }
@@ -61,8 +60,8 @@ Pose InterpolatePose(const double* r0, const double* r1, double alpha) {
 
 // Normalizes the quaternion at canonical column `col` of every row; a
 // zero-length quaternion is an error at its qw cell.
-void NormalizeQuaternions(std::vector<double>& v, std::size_t rows, std::size_t stride,
-                          std::size_t col, const CsvTable& table) {
+void NormalizeQuaternions(std::vector<double>& v, std::size_t rows, std::size_t stride, std::size_t col,
+                          const CsvTable& table) {
   for (std::size_t r = 0; r < rows; ++r) {
     double* q = &v[r * stride + col];
     const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
@@ -120,15 +119,14 @@ void AlignHead(CsvTable& table, Trial& trial) {
   Bracketer bracketer(table.values.data(), table.rows, kStride);
   for (std::size_t i = 0; i < trial.FrameCount(); ++i) {
     const Bracket b = bracketer.At(trial.time[i]);
-    trial.head.push_back(InterpolatePose(&table.values[b.j0 * kStride + 1],
-                                    &table.values[b.j1 * kStride + 1], b.alpha));
+    trial.head.push_back(
+        InterpolatePose(&table.values[b.j0 * kStride + 1], &table.values[b.j1 * kStride + 1], b.alpha));
   }
 }
 
 void AlignHands(CsvTable& table, Trial& trial) {
   constexpr std::size_t kStride = 1 + 2 * kHandColumns;
-  for (int h = 0; h < 2; ++h)
-    NormalizeQuaternions(table.values, table.rows, kStride, 1 + h * kHandColumns + 5, table);
+  for (int h = 0; h < 2; ++h) NormalizeQuaternions(table.values, table.rows, kStride, 1 + h * kHandColumns + 5, table);
   Bracketer bracketer(table.values.data(), table.rows, kStride);
   for (std::size_t i = 0; i < trial.FrameCount(); ++i) {
     const Bracket b = bracketer.At(trial.time[i]);
@@ -153,8 +151,8 @@ void AlignObjects(CsvTable& table, Trial& trial) {
   for (std::size_t i = 0; i < trial.FrameCount(); ++i) {
     const Bracket b = bracketer.At(trial.time[i]);
     for (std::size_t k = 0; k < objects; ++k) {
-      trial.object_poses.push_back(InterpolatePose(&table.values[b.j0 * stride + 1 + 7 * k],
-                                                   &table.values[b.j1 * stride + 1 + 7 * k], b.alpha));
+      trial.object_poses.push_back(
+          InterpolatePose(&table.values[b.j0 * stride + 1 + 7 * k], &table.values[b.j1 * stride + 1 + 7 * k], b.alpha));
     }
   }
 }

@@ -4,10 +4,14 @@ namespace intentscope::study {
 
 std::string_view ToString(BlockType type) {
   switch (type) {
-    case BlockType::kRight: return "right";
-    case BlockType::kLeft: return "left";
-    case BlockType::kHandoverRightToLeft: return "handover_rl";
-    case BlockType::kHandoverLeftToRight: return "handover_lr";
+    case BlockType::kRight:
+      return "right";
+    case BlockType::kLeft:
+      return "left";
+    case BlockType::kHandoverRightToLeft:
+      return "handover_rl";
+    case BlockType::kHandoverLeftToRight:
+      return "handover_lr";
   }
   return "right";
 }
@@ -21,13 +25,11 @@ std::optional<BlockType> ParseBlockType(std::string_view text) {
 }
 
 Hand PickingHand(BlockType type) {
-  return (type == BlockType::kRight || type == BlockType::kHandoverRightToLeft) ? Hand::kRight
-                                                                               : Hand::kLeft;
+  return (type == BlockType::kRight || type == BlockType::kHandoverRightToLeft) ? Hand::kRight : Hand::kLeft;
 }
 
 Hand PlacingHand(BlockType type) {
-  return (type == BlockType::kRight || type == BlockType::kHandoverLeftToRight) ? Hand::kRight
-                                                                               : Hand::kLeft;
+  return (type == BlockType::kRight || type == BlockType::kHandoverLeftToRight) ? Hand::kRight : Hand::kLeft;
 }
 
 std::optional<std::size_t> Trial::ObjectColumn(std::string_view id) const {

@@ -26,10 +26,10 @@ using scene::Pose;
 
 /// The four block types of the study (SPEC §3).
 enum class BlockType {
-  kRight,                 ///< pick and place with the right hand
-  kLeft,                  ///< pick and place with the left hand
-  kHandoverRightToLeft,   ///< right picks, hands over, left places
-  kHandoverLeftToRight,   ///< left picks, hands over, right places
+  kRight,                ///< pick and place with the right hand
+  kLeft,                 ///< pick and place with the left hand
+  kHandoverRightToLeft,  ///< right picks, hands over, left places
+  kHandoverLeftToRight,  ///< left picks, hands over, right places
 };
 
 std::string_view ToString(BlockType type);  ///< "right", "left", "handover_rl", "handover_lr"
@@ -55,8 +55,8 @@ struct HandSample {
 
 /// Per-trial metadata (SPEC §2).
 struct TrialInfo {
-  std::string id;            ///< unique in the study, e.g. "P03-handover_rl-17"
-  std::string participant;   ///< participant id
+  std::string id;           ///< unique in the study, e.g. "P03-handover_rl-17"
+  std::string participant;  ///< participant id
   BlockType block = BlockType::kRight;
   int index = 0;             ///< 0-based position in its block
   std::string pick_target;   ///< scene object id (pickable); "" = none (an imported recording)
@@ -69,7 +69,7 @@ struct TrialInfo {
 /// entries; `time` is strictly increasing and finite; t = 0 is cue off.
 struct Trial {
   TrialInfo info;
-  std::vector<double> time;          ///< s
+  std::vector<double> time;  ///< s
   std::vector<GazeSample> gaze;
   std::vector<Pose> head;
   std::array<std::vector<HandSample>, 2> hands;  ///< indexed by Index(Hand)
@@ -80,9 +80,7 @@ struct Trial {
 
   std::size_t FrameCount() const { return time.size(); }
   const HandSample& hand(Hand h, std::size_t frame) const { return hands[Index(h)][frame]; }
-  const Pose& ObjectPose(std::size_t frame, std::size_t k) const {
-    return object_poses[frame * object_ids.size() + k];
-  }
+  const Pose& ObjectPose(std::size_t frame, std::size_t k) const { return object_poses[frame * object_ids.size() + k]; }
   /// Column of a movable object in object_ids, if it is recorded.
   std::optional<std::size_t> ObjectColumn(std::string_view id) const;
 };

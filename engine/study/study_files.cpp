@@ -45,7 +45,7 @@ ColumnSpec PoseColumn(std::string name, std::size_t suffix) {
 std::vector<ColumnSpec> GazeLayout() {
   std::vector<ColumnSpec> c;
   for (int i = 0; i < 8; ++i) {
-    const CellKind kind = i == 0 ? CellKind::kTime
+    const CellKind kind = i == 0   ? CellKind::kTime
                           : i == 1 ? CellKind::kBool
                           : i >= 5 ? CellKind::kGazeDirection
                                    : CellKind::kNumber;
@@ -72,9 +72,8 @@ std::vector<ColumnSpec> HandsLayout() {
   return c;
 }
 
-std::vector<ColumnSpec> ObjectsLayout(const std::vector<std::string_view>& header,
-                                      const scene::Scene& scene, const std::string& file,
-                                      std::vector<std::string>& object_ids) {
+std::vector<ColumnSpec> ObjectsLayout(const std::vector<std::string_view>& header, const scene::Scene& scene,
+                                      const std::string& file, std::vector<std::string>& object_ids) {
   object_ids.clear();
   for (std::size_t col = 0; col < header.size(); ++col) {
     const std::string_view name = header[col];
@@ -90,8 +89,7 @@ std::vector<ColumnSpec> ObjectsLayout(const std::vector<std::string_view>& heade
                                    Excerpt(name)));
     }
     const std::string id(name.substr(0, us));
-    if (std::find(object_ids.begin(), object_ids.end(), id) == object_ids.end())
-      object_ids.push_back(id);
+    if (std::find(object_ids.begin(), object_ids.end(), id) == object_ids.end()) object_ids.push_back(id);
   }
   std::vector<ColumnSpec> c{{"t", CellKind::kTime, kMaxAbsTime}};
   for (const std::string& id : object_ids)

@@ -20,8 +20,8 @@ inline constexpr const char* kStreamNames[] = {"gaze", "head", "hands", "objects
 enum StreamId { kGaze = 0, kHead = 1, kHands = 2, kObjects = 3, kStreamCount = 4 };
 
 inline constexpr const char* kPoseSuffixes[7] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
-inline constexpr const char* kGazeColumns[8] = {"t",           "valid",       "origin_x",    "origin_y",
-                                         "origin_z",    "direction_x", "direction_y", "direction_z"};
+inline constexpr const char* kGazeColumns[8] = {"t",        "valid",       "origin_x",    "origin_y",
+                                                "origin_z", "direction_x", "direction_y", "direction_z"};
 inline constexpr int kHandColumns = 9;  // valid, trigger, x, y, z, qw, qx, qy, qz
 
 /// The canonical columns of each stream, which the aligners index. The

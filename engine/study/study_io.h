@@ -43,9 +43,9 @@ inline constexpr int kStudySchemaVersion = 1;
 
 /// Limits checked on load (docs/FORMAT.md, "Limits"); positions are checked
 /// against scene::kMaxAbsCoordinate.
-inline constexpr double kMaxAbsTime = 1e6;            ///< s: |t| of every sample, start_time and frame
-inline constexpr double kMaxAbsUnitComponent = 1e3;   ///< a gaze direction's or quaternion's components
-inline constexpr double kMaxFrameRate = 1e4;          ///< Hz
+inline constexpr double kMaxAbsTime = 1e6;           ///< s: |t| of every sample, start_time and frame
+inline constexpr double kMaxAbsUnitComponent = 1e3;  ///< a gaze direction's or quaternion's components
+inline constexpr double kMaxFrameRate = 1e4;         ///< Hz
 inline constexpr std::int64_t kMaxTrialFrames = 100'000'000;
 /// A trial may have at most this many frames per row of its longest stream
 /// (its frames are resampled from the streams; a frame count beyond this is
@@ -118,8 +118,7 @@ struct SaveOptions {
   std::function<bool(const std::filesystem::path& staging)> extra;
 };
 /// SaveStudy with options; false when `options.extra` abandoned the save.
-bool SaveStudy(const Study& study, const Labels& labels, const std::filesystem::path& dir,
-               const SaveOptions& options);
+bool SaveStudy(const Study& study, const Labels& labels, const std::filesystem::path& dir, const SaveOptions& options);
 
 /// Reads a labels CSV (columns trial,hand,phase,start,end,target) and checks
 /// every segment against `study`: the trial exists, the hand and phase are

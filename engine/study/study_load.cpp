@@ -124,12 +124,11 @@ std::vector<TrialPlan> ReadManifest(const fs::path& dir, const Manifest& manifes
   const json j = ParseJson(manifest.text, manifest.file);
   const ManifestReader r(manifest);
   if (!j.is_object()) r.Fail("", "expected a JSON object");
-  if (r.String(j, "", "format") != kFormatName)
-    r.Fail("format", fmt::format("expected \"{}\"", kFormatName));
+  if (r.String(j, "", "format") != kFormatName) r.Fail("format", fmt::format("expected \"{}\"", kFormatName));
   const json& schema = r.Field(j, "", "schema_version");
   if (JsonInteger(schema) != kStudySchemaVersion) {
-    r.Fail("schema_version", fmt::format("unknown schema version {} (this build reads {})", QuoteJson(schema),
-                                         kStudySchemaVersion));
+    r.Fail("schema_version",
+           fmt::format("unknown schema version {} (this build reads {})", QuoteJson(schema), kStudySchemaVersion));
   }
   study.name = r.String(j, "", "name");
   study.frame_rate = r.Number(j, "", "frame_rate", kMaxFrameRate);
@@ -160,7 +159,8 @@ std::vector<TrialPlan> ReadManifest(const fs::path& dir, const Manifest& manifes
       const auto parsed = ParseBlockType(type);
       if (!parsed) {
         r.Fail(bp + ".type", fmt::format("unknown block type '{}' (expected right, left, "
-                                         "handover_rl or handover_lr)", Excerpt(type)));
+                                         "handover_rl or handover_lr)",
+                                         Excerpt(type)));
       }
       block.type = *parsed;
       const json& trials = r.Array(blocks[b], bp, "trials");

@@ -65,8 +65,8 @@ class RowWriter {
   // Writes the file (into the staging folder) and returns what the manifest records of it.
   StreamCheck Write(const Trial& trial, const fs::path& path) const {
     if (!finite_) {
-      throw std::invalid_argument(fmt::format(
-          "SaveStudy: trial '{}' has a non-finite value for {}", trial.info.id, path.string()));
+      throw std::invalid_argument(
+          fmt::format("SaveStudy: trial '{}' has a non-finite value for {}", trial.info.id, path.string()));
     }
     WriteNewFile(path, out_);
     return {out_.size(), XxHash64Hex(out_)};
@@ -81,17 +81,17 @@ StreamChecks WriteTrial(const Trial& trial, const fs::path& trial_dir, std::stri
   const std::size_t n = trial.FrameCount();
   const std::size_t objects = trial.object_ids.size();
   if (n == 0) throw std::invalid_argument(fmt::format("SaveStudy: trial '{}' has no frames", trial.info.id));
-  if (trial.gaze.size() != n || trial.head.size() != n || trial.hands[0].size() != n ||
-      trial.hands[1].size() != n || trial.object_poses.size() != n * objects) {
-    throw std::invalid_argument(
-        fmt::format("SaveStudy: trial '{}' has streams of different lengths", trial.info.id));
+  if (trial.gaze.size() != n || trial.head.size() != n || trial.hands[0].size() != n || trial.hands[1].size() != n ||
+      trial.object_poses.size() != n * objects) {
+    throw std::invalid_argument(fmt::format("SaveStudy: trial '{}' has streams of different lengths", trial.info.id));
   }
   fs::create_directories(trial_dir);
   StreamChecks checks;
   {
     RowWriter w(buffer);
     w.out() += "t";
-    for (const char* c : kGazeColumns) if (std::string_view(c) != "t") (w.out() += ',') += c;
+    for (const char* c : kGazeColumns)
+      if (std::string_view(c) != "t") (w.out() += ',') += c;
     w.EndRow();
     for (std::size_t i = 0; i < n; ++i) {
       const GazeSample& g = trial.gaze[i];
@@ -99,7 +99,10 @@ StreamChecks WriteTrial(const Trial& trial, const fs::path& trial_dir, std::stri
       w.Flag(g.valid);
       for (int k = 0; k < 3; ++k) w.Number(g.origin[k]);
       for (int k = 0; k < 3; ++k) {
-        if (g.valid) w.Number(g.direction[k]); else w.Empty();  // no information: empty cells
+        if (g.valid)
+          w.Number(g.direction[k]);
+        else
+          w.Empty();  // no information: empty cells
       }
       w.EndRow();
     }
@@ -118,7 +121,8 @@ StreamChecks WriteTrial(const Trial& trial, const fs::path& trial_dir, std::stri
   {
     RowWriter w(buffer);
     w.out() += "t";
-    for (const ColumnSpec& c : HandsLayout()) if (c.name != "t") (w.out() += ',') += c.name;
+    for (const ColumnSpec& c : HandsLayout())
+      if (c.name != "t") (w.out() += ',') += c.name;
     w.EndRow();
     for (std::size_t i = 0; i < n; ++i) {
       w.Time(trial.time[i]);
@@ -168,8 +172,7 @@ bool SaveStudy(const Study& study, const Labels& labels, const fs::path& dir, co
     for (const Block& block : part.blocks)
       for (const Trial& t : block.trials) {
         if (!UsableAsFileName(t.info.id))
-          throw std::invalid_argument(
-              fmt::format("SaveStudy: trial id '{}' cannot be used as a file name", t.info.id));
+          throw std::invalid_argument(fmt::format("SaveStudy: trial id '{}' cannot be used as a file name", t.info.id));
         trials.push_back(&t);
       }
   if (fs::is_directory(dir) && !fs::is_empty(dir) && !fs::exists(dir / kManifestFileName))
@@ -200,8 +203,7 @@ bool SaveStudy(const Study& study, const Labels& labels, const fs::path& dir, co
     if (key != "objects") m += fmt::format("\"{}\": {}, ", key, value.dump());
   m += "\"objects\": [";
   const ordered_json& scene_objects = scene_json.at("objects");
-  for (std::size_t i = 0; i < scene_objects.size(); ++i)
-    m += (i ? ",\n    " : "\n    ") + scene_objects[i].dump();
+  for (std::size_t i = 0; i < scene_objects.size(); ++i) m += (i ? ",\n    " : "\n    ") + scene_objects[i].dump();
   m += "\n  ]},\n  \"participants\": [";
   std::size_t next = 0;  // into trials and checks, in the same order
   for (std::size_t p = 0; p < study.participants.size(); ++p) {
@@ -245,8 +247,8 @@ bool SaveStudy(const Study& study, const Labels& labels, const fs::path& dir, co
       fs::copy(e.path(), out / e.path().filename(),
                fs::copy_options::recursive | fs::copy_options::create_hard_links | fs::copy_options::copy_symlinks, ec);
       if (ec)
-        throw std::runtime_error(fmt::format("SaveStudy: cannot carry '{}' over into the new study: {}",
-                                             e.path().string(), ec.message()));
+        throw std::runtime_error(
+            fmt::format("SaveStudy: cannot carry '{}' over into the new study: {}", e.path().string(), ec.message()));
     }
   }
   replacement.Commit();

@@ -32,8 +32,7 @@ std::vector<std::string> Split(const std::string& line) {
 class CliFeaturesTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("intentscope-cli-features-" + std::to_string(::getpid()));
+    dir_ = std::filesystem::temp_directory_path() / ("intentscope-cli-features-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir_);
     const auto r = RunCommand(kCli + " simulate --out " + (dir_ / "study").string() +
                               " --participants 1 --trials-per-block 2 --seed 3");
@@ -48,8 +47,8 @@ std::filesystem::path CliFeaturesTest::dir_;
 
 TEST_F(CliFeaturesTest, WritesOneRowPerFrameWithNamedColumns) {
   const auto out = dir_ / "features.csv";
-  const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " +
-                            out.string() + " --hand acting --threads 2");
+  const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " + out.string() +
+                            " --hand acting --threads 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("of 8 trials"));
   std::ifstream in(out);
@@ -75,7 +74,7 @@ TEST_F(CliFeaturesTest, WritesOneRowPerFrameWithNamedColumns) {
     for (std::size_t c = 4; c < 18; ++c) aoi_sum += std::stod(cells[c]);
     ASSERT_TRUE(aoi_sum == 0.0 || std::abs(aoi_sum - 1.0) < 1e-4) << line;
   }
-  EXPECT_GT(rows, 8u * 120u);  // > 1 s per trial at 120 Hz
+  EXPECT_GT(rows, 8u * 120u);          // > 1 s per trial at 120 Hz
   EXPECT_TRUE(saw_left && saw_right);  // handover blocks switch hands
 }
 
@@ -107,15 +106,15 @@ TEST_F(CliFeaturesTest, ExactAoiShapesChangeTheAoiColumnsOnly) {
 }
 
 TEST_F(CliFeaturesTest, RejectsUnknownAoiShapes) {
-  const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " +
-                            (dir_ / "z.csv").string() + " --aoi-shapes round");
+  const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " + (dir_ / "z.csv").string() +
+                            " --aoi-shapes round");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_THAT(r.output, HasSubstr("round"));
 }
 
 TEST_F(CliFeaturesTest, RejectsAnUnknownHand) {
-  const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " +
-                            (dir_ / "x.csv").string() + " --hand both");
+  const auto r = RunCommand(kCli + " features " + (dir_ / "study").string() + " --out " + (dir_ / "x.csv").string() +
+                            " --hand both");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_THAT(r.output, HasSubstr("both"));
 }

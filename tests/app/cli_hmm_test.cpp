@@ -57,9 +57,7 @@ json ModelJson(const json& params, const std::string& type) {
   return hmm::HmmToJson(hmm::HmmFromJson(j, "reference"));
 }
 
-void ExpectRel(double actual, double expected, double rel) {
-  EXPECT_NEAR(actual, expected, rel * std::abs(expected));
-}
+void ExpectRel(double actual, double expected, double rel) { EXPECT_NEAR(actual, expected, rel * std::abs(expected)); }
 
 TEST_F(CliHmmTest, ScoreMatchesHmmlearn) {
   INTENTSCOPE_REQUIRE_SHARED(kScoreCases);
@@ -107,8 +105,8 @@ TEST_F(CliHmmTest, FitMatchesHmmlearnFromTheGivenStart) {
   const std::string d = Write("d.json", data);
   const std::string out_path = (dir_ / "m.json").string();
   for (const char* tol : {"0", "-inf"}) {
-    const json out = Parse(RunCommand(kCli + " hmm fit --init " + init + " --data " + d +
-                                      " --n-iter 10 --tol=" + tol + " --out " + out_path));
+    const json out = Parse(RunCommand(kCli + " hmm fit --init " + init + " --data " + d + " --n-iter 10 --tol=" + tol +
+                                      " --out " + out_path));
     const json& expected = std::string(tol) == "0" ? c["monitor_history"] : c["fixed_iters_variant"]["monitor_history"];
     ASSERT_EQ(out["history"].size(), expected.size());
     for (std::size_t i = 0; i < expected.size(); ++i) ExpectRel(out["history"][i], expected[i], 1e-10);
@@ -118,14 +116,14 @@ TEST_F(CliHmmTest, FitMatchesHmmlearnFromTheGivenStart) {
     const json& fin = c["final"];
     for (int k = 0; k < 4; ++k) {
       for (int i = 0; i < 8; ++i)
-        EXPECT_NEAR(fitted.means()(k, i), fin["means"][k][i].get<double>(), 1e-8 * std::abs(fin["means"][k][i].get<double>()));
-      for (int j = 0; j < 4; ++j)
-        EXPECT_NEAR(fitted.transmat()(k, j), fin["transmat"][k][j].get<double>(), 1e-8);
+        EXPECT_NEAR(fitted.means()(k, i), fin["means"][k][i].get<double>(),
+                    1e-8 * std::abs(fin["means"][k][i].get<double>()));
+      for (int j = 0; j < 4; ++j) EXPECT_NEAR(fitted.transmat()(k, j), fin["transmat"][k][j].get<double>(), 1e-8);
     }
   }
   // A generous tolerance stops early and says so.
-  const json early = Parse(RunCommand(kCli + " hmm fit --init " + init + " --data " + d +
-                                      " --n-iter 50 --tol 1 --out " + out_path));
+  const json early =
+      Parse(RunCommand(kCli + " hmm fit --init " + init + " --data " + d + " --n-iter 50 --tol 1 --out " + out_path));
   EXPECT_EQ(early["converged"], true);
   EXPECT_LT(early["iterations"].get<int>(), 50);
 }

@@ -35,8 +35,8 @@ TEST(CliImportTest, Hot3dExcerptImportsPrintsItsSummaryAndOpens) {
   INTENTSCOPE_REQUIRE_SHARED(kSample);
   const fs::path out = Temp("hot3d");
   const std::string src = (testing::SharedDir() / kSample).string();
-  const auto r = RunCommand(fmt::format("{} import hot3d '{}' --out '{}' --object-box coffee_pot=0.16,0.16,0.22",
-                                        kCli, src, out.string()));
+  const auto r = RunCommand(
+      fmt::format("{} import hot3d '{}' --out '{}' --object-box coffee_pot=0.16,0.16,0.22", kCli, src, out.string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("P0003_c701bd11 gaze: 11 rows, 11 used; nothing dropped"));
   EXPECT_THAT(r.output, HasSubstr("P0003_c701bd11 hand left: 68 rows, 68 used"));
@@ -57,16 +57,18 @@ TEST(CliImportTest, Hot3dExcerptImportsPrintsItsSummaryAndOpens) {
   const auto again = RunCommand(fmt::format("{} import hot3d '{}' --out '{}'", kCli, src, out.string()));
   EXPECT_EQ(again.exit_code, 1);
   EXPECT_THAT(again.output, HasSubstr("exists; choose another folder or allow overwriting"));
-  EXPECT_EQ(RunCommand(fmt::format("{} import hot3d '{}' --out '{}' --overwrite", kCli, src, out.string())).exit_code, 0);
+  EXPECT_EQ(RunCommand(fmt::format("{} import hot3d '{}' --out '{}' --overwrite", kCli, src, out.string())).exit_code,
+            0);
   fs::remove_all(out);
 }
 
 TEST(CliImportTest, HelpListsEveryOptionWithItsDefault) {
   const auto h = RunCommand(kCli + " import hot3d --help");
   EXPECT_EQ(h.exit_code, 0);
-  for (const char* s : {"--device TEXT:{dvt-s,dvt-l}=dvt-s", "--clock-offset-ns TEXT=derived", "--frame-rate", "=120",
-                        "--grasp-distance FLOAT=0.12", "--moving-speed FLOAT=0.005", "--release-distance FLOAT=0.15",
-                        "--max-pick-duration FLOAT=2", "--place-region", "--object-box", "--world TEXT:{aligned,hot3d}=aligned"})
+  for (const char* s :
+       {"--device TEXT:{dvt-s,dvt-l}=dvt-s", "--clock-offset-ns TEXT=derived", "--frame-rate", "=120",
+        "--grasp-distance FLOAT=0.12", "--moving-speed FLOAT=0.005", "--release-distance FLOAT=0.15",
+        "--max-pick-duration FLOAT=2", "--place-region", "--object-box", "--world TEXT:{aligned,hot3d}=aligned"})
     EXPECT_THAT(h.output, HasSubstr(s));
   const auto m = RunCommand(kCli + " import mapped --help");
   EXPECT_EQ(m.exit_code, 0);
@@ -83,22 +85,24 @@ TEST(CliImportTest, MappedErrorNamesFileLineAndField) {
                                     "0,0,0,1,0,0,0,1,0,1,0\n"
                                     "0.5,0,0,1,0,0,0,1,0,1,0\n"
                                     "0.4,0,0,1,0,0,0,1,0,1,0\n";
-  std::ofstream(dir / "mapping.json") << R"({"format": "intentscope-mapping", "schema_version": 1, "scene": "scene.json",
+  std::ofstream(dir / "mapping.json")
+      << R"({"format": "intentscope-mapping", "schema_version": 1, "scene": "scene.json",
     "defaults": {"quaternion_order": "xyzw"},
     "streams": {"gaze": {"file": "log.csv", "time": "t", "direction": ["gx", "gy", "gz"]},
                 "head": {"file": "log.csv", "time": "t", "position": ["x", "y", "z"], "quaternion": ["qx", "qy", "qz", "qw"]}},
     "trials": [{"id": "one"}]})";
-  const auto r = RunCommand(fmt::format("{} import mapped '{}' --out '{}'", kCli, (dir / "mapping.json").string(),
-                                        (dir / "study").string()));
+  const auto r = RunCommand(
+      fmt::format("{} import mapped '{}' --out '{}'", kCli, (dir / "mapping.json").string(), (dir / "study").string()));
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_THAT(r.output, HasSubstr((dir / "log.csv").string() + ":4:1 (t): time goes backwards: 0.4 s after 0.5 s at line 3"));
+  EXPECT_THAT(r.output,
+              HasSubstr((dir / "log.csv").string() + ":4:1 (t): time goes backwards: 0.4 s after 0.5 s at line 3"));
   EXPECT_FALSE(fs::exists(dir / "study"));
   // Fixed, it imports and says what it used.
   std::ofstream(dir / "log.csv") << "t,x,y,z,qx,qy,qz,qw,gx,gy,gz\n"
                                     "0,0,0,1,0,0,0,1,0,1,0\n"
                                     "0.5,0,0,1,0,0,0,1,0,1,0\n";
-  const auto ok = RunCommand(fmt::format("{} import mapped '{}' --out '{}'", kCli, (dir / "mapping.json").string(),
-                                         (dir / "study").string()));
+  const auto ok = RunCommand(
+      fmt::format("{} import mapped '{}' --out '{}'", kCli, (dir / "mapping.json").string(), (dir / "study").string()));
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_THAT(ok.output, HasSubstr("one head: 2 rows, 2 used; nothing dropped"));
   EXPECT_THAT(ok.output, HasSubstr("the scene has no placeables: place intentions are not estimated"));

@@ -39,8 +39,8 @@ study::Study MakeStudy() {
     b.type = type;
     for (int k = 0; k < n; ++k) {
       study::Trial t;
-      t.info = {p.id + "-" + std::string(study::ToString(type)) + "-" + std::to_string(k), p.id, type, k,
-                "a1", "b3", "blue"};
+      t.info = {
+          p.id + "-" + std::string(study::ToString(type)) + "-" + std::to_string(k), p.id, type, k, "a1", "b3", "blue"};
       const int frames = 60 + 12 * k;
       for (int i = 0; i < frames; ++i) t.time.push_back(i / 120.0);
       t.gaze.resize(frames, study::GazeSample{{0, -0.3, 0.45}, {0, 1, 0}, true});
@@ -112,7 +112,7 @@ TEST_F(CliInfoTest, RefusesAStudyThatFeaturesWouldFailOnWhereTheCauseIs) {
   const std::string rest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   in.close();
   std::vector<std::string> cells;
-  for (std::size_t start = 0, comma; ; start = comma + 1) {
+  for (std::size_t start = 0, comma;; start = comma + 1) {
     comma = row.find(',', start);
     cells.push_back(row.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (comma == std::string::npos) break;

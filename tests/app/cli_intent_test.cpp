@@ -124,8 +124,8 @@ TEST_F(CliIntentTest, TrainOnALabelVersionRecordsItInTheProvenance) {
   std::ofstream(version) << header << "\n" << kept;
 
   const auto model = dir_ / "model-half.json";
-  auto r = RunCommand(kCli + " train " + Study() + " --labels-version half --features aoi+gs --scoring likelihood --out " +
-                      model.string());
+  auto r = RunCommand(kCli + " train " + Study() +
+                      " --labels-version half --features aoi+gs --scoring likelihood --out " + model.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string sha = Sha256OfFile(version);
   EXPECT_THAT(r.output, HasSubstr("labels: labels/half.csv, version half (sha256 " + sha.substr(0, 12) + ")"));
@@ -147,7 +147,8 @@ TEST_F(CliIntentTest, TrainOnALabelVersionRecordsItInTheProvenance) {
   EXPECT_THAT(r.output, HasSubstr("excludes"));
   r = RunCommand(kCli + " train " + Study() + " --labels-version nope --out " + model.string());
   EXPECT_NE(r.exit_code, 0);
-  EXPECT_THAT(r.output, HasSubstr((study / "labels" / "nope.csv").string() + ": no label version 'nope' (versions: half)"));
+  EXPECT_THAT(r.output,
+              HasSubstr((study / "labels" / "nope.csv").string() + ": no label version 'nope' (versions: half)"));
   std::filesystem::remove_all(study / "labels");
 }
 
@@ -166,7 +167,8 @@ TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
   for (const auto& row : report["ablation"]) {
     EXPECT_THAT((std::vector<std::string>{"all", "aoi+gs", "tpa+gs", "aoi+tpa"}),
                 ::testing::Contains(row["features"].get<std::string>()));
-    EXPECT_THAT((std::vector<std::string>{"users", "hands"}), ::testing::Contains(row["validation"].get<std::string>()));
+    EXPECT_THAT((std::vector<std::string>{"users", "hands"}),
+                ::testing::Contains(row["validation"].get<std::string>()));
     for (const char* key : {"f1", "predictability"}) {
       EXPECT_GE(row[key].get<double>(), 0.0);
       EXPECT_LE(row[key].get<double>(), 1.0);
@@ -205,7 +207,8 @@ TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
     const nlohmann::json& results = report["rules"][rule];
     ASSERT_EQ(results["ablation"].size(), 8u) << rule;
     for (std::size_t i = 0; i < 8; ++i)
-      for (const auto& [key, value] : report["ablation"][i].items()) EXPECT_TRUE(results["ablation"][i].contains(key)) << key;
+      for (const auto& [key, value] : report["ablation"][i].items())
+        EXPECT_TRUE(results["ablation"][i].contains(key)) << key;
     EXPECT_EQ(results["baseline"]["f1"], report["baseline"]["f1"]) << "the fixation baseline has no rule";
     const nlohmann::json& m = results["baseline"]["matched"];
     for (const char* key : {"threshold", "f1", "predictability", "reached"}) EXPECT_TRUE(m.contains(key)) << key;
@@ -248,7 +251,8 @@ TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
   // Asking for the paper's rule changes what leads, not what is computed:
   // the same models, the same two rules.
   const auto plain_out = dir_ / "report-likelihood";
-  const auto p = RunCommand(kCli + " evaluate " + Study() + " --scoring likelihood --no-png --out " + plain_out.string());
+  const auto p =
+      RunCommand(kCli + " evaluate " + Study() + " --scoring likelihood --no-png --out " + plain_out.string());
   ASSERT_EQ(p.exit_code, 0) << p.output;
   const nlohmann::json plain = nlohmann::json::parse(Slurp(plain_out / "report.json"));
   EXPECT_EQ(plain["scoring"], "likelihood");
@@ -257,7 +261,8 @@ TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
 }
 
 TEST_F(CliIntentTest, BadInputFailsWithTheFieldOrFileNamed) {
-  auto r = RunCommand(kCli + " predict " + Study() + " --model /nonexistent/model.json --out " + (dir_ / "x.csv").string());
+  auto r =
+      RunCommand(kCli + " predict " + Study() + " --model /nonexistent/model.json --out " + (dir_ / "x.csv").string());
   EXPECT_NE(r.exit_code, 0);
   EXPECT_THAT(r.output, HasSubstr("/nonexistent/model.json"));
   r = RunCommand(kCli + " train " + Study() + " --features gaze --out " + (dir_ / "m.json").string());

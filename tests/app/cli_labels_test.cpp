@@ -83,8 +83,8 @@ TEST_F(CliLabelsTest, TheSimulatedStudysLabelsPass) {
   ASSERT_EQ(labels_.size(), 1u + 2 * 4 * 2 * 2);
   const auto r = RunCommand(kCli + " labels check " + Study());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output, (std::filesystem::path(Study()) / "labels.csv").string() +
-                          ": 32 segments in 16 trials, every rule kept\n");
+  EXPECT_EQ(r.output,
+            (std::filesystem::path(Study()) / "labels.csv").string() + ": 32 segments in 16 trials, every rule kept\n");
 }
 
 TEST_F(CliLabelsTest, EveryViolationIsPrintedWithFileLineTrialHandAndRule) {
@@ -98,17 +98,23 @@ TEST_F(CliLabelsTest, EveryViolationIsPrintedWithFileLineTrialHandAndRule) {
   lines[1] = Row(f2);
   f3[5] = "a0";  // a place onto a cylinder
   lines[2] = Row(f3);
-  lines.push_back(trial + "," + hand + ",pick," + f3[3] + "," + f3[4] + ",nothing");  // line 34: unknown target, overlaps line 3
-  lines.push_back("P09-right-00," + hand + ",pick,0,0.5,a0");           // line 35: unknown trial
+  lines.push_back(trial + "," + hand + ",pick," + f3[3] + "," + f3[4] +
+                  ",nothing");                                 // line 34: unknown target, overlaps line 3
+  lines.push_back("P09-right-00," + hand + ",pick,0,0.5,a0");  // line 35: unknown trial
   const std::string bad = Write("bad.csv", lines);
   const auto r = RunCommand(kCli + " labels check " + Study() + " --labels " + bad);
   EXPECT_EQ(r.exit_code, 1) << r.output;
   const auto out = Lines(r.output);
   ASSERT_EQ(out.size(), 6u) << r.output;
-  EXPECT_THAT(out[0], ::testing::StartsWith(bad + ":2: " + trial + " " + hand + ": start before end: end 0 is not after start"));
-  EXPECT_EQ(out[1].rfind(bad + ":3: " + trial + " " + hand + ": target fits phase: 'a0' cannot be the target of a place", 0), 0u) << out[1];
+  EXPECT_THAT(out[0], ::testing::StartsWith(bad + ":2: " + trial + " " + hand +
+                                            ": start before end: end 0 is not after start"));
+  EXPECT_EQ(
+      out[1].rfind(bad + ":3: " + trial + " " + hand + ": target fits phase: 'a0' cannot be the target of a place", 0),
+      0u)
+      << out[1];
   EXPECT_EQ(out[2], bad + ":34: " + trial + " " + hand + ": target exists: no object 'nothing' in the scene");
-  EXPECT_THAT(out[3], ::testing::StartsWith(bad + ":34: " + trial + " " + hand + ": no overlap: overlaps the place a0"));
+  EXPECT_THAT(out[3],
+              ::testing::StartsWith(bad + ":34: " + trial + " " + hand + ": no overlap: overlaps the place a0"));
   EXPECT_THAT(out[3], ::testing::EndsWith("(line 3)"));
   EXPECT_EQ(out[4], bad + ":35: P09-right-00 " + hand + ": trial exists: no trial 'P09-right-00' in the study");
   EXPECT_EQ(out[5], bad + ": 5 violations in 4 of 34 segments");
@@ -173,7 +179,7 @@ TEST_F(CliLabelsTest, DiffPrintsAddedRemovedRetargetedAndMovedWithTheShiftInFram
   retarget[5] = old_target == "a0" ? "a1" : "a0";
   b[3] = Row(retarget);
   const auto removed = Fields(b[6]);
-  b.erase(b.begin() + 6);  // removed: A line 7
+  b.erase(b.begin() + 6);                                                                        // removed: A line 7
   b.push_back(removed[0] + "," + (removed[1] == "left" ? "right" : "left") + ",pick,0,0.1,a2");  // added
   const std::string a_file = (std::filesystem::path(Study()) / "labels.csv").string();
   const std::string b_file = Write("after.csv", b);
@@ -191,15 +197,15 @@ TEST_F(CliLabelsTest, DiffPrintsAddedRemovedRetargetedAndMovedWithTheShiftInFram
   EXPECT_THAT(out[3], ::testing::StartsWith("removed " + removed[0] + " " + removed[1] + " " + removed[2] + " " +
                                             removed[5] + " ["));
   EXPECT_THAT(out[3], ::testing::EndsWith("(A line 7)"));
-  EXPECT_EQ(out[4], "added " + removed[0] + " " + (removed[1] == "left" ? "right" : "left") +
-                        " pick a2 [0, 0.1] (B line 33)");
+  EXPECT_EQ(out[4],
+            "added " + removed[0] + " " + (removed[1] == "left" ? "right" : "left") + " pick a2 [0, 0.1] (B line 33)");
   EXPECT_EQ(out[5], "1 added, 1 removed, 1 retargeted, 2 moved, 28 unchanged");
 }
 
 TEST_F(CliLabelsTest, DiffOfALabelSetWithItselfIsEmptyAndTakesVersionNames) {
   Write("study/labels/v1.csv", labels_);
-  const auto r = RunCommand(kCli + " labels diff " + Study() + " v1 " +
-                            (std::filesystem::path(Study()) / "labels.csv").string());
+  const auto r =
+      RunCommand(kCli + " labels diff " + Study() + " v1 " + (std::filesystem::path(Study()) / "labels.csv").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output, "0 added, 0 removed, 0 retargeted, 0 moved, 32 unchanged\n");
   std::filesystem::remove_all(dir_ / "study" / "labels");

@@ -17,11 +17,10 @@ inline std::filesystem::path ResourceDir() { return SourceDir() / "resources"; }
 
 }  // namespace intentscope::testing
 
-#define INTENTSCOPE_REQUIRE_SHARED(relative)                                                   \
-  do {                                                                                         \
-    if (!std::filesystem::exists(::intentscope::testing::SharedDir() / (relative))) {          \
-      GTEST_SKIP() << "skipped: reference data " << (::intentscope::testing::SharedDir() /     \
-                                                     (relative))                               \
-                   << " is absent (../shared is not beside this clone)";                      \
-    }                                                                                          \
+#define INTENTSCOPE_REQUIRE_SHARED(relative)                                                           \
+  do {                                                                                                 \
+    if (!std::filesystem::exists(::intentscope::testing::SharedDir() / (relative))) {                  \
+      GTEST_SKIP() << "skipped: reference data " << (::intentscope::testing::SharedDir() / (relative)) \
+                   << " is absent (../shared is not beside this clone)";                               \
+    }                                                                                                  \
   } while (false)

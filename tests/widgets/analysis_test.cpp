@@ -197,7 +197,8 @@ TEST_F(AnalysisTest, AnEvaluationFillsTheDockAndACellLeadsToTheMomentItCounts) {
   EXPECT_EQ(reportText, eval::ReportToJson(*report).dump(1) + "\n");
   std::size_t files = 0;
   for ([[maybe_unused]] const auto& entry : fs::directory_iterator(reportDir)) ++files;
-  EXPECT_EQ(files, 2 + 3 * eval::ReportFigures(*report).size()) << "report.json, report.md, and SVG, PNG, PDF per figure";
+  EXPECT_EQ(files, 2 + 3 * eval::ReportFigures(*report).size())
+      << "report.json, report.md, and SVG, PNG, PDF per figure";
 
   // Double-click the first span: its trial, time and hand are replayed with its fold's model.
   QTreeWidgetItem* span = samples->topLevelItem(0)->child(0);

@@ -30,8 +30,8 @@ class CommandLineTest : public ::testing::Test {
   /// `environment`: extra VAR=value assignments for the program.
   static testing::CommandResult Run(const std::string& arguments, const std::string& environment = "") {
     // A private config dir: batch runs must neither read nor write user settings.
-    return testing::RunCommand("XDG_CONFIG_HOME=" + (fs::temp_directory_path() / "intentscope-cli-cfg").string() +
-                               " " + environment + " " + INTENTSCOPE_GUI_EXECUTABLE + " " + arguments);
+    return testing::RunCommand("XDG_CONFIG_HOME=" + (fs::temp_directory_path() / "intentscope-cli-cfg").string() + " " +
+                               environment + " " + INTENTSCOPE_GUI_EXECUTABLE + " " + arguments);
   }
   static fs::path* dir_;
 };
@@ -63,9 +63,8 @@ TEST_F(CommandLineTest, OpenDemoOpensTheBuiltInDemoStudy) {
   fs::remove_all(data);
   fs::create_directories(data);
   const fs::path png = data / "demo.png";
-  const testing::CommandResult result =
-      Run("--open demo --trial P01-left-03 --size 1400x860 --screenshot " + png.string(),
-          "XDG_DATA_HOME=" + data.string());
+  const testing::CommandResult result = Run(
+      "--open demo --trial P01-left-03 --size 1400x860 --screenshot " + png.string(), "XDG_DATA_HOME=" + data.string());
   EXPECT_EQ(result.exit_code, 0) << result.output;
   EXPECT_TRUE(fs::exists(data / "intentscope" / "demo-study" / ".intentscope-demo"));
   const QImage image(QString::fromStdString(png.string()));
@@ -98,7 +97,8 @@ TEST_F(CommandLineTest, AnUnknownTrialFailsNamingIt) {
 
 TEST_F(CommandLineTest, AMissingGripperMeshFailsNamingTheFile) {
   const testing::CommandResult result =
-      Run("--open " + dir_->string() + " --gripper-mesh /nonexistent/hand.dae --screenshot /tmp/intentscope-never-written.png");
+      Run("--open " + dir_->string() +
+          " --gripper-mesh /nonexistent/hand.dae --screenshot /tmp/intentscope-never-written.png");
   EXPECT_EQ(result.exit_code, 1) << result.output;
   EXPECT_NE(result.output.find("/nonexistent/hand.dae"), std::string::npos) << result.output;
 }
@@ -162,8 +162,7 @@ TEST_P(CommandLineGlTest, WithoutOpenGl33ItFailsNamingTheProblemAndDoesNotCrash)
   INTENTSCOPE_REQUIRE_GL();
   // Mesa caps its contexts at the overridden version; other drivers ignore it.
   if (GlVersion().find("Mesa") == std::string::npos)
-    GTEST_SKIP() << "skipped: MESA_GL_VERSION_OVERRIDE needs a Mesa driver, GL_VERSION is \"" << GlVersion()
-                 << "\"";
+    GTEST_SKIP() << "skipped: MESA_GL_VERSION_OVERRIDE needs a Mesa driver, GL_VERSION is \"" << GlVersion() << "\"";
   const fs::path png = fs::temp_directory_path() / ("intentscope-cli-gl-" + std::to_string(::getpid()) + ".png");
   fs::remove(png);
   const testing::CommandResult result =

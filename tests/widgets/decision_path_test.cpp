@@ -89,7 +89,8 @@ class DecisionPathTest : public ::testing::Test {
     for (const auto& p : loaded.study.participants)
       for (const auto& b : p.blocks)
         for (const auto& trial : b.trials) {
-          const std::optional<TrialFeatures> features = TrialFeatures::compute(scene, loaded.study.frame_rate, trial, nullptr, model.aoi_shapes);
+          const std::optional<TrialFeatures> features =
+              TrialFeatures::compute(scene, loaded.study.frame_rate, trial, nullptr, model.aoi_shapes);
           ASSERT_TRUE(features);
           const TrialScores gui = TrialScores::compute(model, scene, loaded.study.frame_rate, *features);
           for (Hand h : kBothHands) {
@@ -97,8 +98,7 @@ class DecisionPathTest : public ::testing::Test {
             const TrialScores::HandScores& hs = gui.hand(h);
             ASSERT_EQ(hs.predicted.size(), expected.size()) << trial.info.id;
             for (std::size_t t = 0; t < expected.size(); ++t) {
-              const std::string shown =
-                  hs.predicted[t] < 0 ? "" : hs.candidates[hs.predicted[t]].toStdString();
+              const std::string shown = hs.predicted[t] < 0 ? "" : hs.candidates[hs.predicted[t]].toStdString();
               ASSERT_EQ(shown, expected[t]) << name << " " << trial.info.id << " " << ToString(h) << " frame " << t;
               predicted += !shown.empty();
             }

@@ -65,7 +65,9 @@ class FigureExportTest : public ::testing::Test {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
-  void TearDown() override { if (!getenv("KEEP_EXPORTS")) fs::remove_all(dir_); }
+  void TearDown() override {
+    if (!getenv("KEEP_EXPORTS")) fs::remove_all(dir_);
+  }
   QString file(const std::string& name) const { return QString::fromStdString((dir_ / name).string()); }
   fs::path dir_;
 };

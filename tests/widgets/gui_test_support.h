@@ -78,8 +78,7 @@ class IsolatedSettings : public ::testing::Environment {
   void SetUp() override {
     QStandardPaths::setTestModeEnabled(true);
     const QString dir = QString::fromStdString(
-        (std::filesystem::temp_directory_path() / ("intentscope-settings-" + std::to_string(::getpid())))
-            .string());
+        (std::filesystem::temp_directory_path() / ("intentscope-settings-" + std::to_string(::getpid()))).string());
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, dir);
     QSettings().clear();
   }

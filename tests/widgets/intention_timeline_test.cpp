@@ -53,8 +53,7 @@ class IntentionTimelineTest : public ::testing::Test {
     return intent::WindowClassifier(model, layout, study.frame_rate).ScoreAll(tables[Index(hand)].values);
   }
 
-  static void ExpectLikelihoodsEqual(const LikelihoodModel& shown, const Eigen::MatrixXd& expected,
-                                     double threshold) {
+  static void ExpectLikelihoodsEqual(const LikelihoodModel& shown, const Eigen::MatrixXd& expected, double threshold) {
     ASSERT_EQ(shown.scores().size(), static_cast<std::size_t>(expected.cols()));
     ASSERT_EQ(shown.predicted().size(), static_cast<std::size_t>(expected.rows()));
     for (Eigen::Index c = 0; c < expected.cols(); ++c)
@@ -86,8 +85,7 @@ TEST_F(IntentionTimelineTest, LikelihoodPlotShowsTheEnginesScoresOfTheTrial) {
   const testing::SimulatedStudy& sim = testing::TinySimulatedStudy();
   auto window = OpenWindow();
   ASSERT_TRUE(window->selectTrial("P01-handover_rl-01"));
-  ASSERT_TRUE(window->loadModel(QString::fromStdString(sim.modelFile.string())))
-      << window->lastError().toStdString();
+  ASSERT_TRUE(window->loadModel(QString::fromStdString(sim.modelFile.string()))) << window->lastError().toStdString();
   ASSERT_TRUE(testing::WaitForAnalysis(*window->session()));
   ASSERT_NE(window->session()->scores(), nullptr) << window->session()->analysisError().toStdString();
 
@@ -148,7 +146,8 @@ TEST_F(IntentionTimelineTest, ABadModelFileIsReportedNamingFileAndFieldAndThePre
   const std::string field = "\"feature_set\": \"all\"";
   ASSERT_NE(text.find(field), std::string::npos) << "model JSON layout changed";
   text.replace(text.find(field), field.size(), "\"feature_set\": \"gaze-only\"");
-  const std::filesystem::path bad = m_models.parent_path() / ("intentscope-bad-model-" + std::to_string(::getpid()) + ".json");
+  const std::filesystem::path bad =
+      m_models.parent_path() / ("intentscope-bad-model-" + std::to_string(::getpid()) + ".json");
   std::ofstream(bad) << text;
 
   EXPECT_FALSE(window->loadModel(QString::fromStdString(bad.string())));

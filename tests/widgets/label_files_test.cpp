@@ -65,8 +65,8 @@ class LabelFilesTest : public ::testing::Test {
     fs::remove_all(dir_);
   }
 
-  MainWindow* Open(bool dialogs = false, MainWindow::Options::LabelRecovery recovery =
-                                             MainWindow::Options::LabelRecovery::kKeep) {
+  MainWindow* Open(bool dialogs = false,
+                   MainWindow::Options::LabelRecovery recovery = MainWindow::Options::LabelRecovery::kKeep) {
     window_.reset();
     MainWindow::Options options;
     options.restoreSession = false;

@@ -50,8 +50,8 @@ std::string dump(const study::Labels& labels) {
   std::ostringstream out;
   out.precision(17);
   for (const study::Segment& s : labels)
-    out << s.trial << ' ' << ToString(s.hand) << ' ' << study::ToString(s.phase) << ' ' << s.start << ' '
-        << s.end << ' ' << s.target << '\n';
+    out << s.trial << ' ' << ToString(s.hand) << ' ' << study::ToString(s.phase) << ' ' << s.start << ' ' << s.end
+        << ' ' << s.target << '\n';
   return out.str();
 }
 
@@ -147,8 +147,9 @@ TEST_F(LabelStoreTest, AReadOnlyStudySavesToAChosenPath) {
   moveBoundary(testing::kFirstTestTrial, 0.8);
   ASSERT_EQ(::chmod(m_dir.c_str(), 0555), 0);
   if (::geteuid() == 0) {
-    std::printf("[ NOTE     ] running as root, which chmod 0555 does not stop from writing: "
-                "isWritable() and the refused save are not checked here\n");
+    std::printf(
+        "[ NOTE     ] running as root, which chmod 0555 does not stop from writing: "
+        "isWritable() and the refused save are not checked here\n");
   } else {
     EXPECT_FALSE(m_store->isWritable());
     QSignalSpy failed(m_store.get(), &LabelStore::failed);
@@ -301,8 +302,10 @@ TEST_F(LabelStoreTest, ASaveKilledAtRandomMomentsLeavesTheOldOrTheNewFile) {
       QFile::remove(QDir(qs(m_dir)).filePath(tmp));
     }
   }
-  std::printf("[ NOTE     ] 20 kills: labels.csv was set A %d times, set B %d times; "
-              "%d temporary files left behind (labels.csv.tmp-*)\n", old, fresh, leftovers);
+  std::printf(
+      "[ NOTE     ] 20 kills: labels.csv was set A %d times, set B %d times; "
+      "%d temporary files left behind (labels.csv.tmp-*)\n",
+      old, fresh, leftovers);
   EXPECT_GT(fresh, 0) << "no kill landed after a save of set B: the loop did not run";
 }
 
@@ -310,7 +313,8 @@ TEST_F(LabelStoreTest, ACorruptSidecarIsReportedNeverApplied) {
   open("label-store-corrupt");
   {
     std::ofstream out(sidecar(), std::ios::binary);
-    out << "\x7f" "ELF garbage\n\xff\xfe,,,\n";
+    out << "\x7f"
+           "ELF garbage\n\xff\xfe,,,\n";
   }
   reopen();
   std::optional<LabelStore::Recovery> recovery = m_store->recoverable();
@@ -325,7 +329,9 @@ TEST_F(LabelStoreTest, ACorruptSidecarIsReportedNeverApplied) {
   // Until the user decides, an autosave does not overwrite it.
   moveBoundary(testing::kFirstTestTrial, 0.8);
   ASSERT_EQ(m_store->autosaveNow(), std::nullopt);
-  EXPECT_EQ(readFile(sidecar()).substr(0, 4), "\x7f" "ELF");
+  EXPECT_EQ(readFile(sidecar()).substr(0, 4),
+            "\x7f"
+            "ELF");
   m_store->discardRecovery();
   EXPECT_FALSE(fs::exists(sidecar()));
   ASSERT_EQ(m_store->autosaveNow(), std::nullopt);

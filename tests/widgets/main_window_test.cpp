@@ -41,8 +41,7 @@
 namespace intentscope::widgets {
 namespace {
 
-const auto* const kSettingsEnvironment =
-    ::testing::AddGlobalTestEnvironment(new testing::IsolatedSettings);
+const auto* const kSettingsEnvironment = ::testing::AddGlobalTestEnvironment(new testing::IsolatedSettings);
 
 MainWindow::Options TestOptions() {
   MainWindow::Options options;
@@ -210,8 +209,7 @@ TEST_F(MainWindowTest, ScreenshotShowsTheSceneInThe3dArea) {
   ASSERT_TRUE(window->sceneView()->glReady()) << window->sceneView()->glError().toStdString();
   window->seek(0.4);
   const QString file = QString::fromStdString(
-      (std::filesystem::temp_directory_path() / ("intentscope-shot-" + std::to_string(::getpid()) + ".png"))
-          .string());
+      (std::filesystem::temp_directory_path() / ("intentscope-shot-" + std::to_string(::getpid()) + ".png")).string());
   ASSERT_TRUE(window->saveScreenshot(file)) << window->lastError().toStdString();
   QImage image(file);
   ASSERT_FALSE(image.isNull());
@@ -286,7 +284,7 @@ QString WriteTetrahedronGltf(const QString& dir) {
   QDataStream out(&buffer, QIODevice::WriteOnly);
   out.setByteOrder(QDataStream::LittleEndian);  // glTF buffers are little-endian
   out.setFloatingPointPrecision(QDataStream::SinglePrecision);
-  for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}) out << v;  // 48 bytes
+  for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f}) out << v;          // 48 bytes
   for (quint16 i : std::initializer_list<quint16>{0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3}) out << i;  // 24 bytes
   const QString json = QStringLiteral(R"({
   "asset": {"version": "2.0"},
@@ -300,7 +298,9 @@ QString WriteTetrahedronGltf(const QString& dir) {
   "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
                  "min": [0, 0, 0], "max": [1, 1, 1]},
                 {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"}]
-})").arg(buffer.size()).arg(QString::fromLatin1(buffer.toBase64()));
+})")
+                           .arg(buffer.size())
+                           .arg(QString::fromLatin1(buffer.toBase64()));
   const QString file = QDir(dir).filePath("tetrahedron.gltf");
   QFile f(file);
   EXPECT_TRUE(f.open(QIODevice::WriteOnly)) << file.toStdString();
@@ -439,8 +439,7 @@ TEST(MainWindowDemoTest, OpensTheSimulatedDemoStudyOnFirstLaunchAndTrainsItsMode
     EXPECT_FALSE(window.timelines()->plot(TimelinePanel::kAoi)->lineSeries().isEmpty());
     // No model chosen: the demo study's model is trained in the background and
     // cached (on this tiny study the training may already be over).
-    EXPECT_TRUE(window.session()->likelihoods()->status().contains("training") ||
-                window.session()->model() != nullptr)
+    EXPECT_TRUE(window.session()->likelihoods()->status().contains("training") || window.session()->model() != nullptr)
         << window.session()->likelihoods()->status().toStdString();
     ASSERT_TRUE(QTest::qWaitFor([&] { return window.session()->model() != nullptr; }, 60000))
         << window.lastError().toStdString();

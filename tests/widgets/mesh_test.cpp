@@ -91,8 +91,8 @@ TEST(MeshTest, FindsTheSharedGripperAndSceneMeshes) {
   EXPECT_GE(files.size(), 23u);
   const fs::path root = testing::SharedDir() / "assets";
   // The scene meshes, beside the grippers: the scan must reach them.
-  for (const char* scene : {"scene/bullet3_table/table.obj", "scene/bullet3_table/table2.obj",
-                            "scene/bullet3_toys/cylinder.obj"})
+  for (const char* scene :
+       {"scene/bullet3_table/table.obj", "scene/bullet3_table/table2.obj", "scene/bullet3_toys/cylinder.obj"})
     EXPECT_TRUE(std::find(files.begin(), files.end(), root / scene) != files.end()) << "not found: " << scene;
 }
 

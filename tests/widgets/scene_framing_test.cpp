@@ -44,9 +44,10 @@ TEST(OrbitCameraFrameTest, EveryPointLiesWithinTheFillAndTheTighterPairOfSidesTo
   std::mt19937_64 random(7);
   std::uniform_real_distribution<float> coordinate(-0.6f, 0.6f);
   for (const auto& [yaw, pitch, aspect] : {std::tuple{0.0f, 38.0f, 0.78f}, std::tuple{30.0f, 60.0f, 1.6f},
-                                            std::tuple{-120.0f, 10.0f, 1.0f}, std::tuple{200.0f, 85.0f, 0.5f}}) {
+                                           std::tuple{-120.0f, 10.0f, 1.0f}, std::tuple{200.0f, 85.0f, 0.5f}}) {
     std::vector<QVector3D> points;
-    for (int i = 0; i < 50; ++i) points.emplace_back(coordinate(random), 0.4f + coordinate(random), 0.1f * coordinate(random));
+    for (int i = 0; i < 50; ++i)
+      points.emplace_back(coordinate(random), 0.4f + coordinate(random), 0.1f * coordinate(random));
     OrbitCamera camera;
     camera.orbit(-(yaw - camera.yaw()) / 0.3f, (pitch - camera.pitch()) / 0.3f);
     camera.frame(points, 45.0f, aspect, 0.9f);
@@ -71,8 +72,8 @@ TEST(FittingVerticalFovTest, IsTheClosedFormAngleOfTheOutermostPointClampedToIts
   const std::vector<QMatrix4x4> views{QMatrix4x4()};
   const float tan20 = std::tan(20.0f * kDegree);
   const std::vector<QVector3D> high{{0.0f, tan20, -1.0f}, {0.0f, 0.0f, 0.01f} /* behind: ignored */};
-  EXPECT_NEAR(fittingVerticalFov(high, views, 1.0f, 0.8f, 10.0f, 120.0f),
-              2.0f * std::atan(tan20 / 0.8f) / kDegree, 1e-3f);
+  EXPECT_NEAR(fittingVerticalFov(high, views, 1.0f, 0.8f, 10.0f, 120.0f), 2.0f * std::atan(tan20 / 0.8f) / kDegree,
+              1e-3f);
   // A point 20° to the side in a view twice as wide as tall needs half the tangent vertically.
   const std::vector<QVector3D> side{{2.0f * tan20, 0.0f, -2.0f}};
   EXPECT_NEAR(fittingVerticalFov(side, views, 2.0f, 1.0f, 10.0f, 120.0f), 2.0f * std::atan(0.5f * tan20) / kDegree,
@@ -183,8 +184,8 @@ QSizeF ExpectEverythingInside(const SceneView& view, const scene::Scene& scene, 
       EXPECT_TRUE(at.has_value()) << where << ": " << object.id << " is far outside the view";
       if (!at) continue;
       EXPECT_TRUE(at->x() >= 0 && at->x() <= view.width() && at->y() >= 0 && at->y() <= view.height())
-          << where << ": " << object.id << " corner " << corner << " at (" << at->x() << ", " << at->y()
-          << ") outside " << view.width() << "×" << view.height();
+          << where << ": " << object.id << " corner " << corner << " at (" << at->x() << ", " << at->y() << ") outside "
+          << view.width() << "×" << view.height();
       left = std::min(left, at->x());
       right = std::max(right, at->x());
       top = std::min(top, at->y());
@@ -235,8 +236,8 @@ TEST_F(SceneFramingTest, EveryObjectAndBothGrippersAreInViewAtTwoWindowSizesAndA
     ASSERT_TRUE(view.autoFraming());
     for (double t : {0.0, 1.0, testing::kTestTrialSeconds}) {
       window->seek(t);
-      const std::string where = std::to_string(size.width()) + "×" + std::to_string(size.height()) +
-                                " window, t = " + std::to_string(t);
+      const std::string where =
+          std::to_string(size.width()) + "×" + std::to_string(size.height()) + " window, t = " + std::to_string(t);
       const QSizeF spanned = ExpectEverythingInside(view, scene, where);
       // Framed, not merely inside: the scene spans the binding extent (the
       // width, in the portrait 3D view of these windows) up to the margin.
@@ -273,8 +274,8 @@ TEST_F(SceneFramingTest, ZoomingStopsTheAutoFramingAndFrameAllBringsItBack) {
                          : static_cast<QObject*>(view.findChild<QOpenGLWidget*>());
   ASSERT_NE(surface, nullptr);
   const float framed = view.camera().distance();
-  QWheelEvent wheel(QPointF(100, 100), view.mapToGlobal(QPointF(100, 100)), QPoint(), QPoint(0, 5 * 120),
-                    Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+  QWheelEvent wheel(QPointF(100, 100), view.mapToGlobal(QPointF(100, 100)), QPoint(), QPoint(0, 5 * 120), Qt::NoButton,
+                    Qt::NoModifier, Qt::NoScrollPhase, false);
   QCoreApplication::sendEvent(surface, &wheel);
   const float zoomed = view.camera().distance();
   EXPECT_LT(zoomed, 0.5f * framed);
@@ -362,7 +363,8 @@ int ChangedNear(const SceneView& view, const QImage& before, const QImage& after
             const QPoint q = p + QPoint(dx, dy);
             if (!before.rect().contains(q)) continue;
             const QColor a = before.pixelColor(q), b = after.pixelColor(q);
-            if (std::abs(a.red() - b.red()) > 8 || std::abs(a.green() - b.green()) > 8 || std::abs(a.blue() - b.blue()) > 8)
+            if (std::abs(a.red() - b.red()) > 8 || std::abs(a.green() - b.green()) > 8 ||
+                std::abs(a.blue() - b.blue()) > 8)
               ++changed;
           }
       }

@@ -45,8 +45,8 @@ std::map<Tone, int> TonesAlongGaze(SceneView& view, const study::GazeSample& gaz
   std::map<Tone, int> tones;
   for (double s = 0.10; s < length; s += 0.005) {
     const Eigen::Vector3d p = gaze.origin + s * gaze.direction.normalized();
-    if (const auto at = view.project(QVector3D(static_cast<float>(p.x()), static_cast<float>(p.y()),
-                                               static_cast<float>(p.z()))))
+    if (const auto at =
+            view.project(QVector3D(static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z()))))
       ++tones[ToneNear(image, *at * image.devicePixelRatio())];
   }
   return tones;
@@ -80,8 +80,8 @@ TEST_F(SceneViewTest, TheGazeRayIsWhiteWhenValidAndDashedGreyWhenInvalid) {
   const study::GazeSample valid = trial.gaze[window.sceneView()->frame()];
   ASSERT_TRUE(valid.valid);
   std::map<Tone, int> tones = TonesAlongGaze(*window.sceneView(), valid, 0.6);
-  EXPECT_GT(tones[Tone::kWhite], 3 * (tones[Tone::kGrey] + tones[Tone::kOther])) << "white " << tones[Tone::kWhite]
-      << ", grey " << tones[Tone::kGrey] << ", other " << tones[Tone::kOther];
+  EXPECT_GT(tones[Tone::kWhite], 3 * (tones[Tone::kGrey] + tones[Tone::kOther]))
+      << "white " << tones[Tone::kWhite] << ", grey " << tones[Tone::kGrey] << ", other " << tones[Tone::kOther];
 
   // t = 0.55 s: a blink; the held direction is drawn dashed grey, never white.
   window.seek(0.55);
@@ -133,7 +133,7 @@ TEST(GlHostTest, AutoTakesTheWidgetUnlessTheRendererIsSoftwareAndTheVariableOver
   const QByteArray saved = qgetenv("INTENTSCOPE_GL_HOST");
   qunsetenv("INTENTSCOPE_GL_HOST");
   const QString renderer = probeGlRenderer();
-  const GlHost expected = renderer.isEmpty()              ? GlHost::kNone
+  const GlHost expected = renderer.isEmpty()             ? GlHost::kNone
                           : isSoftwareRenderer(renderer) ? GlHost::kNativeWindow
                                                          : GlHost::kWidget;
   EXPECT_EQ(resolveGlHost(GlHost::kAuto), expected) << "renderer: " << renderer.toStdString();

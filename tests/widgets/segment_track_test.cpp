@@ -223,9 +223,9 @@ TEST_F(SegmentTrackTest, KeyboardShortcutsListEveryLabelEdit) {
   QStringList labels;
   for (const ShortcutRow& row : rows)
     if (row.menu == "Labels") labels << row.command + " = " + row.shortcut;
-  for (const char* expected : {"Next Segment = Tab", "Split at Cursor = S", "Merge with Neighbour = M",
-                               "Change Target = T", "Delete Segment = Del, Backspace",
-                               "Move to Other Hand = H", "Switch Pick / Place = P"})
+  for (const char* expected :
+       {"Next Segment = Tab", "Split at Cursor = S", "Merge with Neighbour = M", "Change Target = T",
+        "Delete Segment = Del, Backspace", "Move to Other Hand = H", "Switch Pick / Place = P"})
     EXPECT_TRUE(labels.contains(expected)) << expected << " not in " << labels.join("; ").toStdString();
   bool undo = false;
   for (const ShortcutRow& row : rows) undo = undo || (row.menu == "Edit" && row.shortcut.contains("Ctrl+Z"));

@@ -16,9 +16,9 @@
 namespace intentscope::testing {
 
 struct SimulatedStudy {
-  std::filesystem::path directory;   ///< the saved study
-  std::filesystem::path modelFile;   ///< the trained model (JSON)
-  study::LoadedStudy loaded;         ///< the study as loaded back from `directory`
+  std::filesystem::path directory;  ///< the saved study
+  std::filesystem::path modelFile;  ///< the trained model (JSON)
+  study::LoadedStudy loaded;        ///< the study as loaded back from `directory`
   intent::IntentionModel model;
 };
 

@@ -16,8 +16,8 @@ Eigen::Vector3d Lerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double 
   return a + std::clamp(s, 0.0, 1.0) * (b - a);
 }
 
-study::Trial MakeTrial(const scene::Scene& scene, BlockType block, int index,
-                       const std::string& pick, const std::string& place) {
+study::Trial MakeTrial(const scene::Scene& scene, BlockType block, int index, const std::string& pick,
+                       const std::string& place) {
   study::Trial trial;
   const Hand hand = block == BlockType::kLeft ? Hand::kLeft : Hand::kRight;
   trial.info.id = "P01-" + std::string(study::ToString(block)) + "-0" + std::to_string(index);
@@ -91,8 +91,8 @@ study::LoadedStudy MakeTestStudy() {
 }
 
 std::filesystem::path SaveTestStudy(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("intentscope-" + name + "-" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("intentscope-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   const study::LoadedStudy loaded = MakeTestStudy();
   study::SaveStudy(loaded.study, loaded.labels, dir);

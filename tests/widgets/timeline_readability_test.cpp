@@ -37,7 +37,7 @@ TEST(TimelineTicksTest, StepsAreOneTwoOrFiveTimesAPowerOfTen) {
   EXPECT_DOUBLE_EQ(niceCeil(37.0), 50.0);
   EXPECT_DOUBLE_EQ(niceCeil(100.0), 100.0);
   EXPECT_DOUBLE_EQ(niceCeil(4074.9), 5000.0);
-  EXPECT_DOUBLE_EQ(niceStep(3.65, 6), 1.0);   // 0, 1, 2, 3 s
+  EXPECT_DOUBLE_EQ(niceStep(3.65, 6), 1.0);  // 0, 1, 2, 3 s
   EXPECT_DOUBLE_EQ(niceStep(3.65, 8), 0.5);
   EXPECT_DOUBLE_EQ(niceStep(200.0, 4), 50.0);
 }
@@ -110,8 +110,7 @@ int InkRuns(const QImage& image, const QColor& background, int y, int x0, int x1
 }
 
 TimelineSeries Curve(const QString& name, const QColor& color, const QList<QPointF>& points,
-                     Qt::PenStyle style = Qt::SolidLine,
-                     TimelineSeries::Kind kind = TimelineSeries::Kind::kOther) {
+                     Qt::PenStyle style = Qt::SolidLine, TimelineSeries::Kind kind = TimelineSeries::Kind::kOther) {
   TimelineSeries series;
   series.name = name;
   series.color = color;
@@ -167,7 +166,8 @@ TEST_P(TimelineWindowTest, EveryLegendEntryIsShownWholeAndApart) {
   auto window = OpenScoredWindow(GetParam());
   ASSERT_EQ(window->size(), GetParam());
   TimelinePanel* panel = window->timelines();
-  const int expected[TimelinePanel::kPlotCount] = {14, 13, 1, 13 + 1};  // AOI; TPA (own gripper out); GS; scores + threshold
+  const int expected[TimelinePanel::kPlotCount] = {14, 13, 1,
+                                                   13 + 1};  // AOI; TPA (own gripper out); GS; scores + threshold
   for (int p = 0; p < TimelinePanel::kPlotCount; ++p) {
     const auto which = static_cast<TimelinePanel::Plot>(p);
     TimelineLegend* legend = panel->legend(which);
@@ -214,8 +214,7 @@ TEST_P(TimelineWindowTest, TicksAreNiceOnEveryAxis) {
     SCOPED_TRACE(plot->objectName().toStdString());
     ExpectNiceTicks(plot->timeTicks(), plot->timeTickLabels(), 0.0, "time");
     EXPECT_EQ(plot->timeTicks().front(), 0.0);
-    ExpectNiceTicks(plot->valueTicks(), plot->valueTickLabels(),
-                    plot->threshold().value_or(0.0), "value");
+    ExpectNiceTicks(plot->valueTicks(), plot->valueTickLabels(), plot->threshold().value_or(0.0), "value");
   }
   const QList<double> aoi = window->timelines()->plot(TimelinePanel::kAoi)->valueTicks();
   EXPECT_EQ(aoi.front(), 0.0);
@@ -238,7 +237,8 @@ TEST_P(TimelineWindowTest, TheScoreAxisSpansTheThresholdAndMarksWhatIsClipped) {
       if (std::isfinite(s)) lowest = std::min(lowest, s);
   ASSERT_LT(lowest, low);
   ASSERT_FALSE(plot->clipStretches().isEmpty());
-  EXPECT_TRUE(plot->valueTickLabels().front().startsWith(QStringLiteral("≤ "))) << plot->valueTickLabels().front().toStdString();
+  EXPECT_TRUE(plot->valueTickLabels().front().startsWith(QStringLiteral("≤ ")))
+      << plot->valueTickLabels().front().toStdString();
   for (QLineSeries* series : plot->lineSeries())
     for (const QPointF& p : series->points()) {
       ASSERT_GE(p.y(), low) << series->name().toStdString();
@@ -269,8 +269,8 @@ INSTANTIATE_TEST_SUITE_P(DefaultSizes, TimelineWindowTest, ::testing::Values(QSi
 TEST(TimelineStyleTest, ACylinderAndACoasterOfOneColourDifferInCurveAndLegend) {
   auto window = OpenScoredWindow(QSize(1400, 860));
   TimelinePanel* panel = window->timelines();
-  for (auto [which, cylinder, coaster] : {std::tuple(TimelinePanel::kAoi, "a1", "b1"),
-                                          std::tuple(TimelinePanel::kLikelihood, "pick a1", "place b1")}) {
+  for (auto [which, cylinder, coaster] :
+       {std::tuple(TimelinePanel::kAoi, "a1", "b1"), std::tuple(TimelinePanel::kLikelihood, "pick a1", "place b1")}) {
     TimelinePlot* plot = panel->plot(which);
     SCOPED_TRACE(plot->objectName().toStdString());
     const int a = SeriesIndex(*plot, cylinder), b = SeriesIndex(*plot, coaster);
@@ -385,7 +385,7 @@ TEST_F(TimelinePanelTest, ScoresFarFromTheThresholdAreClippedAtPlusMinus100AndMa
   EXPECT_TRUE(scores()->valueTickLabels().front().startsWith(QStringLiteral("≤ ")));
   EXPECT_EQ(scores()->lineSeries()[0]->at(5).y(), 100.0);  // drawn at the edge
   EXPECT_EQ(scores()->lineSeries()[1]->at(0).y(), -100.0);
-  EXPECT_EQ(scores()->lineSeries()[0]->at(3).y(), 5.0);    // the rest as it is
+  EXPECT_EQ(scores()->lineSeries()[0]->at(3).y(), 5.0);  // the rest as it is
 }
 
 TEST_F(TimelinePanelTest, ScoresNearTheThresholdGetASmallSymmetricRangeAndNoMarks) {

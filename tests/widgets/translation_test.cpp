@@ -70,8 +70,8 @@ TEST(TranslationTest, TheJapaneseCatalogueIsEmbeddedWithItsPluralForm) {
 // ("36 trials", not "36 trial(s)"); a language without a catalogue of its
 // own (here French, or the C locale) falls back to it.
 TEST(TranslationTest, EnglishPluralsComeFromTheEnglishCatalogue) {
-  for (const QLocale& locale : {QLocale(QLocale::English, QLocale::UnitedKingdom), QLocale(QLocale::French, QLocale::France),
-                                QLocale::c()}) {
+  for (const QLocale& locale :
+       {QLocale(QLocale::English, QLocale::UnitedKingdom), QLocale(QLocale::French, QLocale::France), QLocale::c()}) {
     const QList<QTranslator*> installed = installTranslations(*qApp, locale);
     EXPECT_EQ(QCoreApplication::translate("intentscope::widgets::StudyTreeModel", "%1 — %n trial(s)", nullptr, 36),
               QStringLiteral("%1 — 36 trials"))
@@ -79,7 +79,8 @@ TEST(TranslationTest, EnglishPluralsComeFromTheEnglishCatalogue) {
     EXPECT_EQ(QCoreApplication::translate("intentscope::widgets::StudyTreeModel", "%1 — %n block(s)", nullptr, 1),
               QStringLiteral("%1 — 1 block"))
         << locale.name().toStdString();
-    EXPECT_EQ(QCoreApplication::translate("intentscope::widgets::MainWindow", "&Playback"), QStringLiteral("&Playback"));
+    EXPECT_EQ(QCoreApplication::translate("intentscope::widgets::MainWindow", "&Playback"),
+              QStringLiteral("&Playback"));
     for (QTranslator* t : installed) {
       QCoreApplication::removeTranslator(t);
       delete t;
@@ -99,9 +100,9 @@ TEST(TranslationTest, TheGermanStatusBarClearsOnceTheFeaturesAreComputed) {
     window.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
     ASSERT_TRUE(window.openStudyNow(QString::fromStdString(dir.string()))) << window.lastError().toStdString();
-    const QString computing = QCoreApplication::translate("intentscope::widgets::MainWindow",
-                                                          "computing features of %1…")
-                                  .arg(QString::fromUtf8(testing::kFirstTestTrial));
+    const QString computing =
+        QCoreApplication::translate("intentscope::widgets::MainWindow", "computing features of %1…")
+            .arg(QString::fromUtf8(testing::kFirstTestTrial));
     ASSERT_TRUE(computing.startsWith(QStringLiteral("Merkmale"))) << computing.toStdString();
     if (window.session()->isAnalysisPending()) {
       EXPECT_EQ(window.statusBar()->currentMessage(), computing);

@@ -53,7 +53,8 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   auto* right = new QWidget(confusion);
   auto* rightLayout = new QVBoxLayout(right);
   rightLayout->setContentsMargins(2, 2, 2, 2);
-  m_cellTitle = new QLabel(tr("Click a cell to list the samples behind it; double-click a sample to replay it."), right);
+  m_cellTitle =
+      new QLabel(tr("Click a cell to list the samples behind it; double-click a sample to replay it."), right);
   m_cellTitle->setWordWrap(true);
   m_samples = new QTreeWidget(right);
   m_samples->setObjectName("confusionSamples");
@@ -136,14 +137,16 @@ void AnalysisPanel::setReport(std::shared_ptr<const eval::Report> report) {
                         .arg(r.participants)
                         .arg(r.trials)
                         .arg(r.segments)
-                        .arg(QLocale().toString(r.window_s, 'f', 2), QString::fromUtf8(intent::ToString(r.scoring).data()),
+                        .arg(QLocale().toString(r.window_s, 'f', 2),
+                             QString::fromUtf8(intent::ToString(r.scoring).data()),
                              QLocale().toString(r.seconds, 'f', 1)));
   m_rows = eval::ConfusionRows(r);
   for (const eval::NamedChart& chart : eval::ReportCharts(r))
     if (FigureView* view = m_figures.value(QString::fromStdString(chart.name))) view->setChart(chart);
   QStringList cells;
   for (std::size_t row = 0; row < m_rows.size(); ++row)
-    for (std::size_t col = 0; col < r.class_labels.size(); ++col) cells << QStringLiteral("cell-%1-%2").arg(row).arg(col);
+    for (std::size_t col = 0; col < r.class_labels.size(); ++col)
+      cells << QStringLiteral("cell-%1-%2").arg(row).arg(col);
   m_figures.value(QStringLiteral("confusion_matrix"))->setHitIds(cells);
   m_tabs->setTabEnabled(m_tabs->indexOf(m_figures.value(QStringLiteral("window_size"))->parentWidget()),
                         !r.window_sweep.empty());
@@ -162,7 +165,8 @@ QList<FigureSource> AnalysisPanel::figureSources(int* current) const {
     });
     for (const FigureView* view : views) {
       if (view->svg().empty()) continue;
-      if (current != nullptr && *current < 0 && t == m_tabs->currentIndex()) *current = static_cast<int>(sources.size());
+      if (current != nullptr && *current < 0 && t == m_tabs->currentIndex())
+        *current = static_cast<int>(sources.size());
       FigureSource source = view->source();
       source.title = tr("Analysis: %1").arg(source.title);
       sources << source;
@@ -174,8 +178,8 @@ QList<FigureSource> AnalysisPanel::figureSources(int* current) const {
 void AnalysisPanel::setStale(const QString& why) {
   if (!m_report || m_stale) return;
   m_stale = true;
-  m_banner->setText(tr("<b>Stale:</b> %1 — evaluate again for current results. %2").arg(why.toHtmlEscaped(),
-                                                                                       m_banner->text()));
+  m_banner->setText(
+      tr("<b>Stale:</b> %1 — evaluate again for current results. %2").arg(why.toHtmlEscaped(), m_banner->text()));
 }
 
 QString AnalysisPanel::cellText(int truth, int predicted) const {
@@ -214,16 +218,17 @@ void AnalysisPanel::showCell(int truth, int predicted) {
     }
     if (s.trial != trialOf) {
       trialOf = s.trial;
-      trialItem = new QTreeWidgetItem(m_samples, {QString::fromStdString(r.trial_ids[static_cast<std::size_t>(s.trial)])});
+      trialItem =
+          new QTreeWidgetItem(m_samples, {QString::fromStdString(r.trial_ids[static_cast<std::size_t>(s.trial)])});
       trialItem->setData(kWhere, kTrialRole, trialItem->text(kWhere));
       trialItem->setData(kWhere, kTimeRole, s.time);
       trialItem->setData(kWhere, kHandRole, Index(s.hand));
     }
-    auto* span = new QTreeWidgetItem(trialItem, {handName(s.hand),
-                                                 QStringLiteral("%1 – %2").arg(locale.toString(s.time, 'f', 3),
-                                                                               locale.toString(r.samples[j].time, 'f', 3)),
-                                                 locale.toString(static_cast<int>(j - i + 1)),
-                                                 locale.toString(best, 'f', 1)});
+    auto* span = new QTreeWidgetItem(
+        trialItem,
+        {handName(s.hand),
+         QStringLiteral("%1 – %2").arg(locale.toString(s.time, 'f', 3), locale.toString(r.samples[j].time, 'f', 3)),
+         locale.toString(static_cast<int>(j - i + 1)), locale.toString(best, 'f', 1)});
     span->setData(kWhere, kTrialRole, trialItem->text(kWhere));
     span->setData(kWhere, kTimeRole, s.time);
     span->setData(kWhere, kHandRole, Index(s.hand));
@@ -234,7 +239,8 @@ void AnalysisPanel::showCell(int truth, int predicted) {
   for (int t = 0; t < m_samples->topLevelItemCount(); ++t) {
     QTreeWidgetItem* item = m_samples->topLevelItem(t);
     int frames = 0;
-    for (int c = 0; c < item->childCount(); ++c) frames += item->child(c)->text(kFrames).remove(QLocale().groupSeparator()).toInt();
+    for (int c = 0; c < item->childCount(); ++c)
+      frames += item->child(c)->text(kFrames).remove(QLocale().groupSeparator()).toInt();
     item->setText(kFrames, locale.toString(frames));
     item->setTextAlignment(kFrames, Qt::AlignRight);
   }
@@ -249,7 +255,7 @@ void AnalysisPanel::sampleActivated(QTreeWidgetItem* item) {
 
 void AnalysisPanel::fillAblation() {
   const eval::Report& r = *m_report;
-  const QStringList headers = {tr("Features"), tr("Validation"), tr("F1 likelihood"), tr("Pred. likelihood"),
+  const QStringList headers = {tr("Features"), tr("Validation"),  tr("F1 likelihood"),     tr("Pred. likelihood"),
                                tr("F1 ratio"), tr("Pred. ratio"), tr("Pick↔place (ratio)")};
   m_ablation->clear();
   m_ablation->setColumnCount(static_cast<int>(headers.size()));
@@ -261,8 +267,11 @@ void AnalysisPanel::fillAblation() {
   const auto pct = [&](double v) { return locale.toString(100.0 * v, 'f', 1); };
   for (std::size_t i = 0; i < ratio.size() && i < plain.size(); ++i) {
     const QStringList cells = {QString::fromUtf8(intent::ToString(ratio[i].features).data()),
-                               QString::fromStdString(ratio[i].validation), pct(plain[i].f1),
-                               pct(plain[i].predictability), pct(ratio[i].f1), pct(ratio[i].predictability),
+                               QString::fromStdString(ratio[i].validation),
+                               pct(plain[i].f1),
+                               pct(plain[i].predictability),
+                               pct(ratio[i].f1),
+                               pct(ratio[i].predictability),
                                locale.toString(ratio[i].pick_place_confusions)};
     for (int c = 0; c < cells.size(); ++c) {
       auto* item = new QTableWidgetItem(cells[c]);

@@ -87,7 +87,8 @@ bool CompareDialog::select(int side, Kind kind, const QString& version) {
 void CompareDialog::whatChanged(int side) {
   SideWidgets& w = m_sides[static_cast<std::size_t>(side)];
   if (kindOf(w.what->currentData()) != Kind::kModelFile) return;
-  const QString file = QFileDialog::getOpenFileName(this, tr("Compare with model"), w.file, tr("Intention models (*.json)"));
+  const QString file =
+      QFileDialog::getOpenFileName(this, tr("Compare with model"), w.file, tr("Intention models (*.json)"));
   if (!file.isEmpty()) {
     w.file = file;
     w.what->setItemText(w.what->currentIndex(), tr("Model file: %1").arg(QFileInfo(file).fileName()));

@@ -35,8 +35,8 @@ class CompareDialog : public QDialog {
 
  public:
   struct Offer {
-    QString currentModel;   ///< its name; empty: no model
-    QString previousModel;  ///< its name; empty: none
+    QString currentModel;       ///< its name; empty: no model
+    QString previousModel;      ///< its name; empty: none
     QStringList labelVersions;  ///< saved versions (not "")
   };
   CompareDialog(const Offer& offer, QWidget* parent = nullptr);

@@ -18,9 +18,7 @@ namespace {
 enum ChangedColumn { kWhere, kSpan, kFrames, kTruth, kA, kB, kChangedColumns };
 enum Role { kTrialRole = Qt::UserRole + 1, kTimeRole, kHandRole };
 
-QString percent(std::optional<double> v) {
-  return v ? QLocale().toString(100 * *v, 'f', 1) : QStringLiteral("–");
-}
+QString percent(std::optional<double> v) { return v ? QLocale().toString(100 * *v, 'f', 1) : QStringLiteral("–"); }
 
 QString delta(std::optional<double> v) {
   if (!v) return QStringLiteral("–");
@@ -31,7 +29,8 @@ QString delta(std::optional<double> v) {
 }  // namespace
 
 ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
-  m_summary = new QLabel(tr("Analysis → Compare… evaluates two models, label versions or settings on this study."), this);
+  m_summary =
+      new QLabel(tr("Analysis → Compare… evaluates two models, label versions or settings on this study."), this);
   m_summary->setObjectName("compareSummary");
   m_summary->setWordWrap(true);
   m_summary->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -74,8 +73,8 @@ ComparePanel::ComparePanel(QWidget* parent) : QWidget(parent) {
   m_changed = new QTreeWidget(m_tabs);
   m_changed->setObjectName("compareChanged");
   m_changed->setColumnCount(kChangedColumns);
-  m_changed->setHeaderLabels({tr("Trial / hand"), tr("Time span [s]"), tr("Frames"), tr("True"), tr("A predicted"),
-                              tr("B predicted")});
+  m_changed->setHeaderLabels(
+      {tr("Trial / hand"), tr("Time span [s]"), tr("Frames"), tr("True"), tr("A predicted"), tr("B predicted")});
   m_changed->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
   m_tabs->addTab(m_changed, tr("Changed samples"));
   connect(m_changed, &QTreeWidget::itemActivated, this, &ComparePanel::activated);
@@ -112,22 +111,26 @@ void ComparePanel::setResult(std::shared_ptr<const CompareResult> result) {
 void ComparePanel::setStale(const QString& why) {
   if (!m_result || m_stale) return;
   m_stale = true;
-  m_summary->setText(tr("<b>Stale:</b> %1 — compare again for current results.<br>%2")
-                         .arg(why.toHtmlEscaped(), m_summary->text()));
+  m_summary->setText(
+      tr("<b>Stale:</b> %1 — compare again for current results.<br>%2").arg(why.toHtmlEscaped(), m_summary->text()));
 }
 
 void ComparePanel::fillClasses() {
   const eval::Comparison& c = m_result->comparison;
-  const QStringList headers = {tr("Class"), tr("F1 A [%]"), tr("F1 B [%]"), tr("ΔF1"), tr("Pred. A [%]"),
-                               tr("Pred. B [%]"), tr("ΔPred.")};
+  const QStringList headers = {tr("Class"),       tr("F1 A [%]"),    tr("F1 B [%]"), tr("ΔF1"),
+                               tr("Pred. A [%]"), tr("Pred. B [%]"), tr("ΔPred.")};
   m_classes->setColumnCount(static_cast<int>(headers.size()));
   m_classes->setHorizontalHeaderLabels(headers);
   int row = 0;
   for (const eval::ClassComparison& k : c.classes) {
     if (!k.predictability_a && !k.predictability_b) continue;  // never a true class
     m_classes->setRowCount(row + 1);
-    const QStringList cells = {QString::fromStdString(k.label), percent(k.f1_a), percent(k.f1_b), delta(k.f1_delta()),
-                               percent(k.predictability_a), percent(k.predictability_b),
+    const QStringList cells = {QString::fromStdString(k.label),
+                               percent(k.f1_a),
+                               percent(k.f1_b),
+                               delta(k.f1_delta()),
+                               percent(k.predictability_a),
+                               percent(k.predictability_b),
                                delta(k.predictability_delta())};
     for (int col = 0; col < cells.size(); ++col) {
       auto* item = new QTableWidgetItem(cells[col]);
@@ -165,9 +168,10 @@ void ComparePanel::fillChanged() {
       trialItem->setData(kWhere, kHandRole, Index(s.hand));
     }
     auto* span = new QTreeWidgetItem(
-        trialItem, {s.hand == Hand::kLeft ? tr("left") : tr("right"),
-                    QStringLiteral("%1 – %2").arg(locale.toString(s.time, 'f', 3), locale.toString(c.changed[j].time, 'f', 3)),
-                    locale.toString(static_cast<int>(j - i + 1)), name(s.truth), name(s.predicted_a), name(s.predicted_b)});
+        trialItem,
+        {s.hand == Hand::kLeft ? tr("left") : tr("right"),
+         QStringLiteral("%1 – %2").arg(locale.toString(s.time, 'f', 3), locale.toString(c.changed[j].time, 'f', 3)),
+         locale.toString(static_cast<int>(j - i + 1)), name(s.truth), name(s.predicted_a), name(s.predicted_b)});
     span->setData(kWhere, kTrialRole, trial);
     span->setData(kWhere, kTimeRole, s.time);
     span->setData(kWhere, kHandRole, Index(s.hand));

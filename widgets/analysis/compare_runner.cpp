@@ -15,8 +15,8 @@ void CompareRunner::cancel() {
 
 void CompareRunner::run(std::shared_ptr<const study::Study> study, study::Labels labels,
                         const EvaluationSettings& settings, CompareSide a, CompareSide b) {
-  m_job.start([this, study, labels = std::move(labels), settings, sides = std::array<CompareSide, 2>{a, b}](
-                  const BackgroundJob::Context& job) mutable {
+  m_job.start([this, study, labels = std::move(labels), settings,
+               sides = std::array<CompareSide, 2>{a, b}](const BackgroundJob::Context& job) mutable {
     const auto report = [&](double share, const QString& stage) {
       job.post([this, share, stage] { emit progress(static_cast<int>(1000 * share), stage); });
     };
@@ -36,8 +36,8 @@ void CompareRunner::run(std::shared_ptr<const study::Study> study, study::Labels
             if (!data) return;  // cancelled
           }
           report(begin + 0.25, tr("%1: testing the model").arg(letter));
-          done[static_cast<std::size_t>(s)] = eval::SideFromModel(*data, *side.model, side.name.toStdString(),
-                                                                  job.cancelFlag());
+          done[static_cast<std::size_t>(s)] =
+              eval::SideFromModel(*data, *side.model, side.name.toStdString(), job.cancelFlag());
           result->models[static_cast<std::size_t>(s)] = side.model;
         } else {
           eval::EvaluationOptions options = settings.evaluation;

@@ -18,9 +18,9 @@ namespace intentscope::widgets {
 struct CompareSide {
   enum class Kind { kModel, kCrossValidation };
   Kind kind = Kind::kModel;
-  QString name;  ///< what the side is, shown in the results
+  QString name;                                         ///< what the side is, shown in the results
   std::shared_ptr<const intent::IntentionModel> model;  ///< kModel
-  study::Labels labels;     ///< kCrossValidation: the label set evaluated
+  study::Labels labels;                                 ///< kCrossValidation: the label set evaluated
   double windowS = intent::kDefaultWindowS;
   intent::Scoring scoring = intent::TrainingOptions{}.scoring;
 };

@@ -31,8 +31,9 @@ EvaluateDialog::EvaluateDialog(QWidget* parent) : QDialog(parent) {
     box->setProperty("set", static_cast<int>(set));
     if (set == intent::FeatureSet::kAll) {
       box->setEnabled(false);  // the main run
-      box->setToolTip(tr("Always evaluated: the confusion matrix, per-class scores, window sweep, earliness and "
-                         "hand-over come from all features with users folds"));
+      box->setToolTip(
+          tr("Always evaluated: the confusion matrix, per-class scores, window sweep, earliness and "
+             "hand-over come from all features with users folds"));
     }
     sets->addWidget(box);
     m_sets.append(box);
@@ -69,7 +70,8 @@ EvaluateDialog::EvaluateDialog(QWidget* parent) : QDialog(parent) {
   m_aoi->setObjectName("aoiBox");
   for (gaze::AoiShapes s : {gaze::AoiShapes::kBoundingBoxes, gaze::AoiShapes::kExact})
     m_aoi->addItem(fromView(gaze::ToString(s)), fromView(gaze::ToString(s)));
-  m_aoi->setCurrentIndex(m_aoi->findData(fromView(gaze::ToString(features::StudyFeaturesOptions{}.features.aoi.shapes))));
+  m_aoi->setCurrentIndex(
+      m_aoi->findData(fromView(gaze::ToString(features::StudyFeaturesOptions{}.features.aoi.shapes))));
   form->addRow(tr("AOI geometry:"), m_aoi);
   m_sweep = new QCheckBox(tr("Window-size sweep (0.15–1.2 s)"), this);
   m_sweep->setObjectName("sweepBox");

@@ -70,8 +70,8 @@ QRectF FigureView::elementRect(const QString& id) const {
   const QRectF box = m_renderer->viewBoxF(), to = target();
   if (it == m_hits.constEnd() || box.isEmpty()) return {};
   const double sx = to.width() / box.width(), sy = to.height() / box.height();
-  return QRectF(to.left() + (it->left() - box.left()) * sx, to.top() + (it->top() - box.top()) * sy,
-                it->width() * sx, it->height() * sy);
+  return QRectF(to.left() + (it->left() - box.left()) * sx, to.top() + (it->top() - box.top()) * sy, it->width() * sx,
+                it->height() * sy);
 }
 
 QString FigureView::elementAt(QPointF pos) const {

@@ -79,14 +79,15 @@ void atSize(QWidget* widget, QSize logical, Draw draw) {
 
 std::optional<QString> writeWidget(QWidget* widget, const QString& file, const ExportOptions& options) {
   const double dpi = widget->logicalDpiX();
-  const double heightMm = options.heightMm > 0
-                              ? options.heightMm
-                              : options.widthMm * widget->height() / std::max(1, widget->width());
+  const double heightMm =
+      options.heightMm > 0 ? options.heightMm : options.widthMm * widget->height() / std::max(1, widget->width());
   const QSize logical(static_cast<int>(std::lround(options.widthMm / kMmPerInch * dpi)),
                       static_cast<int>(std::lround(heightMm / kMmPerInch * dpi)));
-  if (logical.width() < 8 || logical.height() < 8) return QCoreApplication::translate("FigureExport", "%1: the figure is too small to draw").arg(file);
+  if (logical.width() < 8 || logical.height() < 8)
+    return QCoreApplication::translate("FigureExport", "%1: the figure is too small to draw").arg(file);
   QSaveFile out(file);
-  if (!out.open(QIODevice::WriteOnly)) return QCoreApplication::translate("FigureExport", "%1: cannot write: %2").arg(file, out.errorString());
+  if (!out.open(QIODevice::WriteOnly))
+    return QCoreApplication::translate("FigureExport", "%1: cannot write: %2").arg(file, out.errorString());
   const QString suffix = suffixOf(file);
   bool drawn = false;
   atSize(widget, logical, [&] {
@@ -128,7 +129,8 @@ std::optional<QString> writeWidget(QWidget* widget, const QString& file, const E
     out.cancelWriting();
     return unknownSuffix(file);
   }
-  if (!drawn || !out.commit()) return QCoreApplication::translate("FigureExport", "%1: cannot write: %2").arg(file, out.errorString());
+  if (!drawn || !out.commit())
+    return QCoreApplication::translate("FigureExport", "%1: cannot write: %2").arg(file, out.errorString());
   return std::nullopt;
 }
 
@@ -142,7 +144,8 @@ QString CsvPathFor(const QString& file) {
 std::optional<QString> ExportFigure(const FigureSource& source, const QString& file, const ExportOptions& options) {
   if (options.widthMm <= 0 || options.heightMm < 0 || options.dpi <= 0)
     return QCoreApplication::translate("FigureExport", "%1: width, height and dpi must be positive").arg(file);
-  if (!source.vector && suffixOf(file) != "png") return QCoreApplication::translate("FigureExport", "%1: this figure exports as PNG only").arg(file);
+  if (!source.vector && suffixOf(file) != "png")
+    return QCoreApplication::translate("FigureExport", "%1: this figure exports as PNG only").arg(file);
   if (auto error = source.write(file, options)) return error;
   if (options.csv && source.csv) {
     try {
@@ -183,7 +186,8 @@ FigureSource ChartSource(const eval::NamedChart& chart, const QString& title) {
   return s;
 }
 
-FigureSource WidgetSource(QWidget* widget, const QString& title, const QString& stem, std::function<std::string()> csv) {
+FigureSource WidgetSource(QWidget* widget, const QString& title, const QString& stem,
+                          std::function<std::string()> csv) {
   FigureSource s;
   s.title = title;
   s.stem = stem;

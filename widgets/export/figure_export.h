@@ -22,19 +22,19 @@ struct NamedChart;
 namespace intentscope::widgets {
 
 struct ExportOptions {
-  double widthMm = 89;   ///< IEEE one column (3.5 in)
-  double heightMm = 0;   ///< 0: as the figure's content needs (charts) or its on-screen aspect (widgets)
-  double dpi = 300;      ///< PNG only
-  bool csv = false;      ///< the data beside it, FILE's stem + ".csv"
+  double widthMm = 89;  ///< IEEE one column (3.5 in)
+  double heightMm = 0;  ///< 0: as the figure's content needs (charts) or its on-screen aspect (widgets)
+  double dpi = 300;     ///< PNG only
+  bool csv = false;     ///< the data beside it, FILE's stem + ".csv"
 };
 
 /// Something the window can export. `write` renders at the options' size
 /// into the file its suffix names (.png, .svg, .pdf) and returns the error;
 /// `csv` gives the drawn data (empty function: none).
 struct FigureSource {
-  QString title;    ///< shown in File → Export Figure…'s list
-  QString stem;     ///< default file name, e.g. "confusion_matrix"
-  QSizeF defaultMm; ///< height 0: follows the content
+  QString title;       ///< shown in File → Export Figure…'s list
+  QString stem;        ///< default file name, e.g. "confusion_matrix"
+  QSizeF defaultMm;    ///< height 0: follows the content
   bool vector = true;  ///< SVG and PDF possible (the 3D view: PNG only)
   std::function<std::optional<QString>(const QString& file, const ExportOptions& options)> write;
   std::function<std::string()> csv;

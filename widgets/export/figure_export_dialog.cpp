@@ -23,8 +23,8 @@
 namespace intentscope::widgets {
 namespace {
 
-constexpr double kOneColumnMm = 88.9;   // IEEE 3.5 in
-constexpr double kTwoColumnsMm = 181.9; // IEEE 7.16 in
+constexpr double kOneColumnMm = 88.9;    // IEEE 3.5 in
+constexpr double kTwoColumnsMm = 181.9;  // IEEE 7.16 in
 const QString kGroup = QStringLiteral("figureExport");
 
 }  // namespace
@@ -71,8 +71,10 @@ FigureExportDialog::FigureExportDialog(QList<FigureSource> sources, int current,
   m_csv = new QCheckBox(tr("Also write the data it draws as CSV (same name, .csv)"), this);
   m_csv->setObjectName("exportCsv");
   auto* form = new QFormLayout;
-  if (m_sources.size() > 1) form->addRow(tr("&Figure:"), m_source);
-  else m_source->hide();
+  if (m_sources.size() > 1)
+    form->addRow(tr("&Figure:"), m_source);
+  else
+    m_source->hide();
   form->addRow(tr("&File:"), fileRow);
   form->addRow(tr("F&ormat:"), m_format);
   form->addRow(tr("&Width:"), widthRow);
@@ -155,7 +157,8 @@ void FigureExportDialog::sourceChanged() {
   QSettings settings;
   settings.beginGroup(kGroup);
   const QSizeF size = settings.value("size/" + s.stem, s.defaultMm).toSizeF();
-  const QString dir = settings.value("dir", QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).toString();
+  const QString dir =
+      settings.value("dir", QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation)).toString();
   settings.endGroup();
   m_width->setValue(size.width());
   m_height->setValue(size.height());
@@ -173,8 +176,9 @@ void FigureExportDialog::formatChanged() {
   if (s == "png") {
     const double px = m_width->value() / 25.4 * m_dpi->value();
     m_pixels->setText(m_height->value() > 0
-                          ? tr("%1 × %2 pixels").arg(locale.toString(std::lround(px)),
-                                                     locale.toString(std::lround(m_height->value() / 25.4 * m_dpi->value())))
+                          ? tr("%1 × %2 pixels")
+                                .arg(locale.toString(std::lround(px)),
+                                     locale.toString(std::lround(m_height->value() / 25.4 * m_dpi->value())))
                           : tr("%1 pixels wide").arg(locale.toString(std::lround(px))));
   } else {
     m_pixels->setText(tr("Vector graphics, text kept as text"));
@@ -182,8 +186,9 @@ void FigureExportDialog::formatChanged() {
 }
 
 void FigureExportDialog::browse() {
-  const QString filter = suffix() == "png" ? tr("PNG image (*.png)")
-                         : suffix() == "svg" ? tr("SVG image (*.svg)") : tr("PDF document (*.pdf)");
+  const QString filter = suffix() == "png"   ? tr("PNG image (*.png)")
+                         : suffix() == "svg" ? tr("SVG image (*.svg)")
+                                             : tr("PDF document (*.pdf)");
   const QString chosen = QFileDialog::getSaveFileName(this, tr("Export Figure"), m_file->text(), filter);
   if (!chosen.isEmpty()) setFile(chosen);
 }

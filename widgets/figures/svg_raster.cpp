@@ -117,7 +117,9 @@ void DrawText(QPainter& painter, const std::vector<TextRun>& runs, double dpi, d
     painter.setFont(font);
     painter.setPen(run.fill);
     const double width = QFontMetricsF(font, painter.device()).horizontalAdvance(run.text);
-    const double dx = run.anchor == QLatin1String("middle") ? -width / 2 : run.anchor == QLatin1String("end") ? -width : 0;
+    const double dx = run.anchor == QLatin1String("middle") ? -width / 2
+                      : run.anchor == QLatin1String("end")  ? -width
+                                                            : 0;
     painter.drawText(QPointF(dx, 0), run.text);
     painter.restore();
   }

@@ -15,17 +15,16 @@ QString defaultModelDirectory() {
 }
 
 QString demoModelFile(const QString& directory) {
-  return QDir(directory).filePath(QStringLiteral("demo-study-sim%1-model%2.json")
-                                      .arg(sim::kSimulatorVersion)
-                                      .arg(intent::kModelSchemaVersion));
+  return QDir(directory).filePath(
+      QStringLiteral("demo-study-sim%1-model%2.json").arg(sim::kSimulatorVersion).arg(intent::kModelSchemaVersion));
 }
 
 QString trainedModelFile(const QString& directory, const QString& studyDir, const QString& studyName) {
   QString name;
   for (const QChar c : studyName) name += c.isLetterOrNumber() || c == '-' || c == '_' ? c : QChar('_');
   if (name.isEmpty()) name = QStringLiteral("study");
-  const QByteArray hash = QCryptographicHash::hash(QFileInfo(studyDir).absoluteFilePath().toUtf8(),
-                                                   QCryptographicHash::Sha1);
+  const QByteArray hash =
+      QCryptographicHash::hash(QFileInfo(studyDir).absoluteFilePath().toUtf8(), QCryptographicHash::Sha1);
   return QDir(directory).filePath(QStringLiteral("%1-%2.json").arg(name, QString::fromLatin1(hash.toHex().left(8))));
 }
 

@@ -27,8 +27,9 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
       };
       features::CacheOutcome outcome = features::CacheOutcome::kHit;
       std::shared_ptr<const features::StudyFeatureTables> tables = known;
-      if (!tables) tables = features::LoadOrComputeStudyFeatures(*study, featureOptions, cacheDir, onProgress,
-                                                                 job.cancelFlag(), &outcome);
+      if (!tables)
+        tables = features::LoadOrComputeStudyFeatures(*study, featureOptions, cacheDir, onProgress, job.cancelFlag(),
+                                                      &outcome);
       if (!tables || job.cancelled()) return;
       job.post([this, tables, outcome, weak = std::weak_ptr<const study::Study>(study), withTpa] {
         m_tables = tables;
@@ -36,8 +37,8 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
         m_tablesWithTpa = withTpa;
         m_lastOutcome = outcome;
       });
-      std::optional<eval::EvaluationData> data = eval::EvaluationDataFromTables(
-          *study, std::move(labels), *tables, featureOptions.features.aoi.shapes);
+      std::optional<eval::EvaluationData> data =
+          eval::EvaluationDataFromTables(*study, std::move(labels), *tables, featureOptions.features.aoi.shapes);
       const int total = static_cast<int>(data->trials.size());
       job.post([this, total] { emit progress(total, total + 1, tr("fitting the pick and place models…")); });
       intent::Provenance provenance;

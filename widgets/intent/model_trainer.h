@@ -46,8 +46,8 @@ class ModelTrainer : public QObject {
   /// is created). `what` names the study in messages. `labelsProvenance`
   /// says which labels these are (study::LabelsProvenanceOf) and goes into
   /// the model's provenance; the default, all empty, records them as unknown.
-  void train(std::shared_ptr<const study::Study> study, study::Labels labels, const QString& file,
-             const QString& what, const study::LabelsProvenance& labelsProvenance = {});
+  void train(std::shared_ptr<const study::Study> study, study::Labels labels, const QString& file, const QString& what,
+             const study::LabelsProvenance& labelsProvenance = {});
   void cancel() { m_job.cancel(); }
   bool isBusy() const { return m_job.isBusy(); }
 

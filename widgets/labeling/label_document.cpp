@@ -42,17 +42,24 @@ QString seconds(double s) { return QLocale().toString(s, 'f', 3); }
 // in its own language.
 QString ruleName(study::LabelRule rule) {
   switch (rule) {
-    case study::LabelRule::kTrialExists: return LabelDocument::tr("trial exists");
-    case study::LabelRule::kStartBeforeEnd: return LabelDocument::tr("start before end");
-    case study::LabelRule::kInsideTrial: return LabelDocument::tr("inside trial");
-    case study::LabelRule::kTargetExists: return LabelDocument::tr("target exists");
-    case study::LabelRule::kTargetFitsPhase: return LabelDocument::tr("target fits phase");
-    case study::LabelRule::kNoOverlap: return LabelDocument::tr("no overlap");
+    case study::LabelRule::kTrialExists:
+      return LabelDocument::tr("trial exists");
+    case study::LabelRule::kStartBeforeEnd:
+      return LabelDocument::tr("start before end");
+    case study::LabelRule::kInsideTrial:
+      return LabelDocument::tr("inside trial");
+    case study::LabelRule::kTargetExists:
+      return LabelDocument::tr("target exists");
+    case study::LabelRule::kTargetFitsPhase:
+      return LabelDocument::tr("target fits phase");
+    case study::LabelRule::kNoOverlap:
+      return LabelDocument::tr("no overlap");
   }
   return QString::fromUtf8(study::ToString(rule).data());
 }
 
-QString ruleDetail(const study::Study& study, const study::LabelViolation& v, const std::vector<study::Segment>& segments) {
+QString ruleDetail(const study::Study& study, const study::LabelViolation& v,
+                   const std::vector<study::Segment>& segments) {
   const study::Segment& s = segments.at(v.index);
   const QString target = QString::fromStdString(s.target);
   switch (v.rule) {
@@ -75,8 +82,9 @@ QString ruleDetail(const study::Study& study, const study::LabelViolation& v, co
       return s.phase == study::Phase::kPick
                  ? LabelDocument::tr("%1 cannot be picked by the %2 hand: a pickable object is needed")
                        .arg(target, handName(s.hand))
-                 : LabelDocument::tr("%1 is no place for the %2 hand: a placeable object or the other hand's "
-                                     "gripper is needed")
+                 : LabelDocument::tr(
+                       "%1 is no place for the %2 hand: a placeable object or the other hand's "
+                       "gripper is needed")
                        .arg(target, handName(s.hand));
     case study::LabelRule::kNoOverlap:
       if (v.other < segments.size()) {
@@ -89,7 +97,8 @@ QString ruleDetail(const study::Study& study, const study::LabelViolation& v, co
   return QString::fromStdString(v.detail);
 }
 
-QString describe(const study::Study& study, const study::LabelViolation& v, const std::vector<study::Segment>& segments) {
+QString describe(const study::Study& study, const study::LabelViolation& v,
+                 const std::vector<study::Segment>& segments) {
   const study::Segment& s = segments.at(v.index);
   return LabelDocument::tr("%1 %2 %3: %4 — %5")
       .arg(handName(s.hand), phaseName(s.phase), QString::fromStdString(s.target), ruleName(v.rule),

@@ -40,8 +40,7 @@ class LabelDocument : public QObject {
   /// Replaces the segments of `trialId` with `segments` as one undoable
   /// command called `text`. Returns the broken rule ("segment 2 (right
   /// pick a3): no overlap — …") and changes nothing if the result breaks one.
-  std::optional<QString> edit(const QString& trialId, std::vector<study::Segment> segments,
-                              const QString& text);
+  std::optional<QString> edit(const QString& trialId, std::vector<study::Segment> segments, const QString& text);
   /// Replaces the whole label set as one undoable command (a restored
   /// autosave, another version); unchecked: the loader checked it.
   void replaceAll(study::Labels labels, const QString& text);

@@ -234,8 +234,8 @@ QStringList LabelStore::sidecarCandidates() const {
   // Keyed by the canonical folder, so a study opened through a symlink finds its sidecar.
   const QString folder = QFileInfo(info.absolutePath()).canonicalFilePath();
   const QString key = QDir(folder.isEmpty() ? info.absolutePath() : folder).filePath(name);
-  const QString hash = QString::fromLatin1(
-      QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha256).toHex().left(16));
+  const QString hash =
+      QString::fromLatin1(QCryptographicHash::hash(key.toUtf8(), QCryptographicHash::Sha256).toHex().left(16));
   const QString elsewhere = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
                                 .filePath(QStringLiteral("autosave/%1-%2.autosave").arg(hash, name));
   return {beside, elsewhere};

@@ -21,8 +21,8 @@ namespace intentscope::widgets {
 namespace {
 
 constexpr int kTopMargin = 2;
-constexpr int kEdgePixels = 5;   // a press this close to a boundary drags it
-constexpr int kDragPixels = 2;   // a press that moves less is a click
+constexpr int kEdgePixels = 5;  // a press this close to a boundary drags it
+constexpr int kDragPixels = 2;  // a press that moves less is a click
 
 bool sameSegment(const study::Segment& a, const study::Segment& b) {
   return a.hand == b.hand && a.phase == b.phase && a.target == b.target && a.start == b.start && a.end == b.end;
@@ -30,10 +30,14 @@ bool sameSegment(const study::Segment& a, const study::Segment& b) {
 
 QString snapName(study::SnapKind kind) {
   switch (kind) {
-    case study::SnapKind::kFrame: return SegmentTrack::tr("frame");
-    case study::SnapKind::kTriggerPress: return SegmentTrack::tr("trigger press");
-    case study::SnapKind::kTriggerRelease: return SegmentTrack::tr("trigger release");
-    case study::SnapKind::kGazeOnTarget: return SegmentTrack::tr("gaze on target");
+    case study::SnapKind::kFrame:
+      return SegmentTrack::tr("frame");
+    case study::SnapKind::kTriggerPress:
+      return SegmentTrack::tr("trigger press");
+    case study::SnapKind::kTriggerRelease:
+      return SegmentTrack::tr("trigger release");
+    case study::SnapKind::kGazeOnTarget:
+      return SegmentTrack::tr("gaze on target");
   }
   return {};
 }
@@ -50,8 +54,9 @@ SegmentTrack::SegmentTrack(LabelDocument* document, QWidget* parent)
   setFocusPolicy(Qt::ClickFocus);
   setMouseTracking(true);
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-  setToolTip(tr("Labeled segments: drag a boundary or a segment, drag on an empty stretch to create one "
-                "(hold Shift to snap to frames only); right click for the edits"));
+  setToolTip(
+      tr("Labeled segments: drag a boundary or a segment, drag on an empty stretch to create one "
+         "(hold Shift to snap to frames only); right click for the edits"));
   connect(m_document, &LabelDocument::changed, this, [this](const QString& trialId) {
     if (m_trial != nullptr && (trialId.isEmpty() || trialId.toStdString() == m_trial->info.id)) reload();
   });
@@ -75,8 +80,8 @@ void SegmentTrack::setTrial(const study::Trial* trial) {
 }
 
 void SegmentTrack::setFeatures(const TrialFeatures* features) {
-  m_features = features != nullptr && m_trial != nullptr && features->trialId() == m_trial->info.id ? features
-                                                                                                     : nullptr;
+  m_features =
+      features != nullptr && m_trial != nullptr && features->trialId() == m_trial->info.id ? features : nullptr;
 }
 
 void SegmentTrack::setCursorTime(double seconds) {
@@ -180,7 +185,8 @@ study::Segment SegmentTrack::newSegment(Hand hand, double start, double end) con
   s.start = start;
   s.end = end;
   const scene::Scene& scene = m_document->study()->scene;
-  const std::string& instructed = s.phase == study::Phase::kPick ? m_trial->info.pick_target : m_trial->info.place_target;
+  const std::string& instructed =
+      s.phase == study::Phase::kPick ? m_trial->info.pick_target : m_trial->info.place_target;
   if (study::IsValidTarget(scene, instructed, hand, s.phase)) {
     s.target = instructed;
   } else if (const auto candidates = study::TargetCandidates(scene, hand, s.phase); !candidates.empty()) {
@@ -255,8 +261,8 @@ void SegmentTrack::splitAtCursor() {
   const double t = study::NearestFrameTime(*m_trial, m_cursor);
   const study::Segment& s = m_segments[*m_selected];
   if (!(t > s.start && t < s.end)) {
-    emit editRefused(tr("Split refused: the cursor (%1 s) is not inside the selected segment")
-                         .arg(QLocale().toString(t, 'f', 3)));
+    emit editRefused(
+        tr("Split refused: the cursor (%1 s) is not inside the selected segment").arg(QLocale().toString(t, 'f', 3)));
     return;
   }
   study::Segment first = s;
@@ -453,12 +459,13 @@ void SegmentTrack::updateDrag(QPoint pos, Qt::KeyboardModifiers modifiers) {
     case DragMode::kCreate: {
       const study::SnapPoint a = snapped(m_drag.pressTime, p, events);
       m_drag.snap = snapped(t, p, events);
-      const study::Segment fresh = newSegment(p.hand, std::min(a.time, m_drag.snap->time),
-                                              std::max(a.time, m_drag.snap->time));
+      const study::Segment fresh =
+          newSegment(p.hand, std::min(a.time, m_drag.snap->time), std::max(a.time, m_drag.snap->time));
       p = fresh;
       break;
     }
-    case DragMode::kNone: break;
+    case DragMode::kNone:
+      break;
   }
   update();
 }
@@ -468,9 +475,7 @@ void SegmentTrack::mouseMoveEvent(QMouseEvent* event) {
   if (m_drag.mode == DragMode::kNone) {
     DragMode mode = DragMode::kNone;
     const auto index = hit(pos, &mode);
-    setCursor(!index                       ? Qt::ArrowCursor
-              : mode == DragMode::kMove    ? Qt::OpenHandCursor
-                                           : Qt::SizeHorCursor);
+    setCursor(!index ? Qt::ArrowCursor : mode == DragMode::kMove ? Qt::OpenHandCursor : Qt::SizeHorCursor);
     return;
   }
   if (!m_drag.moved && std::abs(pos.x() - xOfTime(m_drag.pressTime)) < kDragPixels) return;
@@ -548,8 +553,8 @@ void SegmentTrack::paintEvent(QPaintEvent*) {
       if (c.isValid()) target = c;
     }
     painter.fillRect(QRect(r.left(), r.top(), std::min(5, r.width()), r.height()), target);
-    painter.setPen(QPen(selected ? palette().color(QPalette::Highlight).darker(130) : phase.darker(120),
-                        selected ? 2 : 1));
+    painter.setPen(
+        QPen(selected ? palette().color(QPalette::Highlight).darker(130) : phase.darker(120), selected ? 2 : 1));
     painter.drawRect(r.adjusted(0, 0, -1, -1));
     painter.setPen(palette().color(QPalette::WindowText));
     const QRect text = r.adjusted(8, 0, -3, 0);
@@ -561,8 +566,10 @@ void SegmentTrack::paintEvent(QPaintEvent*) {
   for (std::size_t i = 0; i < m_segments.size(); ++i) drawSegment(m_segments[i], segmentRect(i), m_selected == i);
   if (m_drag.mode == DragMode::kCreate && m_drag.moved) {
     const study::Segment& p = m_drag.preview;
-    drawSegment(p, QRect(xOfTime(p.start), laneTop(p.hand) + 2, std::max(1, xOfTime(p.end) - xOfTime(p.start)),
-                         kLaneHeight - 4), true);
+    drawSegment(
+        p,
+        QRect(xOfTime(p.start), laneTop(p.hand) + 2, std::max(1, xOfTime(p.end) - xOfTime(p.start)), kLaneHeight - 4),
+        true);
   }
   if (m_markIn) {
     const int x = xOfTime(*m_markIn);

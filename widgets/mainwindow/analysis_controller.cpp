@@ -169,8 +169,10 @@ void AnalysisController::chooseAndCompare() {
     return;
   }
   CompareDialog::Offer offer;
-  offer.currentModel = m_models->currentModel().model ? QFileInfo(m_models->currentModel().source).fileName() : QString();
-  offer.previousModel = m_models->previousModel().model ? QFileInfo(m_models->previousModel().source).fileName() : QString();
+  offer.currentModel =
+      m_models->currentModel().model ? QFileInfo(m_models->currentModel().source).fileName() : QString();
+  offer.previousModel =
+      m_models->previousModel().model ? QFileInfo(m_models->previousModel().source).fileName() : QString();
   try {
     for (const study::LabelVersion& v : study::ListLabelVersions(m_session->directory().toStdString()))
       offer.labelVersions << QString::fromStdString(v.name);
@@ -194,13 +196,14 @@ std::optional<CompareSide> AnalysisController::resolve(const CompareChoice& choi
         const auto named = choice.kind == Kind::kCurrentModel ? m_models->currentModel() : m_models->previousModel();
         if (!named.model) throw std::runtime_error(tr("there is no such model").toStdString());
         side.model = named.model;
-        side.name = choice.kind == Kind::kCurrentModel ? tr("current model %1").arg(QFileInfo(named.source).fileName())
-                                                       : tr("previous model %1").arg(QFileInfo(named.source).fileName());
+        side.name = choice.kind == Kind::kCurrentModel
+                        ? tr("current model %1").arg(QFileInfo(named.source).fileName())
+                        : tr("previous model %1").arg(QFileInfo(named.source).fileName());
         break;
       }
       case Kind::kModelFile:
-        side.model = std::make_shared<const intent::IntentionModel>(
-            intent::LoadIntentionModel(choice.modelFile.toStdString()));
+        side.model =
+            std::make_shared<const intent::IntentionModel>(intent::LoadIntentionModel(choice.modelFile.toStdString()));
         side.name = tr("model %1").arg(QFileInfo(choice.modelFile).fileName());
         break;
       case Kind::kCrossValidation:
@@ -211,10 +214,11 @@ std::optional<CompareSide> AnalysisController::resolve(const CompareChoice& choi
                                                     choice.labelVersion.toStdString(), *m_session->study());
         side.windowS = choice.windowS;
         side.scoring = choice.scoring;
-        side.name = (choice.labelVersion.isEmpty() ? tr("labels as edited")
-                                                   : tr("labels “%1”").arg(choice.labelVersion)) +
-                    tr(", users CV, Δt %1 s, %2").arg(QLocale().toString(choice.windowS, 'f', 2),
-                                                      QString::fromUtf8(intent::ToString(choice.scoring).data()));
+        side.name =
+            (choice.labelVersion.isEmpty() ? tr("labels as edited") : tr("labels “%1”").arg(choice.labelVersion)) +
+            tr(", users CV, Δt %1 s, %2")
+                .arg(QLocale().toString(choice.windowS, 'f', 2),
+                     QString::fromUtf8(intent::ToString(choice.scoring).data()));
         break;
     }
   } catch (const std::exception& e) {
@@ -294,9 +298,11 @@ void AnalysisController::jump(const QString& trialId, double seconds, int hand) 
   if (!report || !study) return;
   // The scores that decided the sample: the model of the users fold that tested its participant.
   if (const auto k = foldTesting(*report, *study, trialId))
-    m_models->useEvaluationModel(std::make_shared<const intent::IntentionModel>(report->fold_models[*k]),
-                                 tr("users fold %1 of the evaluation (tested %2)").arg(*k + 1).arg(QString::fromStdString(
-                                     study->FindTrial(trialId.toStdString())->info.participant)));
+    m_models->useEvaluationModel(
+        std::make_shared<const intent::IntentionModel>(report->fold_models[*k]),
+        tr("users fold %1 of the evaluation (tested %2)")
+            .arg(*k + 1)
+            .arg(QString::fromStdString(study->FindTrial(trialId.toStdString())->info.participant)));
   emit replayRequested(trialId, seconds, hand);
 }
 

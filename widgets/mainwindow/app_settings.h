@@ -17,13 +17,13 @@ struct AppSettings {
   static constexpr int kMaxRecentStudies = 10;
 
   QByteArray windowGeometry;
-  QByteArray windowState;   ///< dock layout (QMainWindow::saveState)
-  QString lastStudy;        ///< directory of the study open at exit
-  QString lastTrial;        ///< trial id selected at exit
+  QByteArray windowState;     ///< dock layout (QMainWindow::saveState)
+  QString lastStudy;          ///< directory of the study open at exit
+  QString lastTrial;          ///< trial id selected at exit
   QStringList recentStudies;  ///< most recent first, at most kMaxRecentStudies
   double playbackSpeed = 1.0;
-  QString gripperMesh;      ///< user-chosen gripper mesh file; empty = built-in
-  QString modelFile;        ///< the intention model the researcher chose; empty = none (demo: automatic)
+  QString gripperMesh;  ///< user-chosen gripper mesh file; empty = built-in
+  QString modelFile;    ///< the intention model the researcher chose; empty = none (demo: automatic)
   QString timelineHand = QStringLiteral("acting");  ///< HandSelection: acting, left, right
   /// Per study directory, the label version last edited there ("" or absent = labels.csv).
   QMap<QString, QString> labelVersions;

@@ -142,10 +142,14 @@ void LabelController::offerRecovery() {
   }
   switch (choice) {
     case Recovery::kRestore:
-      if (const auto error = m_store->restore()) emit errorOccurred(tr("Cannot restore autosaved labels"), *error);
-      else emit statusMessage(tr("Restored the autosaved labels (%1)").arg(found->sidecar), 8000);
+      if (const auto error = m_store->restore())
+        emit errorOccurred(tr("Cannot restore autosaved labels"), *error);
+      else
+        emit statusMessage(tr("Restored the autosaved labels (%1)").arg(found->sidecar), 8000);
       break;
-    case Recovery::kDiscard: m_store->discardRecovery(); break;
+    case Recovery::kDiscard:
+      m_store->discardRecovery();
+      break;
     case Recovery::kKeep:
     case Recovery::kAsk:
       std::fprintf(stderr, "intentscope: autosaved labels kept for the next interactive open: %s\n",
@@ -157,15 +161,17 @@ void LabelController::offerRecovery() {
 bool LabelController::confirmClose() {
   if (!m_session->labelDocument()->isModified()) return true;
   if (!m_options.dialogs) return true;  // nothing to ask: scripted runs do not edit
-  QMessageBox box(QMessageBox::Warning, tr("Unsaved labels"),
-                  tr("The labels have unsaved changes. Save them first?"),
+  QMessageBox box(QMessageBox::Warning, tr("Unsaved labels"), tr("The labels have unsaved changes. Save them first?"),
                   QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, m_window);
   box.setObjectName("unsavedLabelsDialog");
   box.setDefaultButton(QMessageBox::Save);
   switch (box.exec()) {
-    case QMessageBox::Save: return save();
-    case QMessageBox::Discard: return true;
-    default: return false;
+    case QMessageBox::Save:
+      return save();
+    case QMessageBox::Discard:
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -226,9 +232,9 @@ bool LabelController::saveAsVersion(const QString& name) {
 
 void LabelController::chooseVersionName() {
   bool ok = false;
-  const QString name = QInputDialog::getText(m_window, tr("Save labels as version"),
-                                             tr("Version name (letters, digits, - _ .):"), QLineEdit::Normal,
-                                             QString(), &ok);
+  const QString name =
+      QInputDialog::getText(m_window, tr("Save labels as version"), tr("Version name (letters, digits, - _ .):"),
+                            QLineEdit::Normal, QString(), &ok);
   if (ok && !name.isEmpty()) saveAsVersion(name);
 }
 

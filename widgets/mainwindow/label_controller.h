@@ -28,7 +28,7 @@ class LabelController : public QObject {
   /// What to do with a found autosave when no dialog may ask.
   enum class Recovery { kAsk, kRestore, kDiscard, kKeep };
   struct Options {
-    bool dialogs = true;        ///< ask (and choose files) in dialogs; off: apply the policies below
+    bool dialogs = true;                 ///< ask (and choose files) in dialogs; off: apply the policies below
     Recovery recovery = Recovery::kAsk;  ///< kAsk without dialogs = kKeep (reported on stderr)
     int autosaveMs = 30000;
   };

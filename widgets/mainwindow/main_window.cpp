@@ -57,8 +57,7 @@ QString demoStudyDirectory() {
 }
 }  // namespace
 
-MainWindow::MainWindow(Options options, QWidget* parent)
-    : QMainWindow(parent), m_options(options) {
+MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), m_options(options) {
   setWindowTitle(tr("Intentscope"));
   setWindowIcon(QIcon(QStringLiteral(":/icons/intentscope.svg")));  // resources/icons, compiled in
   setObjectName("MainWindow");
@@ -119,8 +118,7 @@ MainWindow::MainWindow(Options options, QWidget* parent)
 
   connect(m_sceneView, &SceneView::glFailed, this,
           [this](const QString& message) { reportError(tr("3D view unavailable"), message); });
-  connect(m_browser, &StudyBrowser::trialSelected, this,
-          [this](const QString& id) { m_session->selectTrial(id); });
+  connect(m_browser, &StudyBrowser::trialSelected, this, [this](const QString& id) { m_session->selectTrial(id); });
   ModelController::Options modelOptions;
   modelOptions.directory = m_options.modelDirectory;
   modelOptions.trainDemoModel = m_options.trainDemoModel;
@@ -139,13 +137,14 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   connect(m_analysis, &AnalysisController::errorOccurred, this, &MainWindow::reportError);
   connect(m_analysis, &AnalysisController::statusMessage, this,
           [this](const QString& message, int timeoutMs) { showStatus(message, timeoutMs); });
-  connect(m_analysis, &AnalysisController::replayRequested, this, [this](const QString& trial, double seconds, int hand) {
-    if (!selectTrial(trial)) return;
-    setHandSelection(hand == Index(Hand::kLeft) ? HandSelection::kLeft : HandSelection::kRight);
-    seek(seconds);
-    m_timelineDock->show();
-    m_timelineDock->raise();
-  });
+  connect(m_analysis, &AnalysisController::replayRequested, this,
+          [this](const QString& trial, double seconds, int hand) {
+            if (!selectTrial(trial)) return;
+            setHandSelection(hand == Index(Hand::kLeft) ? HandSelection::kLeft : HandSelection::kRight);
+            seek(seconds);
+            m_timelineDock->show();
+            m_timelineDock->raise();
+          });
   m_figures = new FigureController(this, m_timelines, m_sceneView, m_analysis->panel());
   connect(m_figures, &FigureController::statusMessage, this,
           [this](const QString& message, int timeoutMs) { showStatus(message, timeoutMs); });
@@ -153,18 +152,20 @@ MainWindow::MainWindow(Options options, QWidget* parent)
   LabelController::Options labelOptions;
   labelOptions.dialogs = m_options.errorDialogs;
   labelOptions.autosaveMs = m_options.labelAutosaveMs;
-  labelOptions.recovery = m_options.errorDialogs ? LabelController::Recovery::kAsk
-                          : m_options.labelRecovery == Options::LabelRecovery::kRestore ? LabelController::Recovery::kRestore
-                          : m_options.labelRecovery == Options::LabelRecovery::kDiscard ? LabelController::Recovery::kDiscard
-                                                                                         : LabelController::Recovery::kKeep;
+  labelOptions.recovery =
+      m_options.errorDialogs                                        ? LabelController::Recovery::kAsk
+      : m_options.labelRecovery == Options::LabelRecovery::kRestore ? LabelController::Recovery::kRestore
+      : m_options.labelRecovery == Options::LabelRecovery::kDiscard ? LabelController::Recovery::kDiscard
+                                                                    : LabelController::Recovery::kKeep;
   m_labels = new LabelController(m_session, this, labelOptions);
   connect(m_labels, &LabelController::errorOccurred, this, &MainWindow::reportError);
   connect(m_labels, &LabelController::statusMessage, this,
           [this](const QString& message, int timeoutMs) { showStatus(message, timeoutMs); });
-  connect(m_labels, &LabelController::versionsChanged, this, [this](const QStringList& versions, const QString& active) {
-    m_browser->setLabelVersions(versions, active);
-    if (!m_session->directory().isEmpty()) m_settings.labelVersions[m_session->directory()] = active;
-  });
+  connect(m_labels, &LabelController::versionsChanged, this,
+          [this](const QStringList& versions, const QString& active) {
+            m_browser->setLabelVersions(versions, active);
+            if (!m_session->directory().isEmpty()) m_settings.labelVersions[m_session->directory()] = active;
+          });
   connect(m_browser, &StudyBrowser::labelVersionChosen, m_labels, &LabelController::useVersion);
   connect(m_session->labelDocument(), &LabelDocument::modifiedChanged, this, &QWidget::setWindowModified);
 
@@ -233,8 +234,7 @@ void MainWindow::createMenus() {
   });
   m_figures->populateFileMenu(file);
   file->addAction(tr("Save &Screenshot…"), this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), {},
-                                                      tr("PNG image (*.png)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), {}, tr("PNG image (*.png)"));
     if (!path.isEmpty()) saveScreenshot(path);
   });
   file->addSeparator();
@@ -254,8 +254,7 @@ void MainWindow::createMenus() {
   eye->setCheckable(true);
   eye->setShortcut(Qt::Key_E);
   connect(eye, &QAction::toggled, this, [this](bool on) {
-    m_sceneView->setCameraMode(on ? SceneView::CameraMode::kParticipantEye
-                                  : SceneView::CameraMode::kOrbit);
+    m_sceneView->setCameraMode(on ? SceneView::CameraMode::kParticipantEye : SceneView::CameraMode::kOrbit);
   });
   addAction(eye);
   QAction* frameAll = view->addAction(tr("&Frame All"), m_sceneView, &SceneView::frameAll);
@@ -290,8 +289,7 @@ void MainWindow::createMenus() {
   help->addAction(tr("&About Intentscope"), this, [this] {
     QMessageBox::about(this, tr("About Intentscope"),
                        tr("Intentscope %1\nIntention estimation from gaze and hand motion.")
-                           .arg(QString::fromUtf8(EngineVersion().data(),
-                                                  static_cast<int>(EngineVersion().size()))));
+                           .arg(QString::fromUtf8(EngineVersion().data(), static_cast<int>(EngineVersion().size()))));
   });
 }
 
@@ -318,8 +316,7 @@ void MainWindow::createEditMenus() {
 
 void MainWindow::createPlaybackActions(QMenu* menu) {
   PlaybackClock* clock = m_session->clock();
-  const auto add = [&](const QString& text, const QKeySequence& key, const char* name,
-                       auto slot) {
+  const auto add = [&](const QString& text, const QKeySequence& key, const char* name, auto slot) {
     QAction* action = menu->addAction(text);
     action->setObjectName(name);
     action->setShortcut(key);
@@ -332,16 +329,13 @@ void MainWindow::createPlaybackActions(QMenu* menu) {
   menu->addSeparator();
   add(tr("Next Frame"), Qt::Key_Right, "nextFrameAction", [clock] { clock->stepFrames(1); });
   add(tr("Previous Frame"), Qt::Key_Left, "previousFrameAction", [clock] { clock->stepFrames(-1); });
-  add(tr("Forward 100 ms"), Qt::SHIFT | Qt::Key_Right, "forwardAction",
-      [clock] { clock->stepSeconds(0.1); });
+  add(tr("Forward 100 ms"), Qt::SHIFT | Qt::Key_Right, "forwardAction", [clock] { clock->stepSeconds(0.1); });
   add(tr("Back 100 ms"), Qt::SHIFT | Qt::Key_Left, "backAction", [clock] { clock->stepSeconds(-0.1); });
   add(tr("Trial Start"), Qt::Key_Home, "startAction", [clock] { clock->toStart(); });
   add(tr("Trial End"), Qt::Key_End, "endAction", [clock] { clock->toEnd(); });
   menu->addSeparator();
-  add(tr("Faster"), Qt::Key_BracketRight, "fasterAction",
-      [clock] { clock->setSpeed(clock->speed() * 2.0); });
-  add(tr("Slower"), Qt::Key_BracketLeft, "slowerAction",
-      [clock] { clock->setSpeed(clock->speed() / 2.0); });
+  add(tr("Faster"), Qt::Key_BracketRight, "fasterAction", [clock] { clock->setSpeed(clock->speed() * 2.0); });
+  add(tr("Slower"), Qt::Key_BracketLeft, "slowerAction", [clock] { clock->setSpeed(clock->speed() / 2.0); });
   add(tr("Real Time (1×)"), Qt::Key_1, "realTimeAction", [clock] { clock->setSpeed(1.0); });
 }
 
@@ -367,23 +361,21 @@ void MainWindow::rebuildRecentMenu() {
 }
 
 void MainWindow::chooseStudy() {
-  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open study directory"),
-                                                        m_session->directory());
+  const QString dir = QFileDialog::getExistingDirectory(this, tr("Open study directory"), m_session->directory());
   if (!dir.isEmpty()) openStudy(dir);
 }
 
 void MainWindow::chooseGripperMesh() {
-  const QString file = QFileDialog::getOpenFileName(
-      this, tr("Load gripper mesh"), {},
-      tr("Meshes (*.obj *.stl *.STL *.dae *.gltf *.glb);;All files (*)"));
+  const QString file = QFileDialog::getOpenFileName(this, tr("Load gripper mesh"), {},
+                                                    tr("Meshes (*.obj *.stl *.STL *.dae *.gltf *.glb);;All files (*)"));
   if (!file.isEmpty()) loadGripperMesh(file);
 }
 
 void MainWindow::openStudy(const QString& dir) {
   m_openingDemo = false;
-  openPrepared([dir](const StudyLoader::ProgressReport&, const std::atomic<bool>*) {
-    return std::filesystem::path(dir.toStdString());
-  }, dir);
+  openPrepared([dir](const StudyLoader::ProgressReport&,
+                     const std::atomic<bool>*) { return std::filesystem::path(dir.toStdString()); },
+               dir);
 }
 
 void MainWindow::chooseImport() {
@@ -399,9 +391,9 @@ std::function<std::filesystem::path()> MainWindow::demoStudyPreparer() const {
 }
 
 void MainWindow::openDemoStudy() {
-  openPrepared([prepare = demoStudyPreparer()](const StudyLoader::ProgressReport&, const std::atomic<bool>*) {
-    return prepare();
-  }, tr("the demo study"));
+  openPrepared([prepare = demoStudyPreparer()](const StudyLoader::ProgressReport&,
+                                               const std::atomic<bool>*) { return prepare(); },
+               tr("the demo study"));
   m_openingDemo = true;
 }
 

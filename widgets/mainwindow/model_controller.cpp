@@ -19,13 +19,14 @@ namespace {
 // How long a passing status message (progress, "cancelled") stays.
 constexpr int kTransientStatusMs = 8000;
 
-QString fromView(std::string_view text) {
-  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
-}
+QString fromView(std::string_view text) { return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size())); }
 }  // namespace
 
 ModelController::ModelController(ReplaySession* session, QWidget* window, Options options)
-    : QObject(window), m_session(session), m_window(window), m_options(std::move(options)),
+    : QObject(window),
+      m_session(session),
+      m_window(window),
+      m_options(std::move(options)),
       m_trainer(new ModelTrainer(this)) {
   if (m_options.directory.isEmpty()) m_options.directory = defaultModelDirectory();
   connect(m_trainer, &ModelTrainer::progress, this, &ModelController::showProgress);
@@ -215,27 +216,37 @@ void ModelController::unloadModel() {
 QString ModelController::modelInfo() const {
   const std::shared_ptr<const intent::IntentionModel> model = m_session->model();
   if (!model)
-    return tr("No intention model. Load one (Model → Load Model…) or train one on the open study "
-              "(Model → Train on This Study).");
+    return tr(
+        "No intention model. Load one (Model → Load Model…) or train one on the open study "
+        "(Model → Train on This Study).");
   const QLocale locale;
   QStringList lines;
   lines << (m_origin == Origin::kEvaluation ? tr("Model: %1").arg(m_session->modelSource())
                                             : tr("File: %1").arg(QDir::toNativeSeparators(m_session->modelSource())));
   switch (m_origin) {
-    case Origin::kTrained: lines << tr("Source: trained here (Model → Train on This Study)"); break;
-    case Origin::kLoaded: lines << tr("Source: loaded from this file"); break;
-    case Origin::kDemo: lines << tr("Source: the demo study's model, trained once and kept in this file"); break;
-    case Origin::kEvaluation: lines << tr("Source: a fold of the evaluation in the Analysis dock (not saved)"); break;
-    case Origin::kNone: break;
+    case Origin::kTrained:
+      lines << tr("Source: trained here (Model → Train on This Study)");
+      break;
+    case Origin::kLoaded:
+      lines << tr("Source: loaded from this file");
+      break;
+    case Origin::kDemo:
+      lines << tr("Source: the demo study's model, trained once and kept in this file");
+      break;
+    case Origin::kEvaluation:
+      lines << tr("Source: a fold of the evaluation in the Analysis dock (not saved)");
+      break;
+    case Origin::kNone:
+      break;
   }
   const intent::Provenance& p = model->provenance;
   QStringList participants;
   for (const std::string& id : p.participants) participants << QString::fromStdString(id);
   // A long list as its ends and its length (labels like "key: value" need no plural).
-  const QString who = participants.size() <= 12
-                          ? participants.join(QStringLiteral(", "))
-                          : QStringLiteral("%1 … %2 (%3)").arg(participants.front(), participants.back())
-                                .arg(participants.size());
+  const QString who =
+      participants.size() <= 12
+          ? participants.join(QStringLiteral(", "))
+          : QStringLiteral("%1 … %2 (%3)").arg(participants.front(), participants.back()).arg(participants.size());
   lines << tr("Study: %1").arg(QString::fromStdString(p.study)) << tr("Participants: %1").arg(who)
         << tr("Hands: %1").arg(QString::fromStdString(p.hands))
         << tr("Trained: %1").arg(QString::fromStdString(p.created));
@@ -245,7 +256,8 @@ QString ModelController::modelInfo() const {
   } else if (labels.version == "default") {
     lines << tr("Labels: the default labels (derived from the trigger)");
   } else {
-    const QString version = labels.version.empty() ? QStringLiteral("labels.csv") : QString::fromStdString(labels.version);
+    const QString version =
+        labels.version.empty() ? QStringLiteral("labels.csv") : QString::fromStdString(labels.version);
     lines << tr("Labels: %1 (%2), SHA-256 %3%4")
                  .arg(version, QString::fromStdString(labels.file), QString::fromStdString(labels.sha256.substr(0, 16)),
                       labels.unsaved ? tr(", with unsaved edits") : QString());
@@ -263,8 +275,7 @@ QString ModelController::modelInfo() const {
 }
 
 void ModelController::showModelInfo() {
-  auto* box = new QMessageBox(QMessageBox::Information, tr("Intention model"), modelInfo(), QMessageBox::Ok,
-                              m_window);
+  auto* box = new QMessageBox(QMessageBox::Information, tr("Intention model"), modelInfo(), QMessageBox::Ok, m_window);
   box->setObjectName("modelInfoDialog");
   box->setTextFormat(Qt::PlainText);
   box->setTextInteractionFlags(Qt::TextSelectableByMouse);  // the path can be copied

@@ -31,9 +31,9 @@ class ModelController : public QObject {
 
  public:
   struct Options {
-    QString directory;           ///< where trained models go; empty = defaultModelDirectory()
-    bool trainDemoModel = true;  ///< train the demo study's model when it is not cached
-    bool progressDialogs = true; ///< off for --screenshot runs
+    QString directory;            ///< where trained models go; empty = defaultModelDirectory()
+    bool trainDemoModel = true;   ///< train the demo study's model when it is not cached
+    bool progressDialogs = true;  ///< off for --screenshot runs
     /// Which labels a training learns from (LabelController::provenance); stored in the model.
     std::function<study::LabelsProvenance()> labelsProvenance;
   };

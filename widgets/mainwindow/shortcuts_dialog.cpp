@@ -53,7 +53,9 @@ QDialog* createShortcutsDialog(QMainWindow* window) {
   auto* table = new QTableWidget(dialog);
   table->setObjectName("shortcutsTable");
   table->setColumnCount(3);
-  table->setHorizontalHeaderLabels({QCoreApplication::translate("ShortcutsDialog", "Menu"), QCoreApplication::translate("ShortcutsDialog", "Command"), QCoreApplication::translate("ShortcutsDialog", "Shortcut")});
+  table->setHorizontalHeaderLabels({QCoreApplication::translate("ShortcutsDialog", "Menu"),
+                                    QCoreApplication::translate("ShortcutsDialog", "Command"),
+                                    QCoreApplication::translate("ShortcutsDialog", "Shortcut")});
   const QList<ShortcutRow> rows = windowShortcuts(window);
   table->setRowCount(static_cast<int>(rows.size()));
   for (int r = 0; r < rows.size(); ++r) {

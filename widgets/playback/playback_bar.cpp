@@ -61,8 +61,7 @@ PlaybackBar::PlaybackBar(PlaybackClock* clock, QWidget* parent) : QWidget(parent
   m_readout = new QLabel(this);
   m_readout->setObjectName("timeReadout");
   // Room for the longest readout (digits have one width), so it never jitters.
-  m_readout->setMinimumWidth(
-      m_readout->fontMetrics().horizontalAdvance(formatReadout(88.888, 88.888)) + 4);
+  m_readout->setMinimumWidth(m_readout->fontMetrics().horizontalAdvance(formatReadout(88.888, 88.888)) + 4);
   m_readout->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
   m_speed = new QDoubleSpinBox(this);
   m_speed->setObjectName("speedBox");

@@ -9,8 +9,7 @@ namespace intentscope::widgets {
 
 PlaybackClock::PlaybackClock(QObject* parent) : QObject(parent) {
   m_now = [] {
-    return std::chrono::duration_cast<std::chrono::nanoseconds>(
-               std::chrono::steady_clock::now().time_since_epoch())
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
   };
   m_timer.setTimerType(Qt::PreciseTimer);

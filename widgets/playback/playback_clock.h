@@ -69,8 +69,8 @@ class PlaybackClock : public QObject {
   double m_end = 0.0;
   double m_speed = 1.0;
   bool m_playing = false;
-  double m_anchorTime = 0.0;           ///< trial time at the anchor
-  std::int64_t m_anchorNs = 0;         ///< wall clock at the anchor
+  double m_anchorTime = 0.0;    ///< trial time at the anchor
+  std::int64_t m_anchorNs = 0;  ///< wall clock at the anchor
   Now m_now;
   QTimer m_timer;
 };

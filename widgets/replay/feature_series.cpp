@@ -42,8 +42,7 @@ TimelineSeries styledSeries(const scene::Scene& scene, const std::string& id) {
   return series;
 }
 
-QList<TimelineSeries> aoiSeries(const TrialFeatures& features, const study::Trial& trial,
-                                const scene::Scene& scene) {
+QList<TimelineSeries> aoiSeries(const TrialFeatures& features, const study::Trial& trial, const scene::Scene& scene) {
   QList<TimelineSeries> result;
   const features::FeatureColumns& columns = features.columns();
   for (int k = 0; k < columns.aoi_count(); ++k) {

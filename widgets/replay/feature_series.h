@@ -14,8 +14,7 @@ namespace intentscope::widgets {
 /// Conversions only: every point is a cell of the engine's feature table.
 
 /// P(AOI = o) for every AOI column (the same for both hands).
-QList<TimelineSeries> aoiSeries(const TrialFeatures& features, const study::Trial& trial,
-                                const scene::Scene& scene);
+QList<TimelineSeries> aoiSeries(const TrialFeatures& features, const study::Trial& trial, const scene::Scene& scene);
 /// TPA(o) of `hand` for every target (its own gripper, never a target, left out).
 QList<TimelineSeries> tpaSeries(const TrialFeatures& features, Hand hand, const study::Trial& trial,
                                 const scene::Scene& scene);

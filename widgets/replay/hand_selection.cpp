@@ -6,9 +6,12 @@ namespace intentscope::widgets {
 
 QString toString(HandSelection selection) {
   switch (selection) {
-    case HandSelection::kLeft: return QStringLiteral("left");
-    case HandSelection::kRight: return QStringLiteral("right");
-    case HandSelection::kActing: break;
+    case HandSelection::kLeft:
+      return QStringLiteral("left");
+    case HandSelection::kRight:
+      return QStringLiteral("right");
+    case HandSelection::kActing:
+      break;
   }
   return QStringLiteral("acting");
 }
@@ -19,8 +22,7 @@ std::optional<HandSelection> parseHandSelection(const QString& text) {
   return std::nullopt;
 }
 
-Hand shownHand(HandSelection selection, const study::Trial* trial, const SegmentModel& segments,
-               double seconds) {
+Hand shownHand(HandSelection selection, const study::Trial* trial, const SegmentModel& segments, double seconds) {
   if (selection == HandSelection::kLeft) return Hand::kLeft;
   if (selection == HandSelection::kRight) return Hand::kRight;
   if (trial == nullptr) return Hand::kRight;

@@ -27,7 +27,6 @@ std::optional<HandSelection> parseHandSelection(const QString& text);
 
 /// The hand `selection` means at trial time `seconds` of `trial` (may be
 /// null: the right hand) with the labeled segments of `segments`.
-Hand shownHand(HandSelection selection, const study::Trial* trial, const SegmentModel& segments,
-               double seconds);
+Hand shownHand(HandSelection selection, const study::Trial* trial, const SegmentModel& segments, double seconds);
 
 }  // namespace intentscope::widgets

@@ -15,9 +15,10 @@ constexpr HandSelection kRows[] = {HandSelection::kActing, HandSelection::kLeft,
 HandSelector::HandSelector(QWidget* parent) : QWidget(parent), m_box(new QComboBox(this)) {
   m_box->setObjectName("handSelectorBox");
   m_box->addItems({tr("Acting"), tr("Left"), tr("Right")});
-  m_box->setToolTip(tr("The hand whose TPA, GS, log-likelihoods and predicted paths are shown. "
-                       "Acting: the hand of the labeled segment under the time cursor, "
-                       "else the block's picking hand."));
+  m_box->setToolTip(
+      tr("The hand whose TPA, GS, log-likelihoods and predicted paths are shown. "
+         "Acting: the hand of the labeled segment under the time cursor, "
+         "else the block's picking hand."));
   m_box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(6, 2, 6, 2);

@@ -119,8 +119,10 @@ void ReplaySession::setModel(std::shared_ptr<const intent::IntentionModel> model
   m_modelSource = m_model ? source : QString();
   m_cache->setModel(m_model);
   emit modelChanged();
-  if (m_trial != nullptr) requestAnalysis();
-  else refreshLikelihoods();
+  if (m_trial != nullptr)
+    requestAnalysis();
+  else
+    refreshLikelihoods();
 }
 
 void ReplaySession::setModelStatus(const QString& text) {
@@ -157,11 +159,17 @@ void ReplaySession::refreshLikelihoods() {
     return;
   }
   QString why;
-  if (m_trial == nullptr) why = tr("no trial selected");
-  else if (m_state == AnalysisState::kComputing && m_analysis.features) why = tr("scoring %1…").arg(QString::fromStdString(m_trial->info.id));
-  else if (m_state == AnalysisState::kComputing) why = tr("computing features of %1…").arg(QString::fromStdString(m_trial->info.id));
-  else if (!m_analysisError.isEmpty()) why = m_analysisError;
-  else if (!m_model) why = m_modelStatus.isEmpty() ? tr("no intention model: Model → Load Model… or Train on This Study") : m_modelStatus;
+  if (m_trial == nullptr)
+    why = tr("no trial selected");
+  else if (m_state == AnalysisState::kComputing && m_analysis.features)
+    why = tr("scoring %1…").arg(QString::fromStdString(m_trial->info.id));
+  else if (m_state == AnalysisState::kComputing)
+    why = tr("computing features of %1…").arg(QString::fromStdString(m_trial->info.id));
+  else if (!m_analysisError.isEmpty())
+    why = m_analysisError;
+  else if (!m_model)
+    why =
+        m_modelStatus.isEmpty() ? tr("no intention model: Model → Load Model… or Train on This Study") : m_modelStatus;
   m_likelihoods->setThreshold(m_model ? intent::DecisionThreshold(*m_model) : 0.0);
   m_likelihoods->clear(why);
 }

@@ -15,9 +15,7 @@ void TrialAnalysisCache::setStudy(std::shared_ptr<const study::Study> study) {
   m_study = std::move(study);
 }
 
-void TrialAnalysisCache::setModel(std::shared_ptr<const intent::IntentionModel> model) {
-  m_model = std::move(model);
-}
+void TrialAnalysisCache::setModel(std::shared_ptr<const intent::IntentionModel> model) { m_model = std::move(model); }
 
 std::optional<TrialAnalysis> TrialAnalysisCache::request(const study::Trial* trial) {
   if (!m_study || trial == nullptr) return std::nullopt;
@@ -58,8 +56,8 @@ std::optional<TrialAnalysis> TrialAnalysisCache::request(const study::Trial* tri
       }
       if (analysis.features && !job.cancelled()) result = std::move(analysis);
     } catch (const std::exception& e) {
-      error = tr("Features of %1 unavailable: %2")
-                  .arg(QString::fromStdString(trial->info.id), QString::fromUtf8(e.what()));
+      error =
+          tr("Features of %1 unavailable: %2").arg(QString::fromStdString(trial->info.id), QString::fromUtf8(e.what()));
     }
     job.deliver([this, trial, result, model, error] { finish(trial, result, model, error); });
   });

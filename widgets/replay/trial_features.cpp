@@ -11,7 +11,6 @@ QVector3D toQt(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
-
 }  // namespace
 
 std::optional<TrialFeatures> TrialFeatures::compute(const scene::Scene& scene, double frame_rate,

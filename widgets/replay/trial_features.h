@@ -35,8 +35,8 @@ class TrialFeatures {
   /// (may be null) becomes true meanwhile. Throws intentscope::InputError for
   /// streams that are not FrameCount() long and what the step throws
   /// (non-finite input, time not increasing).
-  static std::optional<TrialFeatures> compute(const scene::Scene& scene, double frame_rate,
-                                              const study::Trial& trial, const std::atomic<bool>* cancel = nullptr,
+  static std::optional<TrialFeatures> compute(const scene::Scene& scene, double frame_rate, const study::Trial& trial,
+                                              const std::atomic<bool>* cancel = nullptr,
                                               gaze::AoiShapes shapes = gaze::AoiShapes::kBoundingBoxes);
 
   const std::string& trialId() const { return m_trialId; }

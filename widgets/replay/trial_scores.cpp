@@ -6,13 +6,13 @@
 
 namespace intentscope::widgets {
 
-TrialScores TrialScores::compute(const intent::IntentionModel& model, const scene::Scene& scene,
-                                 double frameRate, const TrialFeatures& features) {
+TrialScores TrialScores::compute(const intent::IntentionModel& model, const scene::Scene& scene, double frameRate,
+                                 const TrialFeatures& features) {
   TrialScores result;
   result.m_threshold = intent::DecisionThreshold(model);
   for (Hand h : kBothHands) {
-    const intent::CandidateLayout layout = intent::CandidateLayout::Create(
-        scene, h, features.columns().names(), model.other_hand_as_place_target);
+    const intent::CandidateLayout layout =
+        intent::CandidateLayout::Create(scene, h, features.columns().names(), model.other_hand_as_place_target);
     const intent::WindowClassifier classifier(model, layout, frameRate);
     HandScores& out = result.m_hands[Index(h)];
     for (const intent::Candidate& c : layout.candidates())

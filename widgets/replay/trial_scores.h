@@ -29,8 +29,8 @@ class TrialScores {
 
   /// Throws std::invalid_argument if the model does not fit the scene's
   /// feature layout (what intent::WindowClassifier throws).
-  static TrialScores compute(const intent::IntentionModel& model, const scene::Scene& scene,
-                             double frameRate, const TrialFeatures& features);
+  static TrialScores compute(const intent::IntentionModel& model, const scene::Scene& scene, double frameRate,
+                             const TrialFeatures& features);
 
   const HandScores& hand(Hand hand) const { return m_hands[Index(hand)]; }
   double threshold() const { return m_threshold; }

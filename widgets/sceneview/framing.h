@@ -21,8 +21,8 @@ QMatrix4x4 toMatrix(const scene::Pose& pose);
 /// (also when `trial` is null or empty). `tracked`, if given, is set to false
 /// for a gripper whose tracking is invalid in that frame, else true.
 /// Precondition: `index` < scene.size(), `frame` < trial->FrameCount().
-QMatrix4x4 objectPoseAt(const scene::Scene& scene, const study::Trial* trial, std::size_t frame,
-                        std::size_t index, bool* tracked = nullptr);
+QMatrix4x4 objectPoseAt(const scene::Scene& scene, const study::Trial* trial, std::size_t frame, std::size_t index,
+                        bool* tracked = nullptr);
 
 /// Which objects a set of framing points covers.
 enum class FramingSet {

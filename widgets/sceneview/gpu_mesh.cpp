@@ -28,14 +28,12 @@ void GpuMesh::upload(QOpenGLFunctions_3_3_Core& gl, const Mesh& mesh, bool dynam
   m_vertices.bind();
   m_vertices.allocate(interleaved.data(), static_cast<int>(interleaved.size() * sizeof(float)));
   m_indices.bind();
-  m_indices.allocate(mesh.indices.data(),
-                     static_cast<int>(mesh.indices.size() * sizeof(std::uint32_t)));
+  m_indices.allocate(mesh.indices.data(), static_cast<int>(mesh.indices.size() * sizeof(std::uint32_t)));
   const auto stride = static_cast<GLsizei>(6 * sizeof(float));
   gl.glEnableVertexAttribArray(0);
   gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
   gl.glEnableVertexAttribArray(1);
-  gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
-                           reinterpret_cast<const void*>(3 * sizeof(float)));
+  gl.glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(3 * sizeof(float)));
   m_vao.release();
   m_indexCount = static_cast<int>(mesh.indices.size());
 }

@@ -159,8 +159,9 @@ void LabelLayer::draw(QOpenGLFunctions_3_3_Core& gl, const std::vector<SceneLabe
   for (const Quad& q : quads) {
     const QRectF target(q.screen.topLeft() * dpr, q.screen.size() * dpr);
     const QRectF source(q.atlas.topLeft() * dpr, q.atlas.size() * dpr);
-    m_blitter->blit(m_texture, QOpenGLTextureBlitter::targetTransform(target, viewport),
-                    QOpenGLTextureBlitter::sourceTransform(source, texturePixels, QOpenGLTextureBlitter::OriginBottomLeft));
+    m_blitter->blit(
+        m_texture, QOpenGLTextureBlitter::targetTransform(target, viewport),
+        QOpenGLTextureBlitter::sourceTransform(source, texturePixels, QOpenGLTextureBlitter::OriginBottomLeft));
   }
   m_blitter->release();
   gl.glEnable(GL_DEPTH_TEST);

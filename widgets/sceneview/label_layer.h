@@ -28,8 +28,8 @@ QRectF labelBounds(const SceneLabel& label);
 
 /// A label that may go in one of several places, best first.
 struct LabelRequest {
-  SceneLabel label;               ///< baseline unused
-  std::vector<QPointF> baselines; ///< candidate baselines, best first; at least one
+  SceneLabel label;                ///< baseline unused
+  std::vector<QPointF> baselines;  ///< candidate baselines, best first; at least one
 };
 
 /// Places `requests` in order, each at the first candidate baseline whose
@@ -55,8 +55,7 @@ class LabelLayer {
   /// Blends `labels` over the bound framebuffer, whose viewport covers a view
   /// of `logical` size at `dpr` device pixels per logical pixel. Labels that
   /// do not fit the atlas are dropped.
-  void draw(QOpenGLFunctions_3_3_Core& gl, const std::vector<SceneLabel>& labels, const QSize& logical,
-            qreal dpr);
+  void draw(QOpenGLFunctions_3_3_Core& gl, const std::vector<SceneLabel>& labels, const QSize& logical, qreal dpr);
 
  private:
   GLuint m_texture = 0;

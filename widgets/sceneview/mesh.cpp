@@ -41,9 +41,8 @@ void Mesh::fitToBox(float largestExtent) {
 
 namespace {
 
-constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_PreTransformVertices |
-                                  aiProcess_GenSmoothNormals | aiProcess_JoinIdenticalVertices |
-                                  aiProcess_SortByPType;
+constexpr unsigned kImportFlags = aiProcess_Triangulate | aiProcess_PreTransformVertices | aiProcess_GenSmoothNormals |
+                                  aiProcess_JoinIdenticalVertices | aiProcess_SortByPType;
 
 Mesh collect(const aiScene* scene, const Assimp::Importer& importer, const std::string& name) {
   if (scene == nullptr || scene->mRootNode == nullptr)
@@ -81,12 +80,10 @@ Mesh loadMesh(const std::filesystem::path& file) {
   return collect(importer.ReadFile(name, kImportFlags), importer, name);
 }
 
-Mesh loadMeshFromData(const std::string& bytes, const std::string& formatHint,
-                      const std::string& name) {
+Mesh loadMeshFromData(const std::string& bytes, const std::string& formatHint, const std::string& name) {
   Assimp::Importer importer;
-  return collect(importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags,
-                                             formatHint.c_str()),
-                 importer, name);
+  return collect(importer.ReadFileFromMemory(bytes.data(), bytes.size(), kImportFlags, formatHint.c_str()), importer,
+                 name);
 }
 
 Mesh builtinGripperMesh() {
@@ -98,8 +95,8 @@ Mesh builtinGripperMesh() {
 
 namespace {
 
-void addQuad(Mesh& mesh, const QVector3D& a, const QVector3D& b, const QVector3D& c,
-             const QVector3D& d, const QVector3D& normal) {
+void addQuad(Mesh& mesh, const QVector3D& a, const QVector3D& b, const QVector3D& c, const QVector3D& d,
+             const QVector3D& normal) {
   const auto base = static_cast<std::uint32_t>(mesh.positions.size());
   for (const QVector3D& p : {a, b, c, d}) {
     mesh.positions.push_back(p);
@@ -121,21 +118,21 @@ Mesh makeCylinder(float radius, float height, int segments) {
     const QVector3D r1(std::cos(a1), std::sin(a1), 0.0f);
     // Side: two triangles with smooth normals.
     const auto base = static_cast<std::uint32_t>(mesh.positions.size());
-    mesh.positions.insert(mesh.positions.end(),
-                          {radius * r0 + QVector3D(0, 0, -h), radius * r1 + QVector3D(0, 0, -h),
-                           radius * r1 + QVector3D(0, 0, h), radius * r0 + QVector3D(0, 0, h)});
+    mesh.positions.insert(mesh.positions.end(), {radius * r0 + QVector3D(0, 0, -h), radius * r1 + QVector3D(0, 0, -h),
+                                                 radius * r1 + QVector3D(0, 0, h), radius * r0 + QVector3D(0, 0, h)});
     mesh.normals.insert(mesh.normals.end(), {r0, r1, r1, r0});
     for (std::uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + k);
     // Caps: fan triangles.
     for (float sign : {1.0f, -1.0f}) {
       const auto c = static_cast<std::uint32_t>(mesh.positions.size());
       const QVector3D n(0, 0, sign);
-      mesh.positions.insert(mesh.positions.end(), {QVector3D(0, 0, sign * h),
-                                                   radius * r0 + QVector3D(0, 0, sign * h),
+      mesh.positions.insert(mesh.positions.end(), {QVector3D(0, 0, sign * h), radius * r0 + QVector3D(0, 0, sign * h),
                                                    radius * r1 + QVector3D(0, 0, sign * h)});
       mesh.normals.insert(mesh.normals.end(), {n, n, n});
-      if (sign > 0) mesh.indices.insert(mesh.indices.end(), {c, c + 1, c + 2});
-      else mesh.indices.insert(mesh.indices.end(), {c, c + 2, c + 1});
+      if (sign > 0)
+        mesh.indices.insert(mesh.indices.end(), {c, c + 1, c + 2});
+      else
+        mesh.indices.insert(mesh.indices.end(), {c, c + 2, c + 1});
     }
   }
   return mesh;
@@ -161,8 +158,7 @@ Mesh makeSphere(float radius, int rings, int segments) {
     const float theta = pi * static_cast<float>(r) / static_cast<float>(rings);
     for (int s = 0; s <= segments; ++s) {
       const float phi = 2.0f * pi * static_cast<float>(s) / static_cast<float>(segments);
-      const QVector3D n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                        std::cos(theta));
+      const QVector3D n(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
       mesh.positions.push_back(radius * n);
       mesh.normals.push_back(n);
     }

@@ -48,8 +48,7 @@ struct Mesh {
 Mesh loadMesh(const std::filesystem::path& file);
 /// The same from bytes in memory; `formatHint` is the file extension
 /// ("obj", "stl", …) and `name` names the source in error messages.
-Mesh loadMeshFromData(const std::string& bytes, const std::string& formatHint,
-                      const std::string& name);
+Mesh loadMeshFromData(const std::string& bytes, const std::string& formatHint, const std::string& name);
 /// The project's own gripper (resources/meshes/gripper.obj, compiled into the
 /// program): a palm and two fingers in the gripper frame, metres.
 Mesh builtinGripperMesh();

@@ -32,7 +32,7 @@ namespace {
 constexpr float kFootprintDegrees = 1.0f;  // SPEC §4: σ = 1°
 constexpr int kGazeTargetSize = 128;       // texels across the eye's 4° field
 constexpr float kGazeFieldDegrees = 4.0f;
-constexpr float kMissDistance = 1.5f;      // drawn length of a gaze that hits nothing, m
+constexpr float kMissDistance = 1.5f;  // drawn length of a gaze that hits nothing, m
 const QColor kBackground(41, 44, 52);
 // Gaze colours are outside the scene's palette (tab10 objects, brown table,
 // grey grippers), so the ray and its footprint stay visible on every object.
@@ -43,18 +43,17 @@ constexpr float kInvalidGazeDash = 0.015f;  // m, dash and gap
 const QColor kAoiColor(46, 204, 64);
 const QColor kTargetPathColor(214, 51, 198);
 const QColor kPredictedHandColor(0, 200, 255);
-constexpr float kOrbitFov = 45.0f;          // degrees, vertical
+constexpr float kOrbitFov = 45.0f;  // degrees, vertical
 constexpr float kEyeFovMin = 45.0f, kEyeFovMax = 110.0f;
-constexpr float kFramingFill = 0.9f;        // of the view's half-extents
-constexpr std::size_t kEyeFovStride = 12;   // frames between the eye poses the field of view is fitted to
+constexpr float kFramingFill = 0.9f;       // of the view's half-extents
+constexpr std::size_t kEyeFovStride = 12;  // frames between the eye poses the field of view is fitted to
 
 QVector3D toQt(const Eigen::Vector3d& v) {
   return {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())};
 }
 
 QVector4D rgba(const QColor& c, float alpha = 1.0f) {
-  return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()),
-          static_cast<float>(c.blueF()), alpha};
+  return {static_cast<float>(c.redF()), static_cast<float>(c.greenF()), static_cast<float>(c.blueF()), alpha};
 }
 
 QColor objectColor(const scene::SceneObject& object) {
@@ -65,8 +64,7 @@ QColor objectColor(const scene::SceneObject& object) {
 Mesh shapeMesh(const scene::Shape& shape) {
   const QVector3D size(static_cast<float>(shape.size.x()), static_cast<float>(shape.size.y()),
                        static_cast<float>(shape.size.z()));
-  if (shape.type == scene::ShapeType::kCylinder)
-    return makeCylinder(0.5f * size.x(), size.z());
+  if (shape.type == scene::ShapeType::kCylinder) return makeCylinder(0.5f * size.x(), size.z());
   return makeBox(size);
 }
 
@@ -74,8 +72,7 @@ Mesh shapeMesh(const scene::Shape& shape) {
 Mesh cubeEdges() {
   Mesh mesh;
   for (int corner = 0; corner < 8; ++corner) {
-    mesh.positions.emplace_back(corner & 1 ? 0.5f : -0.5f, corner & 2 ? 0.5f : -0.5f,
-                                corner & 4 ? 0.5f : -0.5f);
+    mesh.positions.emplace_back(corner & 1 ? 0.5f : -0.5f, corner & 2 ? 0.5f : -0.5f, corner & 4 ? 0.5f : -0.5f);
     mesh.normals.emplace_back(0, 0, 1);
   }
   for (std::uint32_t a = 0; a < 8; ++a)
@@ -318,9 +315,7 @@ void SceneView::initializeGl() {
   const QSurfaceFormat actual = context->format();
   const bool core33 = actual.version() >= qMakePair(3, 3) && initializeOpenGLFunctions();
   if (!core33) {
-    fail(tr("OpenGL 3.3 core is not available (got %1.%2)")
-             .arg(actual.majorVersion())
-             .arg(actual.minorVersion()));
+    fail(tr("OpenGL 3.3 core is not available (got %1.%2)").arg(actual.majorVersion()).arg(actual.minorVersion()));
     return;
   }
   connect(glContext(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
@@ -332,8 +327,7 @@ void SceneView::initializeGl() {
   QOpenGLFramebufferObjectFormat gazeFormat;
   gazeFormat.setAttachment(QOpenGLFramebufferObject::Depth);
   gazeFormat.setInternalTextureFormat(GL_R32F);
-  m_gazeTarget = std::make_unique<QOpenGLFramebufferObject>(kGazeTargetSize, kGazeTargetSize,
-                                                            gazeFormat);
+  m_gazeTarget = std::make_unique<QOpenGLFramebufferObject>(kGazeTargetSize, kGazeTargetSize, gazeFormat);
   if (!m_gazeTarget->isValid()) {
     fail(tr("OpenGL: cannot create the gaze footprint buffer (GL_R32F)"));
     return;
@@ -358,8 +352,7 @@ bool SceneView::buildPrograms() {
     }
     return true;
   };
-  return build(*m_sceneProgram, ":/shaders/scene.frag") &&
-         build(*m_gazeDepthProgram, ":/shaders/gaze_depth.frag");
+  return build(*m_sceneProgram, ":/shaders/scene.frag") && build(*m_gazeDepthProgram, ":/shaders/gaze_depth.frag");
 }
 
 void SceneView::releaseGl() {
@@ -432,8 +425,7 @@ std::optional<QPointF> SceneView::project(const QVector3D& world) const {
 }
 
 QMatrix4x4 SceneView::viewMatrix(QVector3D* cameraPosition) const {
-  if (m_cameraMode == CameraMode::kParticipantEye && m_trial != nullptr &&
-      m_frame < m_trial->head.size()) {
+  if (m_cameraMode == CameraMode::kParticipantEye && m_trial != nullptr && m_frame < m_trial->head.size()) {
     // The head moves and turns the view; the eyes' mean elevation tilts it down.
     const EyePose eye = eyePoseAt(*m_trial, m_frame, m_eyeElevation);
     *cameraPosition = eye.eye;
@@ -446,8 +438,7 @@ QMatrix4x4 SceneView::viewMatrix(QVector3D* cameraPosition) const {
 QMatrix4x4 SceneView::projection() const {
   QMatrix4x4 projection;
   const float aspect = height() > 0 ? static_cast<float>(width()) / static_cast<float>(height()) : 1.0f;
-  const bool eye = m_cameraMode == CameraMode::kParticipantEye && m_trial != nullptr &&
-                   m_frame < m_trial->head.size();
+  const bool eye = m_cameraMode == CameraMode::kParticipantEye && m_trial != nullptr && m_frame < m_trial->head.size();
   projection.perspective(eye ? m_eyeFov : kOrbitFov, aspect, 0.01f, 20.0f);
   return projection;
 }
@@ -512,7 +503,8 @@ void SceneView::drawSolids(QOpenGLShaderProgram& program, bool transparentPass) 
 void SceneView::paintGl() {
   if (!m_glReady) return;
   const qreal dpr = glPixelRatio();
-  const GLuint target = m_widget != nullptr ? m_widget->defaultFramebufferObject() : m_window->defaultFramebufferObject();
+  const GLuint target =
+      m_widget != nullptr ? m_widget->defaultFramebufferObject() : m_window->defaultFramebufferObject();
   renderFrame(target, (QSizeF(size()) * dpr).toSize());
 }
 
@@ -532,7 +524,8 @@ QImage SceneView::renderImage(int widthPx) {
   if (!m_glReady || widthPx < 1 || width() < 1) return {};
   // The camera's aspect is the view's: the image keeps it, so what is
   // exported is what the view frames.
-  const QSize pixels(widthPx, std::max(1, static_cast<int>(std::lround(static_cast<double>(widthPx) * height() / width()))));
+  const QSize pixels(widthPx,
+                     std::max(1, static_cast<int>(std::lround(static_cast<double>(widthPx) * height() / width()))));
   makeCurrent();
   QOpenGLFramebufferObject target(pixels, QOpenGLFramebufferObject::CombinedDepthStencil);
   if (!target.isValid()) {
@@ -574,9 +567,8 @@ void SceneView::renderFrame(GLuint target, const QSize& pixels) {
   if (gaze != nullptr) {
     program.setUniformValue("uGazeOrigin", toQt(gaze->origin));
     program.setUniformValue("uGazeDirection", toQt(gaze->direction).normalized());
-    program.setUniformValue(
-        "uFootprintCos",
-        static_cast<float>(std::cos(kFootprintDegrees * std::numbers::pi / 180.0)));
+    program.setUniformValue("uFootprintCos",
+                            static_cast<float>(std::cos(kFootprintDegrees * std::numbers::pi / 180.0)));
     program.setUniformValue("uGazeViewProjection", m_gazeViewProjection);
     program.setUniformValue("uFootprintColor", rgba(kGazeColor, 0.8f));
     glActiveTexture(GL_TEXTURE0);
@@ -599,19 +591,17 @@ void SceneView::renderFrame(GLuint target, const QSize& pixels) {
   m_labels.draw(*this, labels(), size(), static_cast<qreal>(pixels.width()) / std::max(1, width()));
 }
 
-void SceneView::drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& cameraPosition,
-                             float gazeDistance) {
+void SceneView::drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& cameraPosition, float gazeDistance) {
   (void)viewProjection;
   QOpenGLShaderProgram& program = *m_sceneProgram;
   program.setUniformValue("uLit", false);
   program.setUniformValue("uModel", QMatrix4x4());
   program.setUniformValue("uNormalMatrix", QMatrix3x3());
 
-  const auto drawRibbons = [&](const std::vector<std::vector<QVector3D>>& paths,
-                               const std::vector<float>& widths, const QColor& color, float alpha = 0.9f) {
+  const auto drawRibbons = [&](const std::vector<std::vector<QVector3D>>& paths, const std::vector<float>& widths,
+                               const QColor& color, float alpha = 0.9f) {
     Mesh ribbons;
-    for (std::size_t i = 0; i < paths.size(); ++i)
-      appendRibbon(ribbons, paths[i], widths[i], cameraPosition);
+    for (std::size_t i = 0; i < paths.size(); ++i) appendRibbon(ribbons, paths[i], widths[i], cameraPosition);
     if (ribbons.empty()) return;
     m_overlay->upload(*this, ribbons, true);
     program.setUniformValue("uColor", rgba(color, alpha));
@@ -640,8 +630,7 @@ void SceneView::drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& 
     drawRibbons({target.points}, {0.013f * static_cast<float>(std::clamp(target.tpa, 0.0, 1.0))}, kTargetPathColor,
                 opacity);
   }
-  if (!m_motion.predictedHand.empty())
-    drawRibbons({m_motion.predictedHand}, {0.006f}, kPredictedHandColor);
+  if (!m_motion.predictedHand.empty()) drawRibbons({m_motion.predictedHand}, {0.006f}, kPredictedHandColor);
 
   if (m_aoi && m_aoi->sceneIndex < m_study->scene.size()) {
     const scene::SceneObject& object = m_study->scene.object(m_aoi->sceneIndex);
@@ -664,13 +653,14 @@ std::vector<SceneLabel> SceneView::labels() const {
   const QLocale locale;  // decimals as everywhere else in the window
   if (m_trial != nullptr) {
     const study::GazeSample* gaze = gazeSample();
-    const SceneLabel line{tr("%1   t = %2 s   frame %3%4%5")
-                              .arg(QString::fromStdString(m_trial->info.id))
-                              .arg(locale.toString(m_time, 'f', 3))
-                              .arg(m_frame)
-                              .arg(gaze != nullptr && !gaze->valid ? tr("   gaze invalid") : QString())
-                              .arg(m_cameraMode == CameraMode::kParticipantEye ? tr("   (participant's eye)") : QString()),
-                          QPointF(10, 20), QColor(220, 220, 220)};
+    const SceneLabel line{
+        tr("%1   t = %2 s   frame %3%4%5")
+            .arg(QString::fromStdString(m_trial->info.id))
+            .arg(locale.toString(m_time, 'f', 3))
+            .arg(m_frame)
+            .arg(gaze != nullptr && !gaze->valid ? tr("   gaze invalid") : QString())
+            .arg(m_cameraMode == CameraMode::kParticipantEye ? tr("   (participant's eye)") : QString()),
+        QPointF(10, 20), QColor(220, 220, 220)};
     requests.push_back({line, {line.baseline}});
   }
   // Candidate baselines around the point 2 cm above an object's top: centred
@@ -682,7 +672,10 @@ std::vector<SceneLabel> SceneView::labels() const {
     const QRectF box = labelBounds({label.text, QPointF(0, 0), label.color, label.bold});
     const qreal x = at->x() - 0.5 * box.width() - box.left(), y = at->y();
     const qreal line = box.height();
-    return {{x, y}, {x, y - line}, {x, y - 2 * line}, {at->x() + 8 - box.left(), y + 0.5 * line},
+    return {{x, y},
+            {x, y - line},
+            {x, y - 2 * line},
+            {at->x() + 8 - box.left(), y + 0.5 * line},
             {at->x() - 8 - box.right(), y + 0.5 * line}};
   };
   std::optional<LabelRequest> aoi;
@@ -691,8 +684,11 @@ std::vector<SceneLabel> SceneView::labels() const {
     if (m_aoi && m_aoi->sceneIndex == i) {
       // The winning AOI's id (or a gripper's, which has none) becomes the AOI
       // label, placed last so that it never covers another object's id.
-      const SceneLabel label{tr("AOI %1 %2").arg(QString::fromStdString(object.id)).arg(locale.toString(m_aoi->probability, 'f', 2)),
-                             {}, kAoiColor, true};
+      const SceneLabel label{
+          tr("AOI %1 %2").arg(QString::fromStdString(object.id)).arg(locale.toString(m_aoi->probability, 'f', 2)),
+          {},
+          kAoiColor,
+          true};
       if (auto baselines = around(i, label); !baselines.empty()) aoi = LabelRequest{label, std::move(baselines)};
       continue;
     }
@@ -715,8 +711,9 @@ void SceneView::dragged(QMouseEvent* event) {
     m_camera.orbit(static_cast<float>(delta.x()), static_cast<float>(delta.y()));
   } else if (event->buttons() & (Qt::RightButton | Qt::MiddleButton)) {
     // Pixels per metre at the target for the orbit view's field of view.
-    const float pixelsPerMetre = static_cast<float>(height()) /
-                                 (2.0f * m_camera.distance() * std::tan(0.5f * kOrbitFov * std::numbers::pi_v<float> / 180.0f));
+    const float pixelsPerMetre =
+        static_cast<float>(height()) /
+        (2.0f * m_camera.distance() * std::tan(0.5f * kOrbitFov * std::numbers::pi_v<float> / 180.0f));
     m_camera.pan(static_cast<float>(delta.x()), static_cast<float>(delta.y()), pixelsPerMetre);
     m_autoFrame = false;  // the user chose what to see
   } else {

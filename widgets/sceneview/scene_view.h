@@ -178,8 +178,7 @@ class SceneView : public QWidget, protected QOpenGLFunctions_3_3_Core {
   void refresh();
   float renderGazeDistance();
   void drawSolids(QOpenGLShaderProgram& program, bool transparentPass);
-  void drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& cameraPosition,
-                    float gazeDistance);
+  void drawOverlays(const QMatrix4x4& viewProjection, const QVector3D& cameraPosition, float gazeDistance);
 
   bool m_glReady = false;
   bool m_glFailed = false;
@@ -211,7 +210,7 @@ class SceneView : public QWidget, protected QOpenGLFunctions_3_3_Core {
   QOpenGLWindow* m_window = nullptr;  ///< the native window (kNativeWindow), or null
   QOpenGLWidget* m_widget = nullptr;  ///< the widget (kWidget), or null
   QWidget* m_container = nullptr;     ///< what the layout holds: the window's container or the widget
-  GLuint m_target = 0;  ///< framebuffer of the frame being drawn
+  GLuint m_target = 0;                ///< framebuffer of the frame being drawn
   LabelLayer m_labels;
   std::unique_ptr<QOpenGLShaderProgram> m_sceneProgram;
   std::unique_ptr<QOpenGLShaderProgram> m_gazeDepthProgram;

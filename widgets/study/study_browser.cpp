@@ -16,8 +16,7 @@
 
 namespace intentscope::widgets {
 
-StudyBrowser::StudyBrowser(StudyTreeModel* model, QWidget* parent)
-    : QWidget(parent), m_model(model) {
+StudyBrowser::StudyBrowser(StudyTreeModel* model, QWidget* parent) : QWidget(parent), m_model(model) {
   m_summary = new QLabel(this);
   m_summary->setObjectName("studySummary");
   m_summary->setWordWrap(true);
@@ -38,8 +37,9 @@ StudyBrowser::StudyBrowser(StudyTreeModel* model, QWidget* parent)
   header->setSectionResizeMode(StudyTreeModel::kName, QHeaderView::Stretch);
   m_versions = new QComboBox(this);
   m_versions->setObjectName("labelVersionBox");
-  m_versions->setToolTip(tr("The label set being edited: the study's labels.csv or a version saved with "
-                            "File → Save Labels As Version… (labels/<name>.csv). Training records it."));
+  m_versions->setToolTip(
+      tr("The label set being edited: the study's labels.csv or a version saved with "
+         "File → Save Labels As Version… (labels/<name>.csv). Training records it."));
   m_versions->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
   m_versions->setMinimumContentsLength(8);
   auto* versionLabel = new QLabel(tr("&Labels:"), this);
@@ -56,11 +56,10 @@ StudyBrowser::StudyBrowser(StudyTreeModel* model, QWidget* parent)
   connect(m_versions, &QComboBox::activated, this,
           [this](int index) { emit labelVersionChosen(m_versions->itemData(index).toString()); });
 
-  connect(m_tree->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
-          [this](const QModelIndex& current) {
-            const QString id = m_model->data(current, StudyTreeModel::TrialIdRole).toString();
-            if (!id.isEmpty()) emit trialSelected(id);
-          });
+  connect(m_tree->selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex& current) {
+    const QString id = m_model->data(current, StudyTreeModel::TrialIdRole).toString();
+    if (!id.isEmpty()) emit trialSelected(id);
+  });
   connect(model, &QAbstractItemModel::modelReset, this, &StudyBrowser::refresh);
   refresh();
 }
@@ -70,8 +69,7 @@ bool StudyBrowser::selectTrial(const QString& id) {
   if (!index.isValid()) return false;
   m_tree->expand(index.parent().parent());
   m_tree->expand(index.parent());
-  m_tree->selectionModel()->setCurrentIndex(
-      index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
+  m_tree->selectionModel()->setCurrentIndex(index, QItemSelectionModel::ClearAndSelect | QItemSelectionModel::Rows);
   m_tree->scrollTo(index, QAbstractItemView::PositionAtCenter);  // with its neighbours in view
   return true;
 }

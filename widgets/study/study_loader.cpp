@@ -29,8 +29,8 @@ QString StudyLoader::stageName(std::string_view stage) {
 }
 
 void StudyLoader::load(const QString& dir) {
-  loadPrepared([dir](const ProgressReport&, const std::atomic<bool>*) { return std::filesystem::path(dir.toStdString()); },
-               dir);
+  loadPrepared(
+      [dir](const ProgressReport&, const std::atomic<bool>*) { return std::filesystem::path(dir.toStdString()); }, dir);
 }
 
 void StudyLoader::loadPrepared(Prepare prepare, const QString& description) {

@@ -70,10 +70,14 @@ StudyTreeModel::Node StudyTreeModel::unpack(quintptr id) {
 
 QString StudyTreeModel::blockTypeName(study::BlockType type) {
   switch (type) {
-    case study::BlockType::kRight: return tr("right hand");
-    case study::BlockType::kLeft: return tr("left hand");
-    case study::BlockType::kHandoverRightToLeft: return tr("handover R→L");
-    case study::BlockType::kHandoverLeftToRight: return tr("handover L→R");
+    case study::BlockType::kRight:
+      return tr("right hand");
+    case study::BlockType::kLeft:
+      return tr("left hand");
+    case study::BlockType::kHandoverRightToLeft:
+      return tr("handover R→L");
+    case study::BlockType::kHandoverLeftToRight:
+      return tr("handover L→R");
   }
   return {};
 }
@@ -99,13 +103,14 @@ QModelIndex StudyTreeModel::indexOfTrial(const QString& id) const {
 }
 
 QModelIndex StudyTreeModel::index(int row, int column, const QModelIndex& parent) const {
-  if (!m_study || row < 0 || column < 0 || column >= kColumnCount || row >= rowCount(parent))
-    return {};
+  if (!m_study || row < 0 || column < 0 || column >= kColumnCount || row >= rowCount(parent)) return {};
   const auto r = static_cast<quintptr>(row) + 1;
   if (!parent.isValid()) return createIndex(row, column, pack({r, 0, 0}));
   Node n = unpack(parent.internalId());
-  if (n.block == 0) n.block = r;
-  else n.trial = r;
+  if (n.block == 0)
+    n.block = r;
+  else
+    n.trial = r;
   return createIndex(row, column, pack(n));
 }
 
@@ -150,8 +155,8 @@ QVariant StudyTreeModel::data(const QModelIndex& index, int role) const {
     if (role == Qt::DisplayRole)
       return tr("%1 — %n trial(s)", nullptr, static_cast<int>(block.trials.size())).arg(blockTypeName(block.type));
     if (role == Qt::ToolTipRole)
-      return tr("%1: block type %2").arg(QString::fromStdString(participant.id),
-                                         QString::fromUtf8(study::ToString(block.type).data()));
+      return tr("%1: block type %2")
+          .arg(QString::fromStdString(participant.id), QString::fromUtf8(study::ToString(block.type).data()));
     return {};
   }
   const study::Trial& trial = block.trials[n.trial - 1];
@@ -159,19 +164,21 @@ QVariant StudyTreeModel::data(const QModelIndex& index, int role) const {
   if (role == Qt::ToolTipRole)
     return tr("%1: pick %2, place %3, cue %4")
         .arg(QString::fromStdString(trial.info.id), QString::fromStdString(trial.info.pick_target),
-             QString::fromStdString(trial.info.place_target),
-             QString::fromStdString(trial.info.cue_color));
+             QString::fromStdString(trial.info.place_target), QString::fromStdString(trial.info.cue_color));
   if (role == Qt::TextAlignmentRole && index.column() == kDuration)
     return QVariant::fromValue(Qt::AlignRight | Qt::AlignVCenter);
   if (role != Qt::DisplayRole) return {};
   switch (index.column()) {
-    case kName: return m_labels[n.participant - 1][n.block - 1][n.trial - 1];
-    case kPickTarget: return QString::fromStdString(trial.info.pick_target);
-    case kPlaceTarget: return QString::fromStdString(trial.info.place_target);
+    case kName:
+      return m_labels[n.participant - 1][n.block - 1][n.trial - 1];
+    case kPickTarget:
+      return QString::fromStdString(trial.info.pick_target);
+    case kPlaceTarget:
+      return QString::fromStdString(trial.info.place_target);
     case kDuration:
-      return trial.time.empty() ? QString()
-                                : QLocale().toString(trial.time.back() - trial.time.front(), 'f', 2);
-    default: return {};
+      return trial.time.empty() ? QString() : QLocale().toString(trial.time.back() - trial.time.front(), 'f', 2);
+    default:
+      return {};
   }
 }
 
@@ -179,20 +186,30 @@ QVariant StudyTreeModel::headerData(int section, Qt::Orientation orientation, in
   if (orientation != Qt::Horizontal) return {};
   if (role == Qt::DisplayRole) {
     switch (section) {
-      case kName: return tr("Trial");
-      case kPickTarget: return tr("Pick");
-      case kPlaceTarget: return tr("Place");
-      case kDuration: return tr("Duration [s]");
-      default: return {};
+      case kName:
+        return tr("Trial");
+      case kPickTarget:
+        return tr("Pick");
+      case kPlaceTarget:
+        return tr("Place");
+      case kDuration:
+        return tr("Duration [s]");
+      default:
+        return {};
     }
   }
   if (role == Qt::ToolTipRole) {
     switch (section) {
-      case kName: return tr("Participant → block → trial (hover a trial for its full id)");
-      case kPickTarget: return tr("The object the trial's cue asks to pick up");
-      case kPlaceTarget: return tr("Where the cue asks to put it down");
-      case kDuration: return tr("Length of the recording, in seconds");
-      default: return {};
+      case kName:
+        return tr("Participant → block → trial (hover a trial for its full id)");
+      case kPickTarget:
+        return tr("The object the trial's cue asks to pick up");
+      case kPlaceTarget:
+        return tr("Where the cue asks to put it down");
+      case kDuration:
+        return tr("Length of the recording, in seconds");
+      default:
+        return {};
     }
   }
   if (role == Qt::TextAlignmentRole && section == kDuration)

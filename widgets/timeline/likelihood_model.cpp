@@ -5,8 +5,7 @@ namespace intentscope::widgets {
 LikelihoodModel::LikelihoodModel(QObject* parent) : QObject(parent) {}
 
 void LikelihoodModel::setScores(QStringList candidates, std::vector<double> times,
-                                std::vector<std::vector<double>> scores,
-                                std::vector<int> predicted) {
+                                std::vector<std::vector<double>> scores, std::vector<int> predicted) {
   m_candidates = std::move(candidates);
   m_times = std::move(times);
   m_scores = std::move(scores);

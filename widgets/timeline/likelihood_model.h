@@ -24,8 +24,8 @@ class LikelihoodModel : public QObject {
   /// `scores[c][i]`: log-likelihood of candidate c at frame i (−inf allowed,
   /// drawn as missing); `predicted[i]`: candidate index predicted at frame i,
   /// or −1 for no prediction. All of `times`' length.
-  void setScores(QStringList candidates, std::vector<double> times,
-                 std::vector<std::vector<double>> scores, std::vector<int> predicted);
+  void setScores(QStringList candidates, std::vector<double> times, std::vector<std::vector<double>> scores,
+                 std::vector<int> predicted);
   /// Drops the scores; `status` says why there are none (shown in the plot).
   void clear(const QString& status = {});
   void setThreshold(double threshold);

@@ -37,12 +37,18 @@ QVariant SegmentModel::data(const QModelIndex& index, int role) const {
   switch (role) {
     case Qt::DisplayRole:
       return tr("%1 %2 (%3 hand)").arg(phase, QString::fromStdString(s.target), hand);
-    case StartRole: return s.start;
-    case EndRole: return s.end;
-    case PhaseRole: return phase;
-    case HandRole: return hand;
-    case TargetRole: return QString::fromStdString(s.target);
-    default: return {};
+    case StartRole:
+      return s.start;
+    case EndRole:
+      return s.end;
+    case PhaseRole:
+      return phase;
+    case HandRole:
+      return hand;
+    case TargetRole:
+      return QString::fromStdString(s.target);
+    default:
+      return {};
   }
 }
 

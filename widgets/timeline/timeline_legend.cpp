@@ -11,10 +11,10 @@
 namespace intentscope::widgets {
 namespace {
 
-constexpr int kPad = 4;          // px around the entries
-constexpr int kColumnGap = 8;    // px between columns
-constexpr int kSample = 24;      // px, the line sample (shows four dashes of a dashed pen)
-constexpr int kSampleGap = 4;    // px between sample and label
+constexpr int kPad = 4;        // px around the entries
+constexpr int kColumnGap = 8;  // px between columns
+constexpr int kSample = 24;    // px, the line sample (shows four dashes of a dashed pen)
+constexpr int kSampleGap = 4;  // px between sample and label
 constexpr double kHiddenAlpha = 0.3;
 constexpr int kMinHeight = 110;  // px, TimelinePlot's minimum height
 
@@ -128,8 +128,7 @@ void TimelineLegend::paintEvent(QPaintEvent*) {
     text.setAlphaF(static_cast<float>(alpha));
     painter.setFont(font());
     painter.setPen(text);
-    painter.drawText(item.rect.adjusted(kSample + kSampleGap, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter,
-                     item.text);
+    painter.drawText(item.rect.adjusted(kSample + kSampleGap, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, item.text);
   }
 }
 

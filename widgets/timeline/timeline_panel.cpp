@@ -20,20 +20,22 @@ namespace {
 
 /// A qualitative palette for candidates whose target has no AOI curve.
 QColor candidateColor(int index) {
-  static const QColor palette[] = {QColor(31, 119, 180), QColor(255, 127, 14), QColor(44, 160, 44),
-                                   QColor(214, 39, 40),  QColor(148, 103, 189), QColor(140, 86, 75),
-                                   QColor(227, 119, 194), QColor(127, 127, 127), QColor(188, 189, 34),
-                                   QColor(23, 190, 207)};
+  static const QColor palette[] = {
+      QColor(31, 119, 180), QColor(255, 127, 14),  QColor(44, 160, 44),   QColor(214, 39, 40),  QColor(148, 103, 189),
+      QColor(140, 86, 75),  QColor(227, 119, 194), QColor(127, 127, 127), QColor(188, 189, 34), QColor(23, 190, 207)};
   return palette[index % 10];
 }
 
 /// The fill of a predicted stretch: solid for a solid (pick) curve, dotted for dashed and dotted ones.
 Qt::BrushStyle bandPattern(Qt::PenStyle style) {
   switch (style) {
-    case Qt::DashLine: return Qt::Dense4Pattern;
+    case Qt::DashLine:
+      return Qt::Dense4Pattern;
     case Qt::DotLine:
-    case Qt::DashDotLine: return Qt::Dense6Pattern;
-    default: return Qt::SolidPattern;
+    case Qt::DashDotLine:
+      return Qt::Dense6Pattern;
+    default:
+      return Qt::SolidPattern;
   }
 }
 
@@ -49,8 +51,8 @@ TimelinePanel::TimelinePanel(SegmentModel* segments, LikelihoodModel* likelihood
   auto* splitter = new QSplitter(Qt::Vertical, this);
   splitter->setObjectName("timelineSplitter");
   splitter->setChildrenCollapsible(false);
-  const QString titles[kPlotCount] = {tr("AOI per object"), tr("TPA per target"),
-                                      tr("GS (grasp state)"), tr("Score per candidate")};
+  const QString titles[kPlotCount] = {tr("AOI per object"), tr("TPA per target"), tr("GS (grasp state)"),
+                                      tr("Score per candidate")};
   const char* names[kPlotCount] = {"aoiPlot", "tpaPlot", "gsPlot", "likelihoodPlot"};
   for (int i = 0; i < kPlotCount; ++i) {
     auto* row = new QWidget(splitter);
@@ -107,10 +109,17 @@ void TimelinePanel::refreshFeatures(FeatureCurvesModel::Plot which) {
   for (TimelineSeries& s : grouped) {
     if (!s.group.isEmpty()) continue;
     switch (s.kind) {
-      case TimelineSeries::Kind::kPickable: s.group = tr("pickables"); break;
-      case TimelineSeries::Kind::kPlaceable: s.group = tr("placeables"); break;
-      case TimelineSeries::Kind::kHand: s.group = tr("hands"); break;
-      case TimelineSeries::Kind::kOther: break;
+      case TimelineSeries::Kind::kPickable:
+        s.group = tr("pickables");
+        break;
+      case TimelineSeries::Kind::kPlaceable:
+        s.group = tr("placeables");
+        break;
+      case TimelineSeries::Kind::kHand:
+        s.group = tr("hands");
+        break;
+      case TimelineSeries::Kind::kOther:
+        break;
     }
   }
   m_plots[which]->setPlaceholder(series.isEmpty() ? m_features->status() : QString());
@@ -124,8 +133,8 @@ void TimelinePanel::refreshFeatures(FeatureCurvesModel::Plot which) {
     const bool changed = styles.size() != m_objectStyles.size() ||
                          std::any_of(styles.begin(), styles.end(), [&](const TimelineSeries& s) {
                            const auto old = m_objectStyles.constFind(s.name);
-                           return old == m_objectStyles.constEnd() || old->color != s.color ||
-                                  old->style != s.style || old->kind != s.kind || old->label != s.label;
+                           return old == m_objectStyles.constEnd() || old->color != s.color || old->style != s.style ||
+                                  old->kind != s.kind || old->label != s.label;
                          });
     m_objectStyles = styles;
     if (changed) refreshLikelihoods();

@@ -27,8 +27,8 @@ namespace {
 // 4: the bands sit between, under the grid and the curves.
 constexpr qreal kBandZ = 1.0;
 constexpr qreal kCursorZ = 10.0;
-constexpr qreal kPredictionBand = 6.0;  // px, the predicted-label band
-constexpr qreal kClipMark = 4.0;        // px, a hatched strip beyond each clipped edge
+constexpr qreal kPredictionBand = 6.0;        // px, the predicted-label band
+constexpr qreal kClipMark = 4.0;              // px, a hatched strip beyond each clipped edge
 constexpr qreal kMinTimeTickSpacing = 60.0;   // px between time ticks, at least
 constexpr qreal kMinValueTickSpacing = 26.0;  // px between value ticks, at least
 constexpr double kClipTolerance = 1e-9;
@@ -75,10 +75,18 @@ QPen timelinePen(const TimelineSeries& series) {
   QPen pen(series.color, 1.8);
   if (series.style != Qt::SolidLine) pen.setCapStyle(Qt::FlatCap);  // dashes as long as the pattern says
   switch (series.style) {
-    case Qt::DashLine: pen.setDashPattern({3.5, 2.5}); break;  // 6.3 px dashes, 4.5 px gaps
-    case Qt::DotLine: pen.setDashPattern({1.0, 2.0}); break;
-    case Qt::DashDotLine: pen.setDashPattern({3.5, 2.0, 1.0, 2.0}); break;
-    default: pen.setStyle(series.style); break;
+    case Qt::DashLine:
+      pen.setDashPattern({3.5, 2.5});
+      break;  // 6.3 px dashes, 4.5 px gaps
+    case Qt::DotLine:
+      pen.setDashPattern({1.0, 2.0});
+      break;
+    case Qt::DashDotLine:
+      pen.setDashPattern({3.5, 2.0, 1.0, 2.0});
+      break;
+    default:
+      pen.setStyle(series.style);
+      break;
   }
   return pen;
 }
@@ -147,9 +155,7 @@ void TimelinePlot::setClipToValueRange(bool clip) {
   applyCurves();
 }
 
-void TimelinePlot::setTimeAxisTitleVisible(bool visible) {
-  m_timeAxis->setTitleVisible(visible);
-}
+void TimelinePlot::setTimeAxisTitleVisible(bool visible) { m_timeAxis->setTitleVisible(visible); }
 
 void TimelinePlot::reservePredictionBand(bool reserve) {
   m_reservePrediction = reserve;
@@ -162,8 +168,7 @@ void TimelinePlot::setExtraInsets(qreal left, qreal right) {
   m_extraRight = right;
   m_layoutPending = true;
   if (QGraphicsLayout* layout = chart()->layout())
-    layout->setContentsMargins(m_baseMargins[0] + left, m_baseMargins[1], m_baseMargins[2] + right,
-                               m_baseMargins[3]);
+    layout->setContentsMargins(m_baseMargins[0] + left, m_baseMargins[1], m_baseMargins[2] + right, m_baseMargins[3]);
 }
 
 void TimelinePlot::setSeries(const QList<TimelineSeries>& series) {
@@ -231,14 +236,13 @@ QList<TimelinePlot::LegendEntry> TimelinePlot::legendEntries() const {
   QList<LegendEntry> entries;
   for (qsizetype i = 0; i < m_data.size() && i < m_series.size(); ++i) {
     const TimelineSeries& s = m_data[i];
-    entries.append({s.group, s.label.isEmpty() ? s.name : s.label, s.name, m_series[i]->pen(),
-                    m_series[i]->isVisible()});
+    entries.append(
+        {s.group, s.label.isEmpty() ? s.name : s.label, s.name, m_series[i]->pen(), m_series[i]->isVisible()});
   }
   if (m_threshold != nullptr) {
     const QString value = QLocale().toString(*m_thresholdValue);
-    entries.append({QString(), tr("threshold"),
-                    tr("A candidate is predicted when its score exceeds %1.").arg(value), m_threshold->pen(),
-                    m_threshold->isVisible()});
+    entries.append({QString(), tr("threshold"), tr("A candidate is predicted when its score exceeds %1.").arg(value),
+                    m_threshold->pen(), m_threshold->isVisible()});
   }
   return entries;
 }
@@ -362,8 +366,7 @@ void TimelinePlot::paintEvent(QPaintEvent* event) {
   }
   QPainter painter(viewport());
   const QRect exposed = event->rect();
-  painter.drawPixmap(exposed, m_cache,
-                     QRectF(QPointF(exposed.topLeft()) * dpr, QSizeF(exposed.size()) * dpr).toRect());
+  painter.drawPixmap(exposed, m_cache, QRectF(QPointF(exposed.topLeft()) * dpr, QSizeF(exposed.size()) * dpr).toRect());
   if (const std::optional<int> x = cursorX()) {
     const QRectF area = plotAreaInViewport();
     painter.setPen(QPen(QColor(220, 30, 30), 1.5));
@@ -394,8 +397,8 @@ QPoint TimelinePlot::positionOfTime(double seconds) const {
 }
 
 qreal TimelinePlot::topReserve() const {
-  return (m_reservePrediction ? kPredictionBand + 1.0 : 0.0) +
-         std::ceil(QFontMetricsF(segmentFont(font())).height()) + 2.0 + (m_clip ? kClipMark : 0.0);
+  return (m_reservePrediction ? kPredictionBand + 1.0 : 0.0) + std::ceil(QFontMetricsF(segmentFont(font())).height()) +
+         2.0 + (m_clip ? kClipMark : 0.0);
 }
 
 qreal TimelinePlot::bottomReserve() const { return m_clip ? kClipMark : 0.0; }

@@ -25,7 +25,7 @@ struct TimelineSeries {
 
   QString name;  ///< full name: the QLineSeries' name and the legend's tooltip ("a3", "pick a3")
   QColor color;
-  QList<QPointF> points;  ///< (t [s], value), t increasing
+  QList<QPointF> points;               ///< (t [s], value), t increasing
   Qt::PenStyle style = Qt::SolidLine;  ///< solid, dashed or dotted; the legend shows the same pen
   Kind kind = Kind::kOther;
   QString group;  ///< legend heading the entry is listed under (empty: none)
@@ -188,7 +188,7 @@ class TimelinePlot : public QChartView {
   bool m_laying = false;
   bool m_layoutPending = false;
   double m_cursorTime = 0.0;
-  QPixmap m_cache;          ///< the chart without the cursor
+  QPixmap m_cache;  ///< the chart without the cursor
   bool m_cacheDirty = true;
 };
 

@@ -13,9 +13,7 @@ double niceCeil(double x) {
   return 10.0 * decade;
 }
 
-double niceStep(double span, int maxIntervals) {
-  return niceCeil(std::abs(span) / std::max(1, maxIntervals));
-}
+double niceStep(double span, int maxIntervals) { return niceCeil(std::abs(span) / std::max(1, maxIntervals)); }
 
 QList<double> tickValues(double low, double high, double step, double anchor) {
   QList<double> values;

@@ -68,8 +68,8 @@ TEST_F(AtomicFileTest, TheNextWriteRemovesStaleTemporariesOfKilledWriters) {
                            "held.json.tmp-LOCKED", "notes.tmp-12345", "data.tmp-ABCDEF.bak"})
     std::ofstream(dir_ / name) << "partial";
   fs::create_directories(dir_ / "folder.tmp-DIR123");
-  for (const char* name : {"model.json.tmp-AbC123", "labels.csv.tmp-xY9z00", "held.json.tmp-LOCKED",
-                           "notes.tmp-12345", "data.tmp-ABCDEF.bak", "folder.tmp-DIR123"})
+  for (const char* name : {"model.json.tmp-AbC123", "labels.csv.tmp-xY9z00", "held.json.tmp-LOCKED", "notes.tmp-12345",
+                           "data.tmp-ABCDEF.bak", "folder.tmp-DIR123"})
     Age(dir_ / name, 2 * kStaleTemporarySeconds);
   const int held = ::open((dir_ / "held.json.tmp-LOCKED").c_str(), O_RDONLY);
   ASSERT_EQ(::flock(held, LOCK_EX), 0);
@@ -83,7 +83,7 @@ TEST_F(AtomicFileTest, TheNextWriteRemovesStaleTemporariesOfKilledWriters) {
   EXPECT_TRUE(fs::exists(dir_ / "held.json.tmp-LOCKED"));    // a live writer's
   EXPECT_TRUE(fs::exists(dir_ / "notes.tmp-12345"));         // not mkstemp's six characters
   EXPECT_TRUE(fs::exists(dir_ / "data.tmp-ABCDEF.bak"));
-  EXPECT_TRUE(fs::exists(dir_ / "folder.tmp-DIR123"));       // only files
+  EXPECT_TRUE(fs::exists(dir_ / "folder.tmp-DIR123"));  // only files
 }
 
 TEST_F(AtomicFileTest, ADirectoryReplacementIsTheOldFolderOrTheNewOneAndNothingElse) {
@@ -122,7 +122,7 @@ TEST_F(AtomicFileTest, ADirectoryReplacementRemovesTheStagingFoldersOfKilledSave
   WriteNewFile(r.staging() / "study.json", "new");
   r.Commit();
   EXPECT_FALSE(fs::exists(dir_ / "study.tmp-OLD123"));
-  EXPECT_TRUE(fs::exists(dir_ / "study.tmp-NEW123"));   // perhaps another save, just started
+  EXPECT_TRUE(fs::exists(dir_ / "study.tmp-NEW123"));  // perhaps another save, just started
   EXPECT_TRUE(fs::exists(dir_ / "other.tmp-OLD123"));  // another folder's
   EXPECT_EQ(Slurp(study / "study.json"), "new");
 }

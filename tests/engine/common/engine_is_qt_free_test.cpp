@@ -24,8 +24,7 @@ TEST(EngineIsQtFreeTest, NoEngineSourceIncludesQt) {
     std::ifstream in(entry.path());
     std::string line;
     for (int n = 1; std::getline(in, line); ++n) {
-      EXPECT_FALSE(std::regex_search(line, qt_include))
-          << entry.path() << ":" << n << " includes Qt: " << line;
+      EXPECT_FALSE(std::regex_search(line, qt_include)) << entry.path() << ":" << n << " includes Qt: " << line;
     }
   }
   EXPECT_GT(files, 5) << "engine sources not found";

@@ -23,7 +23,9 @@ InputError ParseError(const std::string& text) {
   return InputError("", 0, 0, "", "no error");
 }
 
-std::string Nested(int depth) { return std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']'); }
+std::string Nested(int depth) {
+  return std::string(static_cast<std::size_t>(depth), '[') + std::string(static_cast<std::size_t>(depth), ']');
+}
 
 TEST(JsonFileTest, NestingIsLimitedTo64LevelsAndTheTooDeepValueLocated) {
   EXPECT_NO_THROW(ParseJson(Nested(kMaxJsonDepth), "f.json"));

@@ -61,9 +61,8 @@ TEST(OtherLayoutTest, FourCylindersAndThreeCoastersGoThroughEveryStage) {
   ASSERT_TRUE(data);
   // time, gs, and an AOI and a TPA column per pickable, placeable and gripper.
   EXPECT_EQ(data->columns.size(), 2u + 2u * (4u + 3u + 2u));
-  const intent::IntentionModel model = TrainOnSegments(*data, {}, [](const EvaluationData& d, const SegmentFrames& s) {
-    return ParticipantOf(d, s) != "P03";
-  });
+  const intent::IntentionModel model = TrainOnSegments(
+      *data, {}, [](const EvaluationData& d, const SegmentFrames& s) { return ParticipantOf(d, s) != "P03"; });
   EXPECT_EQ(model.provenance.participants, (std::vector<std::string>{"P01", "P02"}));
 
   const intent::CandidateLayout layout =
@@ -82,7 +81,8 @@ TEST(OtherLayoutTest, FourCylindersAndThreeCoastersGoThroughEveryStage) {
     correct += layout.candidates()[static_cast<std::size_t>(c)].id == s.segment->target;
   }
   // At the end of a segment the target is all but certain (docs/INTENT.md).
-  std::cout << "[ LAYOUT   ] P03 right-hand segments predicted at their last frame: " << predicted << ", correct " << correct << "\n";
+  std::cout << "[ LAYOUT   ] P03 right-hand segments predicted at their last frame: " << predicted << ", correct "
+            << correct << "\n";
   EXPECT_GT(predicted, 20);
   EXPECT_GT(correct, predicted * 3 / 4) << correct << " of " << predicted;
 }

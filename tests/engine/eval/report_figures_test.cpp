@@ -114,10 +114,9 @@ TEST(ReportFiguresTest, EveryFigureFitsItsPaperWidthWithAxisTitles) {
     for (const Element& el : doc.elements) {
       const auto box = Extent(el);
       if (!box) continue;
-      EXPECT_TRUE(box->x0 >= -0.01 && box->y0 >= -0.01 && box->x1 <= doc.width + 0.01 &&
-                  box->y1 <= doc.height + 0.01)
-          << el.tag << " " << el.text << " [" << box->x0 << ", " << box->x1 << "] × [" << box->y0 << ", "
-          << box->y1 << "] outside " << doc.width << " × " << doc.height;
+      EXPECT_TRUE(box->x0 >= -0.01 && box->y0 >= -0.01 && box->x1 <= doc.width + 0.01 && box->y1 <= doc.height + 0.01)
+          << el.tag << " " << el.text << " [" << box->x0 << ", " << box->x1 << "] × [" << box->y0 << ", " << box->y1
+          << "] outside " << doc.width << " × " << doc.height;
     }
   }
   EXPECT_NE(ParseSvg(figures.at("confusion_matrix")).ById("colorbar"), nullptr);

@@ -314,11 +314,11 @@ TEST(SvgFigureTest, FixedHeightKeepsEverythingInside) {
     const FigureStyle style{width, 2.2}, tall{width, 3.2};
     // The bar chart's three-line header and two-level labels leave its plot < 40 pt in 2.2 in.
     const FigureStyle bars{width, 2.6};
-    for (const auto& [svg, height] : std::vector<std::pair<std::string, double>>{
-             {RenderSvg(SampleLineChart(), style), 2.2},
-             {RenderSvg(SampleBoxPlot(), style), 2.2},
-             {RenderSvg(SampleBarChart(), bars), 2.6},
-             {RenderSvg(SampleHeatmap(), tall), 3.2}}) {
+    for (const auto& [svg, height] :
+         std::vector<std::pair<std::string, double>>{{RenderSvg(SampleLineChart(), style), 2.2},
+                                                     {RenderSvg(SampleBoxPlot(), style), 2.2},
+                                                     {RenderSvg(SampleBarChart(), bars), 2.6},
+                                                     {RenderSvg(SampleHeatmap(), tall), 3.2}}) {
       ExpectFitsCanvas(svg, width);
       EXPECT_NEAR(ParseSvg(svg).height_in, height, 1e-3);
     }

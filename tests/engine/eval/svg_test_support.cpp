@@ -101,8 +101,7 @@ std::optional<Box> Extent(const Element& e) {
     const double x = e.Number("x"), y = e.Number("y");
     return Box{x, y, x + e.Number("width"), y + e.Number("height")};
   }
-  if (e.tag == "line")
-    return Bounds({{e.Number("x1"), e.Number("y1")}, {e.Number("x2"), e.Number("y2")}});
+  if (e.tag == "line") return Bounds({{e.Number("x1"), e.Number("y1")}, {e.Number("x2"), e.Number("y2")}});
   if (e.tag == "circle") {
     const double cx = e.Number("cx"), cy = e.Number("cy"), r = e.Number("r");
     return Box{cx - r, cy - r, cx + r, cy + r};

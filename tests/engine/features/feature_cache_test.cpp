@@ -62,7 +62,8 @@ TEST_F(FeatureCacheTest, ASecondCallReadsExactlyWhatTheFirstComputed) {
   ASSERT_EQ(read->values.size(), study_->TrialCount());
   for (std::size_t i = 0; i < read->values.size(); ++i)
     for (int h = 0; h < 2; ++h) {
-      ASSERT_EQ(read->values[i][h].rows(), static_cast<Eigen::Index>(study_->participants[0].blocks[i / 2].trials[i % 2].FrameCount()));
+      ASSERT_EQ(read->values[i][h].rows(),
+                static_cast<Eigen::Index>(study_->participants[0].blocks[i / 2].trials[i % 2].FrameCount()));
       EXPECT_TRUE((read->values[i][h].array() == computed->values[i][h].array()).all()) << "bit for bit";
     }
   // The tables are those of the uncached computation of both hands.

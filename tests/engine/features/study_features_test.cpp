@@ -14,8 +14,7 @@ namespace {
 const study::Study& SmallStudy() {
   static const study::Study study = [] {
     sim::SimulationOptions options;
-    options.scene =
-        scene::LoadScene(intentscope::testing::ResourceDir() / "scenes" / "pick-place-12.json");
+    options.scene = scene::LoadScene(intentscope::testing::ResourceDir() / "scenes" / "pick-place-12.json");
     options.participants = 1;
     options.trials_per_block = 2;
     options.seed = 7;
@@ -33,8 +32,8 @@ TEST(StudyFeaturesTest, ParallelEqualsSerialAndReportsProgress) {
   parallel.threads = 2;
   std::size_t calls = 0, last_done = 0;
   const StudyFeatures a = ComputeStudyFeatures(study, HandChoice::kActing, nullptr, serial);
-  const StudyFeatures b = ComputeStudyFeatures(
-      study, HandChoice::kActing, nullptr, parallel, [&](std::size_t done, std::size_t total) {
+  const StudyFeatures b =
+      ComputeStudyFeatures(study, HandChoice::kActing, nullptr, parallel, [&](std::size_t done, std::size_t total) {
         ++calls;
         last_done = std::max(last_done, done);
         EXPECT_EQ(total, study.TrialCount());

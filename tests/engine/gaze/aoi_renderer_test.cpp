@@ -74,9 +74,8 @@ std::vector<RecordedFrame> RecordedFrames(std::size_t stride) {
 
 TEST(AoiRendererTest, AoiOrderIsPickablesPlaceablesThenGrippers) {
   const AoiRenderer renderer(DemoScene());
-  EXPECT_THAT(renderer.aoi_ids(),
-              ::testing::ElementsAre("a0", "a1", "a2", "a3", "a4", "a5", "b0", "b1", "b2", "b3",
-                                     "b4", "b5", "hand_left", "hand_right"));
+  EXPECT_THAT(renderer.aoi_ids(), ::testing::ElementsAre("a0", "a1", "a2", "a3", "a4", "a5", "b0", "b1", "b2", "b3",
+                                                         "b4", "b5", "hand_left", "hand_right"));
   EXPECT_EQ(renderer.AoiIndexOf("b2"), 8u);
   EXPECT_EQ(renderer.AoiIndexOf("table"), std::nullopt);
   EXPECT_EQ(renderer.aoi_scene_index(0), 1u);  // a0 follows the table in the file
@@ -103,9 +102,8 @@ TEST(AoiRendererTest, GazeOnTheEdgeBetweenTwoEqualTouchingBoxesSplitsEvenly) {
 }
 
 TEST(AoiRendererTest, BoxFullyBehindAnotherGetsNothing) {
-  AoiRenderer renderer(
-      MakeScene({Box("hidden", ObjectKind::kPickable, {0, 2, 0}, {0.2, 0.2, 0.2}),
-                 Box("front", ObjectKind::kPlaceable, {0, 1, 0}, {0.3, 0.1, 0.3})}));
+  AoiRenderer renderer(MakeScene({Box("hidden", ObjectKind::kPickable, {0, 2, 0}, {0.2, 0.2, 0.2}),
+                                  Box("front", ObjectKind::kPlaceable, {0, 1, 0}, {0.3, 0.1, 0.3})}));
   const AoiFrame f = renderer.Render(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
   EXPECT_EQ(f.probability[0], 0.0);
   EXPECT_EQ(f.probability[1], 1.0);
@@ -140,10 +138,9 @@ void ExpectEdgeShareIsGaussianTail(double sigma, AoiShapes shapes) {
   AoiOptions options;
   options.sigma = sigma;
   options.shapes = shapes;
-  AoiRenderer renderer(
-      MakeScene({Box("box", ObjectKind::kPickable, {1.0, 1.05, 0}, {2.0, 0.1, 2.0}),
-                 Box("background", ObjectKind::kOccluder, {0, 3, 0}, {20, 0.1, 20})}),
-      options);
+  AoiRenderer renderer(MakeScene({Box("box", ObjectKind::kPickable, {1.0, 1.05, 0}, {2.0, 0.1, 2.0}),
+                                  Box("background", ObjectKind::kOccluder, {0, 3, 0}, {20, 0.1, 20})}),
+                       options);
   for (double k = -2.0; k <= 2.0 + 1e-9; k += 0.25) {
     const double d = k * sigma;
     // Edge plane x = 0 contains the eye; the gaze is d into the box's side.
@@ -165,15 +162,13 @@ TEST(AoiRendererTest, ExactCylinderSilhouetteIsAStraightEdge) {
   AoiOptions options;
   options.shapes = AoiShapes::kExact;
   const double sigma = options.sigma;
-  AoiRenderer exact(
-      MakeScene({Cylinder("c", ObjectKind::kPickable, {0, 2, 0}, 0.5, 6.0),
-                 Box("background", ObjectKind::kOccluder, {0, 5, 0}, {20, 0.1, 20})}),
-      options);
+  AoiRenderer exact(MakeScene({Cylinder("c", ObjectKind::kPickable, {0, 2, 0}, 0.5, 6.0),
+                               Box("background", ObjectKind::kOccluder, {0, 5, 0}, {20, 0.1, 20})}),
+                    options);
   options.shapes = AoiShapes::kBoundingBoxes;
-  AoiRenderer boxes(
-      MakeScene({Cylinder("c", ObjectKind::kPickable, {0, 2, 0}, 0.5, 6.0),
-                 Box("background", ObjectKind::kOccluder, {0, 5, 0}, {20, 0.1, 20})}),
-      options);
+  AoiRenderer boxes(MakeScene({Cylinder("c", ObjectKind::kPickable, {0, 2, 0}, 0.5, 6.0),
+                               Box("background", ObjectKind::kOccluder, {0, 5, 0}, {20, 0.1, 20})}),
+                    options);
   const double edge = std::asin(0.5 / 2.0);
   for (double k : {-1.5, -1.0, 0.0, 1.0, 1.5}) {
     const double angle = edge - k * sigma;  // k σ inside the silhouette
@@ -218,8 +213,8 @@ TEST(AoiRendererTest, DoublingTheRayCountChangesNoValueByMoreThan1e3) {
   const Eigen::Vector3d eye(0.02, -0.25, 0.45);
   for (int rep = 0; rep < 15; ++rep) {
     for (std::size_t k = 0; k < base.aoi_count(); ++k) {
-      const Eigen::Vector3d target = scene.object(base.aoi_scene_index(k)).pose.position +
-                                     Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+      const Eigen::Vector3d target =
+          scene.object(base.aoi_scene_index(k)).pose.position + Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
       compare(eye, target - eye);
     }
   }
@@ -247,13 +242,11 @@ TEST(AoiRendererTest, DoublingTheRayCountChangesNoValueByMoreThan1e3) {
 // The renderer's exact integral against SPEC §4 taken literally (a dense
 // grid of weighted rays, brute_force_aoi.h), on real frames of the simulated
 // study and on a box interpenetrating a gripper.
-void ExpectMatchesBruteForce(const scene::Scene& scene, AoiRenderer* renderer,
-                             const std::vector<scene::Pose>& poses, const Eigen::Vector3d& eye,
-                             const Eigen::Vector3d& gaze, const std::string& what) {
+void ExpectMatchesBruteForce(const scene::Scene& scene, AoiRenderer* renderer, const std::vector<scene::Pose>& poses,
+                             const Eigen::Vector3d& eye, const Eigen::Vector3d& gaze, const std::string& what) {
   for (std::size_t j = 0; j < poses.size(); ++j) renderer->SetPose(j, poses[j]);
   const AoiFrame f = renderer->Render(eye, gaze);
-  const std::vector<double> brute =
-      testing::BruteForceMasses(scene, poses, renderer->cap(), eye, gaze, 800, 7);
+  const std::vector<double> brute = testing::BruteForceMasses(scene, poses, renderer->cap(), eye, gaze, 800, 7);
   EXPECT_NEAR(f.miss_mass, brute[0], 1e-3) << what;
   double occluded = 0.0;
   for (std::size_t j = 0; j < scene.size(); ++j) {
@@ -289,12 +282,10 @@ TEST(AoiRendererTest, AgreesWithBruteForceRayCasting) {
 
 TEST(AoiRendererTest, InterpenetratingObjectsMatchBruteForce) {
   // A tilted cylinder box through a gripper box, in front of a wall.
-  scene::SceneObject gripper =
-      Box("gripper", ObjectKind::kHand, {0.03, 1.0, 0.05}, {0.08, 0.08, 0.14});
+  scene::SceneObject gripper = Box("gripper", ObjectKind::kHand, {0.03, 1.0, 0.05}, {0.08, 0.08, 0.14});
   gripper.hand = Hand::kRight;
-  const scene::Scene scene =
-      MakeScene({Box("wall", ObjectKind::kOccluder, {0, 1.5, 0}, {3, 0.1, 3}),
-                 Box("held", ObjectKind::kPickable, {0, 1, 0}, {0.1, 0.1, 0.2}), gripper});
+  const scene::Scene scene = MakeScene({Box("wall", ObjectKind::kOccluder, {0, 1.5, 0}, {3, 0.1, 3}),
+                                        Box("held", ObjectKind::kPickable, {0, 1, 0}, {0.1, 0.1, 0.2}), gripper});
   AoiRenderer renderer(scene);
   std::vector<scene::Pose> poses(3);
   for (std::size_t j = 0; j < 3; ++j) poses[j] = scene.object(j).pose;
@@ -305,13 +296,12 @@ TEST(AoiRendererTest, InterpenetratingObjectsMatchBruteForce) {
       poses[1].orientation = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 0.3, 0.2).normalized());
       poses[2].orientation = Eigen::AngleAxisd(-0.3, Eigen::Vector3d(0.2, 1, 0.5).normalized());
     }
-    for (const Eigen::Vector3d& target :
-         {Eigen::Vector3d(0.03, 0.98, 0.05), Eigen::Vector3d(0.0, 1.0, 0.1),
-          Eigen::Vector3d(0.06, 0.98, 0.0), Eigen::Vector3d(-0.04, 1.0, 0.09)}) {
+    for (const Eigen::Vector3d& target : {Eigen::Vector3d(0.03, 0.98, 0.05), Eigen::Vector3d(0.0, 1.0, 0.1),
+                                          Eigen::Vector3d(0.06, 0.98, 0.0), Eigen::Vector3d(-0.04, 1.0, 0.09)}) {
       const Eigen::Vector3d eye(0.1, 0, 0.3);
       ExpectMatchesBruteForce(scene, &renderer, poses, eye, target - eye,
-                              std::string(turned ? "turned" : "aligned") + ", gaze at " +
-                                  std::to_string(target.x()) + ", " + std::to_string(target.z()));
+                              std::string(turned ? "turned" : "aligned") + ", gaze at " + std::to_string(target.x()) +
+                                  ", " + std::to_string(target.z()));
     }
   }
 }
@@ -322,10 +312,9 @@ TEST(AoiRendererTest, InterpenetratingObjectsMatchBruteForce) {
 TEST(AoiRendererTest, SliverNarrowerThanASampleSpacingGetsItsMass) {
   const double sigma = kDeg;
   const double a = 0.4 * sigma, w = 0.05 * sigma;  // m at 1 m
-  AoiRenderer renderer(MakeScene(
-      {Box("left", ObjectKind::kOccluder, {a - 1.0, 1.0, 0}, {2.0, 0.002, 2.0}),
-       Box("right", ObjectKind::kOccluder, {a + w + 1.0, 1.0, 0}, {2.0, 0.002, 2.0}),
-       Box("behind", ObjectKind::kPickable, {0, 2.0, 0}, {4.0, 0.1, 4.0})}));
+  AoiRenderer renderer(MakeScene({Box("left", ObjectKind::kOccluder, {a - 1.0, 1.0, 0}, {2.0, 0.002, 2.0}),
+                                  Box("right", ObjectKind::kOccluder, {a + w + 1.0, 1.0, 0}, {2.0, 0.002, 2.0}),
+                                  Box("behind", ObjectKind::kPickable, {0, 2.0, 0}, {4.0, 0.1, 4.0})}));
   const AoiFrame f = renderer.Render(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
   // The gap on the tangent plane: from the left box's front corner to the
   // right box's back corner; its mass by area quadrature over the cap.
@@ -339,8 +328,8 @@ TEST(AoiRendererTest, SliverNarrowerThanASampleSpacingGetsItsMass) {
     for (int j = 0; j < kSteps; ++j) {
       const double t = (j + 0.5) / kSteps;  // y = −c cos(πt): dense near the rim
       const double y = -c * std::cos(std::numbers::pi * t);
-      expected += cap.Density(x, y) * c * std::numbers::pi * std::sin(std::numbers::pi * t) /
-                  kSteps * (x1 - x0) / kSteps;
+      expected +=
+          cap.Density(x, y) * c * std::numbers::pi * std::sin(std::numbers::pi * t) / kSteps * (x1 - x0) / kSteps;
     }
   }
   EXPECT_GT(expected, 0.015);
@@ -411,8 +400,9 @@ TEST(AoiRendererTest, FarRowIsPartlyHiddenFromEachSimulatedParticipantsEye) {
       mean[id] += hidden / 10.0;
     }
   }
-  std::cout << fmt::format("[ AOI      ] hidden from the participants' eyes (mean of 10): a0 {:.2f}, a2 {:.2f}, a4 {:.2f}\n",
-                           mean["a0"], mean["a2"], mean["a4"]);
+  std::cout << fmt::format(
+      "[ AOI      ] hidden from the participants' eyes (mean of 10): a0 {:.2f}, a2 {:.2f}, a4 {:.2f}\n", mean["a0"],
+      mean["a2"], mean["a4"]);
 }
 
 TEST(AoiRendererTest, PosesMoveObjectsBetweenFrames) {

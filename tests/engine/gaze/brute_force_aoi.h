@@ -22,11 +22,9 @@ namespace intentscope::gaze::testing {
 
 /// Mass per scene object (index j + 1; index 0: nothing hit) for objects at
 /// `poses` (scene order).
-inline std::vector<double> BruteForceMasses(const scene::Scene& scene,
-                                            const std::vector<scene::Pose>& poses,
+inline std::vector<double> BruteForceMasses(const scene::Scene& scene, const std::vector<scene::Pose>& poses,
                                             const GaussianCap& cap, const Eigen::Vector3d& eye,
-                                            const Eigen::Vector3d& gaze, int n,
-                                            std::uint64_t seed) {
+                                            const Eigen::Vector3d& gaze, int n, std::uint64_t seed) {
   const Eigen::Vector3d g = gaze.normalized();
   Eigen::Vector3d u = g.cross(Eigen::Vector3d::UnitZ());
   if (u.norm() < 1e-6) u = g.cross(Eigen::Vector3d::UnitX());

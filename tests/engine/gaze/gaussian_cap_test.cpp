@@ -22,13 +22,10 @@ struct Cartesian {
 // products, where point(u, v) = (x, y, Jacobian): the area integral that the
 // boundary integrals must reproduce.
 template <typename Lower, typename Upper, typename Map = Cartesian>
-double AreaIntegral(const GaussianCap& cap, double x0, double x1, Lower y0, Upper y1,
-                    Map point = {}) {
+double AreaIntegral(const GaussianCap& cap, double x0, double x1, Lower y0, Upper y1, Map point = {}) {
   constexpr int kPieces = 64;
-  constexpr double kNodes[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
-                                0.8611363115940526};
-  constexpr double kWeights[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
-                                  0.3478548451374538};
+  constexpr double kNodes[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+  constexpr double kWeights[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
   double sum = 0.0;
   const double hx = (x1 - x0) / kPieces;
   for (int i = 0; i < kPieces; ++i) {
@@ -60,8 +57,7 @@ TEST(GaussianCapTest, TheRimHoldsTheCapMass) {
   const GaussianCap cap(2.0 * kDeg, 12);
   const double l = cap.half_width();
   const Eigen::Vector2d e(l, 0), n(0, l), w(-l, 0), s(0, -l);
-  EXPECT_NEAR(cap.ArcMass(e, n) + cap.ArcMass(n, w) + cap.ArcMass(w, s) + cap.ArcMass(s, e),
-              cap.cap_mass(), 1e-15);
+  EXPECT_NEAR(cap.ArcMass(e, n) + cap.ArcMass(n, w) + cap.ArcMass(w, s) + cap.ArcMass(s, e), cap.cap_mass(), 1e-15);
 }
 
 // Green's theorem: boundary integrals give the area integral of the density,
@@ -73,14 +69,14 @@ TEST(GaussianCapTest, BoundaryIntegralsEqualAreaIntegrals) {
     const double h = 0.3 * l;
     const std::vector<Eigen::Vector2d> square = {{-h, -h}, {h, -h}, {h, h}, {-h, h}};
     EXPECT_NEAR(cap.PolygonMass(square),
-                AreaIntegral(cap, -h, h, [h](double) { return -h; }, [h](double) { return h; }),
+                AreaIntegral(
+                    cap, -h, h, [h](double) { return -h; }, [h](double) { return h; }),
                 1e-10);
     // A triangle off the centre: x ∈ [0.2 L, 0.7 L] below the line y = x − 0.2 L.
-    const std::vector<Eigen::Vector2d> triangle = {
-        {0.2 * l, 0.0}, {0.7 * l, 0.0}, {0.7 * l, 0.5 * l}};
+    const std::vector<Eigen::Vector2d> triangle = {{0.2 * l, 0.0}, {0.7 * l, 0.0}, {0.7 * l, 0.5 * l}};
     EXPECT_NEAR(cap.PolygonMass(triangle),
-                AreaIntegral(cap, 0.2 * l, 0.7 * l, [](double) { return 0.0; },
-                             [l](double x) { return x - 0.2 * l; }),
+                AreaIntegral(
+                    cap, 0.2 * l, 0.7 * l, [](double) { return 0.0; }, [l](double x) { return x - 0.2 * l; }),
                 1e-10);
     // The part of the cap right of x = 0.4 L: down the chord, up the rim.
     const double c = std::sqrt(l * l - 0.16 * l * l);
@@ -89,10 +85,8 @@ TEST(GaussianCapTest, BoundaryIntegralsEqualAreaIntegrals) {
     // Its area integral in polar coordinates (r dr dφ), smooth up to the rim.
     const double phi0 = std::acos(0.4);
     const double area = AreaIntegral(
-        cap, -phi0, phi0, [l](double phi) { return 0.4 * l / std::cos(phi); },
-        [l](double) { return l; }, [](double phi, double r) {
-          return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), r);
-        });
+        cap, -phi0, phi0, [l](double phi) { return 0.4 * l / std::cos(phi); }, [l](double) { return l; },
+        [](double phi, double r) { return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), r); });
     EXPECT_NEAR(boundary, area, 1e-10);
     // Near the flat, untruncated Gaussian's tail beyond 0.4 · 3σ.
     EXPECT_NEAR(boundary, 0.5 * std::erfc(1.2 / std::sqrt(2.0)), 1e-2);
@@ -105,7 +99,7 @@ TEST(GaussianCapTest, QuadratureConvergesFast) {
   const Eigen::Vector2d a(-0.9 * l, -0.1 * l), b(0.8 * l, 0.3 * l);
   EXPECT_NEAR(coarse.SegmentMass(a, b), fine.SegmentMass(a, b), 1e-7);
   EXPECT_NEAR(standard.SegmentMass(a, b), fine.SegmentMass(a, b), 1e-9);  // the renderer's default
-  EXPECT_EQ(coarse.SegmentMass(a, 2.0 * a), 0.0);  // along a ray from the centre
+  EXPECT_EQ(coarse.SegmentMass(a, 2.0 * a), 0.0);                         // along a ray from the centre
 }
 
 TEST(GaussianCapTest, RejectsBadParametersNamingTheField) {

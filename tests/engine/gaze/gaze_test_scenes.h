@@ -22,8 +22,8 @@ inline scene::SceneObject Box(std::string id, scene::ObjectKind kind, const Eige
   return o;
 }
 
-inline scene::SceneObject Cylinder(std::string id, scene::ObjectKind kind,
-                                   const Eigen::Vector3d& centre, double radius, double height) {
+inline scene::SceneObject Cylinder(std::string id, scene::ObjectKind kind, const Eigen::Vector3d& centre, double radius,
+                                   double height) {
   scene::SceneObject o;
   o.id = std::move(id);
   o.kind = kind;

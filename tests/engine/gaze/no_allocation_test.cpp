@@ -20,8 +20,7 @@ using intentscope::testing::AllocationCount;
 
 TEST(AoiNoAllocationTest, RenderingRecordedFramesAllocatesNothing) {
   sim::SimulationOptions options;
-  options.scene =
-      scene::LoadScene(intentscope::testing::ResourceDir() / "scenes" / "pick-place-12.json");
+  options.scene = scene::LoadScene(intentscope::testing::ResourceDir() / "scenes" / "pick-place-12.json");
   options.participants = 1;
   options.trials_per_block = 3;
   options.threads = 1;

@@ -44,8 +44,7 @@ void ExpectSameOutline(const Outline& a, const Outline& b) {
 // plane to cut the shape, where it falls back to the hull).
 TEST(OutlineTest, SilhouetteLoopIsTheHullOfTheProjectedCorners) {
   const std::vector<ConvexShape> shapes = {ConvexShape::Box(Eigen::Vector3d(0.04, 0.04, 0.07)),
-                                           ConvexShape::Prism(0.05, 0.1, 128),
-                                           ConvexShape::Prism(0.05, 0.0025, 128),
+                                           ConvexShape::Prism(0.05, 0.1, 128), ConvexShape::Prism(0.05, 0.0025, 128),
                                            ConvexShape::Prism(0.05, 0.1, 5)};
   std::mt19937_64 rng(7);
   int compared = 0;

@@ -13,8 +13,7 @@ using testing::Box;
 TEST(TrialPosesTest, HeldObjectAndGripperFollowTheRecording) {
   auto hand = Box("hand_right", ObjectKind::kHand, {5, 5, 5}, {0.08, 0.08, 0.14});
   hand.hand = Hand::kRight;
-  const scene::Scene scene = testing::MakeScene(
-      {Box("a", ObjectKind::kPickable, {0, 1, 0}, {0.1, 0.1, 0.1}), hand});
+  const scene::Scene scene = testing::MakeScene({Box("a", ObjectKind::kPickable, {0, 1, 0}, {0.1, 0.1, 0.1}), hand});
   study::Trial trial;
   trial.time = {0.0, 1.0 / 120, 2.0 / 120};
   trial.gaze.resize(3);

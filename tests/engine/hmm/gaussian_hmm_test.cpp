@@ -49,8 +49,7 @@ BruteForce Enumerate(const GaussianHmm& m, const MatrixXd& X) {
   const Index T = X.rows();
   MatrixXd lb(T, K);
   for (Index t = 0; t < T; ++t)
-    for (int k = 0; k < K; ++k)
-      lb(t, k) = LogNormal(X.row(t).transpose(), m.means().row(k).transpose(), m.covars()[k]);
+    for (int k = 0; k < K; ++k) lb(t, k) = LogNormal(X.row(t).transpose(), m.means().row(k).transpose(), m.covars()[k]);
   std::vector<int> path(T, 0);
   std::vector<double> logs;
   std::vector<std::vector<int>> paths;
@@ -99,8 +98,8 @@ TEST(GaussianHmmTest, LengthOneSequenceIsTheStartMixture) {
   const MatrixXd x = m.Sample(1, 3).X;
   double expected = -kInf;
   for (int k = 0; k < 4; ++k) {
-    const double v = std::log(m.startprob()[k]) +
-                     LogNormal(x.row(0).transpose(), m.means().row(k).transpose(), m.covars()[k]);
+    const double v =
+        std::log(m.startprob()[k]) + LogNormal(x.row(0).transpose(), m.means().row(k).transpose(), m.covars()[k]);
     expected = std::max(expected, v) + std::log1p(std::exp(-std::abs(expected - v)));
   }
   EXPECT_NEAR(m.Score(x), expected, 1e-12 * std::abs(expected));
@@ -335,8 +334,7 @@ TEST(GaussianHmmTest, SettersValidateAndNameTheField) {
     }
     return std::string("no exception");
   };
-  EXPECT_THAT(message([&] { m.SetStartprob(VectorXd::Constant(3, 0.3)); }),
-              HasSubstr("startprob sums to"));
+  EXPECT_THAT(message([&] { m.SetStartprob(VectorXd::Constant(3, 0.3)); }), HasSubstr("startprob sums to"));
   MatrixXd tm = MatrixXd::Constant(3, 3, 1.0 / 3.0);
   tm(1, 1) = -0.1;
   EXPECT_THAT(message([&] { m.SetTransmat(tm); }), HasSubstr("transmat[1][1]"));

@@ -164,8 +164,9 @@ TEST(HmmCoverageTest, DiagEmMatchesAPlainLogSpaceReference) {
   const Data d = Sampled(truth, {30, 1, 12, 25, 7}, 11);
   DiagParams init{(VectorXd(3) << 0.5, 0.3, 0.2).finished(),
                   (MatrixXd(3, 3) << 0.7, 0.2, 0.1,  //
-                   0.3, 0.7, 0.0,                     // the structural zero 1 → 2
-                   0.25, 0.25, 0.5).finished(),
+                   0.3, 0.7, 0.0,                    // the structural zero 1 → 2
+                   0.25, 0.25, 0.5)
+                      .finished(),
                   (truth.means().array() + 0.5).matrix(), MatrixXd::Ones(3, 2)};
   DiagParams ref = init;
   std::vector<double> history;

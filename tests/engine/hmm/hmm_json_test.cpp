@@ -96,9 +96,12 @@ TEST(HmmJsonTest, NamesTheOffendingField) {
 json DiagModel(int K, int D) {
   json j = {{"n_components", K}, {"n_features", D}, {"covariance_type", "diag"}};
   j["startprob"] = std::vector<double>(static_cast<std::size_t>(K), 1.0 / K);
-  j["transmat"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K), std::vector<double>(static_cast<std::size_t>(K), 1.0 / K));
-  j["means"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K), std::vector<double>(static_cast<std::size_t>(D), 0.0));
-  j["covars"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K), std::vector<double>(static_cast<std::size_t>(D), 1.0));
+  j["transmat"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K),
+                                                   std::vector<double>(static_cast<std::size_t>(K), 1.0 / K));
+  j["means"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K),
+                                                std::vector<double>(static_cast<std::size_t>(D), 0.0));
+  j["covars"] = std::vector<std::vector<double>>(static_cast<std::size_t>(K),
+                                                 std::vector<double>(static_cast<std::size_t>(D), 1.0));
   return j;
 }
 

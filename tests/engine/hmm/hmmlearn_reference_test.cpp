@@ -45,14 +45,12 @@ void ExpectRel(double actual, double expected, double rel, const std::string& wh
   EXPECT_NEAR(actual, expected, rel * std::abs(expected)) << what;
 }
 
-void ExpectParams(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected,
-                  const std::string& what) {
+void ExpectParams(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected, const std::string& what) {
   ASSERT_EQ(actual.rows(), expected.rows()) << what;
   ASSERT_EQ(actual.cols(), expected.cols()) << what;
   for (Eigen::Index r = 0; r < actual.rows(); ++r)
     for (Eigen::Index c = 0; c < actual.cols(); ++c)
-      EXPECT_NEAR(actual(r, c), expected(r, c),
-                  std::max(kParamAbs, kParamRel * std::abs(expected(r, c))))
+      EXPECT_NEAR(actual(r, c), expected(r, c), std::max(kParamAbs, kParamRel * std::abs(expected(r, c))))
           << what << "(" << r << ", " << c << ")";
 }
 
@@ -71,8 +69,7 @@ void ExpectModel(const GaussianHmm& m, const json& expected, const std::string& 
   ExpectParams(m.means(), Matrix(expected["means"]), what + " means");
   if (m.covariance_type() == CovarianceType::kFull) {
     for (int k = 0; k < m.n_components(); ++k)
-      ExpectParams(m.covars()[k], Matrix(expected["covars"][k]),
-                   what + " covars[" + std::to_string(k) + "]");
+      ExpectParams(m.covars()[k], Matrix(expected["covars"][k]), what + " covars[" + std::to_string(k) + "]");
   } else {
     ExpectParams(m.DiagonalCovars(), Matrix(expected["covars"]), what + " covars");
   }
@@ -121,8 +118,7 @@ TEST_P(HmmlearnScoreTest, ScoresPosteriorsEmissionsAndViterbiMatch) {
     }
     ExpectRel(model.Score(X, lengths), stacked["score"], kScoreRel, name + " stacked score");
     ExpectRel(model.Score(all), stacked["score"], kScoreRel, name + " list score");
-    ExpectRel(model.Decode(X, lengths).log_prob, stacked["viterbi_logprob"], kScoreRel,
-              name + " stacked viterbi");
+    ExpectRel(model.Decode(X, lengths).log_prob, stacked["viterbi_logprob"], kScoreRel, name + " stacked viterbi");
   }
 }
 
@@ -224,8 +220,7 @@ TEST_P(HmmlearnFitTest, FirstEStepStatisticsMatch) {
       seqs.push_back(fc.X.middleRows(row, len));
       row += len;
     }
-    const SufficientStatistics s =
-        model.ComputeStatistics(seqs, GetParam().implementation, GetParam().threads);
+    const SufficientStatistics s = model.ComputeStatistics(seqs, GetParam().implementation, GetParam().threads);
     const json& e = c["first_estep_stats"];
     ExpectRel(s.log_likelihood, c["first_estep_logprob"], kScoreRel, "first E-step log-likelihood");
     EXPECT_EQ(s.n_sequences, e["nobs"].get<int>());
@@ -240,8 +235,7 @@ TEST_P(HmmlearnFitTest, FirstEStepStatisticsMatch) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ImplementationsAndThreads, HmmlearnFitTest,
-                         ::testing::Values(FitParam{Implementation::kScaling, 1},
-                                           FitParam{Implementation::kScaling, 2},
+                         ::testing::Values(FitParam{Implementation::kScaling, 1}, FitParam{Implementation::kScaling, 2},
                                            FitParam{Implementation::kLog, 2}));
 
 }  // namespace

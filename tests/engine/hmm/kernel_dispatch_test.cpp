@@ -31,14 +31,12 @@ using Eigen::VectorXd;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kRel = 1e-12;
 
-
-#define REQUIRE_AVX2()                                                             \
+#define REQUIRE_AVX2() \
   if (!KernelSupported(Kernel::kAvx2Fma)) GTEST_SKIP() << "CPU without AVX2 + FMA"
 
 void ExpectClose(double avx, double generic, const char* what) {
   EXPECT_NEAR(avx, generic, kRel * (1.0 + std::abs(generic))) << what;
 }
-
 
 // Everything a kernel feeds, for one model and data set.
 struct Outputs {
@@ -79,11 +77,9 @@ TEST(KernelDispatchTest, KernelsAgreeOnScoresEmissionsPosteriorsAndPaths) {
         const MatrixXd X = m.Sample(120, seed).X;
         const Outputs g = RunAll(m, X, Kernel::kGeneric);
         const Outputs a = RunAll(m, X, Kernel::kAvx2Fma);
-        SCOPED_TRACE(testing::Message() << "K=" << K << " D=" << D
-                                        << " diag=" << (type == CovarianceType::kDiag));
+        SCOPED_TRACE(testing::Message() << "K=" << K << " D=" << D << " diag=" << (type == CovarianceType::kDiag));
         ExpectClose(a.score, g.score, "score");
-        for (std::size_t i = 0; i < g.prefixes.size(); ++i)
-          ExpectClose(a.prefixes[i], g.prefixes[i], "prefix");
+        for (std::size_t i = 0; i < g.prefixes.size(); ++i) ExpectClose(a.prefixes[i], g.prefixes[i], "prefix");
         for (Index i = 0; i < g.log_emissions.size(); ++i)
           ExpectClose(a.log_emissions(i), g.log_emissions(i), "log emission");
         EXPECT_LE((a.posteriors - g.posteriors).cwiseAbs().maxCoeff(), kRel);
@@ -111,12 +107,10 @@ TEST(KernelDispatchTest, FitAgreesAcrossKernels) {
     ra = a.Fit(seqs, o);
   }
   ASSERT_EQ(ra.history.size(), rg.history.size());
-  for (std::size_t i = 0; i < rg.history.size(); ++i)
-    ExpectClose(ra.history[i], rg.history[i], "history");
+  for (std::size_t i = 0; i < rg.history.size(); ++i) ExpectClose(ra.history[i], rg.history[i], "history");
   EXPECT_LE((a.means() - g.means()).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LE((a.transmat() - g.transmat()).cwiseAbs().maxCoeff(), 1e-9);
-  for (int k = 0; k < 4; ++k)
-    EXPECT_LE((a.covars()[k] - g.covars()[k]).cwiseAbs().maxCoeff(), 1e-9);
+  for (int k = 0; k < 4; ++k) EXPECT_LE((a.covars()[k] - g.covars()[k]).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(KernelDispatchTest, VectorExpMatchesStdExpAndRespectsTheLength) {

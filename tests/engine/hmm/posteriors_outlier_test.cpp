@@ -46,7 +46,6 @@ constexpr double kPosteriorAbs = 1e-9;
 constexpr double kScoreRel = 1e-10;
 constexpr int K = 4, D = 8;
 
-
 LD LogSumExpL(const LD* v, int n) {
   const LD max = *std::max_element(v, v + n);
   if (std::isinf(max)) return max;
@@ -302,8 +301,7 @@ VectorXd StayPoint(const GaussianHmm& m, double lead) {
   return at(Bisect([&](double s) { return -Lead(ref, at(s), 0, -1); }, 0.0, 40.0, -lead));
 }
 
-MatrixXd TrapSequence(const VectorXd& trap, const std::vector<VectorXd>& stay,
-                      std::uint64_t seed) {
+MatrixXd TrapSequence(const VectorXd& trap, const std::vector<VectorXd>& stay, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> normal(0.0, 1.0);
   // The sequence ends with the trap: a frame after it that state 0 alone
@@ -370,12 +368,12 @@ std::vector<Case> Cases() {
       cases.push_back({t + " far outliers" + s, dense, WithFarOutliers(dense, 400, seed)});
       cases.push_back({t + " far outliers T=3000" + s, dense, WithFarOutliers(dense, 3000, seed)});
       cases.push_back({t + " mixed e^-650..e^-740" + s, dense, WithMixedFrames(dense, 300, seed, 650.0, 740.0)});
-      cases.push_back({t + " mixed e^-650..e^-740 T=3000" + s, dense,
-                       WithMixedFrames(dense, 3000, seed, 650.0, 740.0)});
+      cases.push_back(
+          {t + " mixed e^-650..e^-740 T=3000" + s, dense, WithMixedFrames(dense, 3000, seed, 650.0, 740.0)});
       cases.push_back({t + " mixed e^-30..e^-300" + s, dense, WithMixedFrames(dense, 300, seed, 30.0, 300.0)});
       cases.push_back({t + " left-right far outliers T=3000" + s, sparse, WithFarOutliers(sparse, 3000, seed)});
-      cases.push_back({t + " left-right mixed e^-650..e^-740" + s, sparse,
-                       WithMixedFrames(sparse, 600, seed, 650.0, 740.0)});
+      cases.push_back(
+          {t + " left-right mixed e^-650..e^-740" + s, sparse, WithMixedFrames(sparse, 600, seed, 650.0, 740.0)});
       cases.push_back({t + " left-right mixed e^-650..e^-740 T=3000" + s, sparse,
                        WithMixedFrames(sparse, 3000, seed, 650.0, 740.0)});
       const GaussianHmm trap = TrapModel(type, seed);
@@ -473,7 +471,8 @@ TEST(HmmOutlierPosteriorsTest, EStepStatisticsMatchTheReference) {
         // Sums of T terms: the posteriors' tolerance T times.
         EXPECT_NEAR(s.post[i], static_cast<double>(r.posteriors.col(i).sum()), static_cast<double>(T) * kPosteriorAbs);
         for (int j = 0; j < K; ++j)
-          EXPECT_NEAR(s.trans(i, j), static_cast<double>(r.trans(i, j)), static_cast<double>(T) * kPosteriorAbs) << i << "," << j;
+          EXPECT_NEAR(s.trans(i, j), static_cast<double>(r.trans(i, j)), static_cast<double>(T) * kPosteriorAbs)
+              << i << "," << j;
       }
       EXPECT_NEAR(s.log_likelihood, static_cast<double>(r.log_likelihood),
                   kScoreRel * static_cast<double>(std::abs(r.log_likelihood)));

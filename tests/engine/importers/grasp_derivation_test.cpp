@@ -23,18 +23,23 @@ struct Scenario {
       const Eigen::Vector3d cup(0.3, 0.4 + carried, 0.05);
       object.poses.push_back({cup, Eigen::Quaterniond::Identity()});
       Eigen::Vector3d wrist;
-      if (t < 1.0) wrist = Eigen::Vector3d(0.3 * t, 0.1 + 0.3 * t, 0.15);  // the reach
-      else if (t < 2.3) wrist = cup + Eigen::Vector3d(0, -0.06, 0.05);
-      else wrist = cup + Eigen::Vector3d(0, -0.06, 0.05 + (t - 2.3) * 0.5);
+      if (t < 1.0)
+        wrist = Eigen::Vector3d(0.3 * t, 0.1 + 0.3 * t, 0.15);  // the reach
+      else if (t < 2.3)
+        wrist = cup + Eigen::Vector3d(0, -0.06, 0.05);
+      else
+        wrist = cup + Eigen::Vector3d(0, -0.06, 0.05 + (t - 2.3) * 0.5);
       trial.hands[Index(Hand::kRight)].push_back({{wrist, Eigen::Quaterniond::Identity()}, false, true});
-      trial.hands[Index(Hand::kLeft)].push_back({{Eigen::Vector3d(-0.5, 0, 0.1), Eigen::Quaterniond::Identity()}, false, true});
+      trial.hands[Index(Hand::kLeft)].push_back(
+          {{Eigen::Vector3d(-0.5, 0, 0.1), Eigen::Quaterniond::Identity()}, false, true});
     }
   }
 };
 
 TEST(GraspDerivationTest, PickUntilTheGraspPlaceUntilTheHandLeaves) {
   Scenario s;
-  const PlaceRegion tray{"tray", {Eigen::Vector3d(0.3, 0.7, 0.0), Eigen::Quaterniond::Identity()}, Eigen::Vector3d(0.2, 0.2, 0.2)};
+  const PlaceRegion tray{
+      "tray", {Eigen::Vector3d(0.3, 0.7, 0.0), Eigen::Quaterniond::Identity()}, Eigen::Vector3d(0.2, 0.2, 0.2)};
   const GraspDerivation d = DeriveGrasps(s.trial, {s.object}, {tray}, GraspRule{});
   ASSERT_EQ(d.grasps.size(), 1u);
   const DerivedGrasp& g = d.grasps[0];

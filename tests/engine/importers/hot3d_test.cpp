@@ -139,8 +139,8 @@ TEST(Hot3dTest, BoxOptionMakesThePotAPickableTargetAndRegionsPlaceables) {
   Hot3dOptions options;
   options.object_boxes["coffee_pot"] = Eigen::Vector3d(0.15, 0.15, 0.2);
   options.default_object_box = Eigen::Vector3d(0.1, 0.1, 0.12);
-  options.place_regions.push_back({"shelf", {Eigen::Vector3d(0.5, 0.5, -0.4), Eigen::Quaterniond::Identity()},
-                                   Eigen::Vector3d(0.2, 0.2, 0.05)});
+  options.place_regions.push_back(
+      {"shelf", {Eigen::Vector3d(0.5, 0.5, -0.4), Eigen::Quaterniond::Identity()}, Eigen::Vector3d(0.2, 0.2, 0.05)});
   const ImportedStudy s = ReadHot3d(Recording(), options);
   const auto pot = s.study.scene.IndexOf("coffee_pot");
   ASSERT_TRUE(pot.has_value());
@@ -185,7 +185,9 @@ TEST(Hot3dTest, AWrongClockOffsetPutsTheGazeOutsideTheTrajectory) {
   }
   // The right offset, given, is the derived one.
   options.clock_offset_ns = 56'833'060'906'627;
-  EXPECT_TRUE(TrialOf(ReadHot3d(Recording(), options)).gaze[5].direction.isApprox(TrialOf(Imported()).gaze[5].direction, 1e-15));
+  EXPECT_TRUE(TrialOf(ReadHot3d(Recording(), options))
+                  .gaze[5]
+                  .direction.isApprox(TrialOf(Imported()).gaze[5].direction, 1e-15));
 }
 
 TEST(Hot3dTest, UnknownObjectInTheOptionsIsAnError) {
@@ -224,9 +226,9 @@ TEST(Hot3dTest, WrittenStudyLoadsWithItsImportRecord) {
   // Cancelled: nothing.
   std::atomic<bool> cancel{false};
   const fs::path other = out.string() + "-cancelled";
-  const ImportSummary c = ImportHot3d(Recording(), other, {}, {},
-                                      [&](std::size_t done, std::size_t, std::string_view) { cancel = done >= 3; },
-                                      &cancel);
+  const ImportSummary c = ImportHot3d(
+      Recording(), other, {}, {}, [&](std::size_t done, std::size_t, std::string_view) { cancel = done >= 3; },
+      &cancel);
   EXPECT_TRUE(c.cancelled);
   EXPECT_FALSE(fs::exists(other));
   fs::remove_all(out);

@@ -76,7 +76,9 @@ TEST(MappedCsvRoundTripTest, UnityLayoutGivesTheSimulatedStreamsBack) {
   EXPECT_EQ(s.frame_rate, original.frame_rate);
   const auto a = Trials(original), b = Trials(s);
   double worst = 0.0;
-  auto near = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) { worst = std::max(worst, (x - y).cwiseAbs().maxCoeff()); };
+  auto near = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& y) {
+    worst = std::max(worst, (x - y).cwiseAbs().maxCoeff());
+  };
   auto near_q = [&](const Eigen::Quaterniond& x, const Eigen::Quaterniond& y) {
     worst = std::max(worst, std::min((x.coeffs() - y.coeffs()).cwiseAbs().maxCoeff(),
                                      (x.coeffs() + y.coeffs()).cwiseAbs().maxCoeff()));
@@ -149,10 +151,10 @@ TEST(MappedCsvRoundTripTest, WrittenStudyLoadsAndSourcesAreUntouched) {
   const fs::path mapping = testing::WriteUnityLayout(Simulated(), dir / "src");
   const std::string before = ReadText(dir / "src" / "logs" / "P01-right-00" / "hands.csv");
   std::vector<std::string> stages;
-  const ImportSummary summary = ImportMappedCsv(mapping, dir / "study", {}, {},
-                                                [&](std::size_t, std::size_t, std::string_view stage) {
-                                                  if (stages.empty() || stages.back() != stage) stages.emplace_back(stage);
-                                                });
+  const ImportSummary summary =
+      ImportMappedCsv(mapping, dir / "study", {}, {}, [&](std::size_t, std::size_t, std::string_view stage) {
+        if (stages.empty() || stages.back() != stage) stages.emplace_back(stage);
+      });
   EXPECT_FALSE(summary.cancelled);
   EXPECT_EQ(summary.study, fs::absolute(dir / "study").lexically_normal());
   EXPECT_THAT(stages, ::testing::ElementsAre("reading", "writing"));
@@ -164,7 +166,8 @@ TEST(MappedCsvRoundTripTest, WrittenStudyLoadsAndSourcesAreUntouched) {
   EXPECT_EQ(record->format, "mapped");
   EXPECT_FALSE(record->labels_derived);
   // No temporary folder is left beside the study.
-  for (const auto& e : fs::directory_iterator(dir)) EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("importing")));
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("importing")));
   fs::remove_all(dir);
 }
 
@@ -184,7 +187,8 @@ struct RosLog {
       {"id": "hand_right", "kind": "hand", "hand": "right", "shape": {"type": "box", "size": [0.08, 0.08, 0.14]}, "position": [0.2, 0, 0.1]}]})");
     // 3 samples at 10 Hz; the head at 1.2 m looking along ROS +x (= study +y).
     WriteText(dir / "tf.csv",
-              "stamp,head_x,head_y,head_z,head_qx,head_qy,head_qz,head_qw,hand_x,hand_y,hand_z,hand_qx,hand_qy,hand_qz,hand_qw,grip,cup_x,cup_y,cup_z,cup_qx,cup_qy,cup_qz,cup_qw\n"
+              "stamp,head_x,head_y,head_z,head_qx,head_qy,head_qz,head_qw,hand_x,hand_y,hand_z,hand_qx,hand_qy,hand_qz,"
+              "hand_qw,grip,cup_x,cup_y,cup_z,cup_qx,cup_qy,cup_qz,cup_qw\n"
               "1000000000000,-0.3,0,1.2,0,0,0,1,0.1,-0.2,0.1,0,0,0,1,0,0.4,0,0.05,0,0,0,1\n"
               "1000100000000,-0.3,0,1.2,0,0,0,1,0.2,-0.1,0.1,0,0,0,1,1,0.4,0,0.05,0,0,0,1\n"
               "1000200000000,-0.3,0,1.2,0,0,0,1,0.3,0,0.1,0,0,0,1,1,0.45,0,0.06,0,0,0,1\n");
@@ -248,12 +252,15 @@ TEST(MappedCsvRosTest, GazePointSeparateTriggerStreamAndLabelsFile) {
             "stamp,ox,oy,oz,px,py,pz\n"
             "1000000000000,-30,0,120,100,0,120\n"
             "1000200000000,-30,0,120,-30,-50,120\n");
-  Replace(log.mapping, R"("gaze": {"file": "gaze.csv", "time": "stamp", "direction": ["gx", "gy", "gz"], "valid": "conf", "frame": "head"},)",
-          R"("gaze": {"file": "gaze.csv", "time": "stamp", "length_unit": "cm", "origin": ["ox", "oy", "oz"], "point": ["px", "py", "pz"]},
+  Replace(
+      log.mapping,
+      R"("gaze": {"file": "gaze.csv", "time": "stamp", "direction": ["gx", "gy", "gz"], "valid": "conf", "frame": "head"},)",
+      R"("gaze": {"file": "gaze.csv", "time": "stamp", "length_unit": "cm", "origin": ["ox", "oy", "oz"], "point": ["px", "py", "pz"]},
              "right_trigger": {"file": "buttons.csv", "time": "t_ms", "time_unit": "ms", "time_offset": 1000, "value": "pressure", "threshold": 0.3},)");
   WriteText(log.dir / "buttons.csv", "t_ms,pressure\n0,0\n120,0.9\n180,0.1\n");
   Replace(log.mapping, R"("trials": [)", R"("labels": "labels.csv", "trials": [)");
-  WriteText(log.dir / "labels.csv", "trial,hand,phase,start,end,target\nrun1,right,pick,0,0.15,cup\nrun1,right,place,0.15,0.2,tray\n");
+  WriteText(log.dir / "labels.csv",
+            "trial,hand,phase,start,end,target\nrun1,right,pick,0,0.15,cup\nrun1,right,place,0.15,0.2,tray\n");
   MappedCsvOptions options;
   options.frame_rate = 20.0;
   const ImportedStudy imported = ReadMappedCsv(log.mapping, options);
@@ -428,11 +435,12 @@ TEST(ImportWriteTest, FailedAndCancelledImportsLeaveNothing) {
   EXPECT_FALSE(fs::exists(out));
   // Cancelled while writing (the progress callback turns the flag on).
   cancel = false;
-  const ImportSummary s = ImportMappedCsv(log.mapping, out, {}, {},
-                                          [&](std::size_t, std::size_t, std::string_view stage) {
-                                            if (stage == "writing") cancel = true;
-                                          },
-                                          &cancel);
+  const ImportSummary s = ImportMappedCsv(
+      log.mapping, out, {}, {},
+      [&](std::size_t, std::size_t, std::string_view stage) {
+        if (stage == "writing") cancel = true;
+      },
+      &cancel);
   EXPECT_TRUE(s.cancelled);
   EXPECT_FALSE(fs::exists(out));
   if (fs::exists(out.parent_path()))

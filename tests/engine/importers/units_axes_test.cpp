@@ -68,14 +68,17 @@ TEST(EulerTest, OrdersFollowScipysConvention) {
   EXPECT_FALSE(IsEulerOrder("xYz"));
   EXPECT_FALSE(IsEulerOrder("xy"));
   const Eigen::Vector3d a(0.3, -0.7, 1.1);
-  auto r = [](int axis, double angle) { return Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(axis)).toRotationMatrix(); };
+  auto r = [](int axis, double angle) {
+    return Eigen::AngleAxisd(angle, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+  };
   // Extrinsic zxy (Unity): R = Ry(a2)·Rx(a1)·Rz(a0).
   EXPECT_TRUE(EulerToQuaternion("zxy", a).toRotationMatrix().isApprox(r(1, a[2]) * r(0, a[1]) * r(2, a[0]), 1e-14));
   // Intrinsic ZYX: R = Rz(a0)·Ry(a1)·Rx(a2) = extrinsic xyz with the angles reversed (ROS roll-pitch-yaw).
   EXPECT_TRUE(EulerToQuaternion("ZYX", a).toRotationMatrix().isApprox(r(2, a[0]) * r(1, a[1]) * r(0, a[2]), 1e-14));
   EXPECT_TRUE(EulerToQuaternion("ZYX", a).isApprox(EulerToQuaternion("xyz", {a[2], a[1], a[0]}), 1e-14));
   // Unity's documented example: Quaternion.Euler(0, 90, 0) turns +z (forward) to +x (right).
-  EXPECT_TRUE((EulerToQuaternion("zxy", {0, 0, 90 * kDeg}) * Eigen::Vector3d(0, 0, 1)).isApprox(Eigen::Vector3d(1, 0, 0), 1e-14));
+  EXPECT_TRUE((EulerToQuaternion("zxy", {0, 0, 90 * kDeg}) * Eigen::Vector3d(0, 0, 1))
+                  .isApprox(Eigen::Vector3d(1, 0, 0), 1e-14));
 }
 
 TEST(AriaTest, CpfToDeviceIsFormatMdsMatrix) {
@@ -87,7 +90,8 @@ TEST(AriaTest, CpfToDeviceIsFormatMdsMatrix) {
   const Eigen::Isometry3d s = aria::DeviceFromCpf(AriaSubtype::kDvtS);
   EXPECT_LE((s.linear() - expected).cwiseAbs().maxCoeff(), 1e-6);
   const Eigen::Quaterniond q(s.linear());
-  EXPECT_LE((q.coeffs() - Eigen::Quaterniond(0.663401, 0.209686, -0.244742, 0.675301).coeffs()).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_LE((q.coeffs() - Eigen::Quaterniond(0.663401, 0.209686, -0.244742, 0.675301).coeffs()).cwiseAbs().maxCoeff(),
+            1e-6);
   EXPECT_TRUE(s.translation().isApprox(Eigen::Vector3d(0.004953, -0.049148, -0.049185)));
   const Eigen::Isometry3d l = aria::DeviceFromCpf(AriaSubtype::kDvtL);
   EXPECT_TRUE(l.linear().isApprox(s.linear()));
@@ -127,7 +131,8 @@ TEST(AriaTest, ClockOffsetIsTheMedianOfTheMatchedPoses) {
   EXPECT_EQ(o->matched, 10u);
   EXPECT_NEAR(static_cast<double>(o->offset_ns), 5'000'300'000.0, 1e6);  // within the 1 kHz grid
   EXPECT_LT(o->spread, 1e-3);
-  EXPECT_FALSE(aria::DeriveClockOffset(gt, gp, cl, std::vector<Eigen::Vector3d>(cp.size(), Eigen::Vector3d(9, 9, 9)), 1e-9));
+  EXPECT_FALSE(
+      aria::DeriveClockOffset(gt, gp, cl, std::vector<Eigen::Vector3d>(cp.size(), Eigen::Vector3d(9, 9, 9)), 1e-9));
 }
 
 }  // namespace

@@ -56,7 +56,8 @@ inline std::filesystem::path WriteUnityLayout(const study::Study& study, const s
         std::string head = "time_ms,pos_x,pos_y,pos_z,rot_x,rot_y,rot_z\n";
         std::string hands = "time_ms";
         for (const char* h : {"L", "R"})
-          hands += fmt::format(",{0}_tracked,{0}_trigger,{0}_pos_x,{0}_pos_y,{0}_pos_z,{0}_rot_x,{0}_rot_y,{0}_rot_z,{0}_rot_w", h);
+          hands += fmt::format(
+              ",{0}_tracked,{0}_trigger,{0}_pos_x,{0}_pos_y,{0}_pos_z,{0}_rot_x,{0}_rot_y,{0}_rot_z,{0}_rot_w", h);
         hands += "\n";
         std::string objects = "time_ms";
         for (const std::string& id : t.object_ids)
@@ -70,8 +71,8 @@ inline std::filesystem::path WriteUnityLayout(const study::Study& study, const s
           eyes += g.valid ? fmt::format(",{},{},{}\n", num(d.x()), num(d.y()), num(d.z())) : std::string(",,,\n");
           const Eigen::Vector3d hp = ToUnity(t.head[i].position);
           const Eigen::Vector3d e = UnityEulerDegrees(ToUnity(t.head[i].orientation));
-          head += fmt::format("{},{},{},{},{},{},{}\n", time, mm(hp.x()), mm(hp.y()), mm(hp.z()), num(e.x()), num(e.y()),
-                              num(e.z()));
+          head += fmt::format("{},{},{},{},{},{},{}\n", time, mm(hp.x()), mm(hp.y()), mm(hp.z()), num(e.x()),
+                              num(e.y()), num(e.z()));
           hands += time;
           for (Hand h : kBothHands) {
             const study::HandSample& s = t.hand(h, i);
@@ -86,8 +87,8 @@ inline std::filesystem::path WriteUnityLayout(const study::Study& study, const s
             const scene::Pose& pose = t.ObjectPose(i, k);
             const Eigen::Vector3d object_p = ToUnity(pose.position);
             const Eigen::Quaterniond q = ToUnity(pose.orientation);
-            objects += fmt::format(",{},{},{},{},{},{},{}", mm(object_p.x()), mm(object_p.y()), mm(object_p.z()), num(q.x()), num(q.y()),
-                                   num(q.z()), num(q.w()));
+            objects += fmt::format(",{},{},{},{},{},{},{}", mm(object_p.x()), mm(object_p.y()), mm(object_p.z()),
+                                   num(q.x()), num(q.y()), num(q.z()), num(q.w()));
           }
           objects += "\n";
         }
@@ -119,31 +120,33 @@ inline std::filesystem::path WriteUnityLayout(const study::Study& study, const s
                    {"time", "time_ms"},
                    {"position", {id + "_pos_x", id + "_pos_y", id + "_pos_z"}},
                    {"quaternion", {id + "_rot_x", id + "_rot_y", id + "_rot_z", id + "_rot_w"}}};
-  ordered_json mapping{
-      {"format", "intentscope-mapping"},
-      {"schema_version", 1},
-      {"name", study.name},
-      {"scene", "scene.json"},
-      {"defaults",
-       {{"time_unit", "ms"}, {"length_unit", "mm"}, {"angle_unit", "deg"}, {"quaternion_order", "xyzw"},
-        {"axes", "unity"}}},
-      {"streams",
-       {{"gaze",
-         {{"file", "logs/{trial}/eyes.csv"},
-          {"time", "time_ms"},
-          {"valid", "valid"},
-          {"origin", {"origin_x", "origin_y", "origin_z"}},
-          {"direction", {"dir_x", "dir_y", "dir_z"}}}},
-        {"head",
-         {{"file", "logs/{trial}/head.csv"},
-          {"time", "time_ms"},
-          {"position", {"pos_x", "pos_y", "pos_z"}},
-          {"euler", {"rot_z", "rot_x", "rot_y"}},
-          {"euler_order", "zxy"}}},
-        {"left_hand", hand("L")},
-        {"right_hand", hand("R")},
-        {"objects", objects}}},
-      {"trials", trials}};
+  ordered_json mapping{{"format", "intentscope-mapping"},
+                       {"schema_version", 1},
+                       {"name", study.name},
+                       {"scene", "scene.json"},
+                       {"defaults",
+                        {{"time_unit", "ms"},
+                         {"length_unit", "mm"},
+                         {"angle_unit", "deg"},
+                         {"quaternion_order", "xyzw"},
+                         {"axes", "unity"}}},
+                       {"streams",
+                        {{"gaze",
+                          {{"file", "logs/{trial}/eyes.csv"},
+                           {"time", "time_ms"},
+                           {"valid", "valid"},
+                           {"origin", {"origin_x", "origin_y", "origin_z"}},
+                           {"direction", {"dir_x", "dir_y", "dir_z"}}}},
+                         {"head",
+                          {{"file", "logs/{trial}/head.csv"},
+                           {"time", "time_ms"},
+                           {"position", {"pos_x", "pos_y", "pos_z"}},
+                           {"euler", {"rot_z", "rot_x", "rot_y"}},
+                           {"euler_order", "zxy"}}},
+                         {"left_hand", hand("L")},
+                         {"right_hand", hand("R")},
+                         {"objects", objects}}},
+                       {"trials", trials}};
   const fs::path file = dir / "mapping.json";
   WriteText(file, mapping.dump(2));
   return file;

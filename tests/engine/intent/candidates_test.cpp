@@ -61,7 +61,8 @@ TEST_F(CandidatesTest, RearrangementFollowsSpecSection6) {
   const FrameSums sums = ComputeFrameSums(layout, row);
   const auto pick_a2 = Rearrange(layout, *layout.Find("a2", Phase::kPick), row, sums);
   Eigen::Matrix<double, 8, 1> expected;
-  // gs, AOI(c), Σ other pick AOIs, Σ place AOIs (incl. the other hand), own gripper, TPA(c), Σ other pick TPA, Σ place TPA
+  // gs, AOI(c), Σ other pick AOIs, Σ place AOIs (incl. the other hand), own gripper, TPA(c), Σ other pick TPA, Σ place
+  // TPA
   expected << 1.0, 0.5, 0.2, 0.1 + 0.05, 0.15, 0.6, 0.1, 0.2 + 0.1;
   EXPECT_TRUE(pick_a2.isApprox(expected, 1e-12)) << pick_a2.transpose();
 

@@ -27,8 +27,7 @@ using ::testing::HasSubstr;
 // in the temporary directory would be shared between concurrent tests.
 fs::path TempFile(const std::string& stem) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return fs::temp_directory_path() /
-         (stem + "-" + info->name() + "-" + std::to_string(::getpid()) + ".json");
+  return fs::temp_directory_path() / (stem + "-" + info->name() + "-" + std::to_string(::getpid()) + ".json");
 }
 
 class IntentionModelTest : public ::testing::Test {
@@ -92,9 +91,8 @@ TEST_F(IntentionModelTest, TrainingSeveralModelsAtOnceGivesEachTheModelTrainedAl
   options.fit.n_iter = 5;
   TrainingOptions plain = options;
   plain.scoring = Scoring::kLikelihood;
-  const std::vector<ModelTraining> trainings = {{pick_, place_, options, {}},
-                                                {&half_pick, &half_place, plain, {}},
-                                                {&half_pick, &half_place, options, {}}};
+  const std::vector<ModelTraining> trainings = {
+      {pick_, place_, options, {}}, {&half_pick, &half_place, plain, {}}, {&half_pick, &half_place, options, {}}};
   const std::vector<IntentionModel> pooled = TrainIntentionModels(trainings, 2);
   ASSERT_EQ(pooled.size(), trainings.size());
   for (std::size_t m = 0; m < trainings.size(); ++m) {
@@ -194,7 +192,8 @@ TEST_F(IntentionModelTest, LoadingNamesTheWrongField) {
   ExpectRejected([](auto& j) { j["pick"]["transmat"][1][0] = 0.9; }, *model_, "pick.transmat", "");
   ExpectRejected([](auto& j) { j["place"].erase("means"); }, *model_, "place.means", "");
   ExpectRejected([](auto& j) { j["provenance"].erase("created"); }, *model_, "provenance.created", "missing");
-  ExpectRejected([](auto& j) { j["other_hand_as_place_target"] = 1; }, *model_, "other_hand_as_place_target", "true or false");
+  ExpectRejected([](auto& j) { j["other_hand_as_place_target"] = 1; }, *model_, "other_hand_as_place_target",
+                 "true or false");
 }
 
 TEST_F(IntentionModelTest, RefusesWrappedVersionsAndDegenerateNumbers) {
@@ -231,17 +230,21 @@ TEST_F(IntentionModelTest, ADeeplyNestedFieldIsRefusedWithoutExhaustingTheStack)
 TEST_F(IntentionModelTest, LabelsProvenanceRoundTripsAndIsOptional) {
   IntentionModel model = *model_;
   model.provenance.labels = {"relabel-2", "labels/relabel-2.csv", std::string(64, 'c')};
-  fs::path file = SaveEdited(model, [](auto& j) {
-    EXPECT_EQ(j["provenance"]["labels"]["version"], "relabel-2");
-    EXPECT_EQ(j["provenance"]["labels"]["file"], "labels/relabel-2.csv");
-  }, "intentscope-model-labels");
+  fs::path file = SaveEdited(
+      model,
+      [](auto& j) {
+        EXPECT_EQ(j["provenance"]["labels"]["version"], "relabel-2");
+        EXPECT_EQ(j["provenance"]["labels"]["file"], "labels/relabel-2.csv");
+      },
+      "intentscope-model-labels");
   const IntentionModel back = LoadIntentionModel(file);
   EXPECT_EQ(back.provenance.labels.version, "relabel-2");
   EXPECT_EQ(back.provenance.labels.file, "labels/relabel-2.csv");
   EXPECT_EQ(back.provenance.labels.sha256, std::string(64, 'c'));
   fs::remove(file);
 
-  file = SaveEdited(model, [](auto& j) { j["provenance"].erase("labels"); }, "intentscope-model-old");
+  file = SaveEdited(
+      model, [](auto& j) { j["provenance"].erase("labels"); }, "intentscope-model-old");
   const IntentionModel old = LoadIntentionModel(file);
   EXPECT_EQ(old.provenance.labels.version, "");
   EXPECT_EQ(old.provenance.labels.file, "");
@@ -267,7 +270,11 @@ TEST_F(IntentionModelTest, WindowStartIsTheStateOccupancyAndRoundTrips) {
   EXPECT_TRUE(back.place_window_start.isApprox(model_->place_window_start, 1e-15));
   fs::remove(file);
   ExpectRejected([](auto& j) { j["window_start"]["pick"][0] = 1.5; }, *model_, "window_start.pick[0]", "probability");
-  ExpectRejected([](auto& j) { j["window_start"]["place"] = {0.5, 0.5}; }, *model_, "window_start.place", "4 probabilities");
+  ExpectRejected(
+      [](auto& j) {
+        j["window_start"]["place"] = {0.5, 0.5};
+      },
+      *model_, "window_start.place", "4 probabilities");
   ExpectRejected([](auto& j) { j.erase("window_start"); }, *model_, "window_start", "missing");
 }
 
@@ -317,7 +324,8 @@ TEST_F(IntentionModelTest, AbandoningHopelessWindowsChangesNoPrediction) {
               Predict(pruned.row(r).transpose(), classifier.threshold()))
         << "frame " << r;
     for (Eigen::Index c = 0; c < full.cols(); ++c) {
-      if (pruned(r, c) == -std::numeric_limits<double>::infinity() && full(r, c) > -std::numeric_limits<double>::infinity()) {
+      if (pruned(r, c) == -std::numeric_limits<double>::infinity() &&
+          full(r, c) > -std::numeric_limits<double>::infinity()) {
         ++abandoned;
         EXPECT_LE(full(r, c), classifier.threshold()) << "frame " << r << " candidate " << c;
       } else {
@@ -386,7 +394,8 @@ TEST_F(IntentionModelTest, RatioModelsRoundTripAndNameTheirWrongFields) {
   EXPECT_EQ(back.provenance.background_place.sequences, model_->provenance.background_place.sequences);
   ExpectRejected([](auto& j) { j["scoring"] = "posterior"; }, *model_, "scoring", "likelihood-ratio");
   ExpectRejected([](auto& j) { j.erase("background"); }, *model_, "background", "missing");
-  ExpectRejected([](auto& j) { j["background"]["pick"]["transmat"][0][0] = 2.0; }, *model_, "background.pick.transmat", "");
+  ExpectRejected([](auto& j) { j["background"]["pick"]["transmat"][0][0] = 2.0; }, *model_, "background.pick.transmat",
+                 "");
   ExpectRejected([](auto& j) { j["background"]["window_start"]["place"][1] = -0.2; }, *model_,
                  "background.window_start.place[1]", "probability");
   ExpectRejected([](auto& j) { j["provenance"]["background"].erase("pick"); }, *model_, "provenance.background.pick",

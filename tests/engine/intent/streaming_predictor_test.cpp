@@ -50,8 +50,7 @@ TEST_F(StreamingPredictorTest, EqualsTheBatchClassifierFrameByFrame) {
     const study::Trial& trial = *tf.trial;
     std::array<Eigen::MatrixXd, 2> batch;
     for (Hand h : kBothHands)
-      batch[Index(h)] =
-          WindowClassifier(*model_, online.layout(h), study_->frame_rate).ScoreAll(tf.features[Index(h)]);
+      batch[Index(h)] = WindowClassifier(*model_, online.layout(h), study_->frame_rate).ScoreAll(tf.features[Index(h)]);
     online.Reset(trial.object_ids);
     int predicted_frames = 0;
     for (std::size_t f = 0; f < trial.FrameCount(); ++f) {

@@ -98,9 +98,9 @@ inline SyntheticSequences MakeSyntheticSequences(const scene::Scene& scene, cons
             RearrangedSequence(layout, trial.features, trial.press, end, picks + b, FeatureSet::kAll));
         out.pick.background.push_back(RearrangedSequence(layout, trial.features, 0, trial.press,
                                                          BackgroundCandidate(a, 0, picks, ordinal), FeatureSet::kAll));
-        out.place.background.push_back(
-            RearrangedSequence(layout, trial.features, trial.press, end,
-                               BackgroundCandidate(picks + b, picks, candidates, ordinal), FeatureSet::kAll));
+        out.place.background.push_back(RearrangedSequence(layout, trial.features, trial.press, end,
+                                                          BackgroundCandidate(picks + b, picks, candidates, ordinal),
+                                                          FeatureSet::kAll));
       }
   return out;
 }

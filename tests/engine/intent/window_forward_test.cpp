@@ -106,8 +106,9 @@ TEST(WindowForwardTest, UnderflowFallsBackToLogSpaceAndStaysFinite) {
   const double fw = ForwardWindow(pi, A, 3, [&](int u) -> const ScaledEmission& { return e[u]; });
   ASSERT_TRUE(std::isfinite(fw));
   // The paths 0→0→0, 0→0→1, 0→1→1 by hand (state 1 is absorbing).
-  const double by_hand = -2000 + std::log(0.5 * std::exp(-1) * 0.5 * std::exp(-2) + 0.5 * std::exp(-1) * 0.5 * std::exp(-1) +
-                                          0.5 * std::exp(-3) * 1.0 * std::exp(-1));
+  const double by_hand =
+      -2000 + std::log(0.5 * std::exp(-1) * 0.5 * std::exp(-2) + 0.5 * std::exp(-1) * 0.5 * std::exp(-1) +
+                       0.5 * std::exp(-3) * 1.0 * std::exp(-1));
   EXPECT_NEAR(fw, by_hand, 1e-9);
   EXPECT_NEAR(fw, ForwardWindowLogSpace(pi, A, 3, [&](int u) -> const ScaledEmission& { return e[u]; }), 1e-9);
   // A window the structure cannot produce is still −inf: state 0 must move

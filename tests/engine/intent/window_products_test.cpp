@@ -40,7 +40,8 @@ void ExpectEqualsTheForwardRecursion(int frames, int w, std::uint64_t seed) {
     AdvancePrefix(prefix[t], t, w, a, e[t]);
   }
   for (int end = BlockEnd(1, w); end < frames; end += w)
-    BuildSuffixes(end, BlockStart(end, w), a, [&](int v) -> BlockProduct& { return suffix[v]; }, emission);
+    BuildSuffixes(
+        end, BlockStart(end, w), a, [&](int v) -> BlockProduct& { return suffix[v]; }, emission);
   int impossible = 0;
   for (int t = 0; t < frames; ++t) {
     const int s = t - std::min(w, t + 1) + 1;
@@ -66,10 +67,10 @@ void ExpectEqualsTheForwardRecursion(int frames, int w, std::uint64_t seed) {
 }
 
 TEST(WindowProductsTest, EveryWindowEqualsTheForwardRecursion) {
-  ExpectEqualsTheForwardRecursion(400, 54, 1);   // the classifier's 0.45 s at 120 Hz
-  ExpectEqualsTheForwardRecursion(100, 7, 2);    // many block boundaries
-  ExpectEqualsTheForwardRecursion(30, 1, 3);     // one-frame windows: no products at all
-  ExpectEqualsTheForwardRecursion(20, 144, 4);   // a trial shorter than one window
+  ExpectEqualsTheForwardRecursion(400, 54, 1);  // the classifier's 0.45 s at 120 Hz
+  ExpectEqualsTheForwardRecursion(100, 7, 2);   // many block boundaries
+  ExpectEqualsTheForwardRecursion(30, 1, 3);    // one-frame windows: no products at all
+  ExpectEqualsTheForwardRecursion(20, 144, 4);  // a trial shorter than one window
 }
 
 TEST(WindowProductsTest, SplitsNameTheProductsAWindowNeeds) {

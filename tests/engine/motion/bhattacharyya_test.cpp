@@ -31,10 +31,9 @@ TEST(BhattacharyyaTest, IdenticalGaussiansAreAtZero) {
 TEST(BhattacharyyaTest, OneDimensionalClosedForm) {
   // D_B = (μ1−μ2)² / (4(σ1²+σ2²)) + ½ ln((σ1²+σ2²) / (2σ1σ2)).
   const double m1 = 1.0, m2 = 3.5, v1 = 0.5, v2 = 2.0;
-  const double expected = (m1 - m2) * (m1 - m2) / (4.0 * (v1 + v2)) +
-                          0.5 * std::log((v1 + v2) / (2.0 * std::sqrt(v1 * v2)));
-  EXPECT_NEAR(BhattacharyyaDistance<1>(Vector1d(m1), Matrix1d(v1), Vector1d(m2), Matrix1d(v2)), expected,
-              1e-14);
+  const double expected =
+      (m1 - m2) * (m1 - m2) / (4.0 * (v1 + v2)) + 0.5 * std::log((v1 + v2) / (2.0 * std::sqrt(v1 * v2)));
+  EXPECT_NEAR(BhattacharyyaDistance<1>(Vector1d(m1), Matrix1d(v1), Vector1d(m2), Matrix1d(v2)), expected, 1e-14);
   // By hand: 6.25/10 + ½ ln(2.5/2) = 0.625 + 0.111571775657105 = 0.736571775657105.
   EXPECT_NEAR(expected, 0.736571775657105, 1e-12);
 }
@@ -79,8 +78,8 @@ TEST(BhattacharyyaTest, FullCovarianceMatchesTheDeterminantFormula) {
   const Eigen::Matrix3d s = 0.5 * (s1 + s2);
   const Eigen::Vector3d d = m1 - m2;
   // Textbook form with an explicit inverse, as an independent oracle.
-  const double expected = 0.125 * d.dot(s.inverse() * d) +
-                          0.5 * std::log(s.determinant() / std::sqrt(s1.determinant() * s2.determinant()));
+  const double expected =
+      0.125 * d.dot(s.inverse() * d) + 0.5 * std::log(s.determinant() / std::sqrt(s1.determinant() * s2.determinant()));
   EXPECT_NEAR(BhattacharyyaDistance<3>(m1, s1, m2, s2), expected, 1e-12);
 }
 

@@ -103,9 +103,8 @@ TEST(HobbySplineTest, CoplanarThreeDimensionalInputEqualsTheTwoDimensionalResult
     const Eigen::Vector3d z0 = Embed(rotation, offset, c.z0, true);
     const Eigen::Vector3d z1 = Embed(rotation, offset, c.z1, true);
     const Eigen::Vector3d d0 = Embed(rotation, offset, c.d0, false);
-    const CubicBezier3d b3 = c.free_end
-                                 ? HobbySegmentFreeEnd(z0, d0, z1, c.curl, c.tension)
-                                 : HobbySegment(z0, d0, z1, Embed(rotation, offset, c.d1, false), c.tension);
+    const CubicBezier3d b3 = c.free_end ? HobbySegmentFreeEnd(z0, d0, z1, c.curl, c.tension)
+                                        : HobbySegment(z0, d0, z1, Embed(rotation, offset, c.d1, false), c.tension);
     EXPECT_NEAR((b3.c0 - Embed(rotation, offset, b2.c0, true)).norm(), 0.0, 1e-9) << "line " << c.line;
     EXPECT_NEAR((b3.c1 - Embed(rotation, offset, b2.c1, true)).norm(), 0.0, 1e-9) << "line " << c.line;
   }
@@ -117,8 +116,7 @@ TEST(HobbySplineTest, ThreeDimensionalSegmentIsInvariantUnderRigidMotion) {
   for (int trial = 0; trial < 30; ++trial) {
     const Eigen::Vector3d z0(n(rng), n(rng), n(rng)), z1(n(rng), n(rng), n(rng));
     const Eigen::Vector3d d0(n(rng), n(rng), n(rng)), d1(n(rng), n(rng), n(rng));
-    const Eigen::Matrix3d r =
-        Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
+    const Eigen::Matrix3d r = Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
     const Eigen::Vector3d t(n(rng), n(rng), n(rng));
     const CubicBezier3d a = HobbySegment(z0, d0, z1, d1);
     const CubicBezier3d b = HobbySegment(Eigen::Vector3d(r * z0 + t), Eigen::Vector3d(r * d0),
@@ -140,8 +138,11 @@ TEST(HobbySplineTest, ThreeDimensionalSShapeDiffersFromItsMirroredC) {
   const double r_s = (s.c0 - z0).norm(), r_c = (c.c0 - z0).norm();
   EXPECT_GT(std::abs(r_s - r_c), 0.01);
   // The same S and C as 2D MetaPost-equivalent segments.
-  EXPECT_NEAR(r_s, (HobbySegment(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 0),
-                                 Eigen::Vector2d(c10, s10)).c0).norm(), 1e-12);
+  EXPECT_NEAR(
+      r_s,
+      (HobbySegment(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), Eigen::Vector2d(1, 0), Eigen::Vector2d(c10, s10)).c0)
+          .norm(),
+      1e-12);
   // Tangents in orthogonal planes through the chord: p0·p1 = 0, between S and C.
   const CubicBezier3d twisted = HobbySegment(z0, d0, z1, Eigen::Vector3d(c10, 0, s10));
   const double r_t = (twisted.c0 - z0).norm();

@@ -203,11 +203,11 @@ TEST(TpaExtractorTest, DistancesEqualTheSpecFormulaWithTheGeneralBhattacharyya) 
       double z = 0.0;
       for (int j = 0; j < kTpaPoints; ++j) {
         const double tau = best.horizon * (j + 1) / kTpaPoints;
-        const double sigma = tpa.params().sigma_hand +
-                             (tpa.params().sigma_target - tpa.params().sigma_hand) * (j + 1) / kTpaPoints;
-        const double db = BhattacharyyaDistance<3>(tpa.filter().PredictedPosition(tau),
-                                                   tpa.filter().PredictedPositionCovariance(tau), best.spline[j],
-                                                   sigma * sigma * Eigen::Matrix3d::Identity());
+        const double sigma =
+            tpa.params().sigma_hand + (tpa.params().sigma_target - tpa.params().sigma_hand) * (j + 1) / kTpaPoints;
+        const double db =
+            BhattacharyyaDistance<3>(tpa.filter().PredictedPosition(tau), tpa.filter().PredictedPositionCovariance(tau),
+                                     best.spline[j], sigma * sigma * Eigen::Matrix3d::Identity());
         z += (2.0 - best.hand_direction.dot(best.tangent[j])) * db;
         EXPECT_NEAR((best.hand[j] - tpa.filter().PredictedPosition(tau)).norm(), 0.0, 1e-12);
       }
@@ -334,7 +334,7 @@ TEST(TpaExtractorTest, BatchedVectorizedArcLengthSamplingEqualsTheOneSegmentRefe
   }
   std::vector<ArcLengthTable> generic(segments.size());
   arc_length_kernels::Tables<arc_length_kernels::Lanes2>(segments[0].p0.data(), static_cast<long>(segments.size()),
-                                                          generic[0].data());
+                                                         generic[0].data());
   EXPECT_EQ(generic, tables);
 }
 

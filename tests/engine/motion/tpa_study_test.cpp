@@ -32,9 +32,9 @@ struct SegmentResult {
   std::string trial;
   std::string target;
   Hand hand = Hand::kRight;
-  std::string best;      ///< argmax TPA at the last frame before the press
-  double last = 0.0;     ///< TPA(target) there
-  double earlier = 0.0;  ///< TPA(target) 0.5 s earlier
+  std::string best;          ///< argmax TPA at the last frame before the press
+  double last = 0.0;         ///< TPA(target) there
+  double earlier = 0.0;      ///< TPA(target) 0.5 s earlier
   std::string best_earlier;  ///< argmax TPA 0.5 s earlier (reported, not asserted)
 };
 
@@ -51,8 +51,8 @@ const study::Study& SimulatedStudy() {
 // (exclusive); `held` says from which frame on the hand holds which object.
 // Calls `visit(frame, tpa)` after every frame.
 template <typename Visit>
-void RunTrial(TpaExtractor& tpa, const study::Trial& trial, std::size_t end_frame,
-              std::optional<std::size_t> held_from, std::optional<std::size_t> held_object, Visit&& visit) {
+void RunTrial(TpaExtractor& tpa, const study::Trial& trial, std::size_t end_frame, std::optional<std::size_t> held_from,
+              std::optional<std::size_t> held_object, Visit&& visit) {
   tpa.Reset(trial.object_ids);
   const std::size_t columns = trial.object_ids.size();
   for (std::size_t f = 0; f < end_frame; ++f) {
@@ -100,8 +100,7 @@ TEST(TpaStudyTest, TruePickTargetLeadsAtThePressAndRisesOverTheLastHalfSecond) {
     RunTrial(tpa, trial, press, std::nullopt, std::nullopt, [&](std::size_t f, std::span<const double> v) {
       if (f == earlier) {
         r.earlier = v[target];
-        r.best_earlier =
-            tpa.target_ids()[static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin())];
+        r.best_earlier = tpa.target_ids()[static_cast<std::size_t>(std::max_element(v.begin(), v.end()) - v.begin())];
       }
       if (f == last) {
         r.last = v[target];

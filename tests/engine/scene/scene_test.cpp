@@ -136,7 +136,8 @@ TEST(SceneTest, QuotesLargeValuesShortened) {
 }
 
 TEST(SceneTest, ADeeplyNestedFileIsRefusedWithoutExhaustingTheStack) {
-  const auto path = std::filesystem::temp_directory_path() / ("intentscope-deep-scene-" + std::to_string(::getpid()) + ".json");
+  const auto path =
+      std::filesystem::temp_directory_path() / ("intentscope-deep-scene-" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << "{\"schema_version\": " << std::string(100'000, '[') << std::string(100'000, ']') << "}";
   try {
     LoadScene(path);  // the message about the schema version used to print the value: a stack overflow

@@ -31,12 +31,11 @@ TEST(MinimumJerkPathTest, OneSegmentIsTheClassicQuintic) {
 }
 
 TEST(MinimumJerkPathTest, PassesViaPointsSmoothlyAndStartsAndEndsAtRest) {
-  const std::vector<Vector3d> points{Vector3d(0.25, 0.05, 0.2), Vector3d(0.1, 0.15, 0.3),
-                                     Vector3d(0.04, 0.39, 0.33), Vector3d(0.04, 0.4, 0.22)};
+  const std::vector<Vector3d> points{Vector3d(0.25, 0.05, 0.2), Vector3d(0.1, 0.15, 0.3), Vector3d(0.04, 0.39, 0.33),
+                                     Vector3d(0.04, 0.4, 0.22)};
   const std::vector<double> times{0.3, 0.7, 1.0, 1.25};
   const MinimumJerkPath path(points, times);
-  for (std::size_t i = 0; i < points.size(); ++i)
-    EXPECT_LT((path.Position(times[i]) - points[i]).norm(), 1e-10) << i;
+  for (std::size_t i = 0; i < points.size(); ++i) EXPECT_LT((path.Position(times[i]) - points[i]).norm(), 1e-10) << i;
   // Rest: zero velocity and acceleration at both ends (acceleration by a
   // one-sided difference, error O(h · jerk)).
   const double h = 1e-6, eps = 1e-9;

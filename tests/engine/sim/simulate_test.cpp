@@ -66,8 +66,7 @@ class SimulatedStudySeedTest : public ::testing::TestWithParam<std::uint64_t> {
 std::string SeedName(const ::testing::TestParamInfo<std::uint64_t>& seed) {
   return seed.param == kDemoSeed ? std::string("DemoSeed") : "Seed" + std::to_string(seed.param);
 }
-INSTANTIATE_TEST_SUITE_P(Seeds, SimulatedStudySeedTest, ::testing::Values(std::uint64_t{7}, kDemoSeed),
-                         SeedName);
+INSTANTIATE_TEST_SUITE_P(Seeds, SimulatedStudySeedTest, ::testing::Values(std::uint64_t{7}, kDemoSeed), SeedName);
 
 TEST_F(SimulatedStudyTest, HasEveryPairOncePerBlockAt120Hz) {
   const study::Study& s = *study_;
@@ -124,10 +123,8 @@ TEST_P(SimulatedStudySeedTest, MedianDurationsPerParticipantMatchThePaper) {
   for (const auto& p : study().participants) {
     ASSERT_EQ(d.pick.at(p.id).size(), 144u) << "every trial has a pick segment";
     ASSERT_EQ(d.place.at(p.id).size(), 144u) << "every trial has a place segment";
-    EXPECT_THAT(Median(d.pick.at(p.id)), ::testing::AllOf(::testing::Ge(1.1), ::testing::Le(1.5)))
-        << p.id;
-    EXPECT_THAT(Median(d.place.at(p.id)), ::testing::AllOf(::testing::Ge(2.2), ::testing::Le(2.6)))
-        << p.id;
+    EXPECT_THAT(Median(d.pick.at(p.id)), ::testing::AllOf(::testing::Ge(1.1), ::testing::Le(1.5))) << p.id;
+    EXPECT_THAT(Median(d.place.at(p.id)), ::testing::AllOf(::testing::Ge(2.2), ::testing::Le(2.6))) << p.id;
   }
 }
 
@@ -337,8 +334,7 @@ TEST_F(SimulatedStudyTest, PlaceGazeMonitorsTheObjectThenLeadsToTheCoaster) {
     // The gaze ray hits the held cylinder (pose at that frame).
     auto on_object = [&](std::size_t i) {
       const study::Pose& pose = t.ObjectPose(i, column);
-      return testing::HitCylinder(t.gaze[i].origin, t.gaze[i].direction, pose.position, 0.05, 0.2)
-          .has_value();
+      return testing::HitCylinder(t.gaze[i].origin, t.gaze[i].direction, pose.position, 0.05, 0.2).has_value();
     };
     int hits = 0, valid = 0;
     for (std::size_t i = press + 6; i < press + 24; ++i)
@@ -367,8 +363,7 @@ TEST_F(SimulatedStudyTest, HandoverGazeGoesToTheReceivingHand) {
     if (giver == receiver) return;
     ++trials;
     const study::Labels labels = study::DefaultLabels(t);
-    for (std::size_t i = static_cast<std::size_t>(std::lround(labels[0].end * 120));
-         t.time[i] < labels[1].start; ++i) {
+    for (std::size_t i = static_cast<std::size_t>(std::lround(labels[0].end * 120)); t.time[i] < labels[1].start; ++i) {
       const Vector3d to = (t.hand(receiver, i).pose.position - t.gaze[i].origin).normalized();
       if (t.gaze[i].valid && to.dot(t.gaze[i].direction) > std::cos(3.0 * kDeg)) {
         ++looked;

@@ -41,16 +41,14 @@ inline Durations SegmentDurations(const study::Study& study) {
     for (const auto& b : p.blocks)
       for (const auto& t : b.trials) participant_of[t.info.id] = p.id;
   for (const study::Segment& s : study::DefaultLabels(study))
-    (s.phase == study::Phase::kPick ? d.pick : d.place)[participant_of[s.trial]].push_back(s.end -
-                                                                                         s.start);
+    (s.phase == study::Phase::kPick ? d.pick : d.place)[participant_of[s.trial]].push_back(s.end - s.start);
   return d;
 }
 
 /// First hit distance of a ray with an upright capped cylinder (own
 /// implementation: slab in z, quadratic in the table plane).
 inline std::optional<double> HitCylinder(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
-                                         const Eigen::Vector3d& centre, double radius,
-                                         double height) {
+                                         const Eigen::Vector3d& centre, double radius, double height) {
   const Eigen::Vector3d p = o - centre;
   double t_in = -1e300, t_out = 1e300;
   const double half = 0.5 * height;
@@ -82,8 +80,7 @@ inline std::optional<double> HitCylinder(const Eigen::Vector3d& o, const Eigen::
 /// other pickables hide from `eye`: rays on a fine grid of angles over the
 /// target's angular bounding box; a ray that hits the target counts as
 /// hidden when another pickable is hit first.
-inline double HiddenFraction(const scene::Scene& scene, std::size_t target,
-                             const Eigen::Vector3d& eye) {
+inline double HiddenFraction(const scene::Scene& scene, std::size_t target, const Eigen::Vector3d& eye) {
   const scene::SceneObject& t = scene.object(target);
   const Eigen::Vector3d c = t.pose.position;
   const double r = t.shape.radius(), h = t.shape.height();
@@ -124,8 +121,8 @@ inline double HiddenFraction(const scene::Scene& scene, std::size_t target,
 
 /// Whether the segment from `from` to `to` passes through the box of half
 /// extents `half` at `pose` (own slab test in the box's frame).
-inline bool SegmentHitsBox(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                           const Eigen::Isometry3d& pose, const Eigen::Vector3d& half) {
+inline bool SegmentHitsBox(const Eigen::Vector3d& from, const Eigen::Vector3d& to, const Eigen::Isometry3d& pose,
+                           const Eigen::Vector3d& half) {
   const Eigen::Isometry3d box_from_world = pose.inverse();
   const Eigen::Vector3d o = box_from_world * from, d = box_from_world * to - o;
   double t_in = 0.0, t_out = 1.0;
@@ -215,8 +212,7 @@ class TargetShape {
     const double distance = to_centre.norm();
     const double bound = std::asin(std::min(1.0, std::hypot(target.radius, 0.5 * target.height) / distance));
     const double threshold = threshold_deg * M_PI / 180.0;
-    if (std::acos(std::clamp(g.direction.dot(to_centre / distance), -1.0, 1.0)) > bound + threshold)
-      return false;
+    if (std::acos(std::clamp(g.direction.dot(to_centre / distance), -1.0, 1.0)) > bound + threshold) return false;
     const double cos_threshold = std::cos(threshold);
     for (const Eigen::Vector3d& local : surface_) {
       const Eigen::Vector3d v = pose.position + pose.orientation * local - g.origin;

@@ -110,8 +110,7 @@ TEST(EafExportTest, WritesTheEaf30Structure) {
   EXPECT_THAT(eaf, Not(HasSubstr("MEDIA_DESCRIPTOR")));
   // Time slots are in time order with integer milliseconds.
   const Labels mine = OfTrial(DefaultLabels(study), trial.info.id);
-  EXPECT_THAT(eaf, HasSubstr(
-      "TIME_VALUE=\"" + std::to_string(std::llround(mine[0].end * 1000)) + "\"/>"));
+  EXPECT_THAT(eaf, HasSubstr("TIME_VALUE=\"" + std::to_string(std::llround(mine[0].end * 1000)) + "\"/>"));
 
   EafExportOptions with_media = FixedOptions();
   with_media.media_url = "file:///data/P01-right-00.mp4";
@@ -147,8 +146,7 @@ TEST(EafExportTest, OffGridTimesKeepTheirMilliseconds) {
   // 0.4171 s → 417 ms, 0.33 ms from the frame at 0.416667 s: snapped onto it.
   const Labels labels = {{trial.info.id, Hand::kRight, Phase::kPick, 0.1234, 0.3336, "a0"},
                          {trial.info.id, Hand::kRight, Phase::kPlace, 0.3336, 0.4171, "b2"}};
-  const Labels back =
-      LabelsFromEaf(LabelsToEaf(labels, study, trial.info.id), study, trial.info.id, "x.eaf");
+  const Labels back = LabelsFromEaf(LabelsToEaf(labels, study, trial.info.id), study, trial.info.id, "x.eaf");
   ASSERT_EQ(back.size(), 2u);
   EXPECT_DOUBLE_EQ(back[0].start, 0.123);
   EXPECT_DOUBLE_EQ(back[0].end, 0.334);
@@ -183,7 +181,8 @@ std::string HandMade(const std::string& slots, const std::string& tiers) {
          "    <MEDIA_DESCRIPTOR MEDIA_URL=\"file:///v.mp4\" MIME_TYPE=\"video/mp4\"/>\r\n"
          "    <PROPERTY NAME=\"URN\">urn:nl-mpi-tools-elan-eaf:1234</PROPERTY>\r\n"
          "  </HEADER>\r\n"
-         "  <TIME_ORDER>\r\n" + slots + "  </TIME_ORDER>\r\n" + tiers +
+         "  <TIME_ORDER>\r\n" +
+         slots + "  </TIME_ORDER>\r\n" + tiers +
          "  <!-- ELAN writes its types here -->\r\n"
          "  <LINGUISTIC_TYPE GRAPHIC_REFERENCES=\"false\" LINGUISTIC_TYPE_ID=\"default-lt\" "
          "TIME_ALIGNABLE=\"true\"/>\r\n"
@@ -199,15 +198,18 @@ const std::string kSlots =
 
 std::string Tier(const std::string& id, const std::string& annotations) {
   return "  <TIER ANNOTATOR=\"ann\" DEFAULT_LOCALE=\"en\" LINGUISTIC_TYPE_REF=\"default-lt\" "
-         "TIER_ID=\"" + id + "\">\r\n" + annotations + "  </TIER>\r\n";
+         "TIER_ID=\"" +
+         id + "\">\r\n" + annotations + "  </TIER>\r\n";
 }
 
-std::string Annotation(const std::string& ref1, const std::string& ref2,
-                       const std::string& value) {
+std::string Annotation(const std::string& ref1, const std::string& ref2, const std::string& value) {
   return "    <ANNOTATION>\r\n"
-         "      <ALIGNABLE_ANNOTATION ANNOTATION_ID=\"a1\" TIME_SLOT_REF1=\"" + ref1 +
-         "\" TIME_SLOT_REF2=\"" + ref2 + "\">\r\n"
-         "        <ANNOTATION_VALUE>" + value + "</ANNOTATION_VALUE>\r\n"
+         "      <ALIGNABLE_ANNOTATION ANNOTATION_ID=\"a1\" TIME_SLOT_REF1=\"" +
+         ref1 + "\" TIME_SLOT_REF2=\"" + ref2 +
+         "\">\r\n"
+         "        <ANNOTATION_VALUE>" +
+         value +
+         "</ANNOTATION_VALUE>\r\n"
          "      </ALIGNABLE_ANNOTATION>\r\n"
          "    </ANNOTATION>\r\n";
 }
@@ -234,10 +236,9 @@ class EafImportTest : public ::testing::Test {
 };
 
 TEST_F(EafImportTest, ReadsAnElanStyleFile) {
-  const std::string text =
-      HandMade(kSlots, Tier("right", Annotation("ts2", "ts3", "  place   b1 ") +
-                                         Annotation("ts1", "ts2", "pick a&#51;")) +
-                           Tier("left", ""));
+  const std::string text = HandMade(
+      kSlots, Tier("right", Annotation("ts2", "ts3", "  place   b1 ") + Annotation("ts1", "ts2", "pick a&#51;")) +
+                  Tier("left", ""));
   const Labels labels = LabelsFromEaf(text, study_, trial_, "edited.eaf");
   ASSERT_EQ(labels.size(), 2u);
   EXPECT_EQ(labels[0].phase, Phase::kPick);
@@ -266,8 +267,9 @@ TEST_F(EafImportTest, UnknownTierNamesTheTierId) {
   try {
     LabelsFromEaf(text, study_, trial_, "edited.eaf");
   } catch (const InputError& e) {
-    const std::string line = "  <TIER ANNOTATOR=\"ann\" DEFAULT_LOCALE=\"en\" "
-                             "LINGUISTIC_TYPE_REF=\"default-lt\" ";
+    const std::string line =
+        "  <TIER ANNOTATOR=\"ann\" DEFAULT_LOCALE=\"en\" "
+        "LINGUISTIC_TYPE_REF=\"default-lt\" ";
     EXPECT_EQ(e.column(), line.size() + 1) << "the character column of TIER_ID";
   }
   const std::string twice = HandMade(kSlots, Tier("right", "") + Tier("right", ""));
@@ -276,31 +278,33 @@ TEST_F(EafImportTest, UnknownTierNamesTheTierId) {
 }
 
 TEST_F(EafImportTest, BadValuesNameTheAnnotationValue) {
-  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "grab a3"))),
-              "<ANNOTATION_VALUE>", "ANNOTATION_VALUE", "expected '<pick|place> <target>'");
-  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick"))),
-              "<ANNOTATION_VALUE>", "ANNOTATION_VALUE", "expected '<pick|place> <target>'");
-  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick b3"))),
-              "<ANNOTATION_VALUE>", "ANNOTATION_VALUE", "unknown target 'b3'");
-  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "place hand_right"))),
-              "<ANNOTATION_VALUE>", "ANNOTATION_VALUE", "unknown target 'hand_right'");
+  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "grab a3"))), "<ANNOTATION_VALUE>",
+              "ANNOTATION_VALUE", "expected '<pick|place> <target>'");
+  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick"))), "<ANNOTATION_VALUE>",
+              "ANNOTATION_VALUE", "expected '<pick|place> <target>'");
+  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick b3"))), "<ANNOTATION_VALUE>",
+              "ANNOTATION_VALUE", "unknown target 'b3'");
+  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "place hand_right"))), "<ANNOTATION_VALUE>",
+              "ANNOTATION_VALUE", "unknown target 'hand_right'");
 }
 
 TEST_F(EafImportTest, BadTimesAreRefused) {
-  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts2", "ts1", "pick a3"))),
-              "<ALIGNABLE_ANNOTATION", "TIME_SLOT_REF2", "not after start");
+  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts2", "ts1", "pick a3"))), "<ALIGNABLE_ANNOTATION",
+              "TIME_SLOT_REF2", "not after start");
   const std::string two = Annotation("ts1", "ts3", "pick a3") + Annotation("ts2", "ts3", "place b1");
   const std::string text = HandMade(kSlots, Tier("right", two));
   const auto second = text.find("<ALIGNABLE_ANNOTATION", text.find("<ALIGNABLE_ANNOTATION") + 1);
   ExpectError(text, std::string_view(text).substr(second), "ALIGNABLE_ANNOTATION", "overlaps");
-  const std::string far = "    <TIME_SLOT TIME_SLOT_ID=\"ts1\" TIME_VALUE=\"0\"/>\r\n"
-                          "    <TIME_SLOT TIME_SLOT_ID=\"ts2\" TIME_VALUE=\"999999\"/>\r\n";
-  ExpectError(HandMade(far, Tier("right", Annotation("ts1", "ts2", "pick a3"))),
-              "<ALIGNABLE_ANNOTATION", "TIME_SLOT_REF2", "after the trial's last frame");
+  const std::string far =
+      "    <TIME_SLOT TIME_SLOT_ID=\"ts1\" TIME_VALUE=\"0\"/>\r\n"
+      "    <TIME_SLOT TIME_SLOT_ID=\"ts2\" TIME_VALUE=\"999999\"/>\r\n";
+  ExpectError(HandMade(far, Tier("right", Annotation("ts1", "ts2", "pick a3"))), "<ALIGNABLE_ANNOTATION",
+              "TIME_SLOT_REF2", "after the trial's last frame");
   const std::string bad = "    <TIME_SLOT TIME_SLOT_ID=\"ts1\" TIME_VALUE=\"1.5\"/>\r\n";
   ExpectError(HandMade(bad, ""), "TIME_VALUE=\"1.5\"", "TIME_VALUE", "non-negative integer");
-  const std::string dup = "    <TIME_SLOT TIME_SLOT_ID=\"ts1\" TIME_VALUE=\"1\"/>\r\n"
-                          "    <TIME_SLOT TIME_SLOT_ID=\"ts1\" TIME_VALUE=\"2\"/>\r\n";
+  const std::string dup =
+      "    <TIME_SLOT TIME_SLOT_ID=\"ts1\" TIME_VALUE=\"1\"/>\r\n"
+      "    <TIME_SLOT TIME_SLOT_ID=\"ts1\" TIME_VALUE=\"2\"/>\r\n";
   ExpectError(HandMade(dup, ""), "\"2\"", "TIME_SLOT_ID", "duplicate time slot");
 }
 
@@ -308,16 +312,16 @@ TEST_F(EafImportTest, MalformedXmlNamesLineAndElement) {
   std::string text = HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick a3")));
   text.replace(text.find("</ALIGNABLE_ANNOTATION>"), 23, "</ALIGNABLE>");
   ExpectError(text, "</ALIGNABLE>", "ALIGNABLE", "does not match <ALIGNABLE_ANNOTATION>");
-  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick a&b"))),
-              "<ANNOTATION_VALUE>", "ANNOTATION_VALUE", "");
-  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick a3 <"))),
-              "<ANNOTATION_VALUE>", "", "expected an element name");
+  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick a&b"))), "<ANNOTATION_VALUE>",
+              "ANNOTATION_VALUE", "");
+  ExpectError(HandMade(kSlots, Tier("right", Annotation("ts1", "ts2", "pick a3 <"))), "<ANNOTATION_VALUE>", "",
+              "expected an element name");
   std::string dtd = HandMade(kSlots, "");
   dtd.insert(dtd.find("<ANNOTATION_DOCUMENT"), "<!DOCTYPE x [<!ENTITY e \"boom\">]>\r\n");
   ExpectError(dtd, "<!DOCTYPE", "DOCTYPE", "not supported");
   const std::string full = HandMade(kSlots, "");
-  ExpectError(full.substr(0, full.rfind("</ANNOTATION_DOCUMENT>")), "<ANNOTATION_DOCUMENT",
-              "ANNOTATION_DOCUMENT", "is not closed");
+  ExpectError(full.substr(0, full.rfind("</ANNOTATION_DOCUMENT>")), "<ANNOTATION_DOCUMENT", "ANNOTATION_DOCUMENT",
+              "is not closed");
   std::string units = HandMade(kSlots, "");
   units.replace(units.find("milliseconds"), 12, "PAL-frames");
   ExpectError(units, "TIME_UNITS", "TIME_UNITS", "expected milliseconds");

@@ -49,8 +49,7 @@ Segment Seg(const char* trial, Hand hand, Phase phase, double start, double end,
 // Good labels: pick then place of the right hand in T1, a hand-over place of
 // the left hand to the right gripper in T2.
 Labels GoodLabels() {
-  return {Seg("T1", Hand::kRight, Phase::kPick, 0.0, 0.4, "a0"),
-          Seg("T1", Hand::kRight, Phase::kPlace, 0.4, 0.9, "b3"),
+  return {Seg("T1", Hand::kRight, Phase::kPick, 0.0, 0.4, "a0"), Seg("T1", Hand::kRight, Phase::kPlace, 0.4, 0.9, "b3"),
           Seg("T2", Hand::kLeft, Phase::kPick, 0.0, 0.3, "a1"),
           Seg("T2", Hand::kLeft, Phase::kPlace, 0.3, 0.9, "hand_right"),
           Seg("T2", Hand::kRight, Phase::kPick, 0.3, 0.6, "a1")};
@@ -93,29 +92,29 @@ TEST_P(BrokenRuleTest, EachRuleBrokenOnceIsReportedOnceOnThatSegment) {
 
 INSTANTIATE_TEST_SUITE_P(
     Rules, BrokenRuleTest,
-    ::testing::Values(
-        BrokenCase{"UnknownTrial", Seg("T9", Hand::kLeft, Phase::kPick, 0.0, 0.3, "a1"), LabelRule::kTrialExists,
-                   "no trial 'T9'"},
-        BrokenCase{"EndBeforeStart", Seg("T1", Hand::kLeft, Phase::kPick, 0.5, 0.2, "a1"),
-                   LabelRule::kStartBeforeEnd, "end 0.2 is not after start 0.5"},
-        BrokenCase{"EmptySegment", Seg("T1", Hand::kLeft, Phase::kPick, 0.5, 0.5, "a1"),
-                   LabelRule::kStartBeforeEnd, "not after"},
-        BrokenCase{"BeforeTheTrial", Seg("T1", Hand::kLeft, Phase::kPick, -0.2, 0.3, "a1"), LabelRule::kInsideTrial,
-                   "before the trial's first frame"},
-        BrokenCase{"AfterTheTrial", Seg("T1", Hand::kLeft, Phase::kPick, 0.2, 1.3, "a1"), LabelRule::kInsideTrial,
-                   "after the trial's last frame"},
-        BrokenCase{"UnknownTarget", Seg("T1", Hand::kLeft, Phase::kPick, 0.0, 0.3, "zz"), LabelRule::kTargetExists,
-                   "no object 'zz'"},
-        BrokenCase{"PickOfACoaster", Seg("T1", Hand::kLeft, Phase::kPick, 0.0, 0.3, "b1"),
-                   LabelRule::kTargetFitsPhase, "pickable"},
-        BrokenCase{"PlaceOnACylinder", Seg("T1", Hand::kLeft, Phase::kPlace, 0.0, 0.3, "a1"),
-                   LabelRule::kTargetFitsPhase, "placeable"},
-        BrokenCase{"PlaceIntoTheOwnGripper", Seg("T1", Hand::kLeft, Phase::kPlace, 0.0, 0.3, "hand_left"),
-                   LabelRule::kTargetFitsPhase, "other hand's gripper"},
-        BrokenCase{"PlaceOnTheTable", Seg("T1", Hand::kLeft, Phase::kPlace, 0.0, 0.3, "table"),
-                   LabelRule::kTargetFitsPhase, "placeable"},
-        BrokenCase{"OverlapsThePickOfTheSameHand", Seg("T1", Hand::kRight, Phase::kPick, 0.35, 0.38, "a2"),
-                   LabelRule::kNoOverlap, "overlaps the pick a0"}),
+    ::testing::Values(BrokenCase{"UnknownTrial", Seg("T9", Hand::kLeft, Phase::kPick, 0.0, 0.3, "a1"),
+                                 LabelRule::kTrialExists, "no trial 'T9'"},
+                      BrokenCase{"EndBeforeStart", Seg("T1", Hand::kLeft, Phase::kPick, 0.5, 0.2, "a1"),
+                                 LabelRule::kStartBeforeEnd, "end 0.2 is not after start 0.5"},
+                      BrokenCase{"EmptySegment", Seg("T1", Hand::kLeft, Phase::kPick, 0.5, 0.5, "a1"),
+                                 LabelRule::kStartBeforeEnd, "not after"},
+                      BrokenCase{"BeforeTheTrial", Seg("T1", Hand::kLeft, Phase::kPick, -0.2, 0.3, "a1"),
+                                 LabelRule::kInsideTrial, "before the trial's first frame"},
+                      BrokenCase{"AfterTheTrial", Seg("T1", Hand::kLeft, Phase::kPick, 0.2, 1.3, "a1"),
+                                 LabelRule::kInsideTrial, "after the trial's last frame"},
+                      BrokenCase{"UnknownTarget", Seg("T1", Hand::kLeft, Phase::kPick, 0.0, 0.3, "zz"),
+                                 LabelRule::kTargetExists, "no object 'zz'"},
+                      BrokenCase{"PickOfACoaster", Seg("T1", Hand::kLeft, Phase::kPick, 0.0, 0.3, "b1"),
+                                 LabelRule::kTargetFitsPhase, "pickable"},
+                      BrokenCase{"PlaceOnACylinder", Seg("T1", Hand::kLeft, Phase::kPlace, 0.0, 0.3, "a1"),
+                                 LabelRule::kTargetFitsPhase, "placeable"},
+                      BrokenCase{"PlaceIntoTheOwnGripper", Seg("T1", Hand::kLeft, Phase::kPlace, 0.0, 0.3, "hand_left"),
+                                 LabelRule::kTargetFitsPhase, "other hand's gripper"},
+                      BrokenCase{"PlaceOnTheTable", Seg("T1", Hand::kLeft, Phase::kPlace, 0.0, 0.3, "table"),
+                                 LabelRule::kTargetFitsPhase, "placeable"},
+                      BrokenCase{"OverlapsThePickOfTheSameHand",
+                                 Seg("T1", Hand::kRight, Phase::kPick, 0.35, 0.38, "a2"), LabelRule::kNoOverlap,
+                                 "overlaps the pick a0"}),
     [](const auto& test_info) { return std::string(test_info.param.name); });
 
 TEST(CheckLabelsTest, AnOverlapIsReportedOnTheLaterSegmentNamingTheOther) {
@@ -250,7 +249,7 @@ TEST(DiffLabelsTest, AnotherTargetWithoutOverlapIsRemovedAndAdded) {
 TEST(DiffLabelsTest, AddedAndRemovedSegmentsAndOtherKeysNeverMatch) {
   Labels a = GoodLabels();
   Labels b = GoodLabels();
-  b.erase(b.begin() + 4);                                              // removed: T2 right pick
+  b.erase(b.begin() + 4);                                               // removed: T2 right pick
   b.push_back(Seg("T2", Hand::kRight, Phase::kPlace, 0.3, 0.6, "b1"));  // added: another phase, same span
   b.push_back(Seg("T1", Hand::kLeft, Phase::kPick, 0.0, 0.4, "a0"));    // added: another hand
   const LabelsDiff d = DiffLabels(a, b, 10.0);

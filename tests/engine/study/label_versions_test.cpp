@@ -59,8 +59,8 @@ Labels SomeLabels() {
 bool Same(const Labels& a, const Labels& b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i].trial != b[i].trial || a[i].hand != b[i].hand || a[i].phase != b[i].phase ||
-        a[i].start != b[i].start || a[i].end != b[i].end || a[i].target != b[i].target)
+    if (a[i].trial != b[i].trial || a[i].hand != b[i].hand || a[i].phase != b[i].phase || a[i].start != b[i].start ||
+        a[i].end != b[i].end || a[i].target != b[i].target)
       return false;
   return true;
 }
@@ -76,8 +76,8 @@ class LabelVersionsTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() / ("intentscope-label-versions-" + std::string(info->name()) + "-" +
-                                        std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() /
+           ("intentscope-label-versions-" + std::string(info->name()) + "-" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -207,7 +207,8 @@ TEST_F(LabelVersionsTest, ManifestErrorsNameFileLineAndField) {
       {"{\"schema\": 2, \"versions\": []}", "schema", "unknown schema 2", 1},
       {"{\"schema\": 1}", "versions", "missing field 'versions'", 1},
       {"{\"schema\": 1,\n \"versions\": [\n  {\"name\": \"v1\", \"file\": \"labels/v1.csv\", \"created\": \"\",\n"
-       "   \"based_on\": \"\", \"segments\": -1, \"sha256\": \"" + sha + "\"}]}",
+       "   \"based_on\": \"\", \"segments\": -1, \"sha256\": \"" +
+           sha + "\"}]}",
        "versions[0].segments", "expected a count", 4},
       {"{\"schema\": 1, \"versions\": [{\"name\": \"../x\"}]}", "versions[0].name", "'/'", 1},
       {"{\"schema\": 1, \"versions\": [{\"name\": \"v1\", \"file\": \"elsewhere.csv\"}]}", "versions[0].file",
@@ -216,7 +217,8 @@ TEST_F(LabelVersionsTest, ManifestErrorsNameFileLineAndField) {
        "\"based_on\": \"\", \"segments\": 1, \"sha256\": \"ABC\"}]}",
        "versions[0].sha256", "64 lower-case hex", 1},
       {"{\"schema\": 1,\n\"versions\": [{\"name\": \"v1\", \"file\": \"labels/v1.csv\", \"created\": \"\", "
-       "\"based_on\": \"\", \"segments\": 1, \"sha256\": \"" + sha + "\"},\n{\"name\": \"v1\"}]}",
+       "\"based_on\": \"\", \"segments\": 1, \"sha256\": \"" +
+           sha + "\"},\n{\"name\": \"v1\"}]}",
        "versions[1].name", "listed twice", 3},
   };
   for (const Case& c : cases) {

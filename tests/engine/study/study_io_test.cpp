@@ -48,8 +48,8 @@ Eigen::Quaterniond RandomTurn(std::mt19937_64& rng, double scale) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis / angle));
 }
 
-Trial MakeTrial(const std::string& id, const std::string& participant, BlockType block, int index,
-                int frames, std::mt19937_64& rng) {
+Trial MakeTrial(const std::string& id, const std::string& participant, BlockType block, int index, int frames,
+                std::mt19937_64& rng) {
   Trial t;
   t.info = {id, participant, block, index, "a2", "b4", "red"};
   t.object_ids = {"a0", "a2", "a5"};
@@ -82,8 +82,7 @@ Trial MakeTrial(const std::string& id, const std::string& participant, BlockType
     t.hands[Index(Hand::kRight)].push_back(r);
     for (std::size_t k = 0; k < t.object_ids.size(); ++k) {
       const Eigen::Vector3d p(-0.15 + 0.15 * static_cast<double>(k), 0.4, 0.1);
-      t.object_poses.push_back(
-          k == 1 && pick_down ? Pose{hand_r, qr} : Pose{p, Eigen::Quaterniond::Identity()});
+      t.object_poses.push_back(k == 1 && pick_down ? Pose{hand_r, qr} : Pose{p, Eigen::Quaterniond::Identity()});
     }
   }
   return t;
@@ -178,8 +177,7 @@ class StudyIoTest : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::temp_directory_path() /
-           ("intentscope-study-io-" + std::to_string(::getpid()) + "-" + info->name());
+    dir_ = fs::temp_directory_path() / ("intentscope-study-io-" + std::to_string(::getpid()) + "-" + info->name());
     fs::remove_all(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -193,7 +191,8 @@ class StudyIoTest : public ::testing::Test {
   // stream_checks, so that its stream files may be edited and still load.
   void ForgetStreamChecks() {
     const fs::path f = dir_ / kManifestFileName;
-    static const std::regex kChecks(R"(,"stream_checks":\{("[a-z]+":\{"bytes":[0-9]+,"xxh64":"[0-9a-f]{16}"\},?){4}\})");
+    static const std::regex kChecks(
+        R"(,"stream_checks":\{("[a-z]+":\{"bytes":[0-9]+,"xxh64":"[0-9a-f]{16}"\},?){4}\})");
     WriteText(f, std::regex_replace(ReadText(f), kChecks, ""));
     ASSERT_EQ(ReadText(f).find("stream_checks"), std::string::npos);
   }
@@ -226,10 +225,10 @@ const std::string kTrial = "P01-right-0";  // first trial of MakeStudy()
 void ExpectNear(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tol, const std::string& what) {
   EXPECT_LE((a - b).cwiseAbs().maxCoeff(), tol) << what << ": " << a.transpose() << " vs " << b.transpose();
 }
-void ExpectSameRotation(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double tol,
-                        const std::string& what) {
-  EXPECT_LE(std::min((a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff(),
-                     (a.coeffs() + b.coeffs()).cwiseAbs().maxCoeff()), tol) << what;
+void ExpectSameRotation(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, double tol, const std::string& what) {
+  EXPECT_LE(std::min((a.coeffs() - b.coeffs()).cwiseAbs().maxCoeff(), (a.coeffs() + b.coeffs()).cwiseAbs().maxCoeff()),
+            tol)
+      << what;
 }
 
 TEST_F(StudyIoTest, SaveThenLoadGivesTheSameStudyToThePrintedPrecision) {
@@ -276,8 +275,7 @@ TEST_F(StudyIoTest, SaveThenLoadGivesTheSameStudyToThePrintedPrecision) {
             EXPECT_EQ(got.hand(h, i).valid, want.hand(h, i).valid) << at;
             EXPECT_EQ(got.hand(h, i).trigger, want.hand(h, i).trigger) << at;
             ExpectNear(got.hand(h, i).pose.position, want.hand(h, i).pose.position, kPrinted, at + " hand");
-            ExpectSameRotation(got.hand(h, i).pose.orientation, want.hand(h, i).pose.orientation, kUnit,
-                               at + " hand");
+            ExpectSameRotation(got.hand(h, i).pose.orientation, want.hand(h, i).pose.orientation, kUnit, at + " hand");
           }
           for (std::size_t k = 0; k < got.object_ids.size(); ++k) {
             ExpectNear(got.ObjectPose(i, k).position, want.ObjectPose(i, k).position, kPrinted, at + " object");
@@ -433,8 +431,9 @@ TEST_F(AlignmentTest, PositionsAreLinearQuaternionsSlerpedFlagsHeldAndEndsClampe
   // Hands at 100 Hz from t = 0.02 s to 0.08 s: x = 2t, rotation about z by
   // angle 5t (slerp is exact on a constant-rate rotation), trigger down from
   // the sample at 0.05 s on.
-  std::string hands = "t,left_valid,left_trigger,left_x,left_y,left_z,left_qw,left_qx,left_qy,left_qz,"
-                      "right_valid,right_trigger,right_x,right_y,right_z,right_qw,right_qx,right_qy,right_qz\n";
+  std::string hands =
+      "t,left_valid,left_trigger,left_x,left_y,left_z,left_qw,left_qx,left_qy,left_qz,"
+      "right_valid,right_trigger,right_x,right_y,right_z,right_qw,right_qx,right_qy,right_qz\n";
   for (int j = 0; j <= 6; ++j) {
     std::string row;
     const double t = 0.02 + 0.01 * j;
@@ -685,8 +684,7 @@ TEST_F(StudyIoTest, RejectsManifestFieldOfTheWrongType) {
   text.replace(at, key.size(), "\"frames\":\"40\"");
   WriteText(f, text);
   const TextPosition pos = PositionOfOffset(text, at + 9);
-  ExpectLoadError(f, pos.line, pos.column,
-                  {"participants[0].blocks[0].trials[0].frames", "expected an integer"});
+  ExpectLoadError(f, pos.line, pos.column, {"participants[0].blocks[0].trials[0].frames", "expected an integer"});
 }
 
 // ---------------------------------------------------------------------------
@@ -1068,19 +1066,29 @@ TEST(CsvCellsTest, NumberCellsFollowFromChars) {
 TEST(CsvCellsTest, FastAndGeneralPathsGiveTheDoublesOfFromChars) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> value(-50.0, 50.0);
-  const std::vector<ColumnSpec> layout = {{"t", CellKind::kTime}, {"v", CellKind::kNumber},
-                                          {"w", CellKind::kNumber}, {"f", CellKind::kBool}};
+  const std::vector<ColumnSpec> layout = {
+      {"t", CellKind::kTime}, {"v", CellKind::kNumber}, {"w", CellKind::kNumber}, {"f", CellKind::kBool}};
   std::string text = "t,v,w,f\n";
   std::vector<std::string> cells_v, cells_w;
   for (int i = 0; i < 2000; ++i) {
     std::string v, w;
     AppendDecimal(v, value(rng));
     switch (i % 5) {  // every fifth row has a cell only the general path reads
-      case 0: w = Exponent(value(rng)); break;
-      case 1: w = " " + v; break;
-      case 2: w = "+" + v; break;
-      case 3: w = "0.1234567890123456789"; break;
-      default: AppendDecimal(w, value(rng) * 1e-4); break;
+      case 0:
+        w = Exponent(value(rng));
+        break;
+      case 1:
+        w = " " + v;
+        break;
+      case 2:
+        w = "+" + v;
+        break;
+      case 3:
+        w = "0.1234567890123456789";
+        break;
+      default:
+        AppendDecimal(w, value(rng) * 1e-4);
+        break;
     }
     cells_v.push_back(v);
     cells_w.push_back(w);
