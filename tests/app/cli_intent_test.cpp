@@ -235,8 +235,9 @@ TEST_F(CliIntentTest, EvaluateWritesTheReportAndFigures) {
   EXPECT_THAT(Slurp(out / "report.md"), HasSubstr("## Per class (folds pooled)"));
   EXPECT_THAT(Slurp(out / "report.md"), HasSubstr("| F1 likelihood | F1 ratio | F1 (paper) |"));
   // Every figure also as a one-page PDF of the figure's own size (SPEC §11:
-  // PNG, SVG, PDF), for pdflatex.
+  // PNG, SVG, PDF), for pdflatex — by a CLI built with Qt (not the sanitizer build's).
   for (const char* f : {"confusion_matrix", "ablation_f1", "earliness_pick"}) {
+    if (!INTENTSCOPE_CLI_FIGURES) break;
     const std::string pdf = Slurp(out / (std::string(f) + ".pdf"));
     ASSERT_EQ(pdf.rfind("%PDF-", 0), 0u) << f;
     const std::string svg = Slurp(out / (std::string(f) + ".svg"));

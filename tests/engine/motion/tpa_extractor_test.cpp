@@ -1,10 +1,8 @@
 #include "engine/motion/tpa_extractor.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
-#include <new>
 #include <numeric>
 #include <random>
 #include <span>
@@ -19,24 +17,8 @@
 #include "engine/motion/bhattacharyya.h"
 #include "engine/motion/hobby_spline.h"
 #include "engine/scene/scene_json.h"
+#include "tests/support/allocation_counter.h"
 #include "tests/support/shared_data.h"
-
-// Counts heap allocations while `g_counting` is set, to check that the online
-// path does not allocate.
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-// GCC cannot see that these new/delete replacements pair malloc with free.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace intentscope::motion {
 namespace {
@@ -343,16 +325,14 @@ TEST(TpaExtractorTest, UpdateDoesNotAllocate) {
   const std::vector<std::string> columns = {"a0", "a1", "a2", "a3", "a4", "a5"};
   const auto path = Reach(Eigen::Vector3d(0.25, 0.05, 0.2), Eigen::Vector3d(0.0, 0.3, 0.2), 1.0);
   std::vector<scene::Pose> poses(6);
-  g_allocations = 0;
-  g_counting = true;
+  const long before = testing::AllocationCount();
   tpa.Reset(columns);
   for (std::size_t k = 0; k < path.size(); ++k) {
     TpaFrame f = Frame(static_cast<double>(k) / 120.0, path[k]);
     f.object_poses = poses;
     tpa.Update(f);
   }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_EQ(testing::AllocationCount() - before, 0);
 }
 
 }  // namespace
