@@ -2,12 +2,15 @@
 // the window opens as a study — its gaze, hands and objects replay — and
 // Cancel leaves no study behind. Skips without ../shared.
 
+#include <atomic>
 #include <filesystem>
+#include <string_view>
 
 #include <QPointer>
 #include <QProgressDialog>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QThread>
 #include <QTest>
 #include <gtest/gtest.h>
 
@@ -72,25 +75,37 @@ TEST(ImportRecordingTest, TheHot3dExcerptImportedFromTheWindowOpensAndReplays) {
   EXPECT_FALSE(fs::exists(other));
 
   // Cancel in the progress dialog at the first step: the import stops, nothing is written, the study stays.
+  // The importer's first step waits until Cancel is clicked (a busy GUI thread could see the first
+  // progress only after a fast import has finished).
   QSignalSpy failed(loader, &StudyLoader::failed);
   const int openedBefore = static_cast<int>(opened.size());
   QPointer<QProgressDialog> shown;
-  bool cancelled = false;
+  std::atomic<bool> clicked{false};
   const auto connection = QObject::connect(loader, &StudyLoader::progressed, &window, [&] {
     for (auto* p : window.findChildren<QProgressDialog*>("loadProgress")) {
-      if (cancelled || !p->labelText().contains("cancelled")) continue;
+      if (clicked || !p->labelText().contains("cancelled")) continue;
       shown = p;
-      cancelled = true;
       QPushButton* button = p->findChild<QPushButton*>();
       ASSERT_NE(button, nullptr);
       button->click();  // as the researcher does (QProgressDialog::cancel() alone does not emit canceled)
+      clicked = true;
     }
   });
-  window.openPrepared(dialog.importer(), "the excerpt, cancelled");
-  ASSERT_TRUE(QTest::qWaitFor([&] { return cancelled; }, 20000));
+  window.openPrepared(
+      [run = dialog.importer(), &clicked](const StudyLoader::ProgressReport& report, const std::atomic<bool>* cancel) {
+        return run(
+            [&](std::size_t done, std::size_t total, std::string_view stage) {
+              report(done, total, stage);
+              for (int i = 0; i < 2000 && !clicked; ++i) QThread::msleep(10);
+            },
+            cancel);
+      },
+      "the excerpt, cancelled");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return clicked.load(); }, 20000));
   EXPECT_TRUE(QTest::qWaitFor([&] { return !loader->isBusy() && shown.isNull(); }, 5000))
       << "the progress dialog closes on Cancel";
   QObject::disconnect(connection);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return !loader->isBusy(); }, 5000));
   QTest::qWait(1500);  // the worker stops at its next step; nothing it would have delivered arrives
   EXPECT_FALSE(fs::exists(other));
   EXPECT_EQ(opened.size(), openedBefore);
