@@ -2,15 +2,14 @@
 // this test does (issue 22): two folders that include each other can only be
 // built, tested and understood together, and such a pair grows worse bugs
 // than either alone (the timelines and the replay did, until the hand
-// selector moved into widgets/replay).
+// selector moved into widgets/replay; the labeling and the replay, until the
+// segment track took the AOI rows as engine types).
 
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <regex>
-#include <set>
 #include <string>
-#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -42,12 +41,9 @@ std::map<std::string, std::map<std::string, std::string>> FolderIncludes(const f
 TEST(WidgetLayersTest, NoTwoWidgetFoldersIncludeEachOther) {
   const auto edges = FolderIncludes(intentscope::testing::SourceDir() / "widgets");
   ASSERT_TRUE(edges.contains("mainwindow")) << "widget sources not found";
-  // Known, not yet untangled: the segment track reads the replay's features
-  // (AOI rows) and the replay session owns the label document.
-  const std::set<std::pair<std::string, std::string>> known = {{"labeling", "replay"}};
   for (const auto& [a, to] : edges) {
     for (const auto& [b, where] : to) {
-      if (a >= b || known.contains({a, b})) continue;
+      if (a >= b) continue;
       const auto back = edges.find(b);
       if (back == edges.end() || !back->second.contains(a)) continue;
       ADD_FAILURE() << "widgets/" << a << " and widgets/" << b << " include each other: " << where << " and "

@@ -13,7 +13,6 @@
 
 #include "widgets/labeling/label_document.h"
 #include "widgets/playback/trial_time.h"
-#include "widgets/replay/trial_features.h"
 #include "widgets/timeline/segment_colors.h"
 #include "widgets/timeline/timeline_plot.h"
 
@@ -73,15 +72,18 @@ void SegmentTrack::setTrial(const study::Trial* trial) {
   if (trial == m_trial) return;
   cancel();
   m_trial = trial;
-  m_features = nullptr;
+  m_featureColumns = nullptr;
+  m_featureRows = nullptr;
   m_selected.reset();
   reload();
   emit selectionChanged();
 }
 
-void SegmentTrack::setFeatures(const TrialFeatures* features) {
-  m_features =
-      features != nullptr && m_trial != nullptr && features->trialId() == m_trial->info.id ? features : nullptr;
+void SegmentTrack::setFeatures(const std::string& trialId, const features::FeatureColumns* columns,
+                               const Eigen::MatrixXd* rows) {
+  const bool current = columns != nullptr && rows != nullptr && m_trial != nullptr && trialId == m_trial->info.id;
+  m_featureColumns = current ? columns : nullptr;
+  m_featureRows = current ? rows : nullptr;
 }
 
 void SegmentTrack::setCursorTime(double seconds) {
@@ -156,12 +158,12 @@ study::SnapPoint SegmentTrack::snapped(double t, const study::Segment& segment, 
   std::vector<study::SnapPoint> points;
   if (events) {
     points = study::TriggerSnapPoints(*m_trial, segment.hand);
-    if (m_features != nullptr) {
-      const auto& ids = m_features->columns().aoi_ids();
+    if (m_featureColumns != nullptr) {
+      const auto& ids = m_featureColumns->aoi_ids();
       const auto it = std::find(ids.begin(), ids.end(), segment.target);
       if (it != ids.end()) {
-        const Eigen::MatrixXd& rows = m_features->rows(Hand::kLeft);  // the AOI columns are both hands'
-        const int column = m_features->columns().aoi_begin() + static_cast<int>(it - ids.begin());
+        const Eigen::MatrixXd& rows = *m_featureRows;
+        const int column = m_featureColumns->aoi_begin() + static_cast<int>(it - ids.begin());
         const std::span<const double> aoi(rows.col(column).data(), static_cast<std::size_t>(rows.rows()));
         if (const auto gaze = study::GazeOnTargetPoint(*m_trial, aoi)) points.push_back(*gaze);
       }

@@ -1,11 +1,15 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include <QPointer>
 #include <QWidget>
 
+#include "engine/features/feature_table.h"
 #include "engine/study/label_edits.h"
 #include "engine/study/labels.h"
 
@@ -15,7 +19,6 @@ namespace intentscope::widgets {
 
 class LabelDocument;
 class TimelinePlot;
-class TrialFeatures;
 
 /// The annotation track of the current trial (issue 19): one lane per hand
 /// under the timelines, on their time axis, where the labeled segments are
@@ -43,8 +46,10 @@ class SegmentTrack : public QWidget {
   /// The plot whose plot area gives the track its time axis (left and right edge).
   void alignWith(TimelinePlot* plot);
   void setTrial(const study::Trial* trial);
-  /// The current trial's features (AOI snapping), null while computing.
-  void setFeatures(const TrialFeatures* features);
+  /// The current trial's raw feature rows (either hand's: their AOI columns
+  /// are the same) for snapping to the gaze's arrival on a target; null while
+  /// computing. Rows of another trial than `trialId` are ignored.
+  void setFeatures(const std::string& trialId, const features::FeatureColumns* columns, const Eigen::MatrixXd* rows);
   void setCursorTime(double seconds);
   /// The lane new segments go to when none is selected (the shown hand).
   void setCurrentHand(Hand hand);
@@ -128,7 +133,8 @@ class SegmentTrack : public QWidget {
   LabelDocument* m_document;
   QPointer<TimelinePlot> m_plot;
   const study::Trial* m_trial = nullptr;
-  const TrialFeatures* m_features = nullptr;
+  const features::FeatureColumns* m_featureColumns = nullptr;
+  const Eigen::MatrixXd* m_featureRows = nullptr;
   std::vector<study::Segment> m_segments;
   std::optional<std::size_t> m_selected;
   Hand m_hand = Hand::kRight;
