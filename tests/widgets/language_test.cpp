@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -19,6 +20,8 @@
 #include <QAbstractItemView>
 #include <QComboBox>
 #include <QDockWidget>
+#include <QFontInfo>
+#include <QFontMetrics>
 #include <QGlyphRun>
 #include <QGroupBox>
 #include <QHeaderView>
@@ -28,6 +31,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QRawFont>
+#include <QRegularExpression>
 #include <QSet>
 #include <QSettings>
 #include <QStatusBar>
@@ -222,6 +226,96 @@ TEST_F(JapaneseTest, EveryCharacterTheJapaneseWindowShowsHasAGlyph) {
     boxed += missingGlyphs(shown).isEmpty() ? 0 : 1;
   }
   EXPECT_EQ(boxed, japaneseTexts.size()) << "the check does not see the boxes of a font without Japanese";
+}
+
+/// `text` drawn in `font` with `ink` on `paper`, cropped to its ink.
+QImage renderText(const QFont& font, const QString& text, const QColor& ink, const QColor& paper) {
+  const QFontMetrics metrics(font);
+  QImage image(metrics.horizontalAdvance(text) + 16, metrics.height() + 16, QImage::Format_RGB32);
+  image.fill(paper);
+  {
+    QPainter painter(&image);
+    painter.setFont(font);
+    painter.setPen(ink);
+    painter.drawText(QPoint(8, 8 + metrics.ascent()), text);
+  }
+  QRect inked;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x)
+      if (image.pixel(x, y) != paper.rgb()) inked |= QRect(x, y, 1, 1);
+  return image.copy(inked);
+}
+
+/// The smallest mean absolute grey difference of `templ` placed anywhere in
+/// `region` of `image`.
+double bestMatch(const QImage& image, const QRect& region, const QImage& templ) {
+  const QImage a = image.convertToFormat(QImage::Format_Grayscale8);
+  const QImage t = templ.convertToFormat(QImage::Format_Grayscale8);
+  double best = 255.0;
+  for (int y = region.top(); y + t.height() <= region.bottom() + 1; ++y)
+    for (int x = region.left(); x + t.width() <= region.right() + 1; ++x) {
+      long sum = 0;
+      for (int ty = 0; ty < t.height(); ++ty) {
+        const uchar* row = a.constScanLine(y + ty) + x;
+        const uchar* trow = t.constScanLine(ty);
+        for (int tx = 0; tx < t.width(); ++tx) sum += std::abs(int(row[tx]) - int(trow[tx]));
+      }
+      best = std::min(best, static_cast<double>(sum) / (t.width() * t.height()));
+    }
+  return best;
+}
+
+// What a researcher whose system speaks Japanese sees: the program started
+// with LANG=ja_JP.UTF-8 (nothing else says Japanese), and its screenshot's
+// menu bar compared with renderings of the same titles — once in the
+// window's font (CJK glyphs through fontconfig's fallback) and once as the
+// boxes Qt draws for characters no font has (what a system without
+// fonts-noto-cjk shows).
+// Every title must look like the first far more than like the second (the
+// katakana titles match the first to the pixel; a few kanji differ by
+// their hinting, a mean grey difference of ≈ 19 against ≈ 47 for boxes).
+// Without a CJK font the test fails (checked with a fontconfig that has
+// only DejaVu).
+TEST_F(JapaneseTest, AScreenshotUnderLangJapaneseShowsGlyphsNotBoxes) {
+  INTENTSCOPE_REQUIRE_GL();
+  const fs::path png = fs::temp_directory_path() / ("intentscope-ja-" + std::to_string(::getpid()) + ".png");
+  fs::remove(png);
+  const testing::CommandResult result = testing::RunCommand(
+      "env LANG=ja_JP.UTF-8 LC_ALL= LC_MESSAGES= LANGUAGE= XDG_CONFIG_HOME=" +
+      (fs::temp_directory_path() / "intentscope-ja-config").string() + " " + INTENTSCOPE_GUI_EXECUTABLE + " --open " +
+      dir_->string() + " --size 1400x860 --screenshot " + png.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const QImage shot(QString::fromStdString(png.string()));
+  fs::remove(png);
+  ASSERT_FALSE(shot.isNull());
+
+  // The titles as the Japanese window has them, and its menu bar's font and colours.
+  const testing::ScopedLocale japanese(QLocale(QLocale::Japanese, QLocale::Japan));
+  MainWindow::Options options;
+  options.restoreSession = false;
+  options.reopenLastStudy = false;
+  MainWindow window(options);
+  const QMenuBar* bar = window.menuBar();
+  const QColor ink = bar->palette().color(QPalette::ButtonText);
+  const QRect strip(0, 0, shot.width(), 40);
+  const QColor paper = shot.pixelColor(shot.width() - 4, 4);  // the bar's right end holds no title
+  int titles = 0;
+  for (const QAction* menu : bar->actions()) {
+    QString title = withoutMnemonics(menu->text());
+    title.remove(QRegularExpression(QStringLiteral("\\(.\\)$")));  // "ファイル(F)": the accelerator apart
+    if (!hasCjk(title)) continue;
+    ++titles;
+    // The reference must itself be glyphs (no CJK font: no reference); the
+    // boxes are what this Qt draws for characters no font has.
+    ASSERT_TRUE(missingGlyphs({title, bar->font(), {}}).isEmpty()) << title.toStdString() << ": no CJK font";
+    constexpr char32_t kNoFontHasIt = 0x10FFFD;
+    const QString box = QString::fromUcs4(&kNoFontHasIt, 1).repeated(static_cast<int>(title.toUcs4().size()));
+    const double glyphs = bestMatch(shot, strip, renderText(bar->font(), title, ink, paper));
+    const double boxed = bestMatch(shot, strip, renderText(bar->font(), box, ink, paper));
+    EXPECT_LT(glyphs, 0.5 * boxed) << title.toStdString() << ": looks like boxes (glyphs " << glyphs << ", boxes "
+                                   << boxed << ")";
+  }
+  EXPECT_GE(titles, 5) << "the program under LANG=ja_JP.UTF-8 shows few Japanese menus";
 }
 
 // Every string of the Japanese catalogue, not only those on screen now
