@@ -14,7 +14,7 @@
         <translation>rechts</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+34"/>
         <source>GS left</source>
         <translation>GS links</translation>
     </message>
@@ -37,8 +37,8 @@
         <translation>%1: Die Abbildung ist zu klein zum Zeichnen</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+42"/>
+        <location line="+3"/>
+        <location line="+43"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: kann nicht geschrieben werden: %2</translation>
     </message>
@@ -48,7 +48,7 @@
         <translation>%1: Breite, Höhe und dpi müssen positiv sein</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>%1: this figure exports as PNG only</source>
         <translation>%1: Diese Abbildung lässt sich nur als PNG exportieren</translation>
     </message>
@@ -79,7 +79,7 @@
 <context>
     <name>ModelFiles</name>
     <message>
-        <location filename="../widgets/intent/model_files.cpp" line="+37"/>
+        <location filename="../widgets/intent/model_files.cpp" line="+36"/>
         <source>Cannot load the intention model %1:
 %2</source>
         <translation>Das Intentionsmodell %1 kann nicht geladen werden:
@@ -99,12 +99,12 @@
         <translation>Menü</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Command</source>
         <translation>Befehl</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Shortcut</source>
         <translation>Tastenkürzel</translation>
     </message>
@@ -139,12 +139,12 @@
     <message>
         <location line="+4"/>
         <location line="+83"/>
-        <location line="+53"/>
+        <location line="+57"/>
         <source>Cannot compare</source>
         <translation>Vergleich nicht möglich</translation>
     </message>
     <message>
-        <location line="-132"/>
+        <location line="-136"/>
         <source>Comparison cancelled</source>
         <translation>Vergleich abgebrochen</translation>
     </message>
@@ -196,12 +196,12 @@
         <translation>Öffnen Sie zuerst eine Studie (Datei → Studie öffnen…).</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>there is no such model</source>
         <translation>dieses Modell gibt es nicht</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>current model %1</source>
         <translation>aktuelles Modell %1</translation>
     </message>
@@ -216,12 +216,12 @@
         <translation>Modell %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>labels as edited</source>
         <translation>Labels im aktuellen Bearbeitungsstand</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>labels “%1”</source>
         <translation>Labels „%1“</translation>
     </message>
@@ -231,7 +231,7 @@
         <translation>, users-Kreuzvalidierung, Δt %1 s, %2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Side %1: %2</source>
         <translation>Seite %1: %2</translation>
     </message>
@@ -266,7 +266,7 @@
         <translation>%1: %2 (%3 %)</translation>
     </message>
     <message>
-        <location line="-108"/>
+        <location line="-112"/>
         <source>Cancel</source>
         <translation>Abbrechen</translation>
     </message>
@@ -281,7 +281,7 @@
         <translation>%1 wird ausgewertet…</translation>
     </message>
     <message>
-        <location line="+128"/>
+        <location line="+132"/>
         <source>There are no results to export: Analysis → Evaluate Study… first.</source>
         <translation>Es gibt keine Ergebnisse zum Exportieren: zuerst Analyse → Studie auswerten….</translation>
     </message>
@@ -291,12 +291,12 @@
         <translation>%1 Dateien nach %2 geschrieben</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>users fold %1 of the evaluation (tested %2)</source>
         <translation>users-Fold %1 der Auswertung (getestet: %2)</translation>
     </message>
     <message>
-        <location line="-197"/>
+        <location line="-202"/>
         <source>the model changed since</source>
         <translation>das Modell hat sich seitdem geändert</translation>
     </message>
@@ -314,7 +314,7 @@
         <translation>rechts</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>Click a cell to list the samples behind it; double-click a sample to replay it.</source>
         <translation>Klicken Sie auf eine Zelle, um die zugehörigen Samples aufzulisten; ein Doppelklick auf ein Sample spielt es ab.</translation>
     </message>
@@ -384,22 +384,22 @@
         <translation>%1: %2 Versuchspersonen, %3 Durchgänge, %4 Segmente; Δt %5 s, Regel %6; ausgewertet in %7 s</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+36"/>
         <source>Analysis: %1</source>
         <translation>Analyse: %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — evaluate again for current results. %2</source>
         <translation>&lt;b&gt;Veraltet:&lt;/b&gt; %1 — werten Sie erneut aus, um aktuelle Ergebnisse zu erhalten. %2</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>true %1 → predicted %2: %3 samples, %4 % of the predicted samples of %1</source>
         <translation>tatsächlich %1 → vorhergesagt %2: %3 Samples, %4 % der vorhergesagten Samples von %1</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+67"/>
         <source>Features</source>
         <translation>Merkmale</translation>
     </message>
@@ -434,7 +434,7 @@
         <translation>Greifen↔Ablegen (Quotient)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+29"/>
         <source>&lt;p&gt;&lt;b&gt;Hand-over detection&lt;/b&gt; (all features, users folds): %1 of %2 hand-over trials detected (%3 %) — a correct Hand Over from the giving to the receiving hand before the transfer.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;Übergabe-Erkennung&lt;/b&gt; (alle Merkmale, users-Folds): %1 von %2 Übergabe-Durchgängen erkannt (%3 %) — eine korrekt vorhergesagte Übergabe von der gebenden an die empfangende Hand, bevor das Objekt die Hand wechselt.&lt;/p&gt;</translation>
     </message>
@@ -449,12 +449,12 @@
     <message>
         <location filename="../widgets/analysis/compare_dialog.cpp" line="+29"/>
         <location line="+37"/>
-        <location line="+45"/>
+        <location line="+46"/>
         <source>Compare</source>
         <translation>Vergleichen</translation>
     </message>
     <message>
-        <location line="-78"/>
+        <location line="-79"/>
         <source>A (before)</source>
         <translation>A (vorher)</translation>
     </message>
@@ -509,7 +509,7 @@
         <translation>Bewertungs&amp;regel:</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Compare with model</source>
         <translation>Mit Modell vergleichen</translation>
     </message>
@@ -532,7 +532,7 @@
 <context>
     <name>intentscope::widgets::ComparePanel</name>
     <message>
-        <location filename="../widgets/analysis/compare_panel.cpp" line="+34"/>
+        <location filename="../widgets/analysis/compare_panel.cpp" line="+33"/>
         <source>Analysis → Compare… evaluates two models, label versions or settings on this study.</source>
         <translation>Analyse → Vergleichen… wertet zwei Modelle, Label-Versionen oder Einstellungen auf dieser Studie aus.</translation>
     </message>
@@ -547,7 +547,7 @@
         <translation>Konfusionsmatrizen</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Trial / hand</source>
         <translation>Durchgang / Hand</translation>
     </message>
@@ -572,7 +572,7 @@
         <translation>A vorhergesagt</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>B predicted</source>
         <translation>B vorhergesagt</translation>
     </message>
@@ -607,12 +607,12 @@
         <translation>ΔF1</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Pred. A [%]</source>
         <translation>Vorh. A [%]</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Pred. B [%]</source>
         <translation>Vorh. B [%]</translation>
     </message>
@@ -622,12 +622,12 @@
         <translation>ΔVorh.</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+29"/>
         <source>none</source>
         <translation>keine</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>left</source>
         <translation>links</translation>
     </message>
@@ -637,7 +637,7 @@
         <translation>rechts</translation>
     </message>
     <message>
-        <location line="-53"/>
+        <location line="-57"/>
         <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — compare again for current results.&lt;br&gt;%2</source>
         <translation>&lt;b&gt;Veraltet:&lt;/b&gt; %1 — vergleichen Sie erneut, um aktuelle Ergebnisse zu erhalten.&lt;br&gt;%2</translation>
     </message>
@@ -645,7 +645,7 @@
 <context>
     <name>intentscope::widgets::CompareRunner</name>
     <message>
-        <location filename="../widgets/analysis/compare_runner.cpp" line="+33"/>
+        <location filename="../widgets/analysis/compare_runner.cpp" line="+34"/>
         <source>%1: features</source>
         <translation>%1: Merkmale</translation>
     </message>
@@ -668,7 +668,7 @@
         <translation>Studie auswerten</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Always evaluated: the confusion matrix, per-class scores, window sweep, earliness and hand-over come from all features with users folds</source>
         <translation>Wird immer ausgewertet: Konfusionsmatrix, Kennzahlen je Klasse, Variation der Fenstergröße, Frühzeitigkeit und Übergabe stammen aus allen Merkmalen mit users-Folds</translation>
     </message>
@@ -723,7 +723,7 @@
         <translation>Bewertungsregel:</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>AOI geometry:</source>
         <translation>AOI-Geometrie:</translation>
     </message>
@@ -741,6 +741,47 @@
         <location line="+5"/>
         <source>Runs what intentscope-cli evaluate runs, on the labels as edited.</source>
         <translation>Führt dasselbe aus wie intentscope-cli evaluate, mit den Labels im aktuellen Bearbeitungsstand.</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::EvaluationRunner</name>
+    <message>
+        <location filename="../widgets/analysis/evaluation_runner.cpp" line="+20"/>
+        <source>computing features: %1 of %2 trials</source>
+        <translation>Merkmale werden berechnet: %1 von %2 Durchgängen</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%1: training %n fold(s)</source>
+        <translation>
+            <numerusform>%1: %n Fold wird trainiert</numerusform>
+            <numerusform>%1: %n Folds werden trainiert</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: testing</source>
+        <translation>%1: Test läuft</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: fold %2 tested</source>
+        <translation>%1: Fold %2 getestet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>window %1 s tested</source>
+        <translation>Fenster %1 s getestet</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>fixation baseline compared</source>
+        <translation>Fixations-Baseline verglichen</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>hand-over detection done</source>
+        <translation>Übergabe-Erkennung abgeschlossen</translation>
     </message>
 </context>
 <context>
@@ -785,13 +826,13 @@
     <name>intentscope::widgets::FigureExportDialog</name>
     <message>
         <location filename="../widgets/export/figure_export_dialog.cpp" line="+34"/>
-        <location line="+153"/>
+        <location line="+158"/>
         <location line="+27"/>
         <source>Export Figure</source>
         <translation>Abbildung exportieren</translation>
     </message>
     <message>
-        <location line="-173"/>
+        <location line="-178"/>
         <source>Browse…</source>
         <translation>Durchsuchen…</translation>
     </message>
@@ -837,12 +878,12 @@
         <translation>Auch die gezeichneten Daten als CSV schreiben (gleicher Name, .csv)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Figure:</source>
         <translation>&amp;Abbildung:</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;File:</source>
         <translation>&amp;Datei:</translation>
     </message>
@@ -887,12 +928,12 @@
         <translation>PDF (Vektor, für LaTeX)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+27"/>
         <source>%1 × %2 pixels</source>
         <translation>%1 × %2 Pixel</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>%1 pixels wide</source>
         <translation>%1 Pixel breit</translation>
     </message>
@@ -912,7 +953,7 @@
         <translation>SVG-Bild (*.svg)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>PDF document (*.pdf)</source>
         <translation>PDF-Dokument (*.pdf)</translation>
     </message>
@@ -958,7 +999,7 @@
         <translation>Rechts</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The hand whose TPA, GS, log-likelihoods and predicted paths are shown. Acting: the hand of the labeled segment under the time cursor, else the block&apos;s picking hand.</source>
         <translation>Die Hand, deren TPA, GS, Log-Likelihoods und vorhergesagte Pfade gezeigt werden. Handelnd: die Hand des markierten Segments unter dem Zeitcursor, sonst die greifende Hand des Blocks.</translation>
     </message>
@@ -1065,12 +1106,12 @@
     <name>intentscope::widgets::LabelController</name>
     <message>
         <location filename="../widgets/mainwindow/label_controller.cpp" line="+38"/>
-        <location line="+139"/>
+        <location line="+145"/>
         <source>Cannot save labels</source>
         <translation>Labels können nicht gespeichert werden</translation>
     </message>
     <message>
-        <location line="-134"/>
+        <location line="-140"/>
         <source>&amp;Save Labels</source>
         <translation>Labels &amp;speichern</translation>
     </message>
@@ -1096,12 +1137,12 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Cannot restore autosaved labels</source>
         <translation>Automatisch gesicherte Labels können nicht wiederhergestellt werden</translation>
     </message>
     <message>
-        <location line="-14"/>
+        <location line="-15"/>
         <source>Restore autosaved labels?</source>
         <translation>Automatisch gesicherte Labels wiederherstellen?</translation>
     </message>
@@ -1121,22 +1162,22 @@
         <translation>Verwerfen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Restored the autosaved labels (%1)</source>
         <translation>Automatisch gesicherte Labels wiederhergestellt (%1)</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Unsaved labels</source>
         <translation>Ungespeicherte Labels</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>The labels have unsaved changes. Save them first?</source>
         <translation>Die Labels enthalten ungespeicherte Änderungen. Möchten Sie sie zuerst speichern?</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>The study&apos;s folder is read-only: choose where to save the labels</source>
         <translation>Der Ordner der Studie ist schreibgeschützt: Wählen Sie, wo die Labels gespeichert werden sollen</translation>
     </message>
@@ -1178,12 +1219,12 @@
         <translation>Labels als Version %1 gespeichert (%2)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Save labels as version</source>
         <translation>Labels als Version speichern</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Version name (letters, digits, - _ .):</source>
         <translation>Versionsname (Buchstaben, Ziffern, - _ .):</translation>
     </message>
@@ -1211,37 +1252,37 @@
         <translation>Ablegen</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>trial exists</source>
         <translation>Durchgang vorhanden</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>start before end</source>
         <translation>Anfang vor Ende</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>inside trial</source>
         <translation>innerhalb des Durchgangs</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>target exists</source>
         <translation>Ziel vorhanden</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>target fits phase</source>
         <translation>Ziel passt zur Phase</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>no overlap</source>
         <translation>keine Überlappung</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>no trial &quot;%1&quot; in the study</source>
         <translation>kein Durchgang „%1“ in der Studie</translation>
     </message>
@@ -1276,12 +1317,12 @@
         <translation>%1 ist kein Ablageort für die Hand %2: Ein Ablageort oder der Greifer der anderen Hand ist nötig</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>overlaps the %1 of %2 [%3 s, %4 s]</source>
         <translation>überlappt das %1 von %2 [%3 s, %4 s]</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>%1 %2 %3: %4 — %5</source>
         <translation>%1 %2 %3: %4 — %5</translation>
     </message>
@@ -1337,7 +1378,7 @@
 <context>
     <name>intentscope::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+62"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+61"/>
         <source>Intentscope</source>
         <translation>Intentscope</translation>
     </message>
@@ -1367,14 +1408,14 @@
         <translation>3D-Ansicht nicht verfügbar</translation>
     </message>
     <message>
-        <location line="+62"/>
-        <location line="+230"/>
+        <location line="+64"/>
+        <location line="+221"/>
         <location line="+34"/>
         <source>Cannot open study</source>
         <translation>Studie kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-256"/>
+        <location line="-247"/>
         <source>Open a study with File → Open Study…</source>
         <translation>Öffnen Sie eine Studie mit Datei → Studie öffnen…</translation>
     </message>
@@ -1424,7 +1465,7 @@
         <translation>Bildschirmfoto speichern</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>PNG image (*.png)</source>
         <translation>PNG-Bild (*.png)</translation>
     </message>
@@ -1444,7 +1485,7 @@
         <translation>Sicht der &amp;Versuchsperson</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>&amp;Frame All</source>
         <translation>&amp;Alles einpassen</translation>
     </message>
@@ -1496,7 +1537,7 @@ Intention estimation from gaze and hand motion.</source>
 Intentionsschätzung aus Blick und Handbewegung.</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>&amp;Edit</source>
         <translation>&amp;Bearbeiten</translation>
     </message>
@@ -1516,7 +1557,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>&amp;Labels</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+18"/>
         <source>Play / Pause</source>
         <translation>Wiedergabe / Pause</translation>
     </message>
@@ -1536,7 +1577,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>100 ms vor</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Back 100 ms</source>
         <translation>100 ms zurück</translation>
     </message>
@@ -1556,12 +1597,12 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Schneller</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Slower</source>
         <translation>Langsamer</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Real Time (1×)</source>
         <translation>Echtzeit (1×)</translation>
     </message>
@@ -1586,7 +1627,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Studienverzeichnis öffnen</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
         <source>Load gripper mesh</source>
         <translation>Greifer-Mesh laden</translation>
     </message>
@@ -1658,7 +1699,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Das Bild %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+25"/>
         <source>computing features of %1…</source>
         <translation>Merkmale von %1 werden berechnet…</translation>
     </message>
@@ -1666,7 +1707,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::ModelController</name>
     <message>
-        <location filename="../widgets/mainwindow/model_controller.cpp" line="+42"/>
+        <location filename="../widgets/mainwindow/model_controller.cpp" line="+43"/>
         <source>Intention model trained and saved as %1</source>
         <translation>Intentionsmodell trainiert und als %1 gespeichert</translation>
     </message>
@@ -1823,7 +1864,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Kein Intentionsmodell. Laden Sie eines (Modell → Modell laden…) oder trainieren Sie eines auf der offenen Studie (Modell → Auf dieser Studie trainieren).</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Model: %1</source>
         <translation>Modell: %1</translation>
     </message>
@@ -1833,27 +1874,27 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Datei: %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Source: trained here (Model → Train on This Study)</source>
         <translation>Herkunft: hier trainiert (Modell → Auf dieser Studie trainieren)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Source: loaded from this file</source>
         <translation>Herkunft: aus dieser Datei geladen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Source: the demo study&apos;s model, trained once and kept in this file</source>
         <translation>Herkunft: das Modell der Demo-Studie, einmal trainiert und in dieser Datei aufbewahrt</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Source: a fold of the evaluation in the Analysis dock (not saved)</source>
         <translation>Herkunft: ein Fold der Auswertung im Bereich „Analyse“ (nicht gespeichert)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Study: %1</source>
         <translation>Studie: %1</translation>
     </message>
@@ -1883,7 +1924,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Labels: die Standard-Labels (aus dem Trigger abgeleitet)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Labels: %1 (%2), SHA-256 %3%4</source>
         <translation>Labels: %1 (%2), SHA-256 %3%4</translation>
     </message>
@@ -1936,7 +1977,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Merkmale werden berechnet: %1 von %2 Durchgängen</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>fitting the pick and place models…</source>
         <translation>Greif- und Ablegemodelle werden angepasst…</translation>
     </message>
@@ -1956,7 +1997,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Wiedergabe / Pause (Leertaste)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>Replay speed</source>
         <translation>Wiedergabegeschwindigkeit</translation>
     </message>
@@ -1974,23 +2015,23 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::ReplaySession</name>
     <message>
-        <location filename="../widgets/replay/replay_session.cpp" line="+160"/>
+        <location filename="../widgets/replay/replay_session.cpp" line="+163"/>
         <source>no trial selected</source>
         <translation>kein Durchgang ausgewählt</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>scoring %1…</source>
         <translation>%1 wird bewertet…</translation>
     </message>
     <message>
-        <location line="-18"/>
-        <location line="+19"/>
+        <location line="-20"/>
+        <location line="+22"/>
         <source>computing features of %1…</source>
         <translation>Merkmale von %1 werden berechnet…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>no intention model: Model → Load Model… or Train on This Study</source>
         <translation>kein Intentionsmodell: Modell → Modell laden… oder Auf dieser Studie trainieren</translation>
     </message>
@@ -1998,7 +2039,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::SceneView</name>
     <message>
-        <location filename="../widgets/sceneview/scene_view.cpp" line="+141"/>
+        <location filename="../widgets/sceneview/scene_view.cpp" line="+138"/>
         <location line="+43"/>
         <location line="+131"/>
         <source>OpenGL: cannot create a context for the 3D view</source>
@@ -2010,7 +2051,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>OpenGL 3.3 Core ist nicht verfügbar (erhalten: %1.%2)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+14"/>
         <source>OpenGL: cannot create the gaze footprint buffer (GL_R32F)</source>
         <translation>OpenGL: der Puffer für den Blickfleck (GL_R32F) kann nicht angelegt werden</translation>
     </message>
@@ -2025,7 +2066,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>AOI %1 %2</translation>
     </message>
     <message>
-        <location line="-27"/>
+        <location line="-31"/>
         <source>%1   t = %2 s   frame %3%4%5</source>
         <translation>%1   t = %2 s   Bild %3%4%5</translation>
     </message>
@@ -2043,9 +2084,24 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::SegmentModel</name>
     <message>
-        <location filename="../widgets/timeline/segment_model.cpp" line="+39"/>
-        <source>%1 %2 (%3 hand)</source>
-        <translation>%1 %2 (%3 Hand)</translation>
+        <location filename="../widgets/timeline/segment_model.cpp" line="+41"/>
+        <source>pick %1 (left hand)</source>
+        <translation>Greifen %1 (linke Hand)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>pick %1 (right hand)</source>
+        <translation>Greifen %1 (rechte Hand)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>place %1 (left hand)</source>
+        <translation>Ablegen %1 (linke Hand)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>place %1 (right hand)</source>
+        <translation>Ablegen %1 (rechte Hand)</translation>
     </message>
 </context>
 <context>
@@ -2121,17 +2177,17 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Bild</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>trigger press</source>
         <translation>Trigger gedrückt</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>trigger release</source>
         <translation>Trigger losgelassen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>gaze on target</source>
         <translation>Blick auf Ziel</translation>
     </message>
@@ -2146,12 +2202,12 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Ablegen</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Labeled segments: drag a boundary or a segment, drag on an empty stretch to create one (hold Shift to snap to frames only); right click for the edits</source>
         <translation>Markierte Segmente: eine Grenze oder ein Segment ziehen, auf einer leeren Strecke ziehen, um ein Segment anzulegen (mit gedrückter Umschalttaste nur am Bildraster einrasten); Rechtsklick für die Bearbeitungsbefehle</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+148"/>
         <source>%1: not possible here</source>
         <translation>%1: hier nicht möglich</translation>
     </message>
@@ -2171,12 +2227,12 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Segment löschen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Split refused: the cursor (%1 s) is not inside the selected segment</source>
         <translation>Teilen abgelehnt: Der Zeitcursor (%1 s) liegt nicht im ausgewählten Segment</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Split segment</source>
         <translation>Segment teilen</translation>
     </message>
@@ -2217,14 +2273,14 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+151"/>
+        <location line="+150"/>
         <source>Create segment</source>
         <translation>Segment anlegen</translation>
     </message>
     <message>
-        <location line="-144"/>
+        <location line="-143"/>
         <location line="+7"/>
-        <location line="+142"/>
+        <location line="+141"/>
         <source>Move boundary</source>
         <translation>Grenze verschieben</translation>
     </message>
@@ -2244,7 +2300,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>rechts</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>in</source>
         <translation>Anfang</translation>
     </message>
@@ -2262,7 +2318,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Lab&amp;els:</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+42"/>
         <source>No study open (File → Open Study…)</source>
         <translation>Keine Studie geöffnet (Datei → Studie öffnen…)</translation>
     </message>
@@ -2315,27 +2371,27 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::StudyTreeModel</name>
     <message>
-        <location filename="../widgets/study/study_tree_model.cpp" line="+73"/>
+        <location filename="../widgets/study/study_tree_model.cpp" line="+74"/>
         <source>right hand</source>
         <translation>rechte Hand</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>left hand</source>
         <translation>linke Hand</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>handover R→L</source>
         <translation>Übergabe R→L</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>handover L→R</source>
         <translation>Übergabe L→R</translation>
     </message>
     <message numerus="yes">
-        <location line="+67"/>
+        <location line="+68"/>
         <source>%1 — %n block(s)</source>
         <translation>
             <numerusform>%1 — %n Block</numerusform>
@@ -2361,47 +2417,47 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>%1: Blocktyp %2</translation>
     </message>
     <message>
-        <location line="+38"/>
+        <location line="+46"/>
         <source>Participant → block → trial (hover a trial for its full id)</source>
         <translation>Versuchsperson → Block → Durchgang (der Tooltip eines Durchgangs nennt seine volle Kennung)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The object the trial&apos;s cue asks to pick up</source>
         <translation>Das Objekt, das laut Hinweis gegriffen werden soll</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Where the cue asks to put it down</source>
         <translation>Wo es laut Hinweis abgelegt werden soll</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Length of the recording, in seconds</source>
         <translation>Länge der Aufzeichnung in Sekunden</translation>
     </message>
     <message>
-        <location line="-34"/>
+        <location line="-45"/>
         <source>%1: pick %2, place %3, cue %4</source>
         <translation>%1: greifen %2, ablegen %3, Hinweis %4</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+25"/>
         <source>Trial</source>
         <translation>Durchgang</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Pick</source>
         <translation>Greifen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Place</source>
         <translation>Ablegen</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Duration [s]</source>
         <translation>Dauer [s]</translation>
     </message>
@@ -2409,7 +2465,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::TimelineLegend</name>
     <message>
-        <location filename="../widgets/timeline/timeline_legend.cpp" line="+154"/>
+        <location filename="../widgets/timeline/timeline_legend.cpp" line="+153"/>
         <source> (click to hide)</source>
         <translation> (Klicken zum Ausblenden)</translation>
     </message>
@@ -2422,7 +2478,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::TimelinePanel</name>
     <message>
-        <location filename="../widgets/timeline/timeline_panel.cpp" line="+52"/>
+        <location filename="../widgets/timeline/timeline_panel.cpp" line="+54"/>
         <source>AOI per object</source>
         <translation>AOI je Objekt</translation>
     </message>
@@ -2432,12 +2488,12 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>TPA je Ziel</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>GS (grasp state)</source>
         <translation>GS (Greifzustand)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Score per candidate</source>
         <translation>Bewertung je Kandidat</translation>
     </message>
@@ -2457,22 +2513,22 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>GS</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>pickables</source>
         <translation>Greifobjekte</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>placeables</source>
         <translation>Ablageorte</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>hands</source>
         <translation>Hände</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+44"/>
         <source>pick %1 %2</source>
         <comment>segment: target, L/R hand</comment>
         <translation>Greifen %1 %2</translation>
@@ -2544,13 +2600,13 @@ Die Linie markiert die Schwelle, %2.</translation>
 <context>
     <name>intentscope::widgets::TimelinePlot</name>
     <message>
-        <location filename="../widgets/timeline/timeline_plot.cpp" line="+93"/>
+        <location filename="../widgets/timeline/timeline_plot.cpp" line="+101"/>
         <source>time [s]</source>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location line="+146"/>
-        <location line="+29"/>
+        <location line="+143"/>
+        <location line="+28"/>
         <source>threshold</source>
         <translation>Schwelle</translation>
     </message>
@@ -2560,7 +2616,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Ein Kandidat wird vorhergesagt, wenn seine Bewertung %1 übersteigt.</translation>
     </message>
     <message>
-        <location line="+198"/>
+        <location line="+197"/>
         <source>≥ %1</source>
         <translation>≥ %1</translation>
     </message>
@@ -2583,12 +2639,12 @@ Die Linie markiert die Schwelle, %2.</translation>
 <context>
     <name>intentscope::widgets::TrialAnalysisCache</name>
     <message>
-        <location filename="../widgets/replay/trial_analysis_cache.cpp" line="+56"/>
+        <location filename="../widgets/replay/trial_analysis_cache.cpp" line="+54"/>
         <source>The intention model cannot score this trial: %1</source>
         <translation>Das Intentionsmodell kann diesen Durchgang nicht bewerten: %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Features of %1 unavailable: %2</source>
         <translation>Merkmale von %1 nicht verfügbar: %2</translation>
     </message>
@@ -2612,12 +2668,12 @@ Die Linie markiert die Schwelle, %2.</translation>
 </translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+41"/>
         <source>Replay and analyse pick/place intention studies.</source>
         <translation>Greif- und Ablege-Intentionsstudien abspielen und analysieren.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Display this help and exit.</source>
         <translation>Diese Hilfe anzeigen und beenden.</translation>
     </message>
@@ -2637,7 +2693,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Durchgang &lt;id&gt; auswählen.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Seek to &lt;seconds&gt; of the trial.</source>
         <translation>Zu &lt;seconds&gt; des Durchgangs springen.</translation>
     </message>
@@ -2652,12 +2708,12 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Die &lt;hand&gt; in den Zeitverläufen zeigen: acting, left oder right.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Draw the grippers with mesh &lt;file&gt;.</source>
         <translation>Die Greifer mit dem Mesh &lt;file&gt; zeichnen.</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Start in the participant&apos;s-eye view.</source>
         <translation>In der Sicht der Versuchsperson starten.</translation>
     </message>
@@ -2667,7 +2723,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Das Fenster in &lt;png&gt; rendern und beenden.</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Window size &lt;WxH&gt;, e.g. 1400x860 (with --screenshot 1600x1000 unless given).</source>
         <translation>Fenstergröße &lt;WxH&gt;, z. B. 1400x860 (mit --screenshot sonst 1600x1000).</translation>
     </message>
@@ -2677,7 +2733,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Der zu öffnende Studienordner, wie --open DIR.</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>one study folder at most, got %1</source>
         <translation>höchstens ein Studienordner, erhalten: %1</translation>
     </message>
@@ -2687,7 +2743,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>die Studie entweder als DIR oder mit --open angeben, nicht beides</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>--size expects WxH (at least 320x240), got &quot;%1&quot;</source>
         <translation>--size erwartet BxH (mindestens 320x240), erhalten: „%1“</translation>
     </message>
@@ -2697,7 +2753,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>--hand erwartet acting, left oder right, erhalten: „%1“</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>--time expects seconds, got &quot;%1&quot;</source>
         <translation>--time erwartet Sekunden, erhalten: „%1“</translation>
     </message>

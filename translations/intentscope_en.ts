@@ -5,6 +5,16 @@
      string is its source text. -->
 <TS version="2.1" language="en_US">
 <context>
+    <name>intentscope::widgets::EvaluationRunner</name>
+    <message numerus="yes">
+        <source>%1: training %n fold(s)</source>
+        <translation>
+            <numerusform>%1: training %n fold</numerusform>
+            <numerusform>%1: training %n folds</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>intentscope::widgets::StudyTreeModel</name>
     <message numerus="yes">
         <source>%1 — %n block(s)</source>

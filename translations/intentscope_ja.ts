@@ -14,7 +14,7 @@
         <translation>右</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+34"/>
         <source>GS left</source>
         <translation>GS 左</translation>
     </message>
@@ -37,8 +37,8 @@
         <translation>%1: 図が小さすぎて描画できません</translation>
     </message>
     <message>
-        <location line="+2"/>
-        <location line="+42"/>
+        <location line="+3"/>
+        <location line="+43"/>
         <source>%1: cannot write: %2</source>
         <translation>%1: 書き込めません: %2</translation>
     </message>
@@ -48,7 +48,7 @@
         <translation>%1: 幅、高さ、dpi は正の値にしてください</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>%1: this figure exports as PNG only</source>
         <translation>%1: この図は PNG でのみエクスポートできます</translation>
     </message>
@@ -79,7 +79,7 @@
 <context>
     <name>ModelFiles</name>
     <message>
-        <location filename="../widgets/intent/model_files.cpp" line="+37"/>
+        <location filename="../widgets/intent/model_files.cpp" line="+36"/>
         <source>Cannot load the intention model %1:
 %2</source>
         <translation>意図モデル %1 を読み込めません:
@@ -99,12 +99,12 @@
         <translation>メニュー</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Command</source>
         <translation>コマンド</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Shortcut</source>
         <translation>ショートカット</translation>
     </message>
@@ -139,12 +139,12 @@
     <message>
         <location line="+4"/>
         <location line="+83"/>
-        <location line="+53"/>
+        <location line="+57"/>
         <source>Cannot compare</source>
         <translation>比較できません</translation>
     </message>
     <message>
-        <location line="-132"/>
+        <location line="-136"/>
         <source>Comparison cancelled</source>
         <translation>比較を中止しました</translation>
     </message>
@@ -196,12 +196,12 @@
         <translation>先にスタディを開いてください (ファイル → スタディを開く…)。</translation>
     </message>
     <message>
-        <location line="+27"/>
+        <location line="+29"/>
         <source>there is no such model</source>
         <translation>そのようなモデルはありません</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>current model %1</source>
         <translation>現在のモデル %1</translation>
     </message>
@@ -216,12 +216,12 @@
         <translation>モデル %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>labels as edited</source>
         <translation>編集中のラベル</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>labels “%1”</source>
         <translation>ラベル「%1」</translation>
     </message>
@@ -231,7 +231,7 @@
         <translation>、users 交差検証、Δt %1 s、%2</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Side %1: %2</source>
         <translation>%1 側: %2</translation>
     </message>
@@ -266,7 +266,7 @@
         <translation>%1: %2 (%3 %)</translation>
     </message>
     <message>
-        <location line="-108"/>
+        <location line="-112"/>
         <source>Cancel</source>
         <translation>キャンセル</translation>
     </message>
@@ -281,7 +281,7 @@
         <translation>%1 を評価中…</translation>
     </message>
     <message>
-        <location line="+128"/>
+        <location line="+132"/>
         <source>There are no results to export: Analysis → Evaluate Study… first.</source>
         <translation>エクスポートする結果がありません: 先に 分析 → スタディを評価… を実行してください。</translation>
     </message>
@@ -291,12 +291,12 @@
         <translation>%1 個のファイルを %2 に書き出しました</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+23"/>
         <source>users fold %1 of the evaluation (tested %2)</source>
         <translation>評価の users フォールド %1 (テスト: %2)</translation>
     </message>
     <message>
-        <location line="-197"/>
+        <location line="-202"/>
         <source>the model changed since</source>
         <translation>その後モデルが変更されています</translation>
     </message>
@@ -314,7 +314,7 @@
         <translation>右</translation>
     </message>
     <message>
-        <location line="+31"/>
+        <location line="+32"/>
         <source>Click a cell to list the samples behind it; double-click a sample to replay it.</source>
         <translation>セルをクリックすると該当するサンプルを一覧表示し、サンプルをダブルクリックすると再生します。</translation>
     </message>
@@ -384,22 +384,22 @@
         <translation>%1: 参加者 %2 名、試行 %3 件、セグメント %4 個; Δt %5 s、%6 規則; 評価時間 %7 s</translation>
     </message>
     <message>
-        <location line="+33"/>
+        <location line="+36"/>
         <source>Analysis: %1</source>
         <translation>分析: %1</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — evaluate again for current results. %2</source>
         <translation>&lt;b&gt;古い結果:&lt;/b&gt; %1 — 最新の結果を得るには再評価してください。%2</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+9"/>
         <source>true %1 → predicted %2: %3 samples, %4 % of the predicted samples of %1</source>
         <translation>正解 %1 → 予測 %2: サンプル %3 件、%1 の予測サンプルの %4 %</translation>
     </message>
     <message>
-        <location line="+65"/>
+        <location line="+67"/>
         <source>Features</source>
         <translation>特徴量</translation>
     </message>
@@ -434,7 +434,7 @@
         <translation>把持↔配置 (比)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+29"/>
         <source>&lt;p&gt;&lt;b&gt;Hand-over detection&lt;/b&gt; (all features, users folds): %1 of %2 hand-over trials detected (%3 %) — a correct Hand Over from the giving to the receiving hand before the transfer.&lt;/p&gt;</source>
         <translation>&lt;p&gt;&lt;b&gt;受け渡しの検出&lt;/b&gt; (全特徴量、users フォールド): 受け渡し試行 %2 件中 %1 件を検出 (%3 %) — 持ち替えの前に、渡す手から受け取る手への受け渡しを正しく予測したもの。&lt;/p&gt;</translation>
     </message>
@@ -449,12 +449,12 @@
     <message>
         <location filename="../widgets/analysis/compare_dialog.cpp" line="+29"/>
         <location line="+37"/>
-        <location line="+45"/>
+        <location line="+46"/>
         <source>Compare</source>
         <translation>比較</translation>
     </message>
     <message>
-        <location line="-78"/>
+        <location line="-79"/>
         <source>A (before)</source>
         <translation>A (変更前)</translation>
     </message>
@@ -509,7 +509,7 @@
         <translation>スコア規則(&amp;R):</translation>
     </message>
     <message>
-        <location line="+34"/>
+        <location line="+35"/>
         <source>Compare with model</source>
         <translation>比較するモデル</translation>
     </message>
@@ -532,7 +532,7 @@
 <context>
     <name>intentscope::widgets::ComparePanel</name>
     <message>
-        <location filename="../widgets/analysis/compare_panel.cpp" line="+34"/>
+        <location filename="../widgets/analysis/compare_panel.cpp" line="+33"/>
         <source>Analysis → Compare… evaluates two models, label versions or settings on this study.</source>
         <translation>分析 → 比較… で、2 つのモデル、ラベルのバージョン、または設定をこのスタディで評価します。</translation>
     </message>
@@ -547,7 +547,7 @@
         <translation>混同行列</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Trial / hand</source>
         <translation>試行 / 手</translation>
     </message>
@@ -572,7 +572,7 @@
         <translation>A の予測</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>B predicted</source>
         <translation>B の予測</translation>
     </message>
@@ -607,12 +607,12 @@
         <translation>ΔF1</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Pred. A [%]</source>
         <translation>予測 A [%]</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Pred. B [%]</source>
         <translation>予測 B [%]</translation>
     </message>
@@ -622,12 +622,12 @@
         <translation>Δ予測</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+29"/>
         <source>none</source>
         <translation>なし</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+22"/>
         <source>left</source>
         <translation>左</translation>
     </message>
@@ -637,7 +637,7 @@
         <translation>右</translation>
     </message>
     <message>
-        <location line="-53"/>
+        <location line="-57"/>
         <source>&lt;b&gt;Stale:&lt;/b&gt; %1 — compare again for current results.&lt;br&gt;%2</source>
         <translation>&lt;b&gt;古い結果:&lt;/b&gt; %1 — 最新の結果を得るには再度比較してください。&lt;br&gt;%2</translation>
     </message>
@@ -645,7 +645,7 @@
 <context>
     <name>intentscope::widgets::CompareRunner</name>
     <message>
-        <location filename="../widgets/analysis/compare_runner.cpp" line="+33"/>
+        <location filename="../widgets/analysis/compare_runner.cpp" line="+34"/>
         <source>%1: features</source>
         <translation>%1: 特徴量</translation>
     </message>
@@ -668,7 +668,7 @@
         <translation>スタディの評価</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Always evaluated: the confusion matrix, per-class scores, window sweep, earliness and hand-over come from all features with users folds</source>
         <translation>常に評価される項目: 混同行列、クラス別スコア、ウィンドウ幅の掃引、早期性、受け渡しは、全特徴量と users フォールドで求めます</translation>
     </message>
@@ -723,7 +723,7 @@
         <translation>スコア規則:</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>AOI geometry:</source>
         <translation>AOI の形状:</translation>
     </message>
@@ -741,6 +741,46 @@
         <location line="+5"/>
         <source>Runs what intentscope-cli evaluate runs, on the labels as edited.</source>
         <translation>intentscope-cli evaluate と同じ処理を、編集中のラベルで実行します。</translation>
+    </message>
+</context>
+<context>
+    <name>intentscope::widgets::EvaluationRunner</name>
+    <message>
+        <location filename="../widgets/analysis/evaluation_runner.cpp" line="+20"/>
+        <source>computing features: %1 of %2 trials</source>
+        <translation>特徴量を計算中: 試行 %2 件中 %1 件</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+2"/>
+        <source>%1: training %n fold(s)</source>
+        <translation>
+            <numerusform>%1: %n 個のフォールドを学習中</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: testing</source>
+        <translation>%1: テスト中</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>%1: fold %2 tested</source>
+        <translation>%1: フォールド %2 をテスト済み</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>window %1 s tested</source>
+        <translation>窓 %1 秒をテスト済み</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>fixation baseline compared</source>
+        <translation>注視ベースラインと比較済み</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>hand-over detection done</source>
+        <translation>受け渡し検出が完了</translation>
     </message>
 </context>
 <context>
@@ -785,13 +825,13 @@
     <name>intentscope::widgets::FigureExportDialog</name>
     <message>
         <location filename="../widgets/export/figure_export_dialog.cpp" line="+34"/>
-        <location line="+153"/>
+        <location line="+158"/>
         <location line="+27"/>
         <source>Export Figure</source>
         <translation>図のエクスポート</translation>
     </message>
     <message>
-        <location line="-173"/>
+        <location line="-178"/>
         <source>Browse…</source>
         <translation>参照…</translation>
     </message>
@@ -837,12 +877,12 @@
         <translation>描画データも CSV で書き出す (同じ名前、.csv)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>&amp;Figure:</source>
         <translation>図(&amp;F):</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>&amp;File:</source>
         <translation>ファイル(&amp;F):</translation>
     </message>
@@ -887,12 +927,12 @@
         <translation>PDF (ベクター、LaTeX 用)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+27"/>
         <source>%1 × %2 pixels</source>
         <translation>%1 × %2 ピクセル</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>%1 pixels wide</source>
         <translation>幅 %1 ピクセル</translation>
     </message>
@@ -912,7 +952,7 @@
         <translation>SVG 画像 (*.svg)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>PDF document (*.pdf)</source>
         <translation>PDF 文書 (*.pdf)</translation>
     </message>
@@ -958,7 +998,7 @@
         <translation>右</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The hand whose TPA, GS, log-likelihoods and predicted paths are shown. Acting: the hand of the labeled segment under the time cursor, else the block&apos;s picking hand.</source>
         <translation>TPA、GS、対数尤度、予測経路を表示する手。動作中: 時刻カーソル位置のラベル付きセグメントの手、なければブロックで把持する手。</translation>
     </message>
@@ -1065,12 +1105,12 @@
     <name>intentscope::widgets::LabelController</name>
     <message>
         <location filename="../widgets/mainwindow/label_controller.cpp" line="+38"/>
-        <location line="+139"/>
+        <location line="+145"/>
         <source>Cannot save labels</source>
         <translation>ラベルを保存できません</translation>
     </message>
     <message>
-        <location line="-134"/>
+        <location line="-140"/>
         <source>&amp;Save Labels</source>
         <translation>ラベルを保存(&amp;S)</translation>
     </message>
@@ -1096,12 +1136,12 @@
     </message>
     <message>
         <location line="+11"/>
-        <location line="+18"/>
+        <location line="+19"/>
         <source>Cannot restore autosaved labels</source>
         <translation>自動保存されたラベルを復元できません</translation>
     </message>
     <message>
-        <location line="-14"/>
+        <location line="-15"/>
         <source>Restore autosaved labels?</source>
         <translation>自動保存されたラベルを復元しますか?</translation>
     </message>
@@ -1121,22 +1161,22 @@
         <translation>破棄</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Restored the autosaved labels (%1)</source>
         <translation>自動保存されたラベルを復元しました (%1)</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>Unsaved labels</source>
         <translation>未保存のラベル</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>The labels have unsaved changes. Save them first?</source>
         <translation>ラベルに未保存の変更があります。先に保存しますか?</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+17"/>
         <source>The study&apos;s folder is read-only: choose where to save the labels</source>
         <translation>スタディのフォルダーは読み取り専用です: ラベルの保存先を選んでください</translation>
     </message>
@@ -1178,12 +1218,12 @@
         <translation>ラベルをバージョン %1 として保存しました (%2)</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>Save labels as version</source>
         <translation>ラベルをバージョンとして保存</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>Version name (letters, digits, - _ .):</source>
         <translation>バージョン名 (英字、数字、- _ .):</translation>
     </message>
@@ -1211,37 +1251,37 @@
         <translation>配置</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>trial exists</source>
         <translation>試行が存在する</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>start before end</source>
         <translation>開始が終了より前</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>inside trial</source>
         <translation>試行の範囲内</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>target exists</source>
         <translation>ターゲットが存在する</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>target fits phase</source>
         <translation>ターゲットがフェーズに合う</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>no overlap</source>
         <translation>重なりなし</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>no trial &quot;%1&quot; in the study</source>
         <translation>スタディに試行「%1」がありません</translation>
     </message>
@@ -1276,12 +1316,12 @@
         <translation>%1 は%2手の配置先になりません: 配置可能なオブジェクトか、もう一方の手のグリッパーが必要です</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+7"/>
         <source>overlaps the %1 of %2 [%3 s, %4 s]</source>
         <translation>%2 の%1 [%3 s, %4 s] と重なっています</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+11"/>
         <source>%1 %2 %3: %4 — %5</source>
         <translation>%1 %2 %3: %4 — %5</translation>
     </message>
@@ -1337,7 +1377,7 @@
 <context>
     <name>intentscope::widgets::MainWindow</name>
     <message>
-        <location filename="../widgets/mainwindow/main_window.cpp" line="+62"/>
+        <location filename="../widgets/mainwindow/main_window.cpp" line="+61"/>
         <source>Intentscope</source>
         <translation>Intentscope</translation>
     </message>
@@ -1367,14 +1407,14 @@
         <translation>3D ビューを使用できません</translation>
     </message>
     <message>
-        <location line="+62"/>
-        <location line="+230"/>
+        <location line="+64"/>
+        <location line="+221"/>
         <location line="+34"/>
         <source>Cannot open study</source>
         <translation>スタディを開けません</translation>
     </message>
     <message>
-        <location line="-256"/>
+        <location line="-247"/>
         <source>Open a study with File → Open Study…</source>
         <translation>ファイル → スタディを開く… でスタディを開いてください</translation>
     </message>
@@ -1424,7 +1464,7 @@
         <translation>スクリーンショットの保存</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>PNG image (*.png)</source>
         <translation>PNG 画像 (*.png)</translation>
     </message>
@@ -1444,7 +1484,7 @@
         <translation>参加者の視点(&amp;P)</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+8"/>
         <source>&amp;Frame All</source>
         <translation>全体を表示(&amp;F)</translation>
     </message>
@@ -1496,7 +1536,7 @@ Intention estimation from gaze and hand motion.</source>
 視線と手の動きからの意図推定。</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+7"/>
         <source>&amp;Edit</source>
         <translation>編集(&amp;E)</translation>
     </message>
@@ -1516,7 +1556,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>ラベル(&amp;L)</translation>
     </message>
     <message>
-        <location line="+19"/>
+        <location line="+18"/>
         <source>Play / Pause</source>
         <translation>再生 / 一時停止</translation>
     </message>
@@ -1536,7 +1576,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>100 ms 進む</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Back 100 ms</source>
         <translation>100 ms 戻る</translation>
     </message>
@@ -1556,12 +1596,12 @@ Intention estimation from gaze and hand motion.</source>
         <translation>速く</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Slower</source>
         <translation>遅く</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Real Time (1×)</source>
         <translation>実時間 (1×)</translation>
     </message>
@@ -1586,7 +1626,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>スタディのディレクトリを開く</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+5"/>
         <source>Load gripper mesh</source>
         <translation>グリッパーのメッシュを読み込む</translation>
     </message>
@@ -1658,7 +1698,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>画像 %1 を書き込めません</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+25"/>
         <source>computing features of %1…</source>
         <translation>%1 の特徴量を計算中…</translation>
     </message>
@@ -1666,7 +1706,7 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::ModelController</name>
     <message>
-        <location filename="../widgets/mainwindow/model_controller.cpp" line="+42"/>
+        <location filename="../widgets/mainwindow/model_controller.cpp" line="+43"/>
         <source>Intention model trained and saved as %1</source>
         <translation>意図モデルを学習し、%1 として保存しました</translation>
     </message>
@@ -1823,7 +1863,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>意図モデルがありません。読み込むか (モデル → モデルを読み込む…)、開いているスタディで学習してください (モデル → このスタディで学習)。</translation>
     </message>
     <message>
-        <location line="+4"/>
+        <location line="+5"/>
         <source>Model: %1</source>
         <translation>モデル: %1</translation>
     </message>
@@ -1833,27 +1873,27 @@ Intention estimation from gaze and hand motion.</source>
         <translation>ファイル: %1</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Source: trained here (Model → Train on This Study)</source>
         <translation>由来: ここで学習 (モデル → このスタディで学習)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Source: loaded from this file</source>
         <translation>由来: このファイルから読み込み</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Source: the demo study&apos;s model, trained once and kept in this file</source>
         <translation>由来: デモスタディのモデル (一度学習してこのファイルに保存)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>Source: a fold of the evaluation in the Analysis dock (not saved)</source>
         <translation>由来: 「分析」ドックの評価のフォールド (未保存)</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+13"/>
         <source>Study: %1</source>
         <translation>スタディ: %1</translation>
     </message>
@@ -1883,7 +1923,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>ラベル: 既定のラベル (トリガーから導出)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+4"/>
         <source>Labels: %1 (%2), SHA-256 %3%4</source>
         <translation>ラベル: %1 (%2)、SHA-256 %3%4</translation>
     </message>
@@ -1936,7 +1976,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>特徴量を計算中: 試行 %2 件中 %1 件</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+17"/>
         <source>fitting the pick and place models…</source>
         <translation>把持モデルと配置モデルを推定中…</translation>
     </message>
@@ -1956,7 +1996,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>再生 / 一時停止 (Space)</translation>
     </message>
     <message>
-        <location line="+20"/>
+        <location line="+19"/>
         <source>Replay speed</source>
         <translation>再生速度</translation>
     </message>
@@ -1974,23 +2014,23 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::ReplaySession</name>
     <message>
-        <location filename="../widgets/replay/replay_session.cpp" line="+160"/>
+        <location filename="../widgets/replay/replay_session.cpp" line="+163"/>
         <source>no trial selected</source>
         <translation>試行が選択されていません</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>scoring %1…</source>
         <translation>%1 をスコア計算中…</translation>
     </message>
     <message>
-        <location line="-18"/>
-        <location line="+19"/>
+        <location line="-20"/>
+        <location line="+22"/>
         <source>computing features of %1…</source>
         <translation>%1 の特徴量を計算中…</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+5"/>
         <source>no intention model: Model → Load Model… or Train on This Study</source>
         <translation>意図モデルがありません: モデル → モデルを読み込む… または このスタディで学習</translation>
     </message>
@@ -1998,7 +2038,7 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::SceneView</name>
     <message>
-        <location filename="../widgets/sceneview/scene_view.cpp" line="+141"/>
+        <location filename="../widgets/sceneview/scene_view.cpp" line="+138"/>
         <location line="+43"/>
         <location line="+131"/>
         <source>OpenGL: cannot create a context for the 3D view</source>
@@ -2010,7 +2050,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>OpenGL 3.3 core を使用できません (利用可能: %1.%2)</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+14"/>
         <source>OpenGL: cannot create the gaze footprint buffer (GL_R32F)</source>
         <translation>OpenGL: 視線フットプリントのバッファー (GL_R32F) を作成できません</translation>
     </message>
@@ -2020,7 +2060,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>OpenGL: シェーダー %1 をビルドできません: %2</translation>
     </message>
     <message>
-        <location line="+311"/>
+        <location line="+307"/>
         <source>%1   t = %2 s   frame %3%4%5</source>
         <translation>%1   t = %2 s   フレーム %3%4%5</translation>
     </message>
@@ -2035,7 +2075,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>   (参加者の視点)</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+26"/>
         <source>AOI %1 %2</source>
         <translation>AOI %1 %2</translation>
     </message>
@@ -2043,9 +2083,24 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::SegmentModel</name>
     <message>
-        <location filename="../widgets/timeline/segment_model.cpp" line="+39"/>
-        <source>%1 %2 (%3 hand)</source>
-        <translation>%1 %2 (手: %3)</translation>
+        <location filename="../widgets/timeline/segment_model.cpp" line="+41"/>
+        <source>pick %1 (left hand)</source>
+        <translation>把持 %1 (左手)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>pick %1 (right hand)</source>
+        <translation>把持 %1 (右手)</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>place %1 (left hand)</source>
+        <translation>配置 %1 (左手)</translation>
+    </message>
+    <message>
+        <location line="+0"/>
+        <source>place %1 (right hand)</source>
+        <translation>配置 %1 (右手)</translation>
     </message>
 </context>
 <context>
@@ -2121,17 +2176,17 @@ Intention estimation from gaze and hand motion.</source>
         <translation>フレーム</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>trigger press</source>
         <translation>トリガー押下</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>trigger release</source>
         <translation>トリガー解放</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>gaze on target</source>
         <translation>ターゲット注視</translation>
     </message>
@@ -2146,12 +2201,12 @@ Intention estimation from gaze and hand motion.</source>
         <translation>配置</translation>
     </message>
     <message>
-        <location line="+11"/>
+        <location line="+12"/>
         <source>Labeled segments: drag a boundary or a segment, drag on an empty stretch to create one (hold Shift to snap to frames only); right click for the edits</source>
         <translation>ラベル付きセグメント: 境界やセグメントをドラッグ、空いた区間をドラッグして新規作成 (Shift を押しながらでフレームにのみ吸着); 右クリックで編集メニュー</translation>
     </message>
     <message>
-        <location line="+144"/>
+        <location line="+148"/>
         <source>%1: not possible here</source>
         <translation>%1: ここではできません</translation>
     </message>
@@ -2171,12 +2226,12 @@ Intention estimation from gaze and hand motion.</source>
         <translation>セグメントの削除</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+9"/>
         <source>Split refused: the cursor (%1 s) is not inside the selected segment</source>
         <translation>分割は拒否されました: カーソル (%1 s) が選択したセグメント内にありません</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+5"/>
         <source>Split segment</source>
         <translation>セグメントの分割</translation>
     </message>
@@ -2217,14 +2272,14 @@ Intention estimation from gaze and hand motion.</source>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+151"/>
+        <location line="+150"/>
         <source>Create segment</source>
         <translation>セグメントの作成</translation>
     </message>
     <message>
-        <location line="-144"/>
+        <location line="-143"/>
         <location line="+7"/>
-        <location line="+142"/>
+        <location line="+141"/>
         <source>Move boundary</source>
         <translation>境界の移動</translation>
     </message>
@@ -2244,7 +2299,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>右</translation>
     </message>
     <message>
-        <location line="+39"/>
+        <location line="+41"/>
         <source>in</source>
         <translation>開始</translation>
     </message>
@@ -2262,7 +2317,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>ラベル(&amp;L):</translation>
     </message>
     <message>
-        <location line="+44"/>
+        <location line="+42"/>
         <source>No study open (File → Open Study…)</source>
         <translation>スタディが開かれていません (ファイル → スタディを開く…)</translation>
     </message>
@@ -2315,27 +2370,27 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::StudyTreeModel</name>
     <message>
-        <location filename="../widgets/study/study_tree_model.cpp" line="+73"/>
+        <location filename="../widgets/study/study_tree_model.cpp" line="+74"/>
         <source>right hand</source>
         <translation>右手</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>left hand</source>
         <translation>左手</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>handover R→L</source>
         <translation>受け渡し 右→左</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>handover L→R</source>
         <translation>受け渡し 左→右</translation>
     </message>
     <message numerus="yes">
-        <location line="+67"/>
+        <location line="+68"/>
         <source>%1 — %n block(s)</source>
         <translation>
             <numerusform>%1 — %n ブロック</numerusform>
@@ -2364,42 +2419,42 @@ Intention estimation from gaze and hand motion.</source>
         <translation>%1: 把持 %2、配置 %3、指示 %4</translation>
     </message>
     <message>
-        <location line="+22"/>
+        <location line="+25"/>
         <source>Trial</source>
         <translation>試行</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Pick</source>
         <translation>把持対象</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Place</source>
         <translation>配置先</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Duration [s]</source>
         <translation>長さ [s]</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+8"/>
         <source>Participant → block → trial (hover a trial for its full id)</source>
         <translation>参加者 → ブロック → 試行 (試行にポインターを合わせると完全な ID を表示)</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>The object the trial&apos;s cue asks to pick up</source>
         <translation>試行の指示で把持するオブジェクト</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Where the cue asks to put it down</source>
         <translation>指示で配置する場所</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Length of the recording, in seconds</source>
         <translation>記録の長さ (秒)</translation>
     </message>
@@ -2407,7 +2462,7 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::TimelineLegend</name>
     <message>
-        <location filename="../widgets/timeline/timeline_legend.cpp" line="+154"/>
+        <location filename="../widgets/timeline/timeline_legend.cpp" line="+153"/>
         <source> (click to hide)</source>
         <translation> (クリックで非表示)</translation>
     </message>
@@ -2420,7 +2475,7 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::TimelinePanel</name>
     <message>
-        <location filename="../widgets/timeline/timeline_panel.cpp" line="+52"/>
+        <location filename="../widgets/timeline/timeline_panel.cpp" line="+54"/>
         <source>AOI per object</source>
         <translation>オブジェクトごとの AOI</translation>
     </message>
@@ -2430,12 +2485,12 @@ Intention estimation from gaze and hand motion.</source>
         <translation>ターゲットごとの TPA</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+0"/>
         <source>GS (grasp state)</source>
         <translation>GS (把持状態)</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="+1"/>
         <source>Score per candidate</source>
         <translation>候補ごとのスコア</translation>
     </message>
@@ -2455,22 +2510,22 @@ Intention estimation from gaze and hand motion.</source>
         <translation>GS</translation>
     </message>
     <message>
-        <location line="+35"/>
+        <location line="+36"/>
         <source>pickables</source>
         <translation>把持対象</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>placeables</source>
         <translation>配置先</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+3"/>
         <source>hands</source>
         <translation>手</translation>
     </message>
     <message>
-        <location line="+24"/>
+        <location line="+26"/>
         <source>left hand</source>
         <translation>左手</translation>
     </message>
@@ -2542,13 +2597,13 @@ The line marks the threshold, %2.</source>
 <context>
     <name>intentscope::widgets::TimelinePlot</name>
     <message>
-        <location filename="../widgets/timeline/timeline_plot.cpp" line="+93"/>
+        <location filename="../widgets/timeline/timeline_plot.cpp" line="+101"/>
         <source>time [s]</source>
         <translation>時間 [s]</translation>
     </message>
     <message>
-        <location line="+146"/>
-        <location line="+29"/>
+        <location line="+143"/>
+        <location line="+28"/>
         <source>threshold</source>
         <translation>しきい値</translation>
     </message>
@@ -2558,7 +2613,7 @@ The line marks the threshold, %2.</source>
         <translation>スコアが %1 を超えた候補が予測されます。</translation>
     </message>
     <message>
-        <location line="+198"/>
+        <location line="+197"/>
         <source>≥ %1</source>
         <translation>≥ %1</translation>
     </message>
@@ -2581,12 +2636,12 @@ The line marks the threshold, %2.</source>
 <context>
     <name>intentscope::widgets::TrialAnalysisCache</name>
     <message>
-        <location filename="../widgets/replay/trial_analysis_cache.cpp" line="+56"/>
+        <location filename="../widgets/replay/trial_analysis_cache.cpp" line="+54"/>
         <source>The intention model cannot score this trial: %1</source>
         <translation>意図モデルはこの試行をスコア計算できません: %1</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Features of %1 unavailable: %2</source>
         <translation>%1 の特徴量を利用できません: %2</translation>
     </message>
@@ -2610,12 +2665,12 @@ The line marks the threshold, %2.</source>
 </translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+41"/>
         <source>Replay and analyse pick/place intention studies.</source>
         <translation>把持・配置の意図のスタディを再生し、分析します。</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Display this help and exit.</source>
         <translation>このヘルプを表示して終了します。</translation>
     </message>
@@ -2635,7 +2690,7 @@ The line marks the threshold, %2.</source>
         <translation>試行 &lt;id&gt; を選択します。</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Seek to &lt;seconds&gt; of the trial.</source>
         <translation>試行の &lt;seconds&gt; 秒の位置へ移動します。</translation>
     </message>
@@ -2650,12 +2705,12 @@ The line marks the threshold, %2.</source>
         <translation>タイムラインに &lt;hand&gt; を表示します: acting、left、right のいずれか。</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+1"/>
         <source>Draw the grippers with mesh &lt;file&gt;.</source>
         <translation>グリッパーをメッシュ &lt;file&gt; で描画します。</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="+2"/>
         <source>Start in the participant&apos;s-eye view.</source>
         <translation>参加者の視点で起動します。</translation>
     </message>
@@ -2665,7 +2720,7 @@ The line marks the threshold, %2.</source>
         <translation>ウィンドウを &lt;png&gt; に描画して終了します。</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>Window size &lt;WxH&gt;, e.g. 1400x860 (with --screenshot 1600x1000 unless given).</source>
         <translation>ウィンドウのサイズ &lt;WxH&gt;、例: 1400x860 (--screenshot では指定がなければ 1600x1000)。</translation>
     </message>
@@ -2675,7 +2730,7 @@ The line marks the threshold, %2.</source>
         <translation>開くスタディのフォルダー (--open DIR と同じ)。</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+14"/>
         <source>one study folder at most, got %1</source>
         <translation>スタディのフォルダーは 1 つまでです (指定: %1)</translation>
     </message>
@@ -2685,7 +2740,7 @@ The line marks the threshold, %2.</source>
         <translation>スタディは DIR か --open のどちらか一方で指定してください</translation>
     </message>
     <message>
-        <location line="+9"/>
+        <location line="+10"/>
         <source>--size expects WxH (at least 320x240), got &quot;%1&quot;</source>
         <translation>--size には WxH (320x240 以上) を指定してください (指定: &quot;%1&quot;)</translation>
     </message>
@@ -2695,7 +2750,7 @@ The line marks the threshold, %2.</source>
         <translation>--hand には acting、left、right のいずれかを指定してください (指定: &quot;%1&quot;)</translation>
     </message>
     <message>
-        <location line="+16"/>
+        <location line="+15"/>
         <source>--time expects seconds, got &quot;%1&quot;</source>
         <translation>--time には秒数を指定してください (指定: &quot;%1&quot;)</translation>
     </message>

@@ -78,8 +78,9 @@ void Evaluate(const EvaluateArgs& a) {
   options.threads = a.threads;
   options.training.fit.threads = a.threads;
   options.training.scoring = *intent::ParseScoring(a.scoring);
-  options.progress = [](double f, const std::string& stage) {
-    ProgressLine(f, stage.rfind("features", 0) == 0 ? "features" : stage);  // not one line per trial in a log
+  options.progress = [](double f, const eval::EvaluationStage& stage) {
+    // Not one line per trial in a log.
+    ProgressLine(f, stage.kind == eval::EvaluationStage::Kind::kFeatures ? "features" : eval::Describe(stage));
   };
   const eval::Report report =
       eval::EvaluateStudy(loaded.study, loaded.labels, options, fopts,

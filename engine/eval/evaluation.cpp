@@ -21,6 +21,23 @@
 namespace intentscope::eval {
 namespace {
 
+EvaluationStage StageOf(EvaluationStage::Kind kind) {
+  EvaluationStage stage;
+  stage.kind = kind;
+  return stage;
+}
+EvaluationStage WindowStage(double window_s) {
+  EvaluationStage stage = StageOf(EvaluationStage::Kind::kWindow);
+  stage.window_s = window_s;
+  return stage;
+}
+EvaluationStage FeatureStage(std::size_t done, std::size_t total) {
+  EvaluationStage stage = StageOf(EvaluationStage::Kind::kFeatures);
+  stage.done = done;
+  stage.total = total;
+  return stage;
+}
+
 using intent::CandidateLayout;
 using intent::FeatureSet;
 using intent::IntentionModel;
@@ -52,7 +69,7 @@ class Evaluation {
     if (options_.cancel && options_.cancel->load()) throw Cancelled();
   }
   // `units` of the total done; 0 only names the stage now running.
-  void Progress(const std::string& stage, double units = 1.0) {
+  void Progress(const EvaluationStage& stage, double units = 1.0) {
     done_ += units;
     if (options_.progress) options_.progress(std::min(1.0, done_ / total_), stage);
   }
@@ -291,16 +308,23 @@ Report Evaluation::Run() {
       RuleTests pooled = EmptyRuleTests(classes_);
       std::vector<ConfusionMatrix> per_fold;  // the asked rule's
       // A fold is one unit of progress: about 3/4 training, 1/4 testing.
-      const std::string name = fmt::format("{} / {}", ToString(set), users ? "users" : "hands");
-      Progress(fmt::format("{}: training {} folds", name, folds->size()), 0.0);
+      EvaluationStage stage;
+      stage.kind = EvaluationStage::Kind::kTraining;
+      stage.total = folds->size();
+      stage.features = set;
+      stage.users = users;
+      Progress(stage, 0.0);
       std::vector<IntentionModel> models = TrainFolds(set, *folds);
-      Progress(fmt::format("{}: testing", name), 0.75 * static_cast<double>(folds->size()));
+      stage.kind = EvaluationStage::Kind::kTesting;
+      Progress(stage, 0.75 * static_cast<double>(folds->size()));
+      stage.kind = EvaluationStage::Kind::kFold;
       for (std::size_t f = 0; f < folds->size(); ++f) {
         CheckCancel();
         RuleTests r = Test(models[f], (*folds)[f], base_window, 1, main_run, main_run);
         per_fold.push_back(r[asked].confusion);
         for (int rule = 0; rule < 2; ++rule) pooled[rule].Merge(r[rule]);
-        Progress(fmt::format("{}: {}", name, (*folds)[f].name), 0.25);
+        stage.fold = (*folds)[f].name;
+        Progress(stage, 0.25);
       }
       for (int rule = 0; rule < 2; ++rule) report.rules[rule].ablation.push_back(Row(set, users, pooled[rule]));
       if (!main_run) continue;
@@ -337,7 +361,7 @@ Report Evaluation::Run() {
           report.ablation().begin(), report.ablation().end(),
           [](const AblationRow& row) { return row.features == FeatureSet::kAll && row.validation == "users"; });
       report.window_sweep.push_back({w, main_row.f1, main_row.predictability});
-      Progress(fmt::format("window {:.2f} s", w));
+      Progress(WindowStage(w));
       continue;
     }
     TestResult pooled(classes_);
@@ -346,7 +370,7 @@ Report Evaluation::Run() {
           Test(all_user_models[f], user_folds[f], frames, std::max(1, options_.sweep_stride), false, false)[asked]);
     report.window_sweep.push_back(
         {w, pooled.confusion.MacroF1().value_or(0.0), pooled.confusion.MacroPredictability().value_or(0.0)});
-    Progress(fmt::format("window {:.2f} s", w));
+    Progress(WindowStage(w));
   }
 
   const TestResult baseline = TestBaseline(base_window);
@@ -357,10 +381,10 @@ Report Evaluation::Run() {
     b.matched = RaiseThresholdToPredictability(main_pooled[rule].outcomes, classes_, main_pooled[rule].threshold,
                                                b.predictability);
   }
-  Progress("fixation baseline");
+  Progress(StageOf(EvaluationStage::Kind::kBaseline));
 
   report.handover = DetectHandovers(all_user_models, user_folds);
-  Progress("hand-over detection");
+  Progress(StageOf(EvaluationStage::Kind::kHandover));
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return report;
 }
@@ -374,6 +398,27 @@ std::vector<int> ConfusionRows(const Report& report) {
   return rows;
 }
 
+std::string Describe(const EvaluationStage& stage) {
+  const std::string run = fmt::format("{} / {}", ToString(stage.features), stage.users ? "users" : "hands");
+  switch (stage.kind) {
+    case EvaluationStage::Kind::kFeatures:
+      return fmt::format("features {}/{}", stage.done, stage.total);
+    case EvaluationStage::Kind::kTraining:
+      return fmt::format("{}: training {} folds", run, stage.total);
+    case EvaluationStage::Kind::kTesting:
+      return fmt::format("{}: testing", run);
+    case EvaluationStage::Kind::kFold:
+      return fmt::format("{}: {}", run, stage.fold);
+    case EvaluationStage::Kind::kWindow:
+      return fmt::format("window {:.2f} s", stage.window_s);
+    case EvaluationStage::Kind::kBaseline:
+      return "fixation baseline";
+    case EvaluationStage::Kind::kHandover:
+      return "hand-over detection";
+  }
+  return {};
+}
+
 Report Evaluate(const EvaluationData& data, const EvaluationOptions& options) {
   return Evaluation(data, options).Run();
 }
@@ -381,12 +426,11 @@ Report Evaluate(const EvaluationData& data, const EvaluationOptions& options) {
 Report EvaluateStudy(const study::Study& study, study::Labels labels, const EvaluationOptions& options,
                      const features::StudyFeaturesOptions& features, const std::filesystem::path& featureCacheDir) {
   constexpr double kFeatureShare = 0.2;  // the features take about a fifth of a run
-  const auto progress = [&](double fraction, const std::string& stage) {
+  const auto progress = [&](double fraction, const EvaluationStage& stage) {
     if (options.progress) options.progress(fraction, stage);
   };
   const features::ProgressCallback onFeatures = [&](std::size_t done, std::size_t total) {
-    progress(kFeatureShare * static_cast<double>(done) / static_cast<double>(total),
-             fmt::format("features {}/{}", done, total));
+    progress(kFeatureShare * static_cast<double>(done) / static_cast<double>(total), FeatureStage(done, total));
   };
   auto data =
       featureCacheDir.empty()
@@ -394,7 +438,9 @@ Report EvaluateStudy(const study::Study& study, study::Labels labels, const Eval
           : CachedEvaluationData(study, std::move(labels), features, featureCacheDir, onFeatures, options.cancel);
   if (!data) throw Cancelled();
   EvaluationOptions rest = options;
-  rest.progress = [&](double f, const std::string& stage) { progress(kFeatureShare + (1 - kFeatureShare) * f, stage); };
+  rest.progress = [&](double f, const EvaluationStage& stage) {
+    progress(kFeatureShare + (1 - kFeatureShare) * f, stage);
+  };
   return Evaluate(*data, rest);
 }
 

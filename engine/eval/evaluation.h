@@ -27,6 +27,32 @@
 
 namespace intentscope::eval {
 
+/// Where a run is, for a progress display: the stage and its values, so that
+/// each front end words it (the CLI with Describe, the desktop tool in its
+/// language).
+struct EvaluationStage {
+  enum class Kind {
+    kFeatures,  ///< `done` of `total` trials' features computed
+    kTraining,  ///< `features` × `users`: training `total` folds
+    kTesting,   ///< `features` × `users`: the folds trained, testing starts
+    kFold,      ///< `features` × `users`: `fold` tested
+    kWindow,    ///< the sweep's `window_s` tested
+    kBaseline,  ///< the fixation baseline compared
+    kHandover,  ///< hand-over detection done
+  };
+  Kind kind = Kind::kFeatures;
+  std::size_t done = 0;
+  std::size_t total = 0;
+  intent::FeatureSet features = intent::FeatureSet::kAll;
+  bool users = true;  ///< the validation: across users (true) or hands
+  std::string fold;
+  double window_s = 0.0;
+};
+/// "features 12/288", "all / users: training 5 folds", "all / users:
+/// testing", "all / users: P03", "window 0.45 s", "fixation baseline",
+/// "hand-over detection".
+std::string Describe(const EvaluationStage& stage);
+
 struct EvaluationOptions {
   std::uint64_t seed = 2022;  ///< fold assignment
   int user_folds = 5;
@@ -49,7 +75,7 @@ struct EvaluationOptions {
   bool keep_samples = false;
   unsigned threads = 0;  ///< 0 = all cores
   /// Called with the overall fraction done in [0, 1] and the current stage.
-  std::function<void(double, const std::string&)> progress;
+  std::function<void(double, const EvaluationStage&)> progress;
   const std::atomic<bool>* cancel = nullptr;  ///< set to stop early (Evaluate throws Cancelled)
 };
 
@@ -160,7 +186,7 @@ Report Evaluate(const EvaluationData& data, const EvaluationOptions& options);
 
 /// The whole run `intentscope-cli evaluate` and the desktop tool make on a
 /// study: the features of every labeled hand (BuildEvaluationData with
-/// `features`; the first fifth of options.progress, stage "features k/n"),
+/// `features`; the first fifth of options.progress, stage kFeatures),
 /// then Evaluate (the rest). options.cancel stops either (throws Cancelled).
 ///
 /// With a `featureCacheDir` the features come from (or go to) the feature

@@ -116,7 +116,17 @@ TEST_F(AnalysisTest, AnEvaluationFillsTheDockAndACellLeadsToTheMomentItCounts) {
   ASSERT_TRUE(finished.wait(240000)) << window_->lastError().toStdString();
   ASSERT_FALSE(progress.isEmpty());
   EXPECT_GE(progress.back().at(0).toInt(), 990) << "progress reaches the end";
-  EXPECT_TRUE(progress.front().at(1).toString().startsWith("features"));
+  // The engine's stages in the window's words: the features first, the folds' names as they are.
+  EXPECT_TRUE(progress.front().at(1).toString().startsWith("computing features: "))
+      << progress.front().at(1).toString().toStdString();
+  QStringList stages;
+  for (const QList<QVariant>& p : progress) stages << p.at(1).toString();
+  eval::EvaluationStage training;
+  training.kind = eval::EvaluationStage::Kind::kTraining;
+  training.total = 5;
+  EXPECT_TRUE(stages.contains(EvaluationRunner::describe(training))) << stages.join(" | ").toStdString();
+  EXPECT_TRUE(stages.contains("all / users: fold users-5 tested")) << stages.join(" | ").toStdString();
+  EXPECT_EQ(stages.back(), "hand-over detection done");
 
   AnalysisPanel* panel = analysis->panel();
   const auto report = panel->report();

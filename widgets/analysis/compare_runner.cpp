@@ -1,4 +1,5 @@
 #include "widgets/analysis/compare_runner.h"
+#include "widgets/analysis/evaluation_runner.h"
 
 #include <fmt/format.h>
 
@@ -49,8 +50,8 @@ void CompareRunner::run(std::shared_ptr<const study::Study> study, study::Labels
           options.training.window_s = side.windowS;
           options.training.scoring = side.scoring;
           options.cancel = job.cancelFlag();
-          options.progress = [&](double f, const std::string& stage) {
-            report(begin + 0.5 * f, tr("%1: %2").arg(letter, QString::fromStdString(stage)));
+          options.progress = [&](double f, const eval::EvaluationStage& stage) {
+            report(begin + 0.5 * f, tr("%1: %2").arg(letter, EvaluationRunner::describe(stage)));
           };
           auto r = std::make_shared<const eval::Report>(
               eval::EvaluateStudy(*study, side.labels, options, settings.features, settings.featureCacheDir));

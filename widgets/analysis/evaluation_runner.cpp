@@ -1,5 +1,7 @@
 #include "widgets/analysis/evaluation_runner.h"
 
+#include <QLocale>
+
 #include "engine/hmm/gaussian_hmm.h"
 
 namespace intentscope::widgets {
@@ -8,6 +10,30 @@ EvaluationRunner::EvaluationRunner(QObject* parent) : QObject(parent) {}
 
 EvaluationRunner::~EvaluationRunner() = default;
 
+QString EvaluationRunner::describe(const eval::EvaluationStage& stage) {
+  using Kind = eval::EvaluationStage::Kind;
+  // The feature sets and validations keep their names (as in the report).
+  const QString run = QStringLiteral("%1 / %2").arg(QString::fromUtf8(intent::ToString(stage.features).data()),
+                                                    stage.users ? QStringLiteral("users") : QStringLiteral("hands"));
+  switch (stage.kind) {
+    case Kind::kFeatures:
+      return tr("computing features: %1 of %2 trials").arg(stage.done).arg(stage.total);
+    case Kind::kTraining:
+      return tr("%1: training %n fold(s)", nullptr, static_cast<int>(stage.total)).arg(run);
+    case Kind::kTesting:
+      return tr("%1: testing").arg(run);
+    case Kind::kFold:
+      return tr("%1: fold %2 tested").arg(run, QString::fromStdString(stage.fold));
+    case Kind::kWindow:
+      return tr("window %1 s tested").arg(QLocale().toString(stage.window_s, 'f', 2));
+    case Kind::kBaseline:
+      return tr("fixation baseline compared");
+    case Kind::kHandover:
+      return tr("hand-over detection done");
+  }
+  return {};
+}
+
 void EvaluationRunner::run(std::shared_ptr<const study::Study> study, study::Labels labels,
                            EvaluationSettings settings) {
   cancel();
@@ -15,11 +41,11 @@ void EvaluationRunner::run(std::shared_ptr<const study::Study> study, study::Lab
   m_job.start([this, study, labels = std::move(labels), settings](const BackgroundJob::Context& job) mutable {
     settings.evaluation.cancel = job.cancelFlag();
     int lastPermille = -1;
-    settings.evaluation.progress = [&](double fraction, const std::string& stage) {
+    settings.evaluation.progress = [&](double fraction, const eval::EvaluationStage& stage) {
       const int permille = static_cast<int>(fraction * 1000.0);
-      if (permille == lastPermille && stage.rfind("features", 0) == 0) return;  // one message per step
+      if (permille == lastPermille && stage.kind == eval::EvaluationStage::Kind::kFeatures) return;  // one per step
       lastPermille = permille;
-      job.post([this, permille, text = QString::fromStdString(stage)] { emit progress(permille, text); });
+      job.post([this, permille, text = describe(stage)] { emit progress(permille, text); });
     };
     try {
       auto report = std::make_shared<const eval::Report>(eval::EvaluateStudy(

@@ -37,6 +37,8 @@ class EvaluationRunner : public QObject {
 
   void run(std::shared_ptr<const study::Study> study, study::Labels labels, EvaluationSettings settings);
   void cancel();
+  /// A stage of the run in the window's language (eval::Describe's words).
+  static QString describe(const eval::EvaluationStage& stage);
   bool isBusy() const { return m_job.isBusy(); }
   /// Whether a worker thread is still running (a cancelled one ends at its next check).
   bool hasRunningWorker() const;

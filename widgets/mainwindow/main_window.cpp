@@ -529,7 +529,10 @@ void MainWindow::showTrial(const study::Trial* trial) {
 void MainWindow::showFeatures(bool handPlotsOnly) {
   // The feature plots follow the session's FeatureCurvesModel by themselves.
   const Hand hand = m_session->shownHand();
-  m_segmentTrack->setFeatures(m_session->features());
+  if (const TrialFeatures* features = m_session->features())
+    m_segmentTrack->setFeatures(features->trialId(), &features->columns(), &features->rows(Hand::kLeft));
+  else
+    m_segmentTrack->setFeatures({}, nullptr, nullptr);
   m_handSelector->setShownHand(hand);
   m_timelines->setShownHand(hand);
   if (!handPlotsOnly && m_session->features() == nullptr && m_session->isAnalysisPending()) {

@@ -35,8 +35,13 @@ QVariant SegmentModel::data(const QModelIndex& index, int role) const {
   const QString phase = QString::fromUtf8(study::ToString(s.phase).data());
   const QString hand = QString::fromUtf8(ToString(s.hand).data());
   switch (role) {
-    case Qt::DisplayRole:
-      return tr("%1 %2 (%3 hand)").arg(phase, QString::fromStdString(s.target), hand);
+    case Qt::DisplayRole: {
+      const QString target = QString::fromStdString(s.target);
+      const bool left = s.hand == Hand::kLeft;
+      if (s.phase == study::Phase::kPick)
+        return (left ? tr("pick %1 (left hand)") : tr("pick %1 (right hand)")).arg(target);
+      return (left ? tr("place %1 (left hand)") : tr("place %1 (right hand)")).arg(target);
+    }
     case StartRole:
       return s.start;
     case EndRole:
