@@ -41,6 +41,17 @@ std::optional<double> ClassComparison::predictability_delta() const {
   return Delta(predictability_a, predictability_b);
 }
 
+EvaluationOptions SideRunOptions(EvaluationOptions base, double window_s, intent::Scoring scoring) {
+  base.feature_sets = {intent::FeatureSet::kAll};
+  base.users_validation = true;
+  base.hands_validation = false;
+  base.window_sweep_s.clear();
+  base.keep_samples = true;
+  base.training.window_s = window_s;
+  base.training.scoring = scoring;
+  return base;
+}
+
 ComparisonSide SideFromReport(const Report& report, std::string name) {
   if (report.samples.empty())
     throw std::invalid_argument("a comparison needs the report's samples (EvaluationOptions::keep_samples)");

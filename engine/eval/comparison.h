@@ -36,6 +36,12 @@ struct ComparisonSide {
 /// without samples.
 ComparisonSide SideFromReport(const Report& report, std::string name);
 
+/// The options of the cross-validated run behind a side (EvaluateStudy, then
+/// SideFromReport): `base` (seed, folds, training, threads, progress,
+/// cancel) with only what a side compares — all features, users folds, no
+/// window sweep, every sample kept — at the side's window and rule.
+EvaluationOptions SideRunOptions(EvaluationOptions base, double window_s, intent::Scoring scoring);
+
 /// `model` tested on every labeled segment of `data` (no cross-validation:
 /// the model as trained, e.g. before and after a relabel), decided by its own
 /// scoring rule. Throws Cancelled.

@@ -41,14 +41,7 @@ void CompareRunner::run(std::shared_ptr<const study::Study> study, study::Labels
               eval::SideFromModel(*data, *side.model, side.name.toStdString(), job.cancelFlag());
           result->models[static_cast<std::size_t>(s)] = side.model;
         } else {
-          eval::EvaluationOptions options = settings.evaluation;
-          options.feature_sets = {intent::FeatureSet::kAll};
-          options.users_validation = true;
-          options.hands_validation = false;
-          options.window_sweep_s.clear();
-          options.keep_samples = true;
-          options.training.window_s = side.windowS;
-          options.training.scoring = side.scoring;
+          eval::EvaluationOptions options = eval::SideRunOptions(settings.evaluation, side.windowS, side.scoring);
           options.cancel = job.cancelFlag();
           options.progress = [&](double f, const eval::EvaluationStage& stage) {
             report(begin + 0.5 * f, tr("%1: %2").arg(letter, EvaluationRunner::describe(stage)));

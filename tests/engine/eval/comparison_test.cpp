@@ -112,6 +112,28 @@ TEST(ComparisonTest, TwoModelsOnOneStudyDifferWhereTheirTrainingDiffers) {
   }
 }
 
+// A side evaluated by cross-validation runs only what the comparison shows,
+// at the side's own window and rule; the rest of the run is the caller's.
+TEST(ComparisonTest, ASidesRunIsAllFeaturesAcrossUsersAtItsWindowAndRule) {
+  EvaluationOptions base;
+  base.seed = 7;
+  base.user_folds = 3;
+  base.hands_validation = true;
+  base.training.fit.threads = 1;
+  base.training.scoring = intent::Scoring::kLikelihoodRatio;
+  const EvaluationOptions side = SideRunOptions(base, 0.3, intent::Scoring::kLikelihood);
+  EXPECT_EQ(side.feature_sets, std::vector<intent::FeatureSet>{intent::FeatureSet::kAll});
+  EXPECT_TRUE(side.users_validation);
+  EXPECT_FALSE(side.hands_validation);
+  EXPECT_TRUE(side.window_sweep_s.empty());
+  EXPECT_TRUE(side.keep_samples);
+  EXPECT_EQ(side.training.window_s, 0.3);
+  EXPECT_EQ(side.training.scoring, intent::Scoring::kLikelihood);
+  EXPECT_EQ(side.seed, 7u);
+  EXPECT_EQ(side.user_folds, 3);
+  EXPECT_EQ(side.training.fit.threads, 1u);
+}
+
 TEST(ChartCsvTest, WritesWhatTheChartDrawsOneValueARow) {
   LineChart line;
   line.series = {{"F1, users", {0.15, 0.3}, {40, NAN}, "#000000"}};
