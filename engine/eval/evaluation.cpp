@@ -308,8 +308,7 @@ Report Evaluation::Run() {
       RuleTests pooled = EmptyRuleTests(classes_);
       std::vector<ConfusionMatrix> per_fold;  // the asked rule's
       // A fold is one unit of progress: about 3/4 training, 1/4 testing.
-      EvaluationStage stage;
-      stage.kind = EvaluationStage::Kind::kTraining;
+      EvaluationStage stage = StageOf(EvaluationStage::Kind::kTraining);
       stage.total = folds->size();
       stage.features = set;
       stage.users = users;

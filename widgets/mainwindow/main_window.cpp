@@ -373,9 +373,7 @@ void MainWindow::chooseGripperMesh() {
 
 void MainWindow::openStudy(const QString& dir) {
   m_openingDemo = false;
-  openPrepared([dir](const StudyLoader::ProgressReport&,
-                     const std::atomic<bool>*) { return std::filesystem::path(dir.toStdString()); },
-               dir);
+  openPrepared(StudyLoader::folder(dir), dir);
 }
 
 void MainWindow::chooseImport() {

@@ -28,10 +28,11 @@ QString StudyLoader::stageName(std::string_view stage) {
   return QString::fromUtf8(stage.data(), static_cast<qsizetype>(stage.size()));
 }
 
-void StudyLoader::load(const QString& dir) {
-  loadPrepared(
-      [dir](const ProgressReport&, const std::atomic<bool>*) { return std::filesystem::path(dir.toStdString()); }, dir);
+StudyLoader::Prepare StudyLoader::folder(const QString& dir) {
+  return [dir](const ProgressReport&, const std::atomic<bool>*) { return std::filesystem::path(dir.toStdString()); };
 }
+
+void StudyLoader::load(const QString& dir) { loadPrepared(folder(dir), dir); }
 
 void StudyLoader::loadPrepared(Prepare prepare, const QString& description) {
   m_job.start([this, prepare = std::move(prepare), description](const BackgroundJob::Context& job) {

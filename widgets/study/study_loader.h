@@ -30,6 +30,9 @@ class StudyLoader : public QObject {
   /// progress and stops when `cancel` is set. Throws on failure.
   using Prepare = std::function<std::filesystem::path(const ProgressReport& progress, const std::atomic<bool>* cancel)>;
 
+  /// The Prepare step of a study folder that exists: it only names it.
+  static Prepare folder(const QString& dir);
+
   explicit StudyLoader(QObject* parent = nullptr);
   ~StudyLoader() override;
 
