@@ -33,8 +33,10 @@ constexpr std::size_t kMaxNameLength = 64;
 
 std::string RelativeFile(std::string_view name) { return fmt::format("{}/{}.csv", kLabelVersionsDir, name); }
 
+// Inside the study folder (FileInsideStudy), so that a symlinked labels/ or
+// manifest is refused before it is read or written.
 fs::path ManifestPath(const fs::path& studyDir) {
-  return studyDir / kLabelVersionsDir / kLabelVersionsManifestFileName;
+  return FileInsideStudy(studyDir, fs::path(kLabelVersionsDir) / kLabelVersionsManifestFileName);
 }
 
 // The manifest's fields, each error at the field's line and column.
@@ -152,20 +154,23 @@ std::optional<std::string> LabelVersionNameProblem(std::string_view name) {
 
 fs::path LabelVersionPath(const fs::path& studyDir, std::string_view name) {
   if (const auto problem = LabelVersionNameProblem(name)) throw std::invalid_argument(*problem);
-  return studyDir / RelativeFile(name);
+  return FileInsideStudy(studyDir, RelativeFile(name));
 }
 
 std::vector<LabelVersion> ListLabelVersions(const fs::path& studyDir) {
   std::vector<LabelVersion> versions = ReadManifest(studyDir);
-  const fs::path dir = studyDir / kLabelVersionsDir;
+  const fs::path dir = FileInsideStudy(studyDir, kLabelVersionsDir);
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return versions;
+  const fs::path root = fs::canonical(studyDir);
   std::vector<LabelVersion> unlisted;
   for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
     const fs::path& p = e.path();
     if (p.extension() != ".csv" || !e.is_regular_file()) continue;
     const std::string name = p.stem().string();
     if (LabelVersionNameProblem(name)) continue;
+    // A symlink that leads out of the folder is no version: not listed, never read.
+    if (!detail::InsideFolder(root, RelativeFile(name))) continue;
     if (std::any_of(versions.begin(), versions.end(), [&](const LabelVersion& v) { return v.name == name; })) continue;
     LabelVersion v;
     v.name = name;
@@ -220,7 +225,7 @@ Labels LoadLabelVersion(const fs::path& studyDir, std::string_view name, const S
 
 LabelsProvenance LabelsProvenanceOf(const fs::path& studyDir, std::string_view version) {
   if (version.empty()) {
-    const fs::path labels = studyDir / kLabelsFileName;
+    const fs::path labels = FileInsideStudy(studyDir, kLabelsFileName);
     if (!fs::exists(labels)) return {"default", "", ""};
     return {"", kLabelsFileName, Sha256OfFile(labels)};
   }

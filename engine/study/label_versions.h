@@ -40,7 +40,9 @@ struct LabelVersion {
 std::optional<std::string> LabelVersionNameProblem(std::string_view name);
 
 /// `studyDir`/labels/<name>.csv. Throws std::invalid_argument (with the
-/// problem) for a name LabelVersionNameProblem refuses.
+/// problem) for a name LabelVersionNameProblem refuses, and InputError when
+/// the path leads out of the study folder (FileInsideStudy: a symlinked
+/// labels/ or version file), before anything of it is read or written.
 std::filesystem::path LabelVersionPath(const std::filesystem::path& studyDir, std::string_view name);
 
 /// The manifest's versions in its order, then the unlisted CSVs of labels/

@@ -27,7 +27,9 @@ bool InsideFolder(const fs::path& root, const fs::path& relative) {
     plain = part != ".." && !fs::is_symlink(st);
   }
   if (plain) return true;
-  const fs::path real = fs::canonical(root / relative, ec);
+  // weakly_canonical resolves the part that exists, so a file still to be
+  // written under a symlinked folder is judged by where it would land.
+  const fs::path real = fs::weakly_canonical(root / relative, ec);
   if (ec) return true;
   const fs::path rel = real.lexically_relative(root);
   return !rel.empty() && *rel.begin() != "..";
@@ -102,3 +104,21 @@ bool UsableAsFileName(const std::string& id) {
 }
 
 }  // namespace intentscope::study::detail
+
+namespace intentscope::study {
+
+std::filesystem::path FileInsideStudy(const std::filesystem::path& studyDir, const std::filesystem::path& relative) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path root = fs::canonical(studyDir, ec);
+  const fs::path path = studyDir / relative;
+  if (ec) return path;  // no study folder: opening the file says so
+  if (!detail::InsideFolder(root, relative))
+    throw InputError(path.string(), 0, 0, "",
+                     fmt::format("lies outside the study folder {} (following symlinks); a study may only use "
+                                 "files inside its folder",
+                                 root.string()));
+  return path;
+}
+
+}  // namespace intentscope::study

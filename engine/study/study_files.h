@@ -38,8 +38,9 @@ std::vector<ColumnSpec> ObjectsLayout(const std::vector<std::string_view>& heade
                                       const std::string& file, std::vector<std::string>& object_ids);
 
 /// Whether `root / relative`, with every symlink and ".." resolved, lies
-/// inside `root` (a canonical folder); true also if it does not exist
-/// (opening it will say so). Nothing is read, so an error about a file
+/// inside `root` (a canonical folder); a path that does not exist (yet) is
+/// judged by where its existing folders lead, so a file to be written under
+/// a symlinked folder is outside too. Nothing is read, so an error about a file
 /// outside cannot quote what it holds.
 bool InsideFolder(const std::filesystem::path& root, const std::filesystem::path& relative);
 

@@ -56,6 +56,14 @@ inline constexpr std::size_t kMaxFramesPerSample = 16;
 inline constexpr const char* kManifestFileName = "study.json";
 inline constexpr const char* kLabelsFileName = "labels.csv";
 
+/// `studyDir / relative`, checked to lie inside the study folder with every
+/// symlink and ".." resolved (a file that does not exist passes: opening it
+/// says so). Throws InputError naming the file, before anything of it is
+/// read, when it lies outside, so that no error quotes a file elsewhere.
+/// Every file a study names is opened through this (streams, labels, label
+/// versions and their manifest).
+std::filesystem::path FileInsideStudy(const std::filesystem::path& studyDir, const std::filesystem::path& relative);
+
 /// What LoadStudy returns: the recordings and their labels.
 struct LoadedStudy {
   Study study;

@@ -302,7 +302,6 @@ LoadedStudy LoadStudy(const fs::path& dir, const LoadOptions& options) {
   ReadRegularFile(dir / kManifestFileName, manifest.text, kMaxJsonFileBytes);
   const std::vector<TrialPlan> plans = ReadManifest(dir, manifest, loaded.study);
   const LoadContext context{manifest, fs::canonical(dir), loaded.study.scene, loaded.study.frame_rate};
-  const fs::path& root = context.root;
   const unsigned threads = options.threads == 0 ? DefaultThreadCount() : options.threads;
   std::vector<Scratch> scratch(threads);
   // Errors are kept per trial and the first trial's is rethrown, so that the
@@ -325,12 +324,7 @@ LoadedStudy LoadStudy(const fs::path& dir, const LoadOptions& options) {
   }
   const fs::path labels_path = dir / kLabelsFileName;
   if (options.read_labels && fs::exists(labels_path)) {
-    if (!InsideFolder(root, kLabelsFileName))
-      throw InputError(labels_path.string(), 0, 0, "",
-                       fmt::format("lies outside the study folder {} (following symlinks); a study may only use "
-                                   "files inside its folder",
-                                   root.string()));
-    loaded.labels = LoadLabels(labels_path, loaded.study);
+    loaded.labels = LoadLabels(FileInsideStudy(dir, kLabelsFileName), loaded.study);
   } else {
     loaded.labels = DefaultLabels(loaded.study);
   }

@@ -91,7 +91,7 @@ bool LabelController::loadVersion(const QString& name) {
   try {
     study::Labels labels;
     if (name.isEmpty()) {
-      const auto file = toPath(m_dir) / study::kLabelsFileName;
+      const auto file = study::FileInsideStudy(toPath(m_dir), study::kLabelsFileName);
       labels = std::filesystem::exists(file) ? study::LoadLabels(file, *study) : study::DefaultLabels(*study);
     } else {
       labels = study::LoadLabelVersion(toPath(m_dir), name.toStdString(), *study);

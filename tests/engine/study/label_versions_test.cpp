@@ -284,5 +284,45 @@ TEST_F(LabelVersionsTest, ProvenanceNamesVersionFileAndDigest) {
   fs::remove(outside);
 }
 
+// Issue 22: a label file the study names is read only from inside its folder
+// (symlinks resolved); the error names the file and never quotes what a file
+// elsewhere holds.
+TEST_F(LabelVersionsTest, LabelFilesThatLeadOutOfTheStudyFolderAreRefusedUnread) {
+  const fs::path outside = dir_.string() + "-outside";
+  fs::create_directories(outside);
+  const std::string secret = "root:x:0:0:secret line";
+  std::ofstream(outside / "secret.csv") << secret << "\n";
+  const auto refused = [&](const std::function<void()>& call, const fs::path& file) {
+    try {
+      call();
+      ADD_FAILURE() << "read " << file;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), file.string());
+      EXPECT_THAT(e.what(), HasSubstr("lies outside the study folder"));
+      EXPECT_THAT(e.what(), ::testing::Not(HasSubstr("secret")));
+    }
+  };
+  // A version's CSV that is a symlink out: not listed, not loaded, no provenance.
+  SaveLabelVersion(dir_, "v1", SomeLabels(), "");
+  fs::create_symlink(outside / "secret.csv", dir_ / "labels" / "evil.csv");
+  for (const LabelVersion& v : ListLabelVersions(dir_)) EXPECT_NE(v.name, "evil");
+  refused([&] { LoadLabelVersion(dir_, "evil", SmallStudy()); }, dir_ / "labels" / "evil.csv");
+  refused([&] { LabelsProvenanceOf(dir_, "evil"); }, dir_ / "labels" / "evil.csv");
+  // labels.csv as a symlink out.
+  fs::create_symlink(outside / "secret.csv", dir_ / "labels.csv");
+  refused([&] { LabelsProvenanceOf(dir_, ""); }, dir_ / "labels.csv");
+  // The manifest, and the whole labels/ folder, as symlinks out.
+  fs::rename(Manifest(), dir_ / "manifest.json");
+  fs::create_symlink(outside / "secret.csv", Manifest());
+  refused([&] { ListLabelVersions(dir_); }, Manifest());
+  refused([&] { SaveLabelVersion(dir_, "v2", SomeLabels(), ""); }, Manifest());
+  fs::remove_all(dir_ / "labels");
+  fs::create_symlink(outside, dir_ / "labels");
+  refused([&] { ListLabelVersions(dir_); }, Manifest());
+  refused([&] { SaveLabelVersion(dir_, "v2", SomeLabels(), ""); }, dir_ / "labels" / "v2.csv");
+  EXPECT_FALSE(fs::exists(outside / "v2.csv")) << "nothing is written outside the study";
+  fs::remove_all(outside);
+}
+
 }  // namespace
 }  // namespace intentscope::study
