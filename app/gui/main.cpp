@@ -19,7 +19,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <optional>
+#include <string_view>
 
 #include <QAction>
 #include <QApplication>
@@ -100,8 +102,23 @@ void settle(MainWindow& window, int timeoutMs) {
 
 }  // namespace
 
+// Whether the command line asks only for text (--help, --version): that
+// needs no display, so help2man, a terminal over ssh or a headless build
+// machine get it from a QCoreApplication (a QApplication would abort there,
+// finding no X server).
+bool onlyText(int argc, char* argv[]) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "-h" || a == "--help" || a == "-v" || a == "--version") return true;
+  }
+  return false;
+}
+
 int main(int argc, char* argv[]) {
-  QApplication app(argc, argv);
+  const std::unique_ptr<QCoreApplication> application = onlyText(argc, argv)
+                                                            ? std::make_unique<QCoreApplication>(argc, argv)
+                                                            : std::make_unique<QApplication>(argc, argv);
+  QCoreApplication& app = *application;
   QApplication::setOrganizationName("Intentscope");
   QApplication::setApplicationName("intentscope");
   QApplication::setApplicationVersion(QString::fromUtf8(intentscope::EngineVersion().data()));
@@ -147,7 +164,9 @@ int main(int argc, char* argv[]) {
   parser.addPositionalArgument(
       "DIR", QApplication::translate("main", "The study folder to open, the same as --open DIR."), "[DIR]");
   if (!parser.parse(arguments)) return usageError(parser.errorText());
-  if (parser.isSet(help)) {
+  // Without a QApplication (onlyText) there can be no window: a "--help"
+  // that the parser took as an option's value still gets the help.
+  if (parser.isSet(help) || (qobject_cast<QApplication*>(application.get()) == nullptr && !parser.isSet(version))) {
     std::fputs(qPrintable(helpText(parser)), stdout);
     return 0;
   }

@@ -100,6 +100,19 @@ TEST_F(DesktopTest, HelpFollowsGnuConventions) {
   }
 }
 
+// --help and --version need no display: help2man, a terminal over ssh and a
+// headless build machine run them with no X server (they aborted there).
+TEST_F(DesktopTest, HelpAndVersionNeedNoDisplay) {
+  for (const char* option : {"--help", "--version"}) {
+    const testing::CommandResult result =
+        testing::RunCommand(std::string("(env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM LANG=C ") +
+                            INTENTSCOPE_GUI_EXECUTABLE + " " + option + " 2>&1)");
+    EXPECT_EQ(result.exit_code, 0) << option << ": " << result.output;
+    EXPECT_NE(result.output.find("intentscope"), std::string::npos) << result.output;
+    EXPECT_EQ(result.output.find("could not connect to display"), std::string::npos) << result.output;
+  }
+}
+
 TEST_F(DesktopTest, VersionPrintsTheNameAndVersion) {
   const testing::CommandResult result = Run("--version", "2>/dev/null");
   EXPECT_EQ(result.exit_code, 0);
