@@ -4,7 +4,7 @@
 //   hmm score --model M.json --data D.json [--posteriors]
 //     prints {"scores": [per sequence], "total": sum, "viterbi_logprob": [...],
 //             "viterbi_paths": [[...]], "posteriors": [[[...]]] (with --posteriors)}
-//   hmm fit --init M0.json --data D.json --n-iter N --tol T --out M.json
+//   hmm fit --init M0.json --data D.json [--n-iter N] [--tol T] --out M.json
 //     starts from M0 as given (no re-initialisation), writes M.json and prints
 //     {"history": [...], "iterations": n, "converged": bool}
 // D.json is {"sequences": [[[x_0..x_{D-1}], ...], ...]}. A log-likelihood
@@ -125,11 +125,11 @@ void AddHmmCommand(CLI::App& app) {
   CLI::App* f = hmm->add_subcommand("fit", "Baum-Welch from the given initial model (no re-initialisation)");
   f->add_option("--init", fit->init, "Initial model JSON")->required();
   f->add_option("--data", fit->data, "Training sequences JSON")->required();
-  f->add_option("--n-iter", fit->n_iter, "Maximum EM iterations")->required()->check(CLI::NonNegativeNumber);
+  // The defaults are hmmlearn's GaussianHMM(n_iter=10, tol=1e-2), which this command is checked against.
+  f->add_option("--n-iter", fit->n_iter, "Maximum EM iterations")->check(CLI::NonNegativeNumber);
   f->add_option("--tol", fit->tol,
                 "Stop when an iteration gains less log-likelihood than this (-inf: never; "
-                "write --tol=-inf)")
-      ->required();
+                "write --tol=-inf)");
   f->add_option("--out", fit->out, "Where to write the fitted model JSON")->required();
   f->callback([fit] { RunFit(*fit); });
 }

@@ -126,6 +126,13 @@ TEST_F(CliHmmTest, FitMatchesHmmlearnFromTheGivenStart) {
       Parse(RunCommand(kCli + " hmm fit --init " + init + " --data " + d + " --n-iter 50 --tol 1 --out " + out_path));
   EXPECT_EQ(early["converged"], true);
   EXPECT_LT(early["iterations"].get<int>(), 50);
+  // Without --n-iter and --tol: hmmlearn's defaults, the ones --help shows.
+  const std::string defaults =
+      RunCommand(kCli + " hmm fit --init " + init + " --data " + d + " --out " + out_path).output;
+  EXPECT_EQ(defaults,
+            RunCommand(kCli + " hmm fit --init " + init + " --data " + d + " --n-iter 10 --tol 0.01 --out " + out_path)
+                .output);
+  EXPECT_THAT(RunCommand(kCli + " hmm fit --help").output, HasSubstr("--n-iter INT:NONNEGATIVE=10 "));
 }
 
 TEST_F(CliHmmTest, ASequenceNoStateCanExplainIsAnErrorNotANullScore) {

@@ -5,6 +5,9 @@
 
 #include <cmath>
 
+#include <QGraphicsRectItem>
+#include <QGraphicsScene>
+#include <QGraphicsTextItem>
 #include <QImage>
 #include <QLineSeries>
 #include <QRegularExpression>
@@ -257,6 +260,37 @@ TEST_P(TimelineWindowTest, SegmentNamesLieAboveEveryCurve) {
       EXPECT_GE(r.top(), area.top());
     }
   }
+}
+
+// Without a model the score plot says how to get one, on a panel of its own
+// at the top of the plot: no threshold line or cursor strikes the words
+// through and no segment name covers them (seen at the first-launch size).
+TEST_P(TimelineWindowTest, TheNoModelNoteIsReadableAboveEveryLine) {
+  MainWindow::Options options;
+  options.restoreSession = false;
+  MainWindow window(options);
+  window.resize(GetParam());
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  ASSERT_TRUE(window.openStudyNow(QString::fromStdString(testing::TinySimulatedStudy().directory.string())));
+  ASSERT_TRUE(testing::WaitForAnalysis(*window.session()));
+  ASSERT_TRUE(Settled(*window.timelines()));
+  window.seek(0.6);  // the cursor inside the plot
+  QTest::qWait(20);
+  TimelinePlot* plot = window.timelines()->plot(TimelinePanel::kLikelihood);
+  ASSERT_FALSE(plot->placeholder().isEmpty());
+  const QRectF note = plot->placeholderRectInViewport();
+  ASSERT_FALSE(note.isEmpty());
+  const QRectF area = plot->plotAreaInViewport();
+  EXPECT_TRUE(area.adjusted(-1, -1, 1, 1).contains(note));
+  for (const QRect& r : plot->segmentLabelRects()) EXPECT_FALSE(note.intersects(r)) << "a segment name covers it";
+  // Stacking order at the note: the text, then its panel, then the rest.
+  const QList<QGraphicsItem*> items = plot->scene()->items(plot->mapToScene(note.toAlignedRect()));
+  ASSERT_GE(items.size(), 2);
+  EXPECT_NE(qgraphicsitem_cast<QGraphicsTextItem*>(items[0]), nullptr);
+  const auto* panel = qgraphicsitem_cast<QGraphicsRectItem*>(items[1]);
+  ASSERT_NE(panel, nullptr);
+  EXPECT_GT(panel->brush().color().alpha(), 200);
 }
 
 INSTANTIATE_TEST_SUITE_P(DefaultSizes, TimelineWindowTest, ::testing::Values(QSize(1600, 1000), QSize(1400, 860)),

@@ -684,11 +684,12 @@ std::vector<SceneLabel> SceneView::labels() const {
     if (m_aoi && m_aoi->sceneIndex == i) {
       // The winning AOI's id (or a gripper's, which has none) becomes the AOI
       // label, placed last so that it never covers another object's id.
+      // A gripper is named as the timelines name it, not by its scene id.
+      const QString name = !object.hand                  ? QString::fromStdString(object.id)
+                           : *object.hand == Hand::kLeft ? tr("left hand")
+                                                         : tr("right hand");
       const SceneLabel label{
-          tr("AOI %1 %2").arg(QString::fromStdString(object.id)).arg(locale.toString(m_aoi->probability, 'f', 2)),
-          {},
-          kAoiColor,
-          true};
+          tr("AOI %1 %2").arg(name).arg(locale.toString(m_aoi->probability, 'f', 2)), {}, kAoiColor, true};
       if (auto baselines = around(i, label); !baselines.empty()) aoi = LabelRequest{label, std::move(baselines)};
       continue;
     }

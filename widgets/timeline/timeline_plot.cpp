@@ -109,16 +109,24 @@ TimelinePlot::TimelinePlot(const QString& title, QWidget* parent) : QChartView(p
   // QChartView only ever raises its minimum to the chart's, so one long
   // tick row would widen the dock for good.
   chart->setMinimumSize(QSizeF(160.0, 100.0));
+  // QChartView made a chart of its own and gives up its ownership here: it
+  // must be deleted (LeakSanitizer found four per window, one per plot).
+  QChart* previous = this->chart();
   setChart(chart);
+  delete previous;
   if (QGraphicsLayout* layout = chart->layout())
     layout->getContentsMargins(&m_baseMargins[0], &m_baseMargins[1], &m_baseMargins[2], &m_baseMargins[3]);
   setRenderHint(QPainter::Antialiasing);
   setMinimumHeight(110);
   setMouseTracking(false);
 
+  m_placeholderPanel = new QGraphicsRectItem(chart);
+  m_placeholderPanel->setPen(Qt::NoPen);
+  m_placeholderPanel->setBrush(QColor(255, 255, 255, 235));
+  m_placeholderPanel->setZValue(kCursorZ + 1);
   m_placeholder = new QGraphicsTextItem(chart);
   m_placeholder->setDefaultTextColor(QColor(110, 110, 110));
-  m_placeholder->setZValue(kCursorZ);
+  m_placeholder->setZValue(kCursorZ + 2);
   QTextOption centred(Qt::AlignHCenter);
   centred.setWrapMode(QTextOption::WordWrap);
   m_placeholder->document()->setDefaultTextOption(centred);
@@ -199,6 +207,7 @@ void TimelinePlot::setSeries(const QList<TimelineSeries>& series) {
   }
   applyCurves();
   m_placeholder->setVisible(series.isEmpty() && !m_placeholder->toPlainText().isEmpty());
+  m_placeholderPanel->setVisible(m_placeholder->isVisible());
   emit legendChanged();
 }
 
@@ -295,6 +304,7 @@ void TimelinePlot::setPredictionBand(const QList<TimelineBand>& band) {
 void TimelinePlot::setPlaceholder(const QString& text) {
   m_placeholder->setPlainText(text);
   m_placeholder->setVisible(m_series.isEmpty() && !text.isEmpty());
+  m_placeholderPanel->setVisible(m_placeholder->isVisible());
   layoutOverlays();
 }
 
@@ -322,6 +332,11 @@ QRectF TimelinePlot::curveAreaInViewport() const {
   const QRectF area = chart()->plotArea();
   const QRectF curves(QPointF(area.left(), yOf(m_high)), QPointF(area.right(), yOf(m_low)));
   return mapFromScene(chart()->mapToScene(curves)).boundingRect();
+}
+
+QRectF TimelinePlot::placeholderRectInViewport() const {
+  if (!m_placeholderPanel->isVisible()) return {};
+  return mapFromScene(m_placeholderPanel->mapToScene(m_placeholderPanel->rect())).boundingRect();
 }
 
 QStringList TimelinePlot::timeTickLabels() const { return m_timeAxis->categoriesLabels(); }
@@ -517,10 +532,13 @@ void TimelinePlot::layoutOverlays() {
                                           : tr("Off the scale: curves below %1 are drawn at %1.").arg(bound));
   }
   m_placeholder->setTextWidth(std::max<qreal>(area.width() - 16.0, 40.0));  // wraps long reasons
-  // In the upper half of the curves' range, clear of a threshold line through the middle.
-  const qreal curvesTop = yOf(m_high), curvesBottom = yOf(m_low);
-  const QPointF centre(area.center().x(), curvesTop + 0.25 * (curvesBottom - curvesTop));
-  m_placeholder->setPos(centre - m_placeholder->boundingRect().center());
+  // At the top of the curves' range, on a panel of its own: a small plot's
+  // wrapped text would otherwise run into the threshold line and the cursor.
+  const qreal curvesTop = yOf(m_high);
+  const QRectF text = m_placeholder->boundingRect();
+  m_placeholder->setPos(area.center().x() - text.width() / 2, curvesTop + 2.0);
+  m_placeholderPanel->setRect(
+      m_placeholder->mapRectToParent(text).intersected(area.adjusted(1.0, 1.0, -1.0, -1.0)).adjusted(2.0, 0, -2.0, 0));
   m_laying = false;
 }
 

@@ -129,6 +129,8 @@ class TimelinePlot : public QChartView {
   /// The plot area in viewport pixels, and the part of it the curves' value range spans.
   QRectF plotAreaInViewport() const;
   QRectF curveAreaInViewport() const;
+  /// Where the placeholder's panel lies, in viewport pixels (empty when hidden).
+  QRectF placeholderRectInViewport() const;
   QList<double> timeTicks() const { return m_timeTicks; }
   QStringList timeTickLabels() const;
   QList<double> valueTicks() const { return m_valueTicks; }
@@ -183,6 +185,7 @@ class TimelinePlot : public QChartView {
   QList<QGraphicsRectItem*> m_predictionItems;
   QList<QGraphicsRectItem*> m_clipItems;
   QGraphicsTextItem* m_placeholder;
+  QGraphicsRectItem* m_placeholderPanel;  // under the text, over the lines: nothing strikes it through
   qreal m_extraLeft = 0.0, m_extraRight = 0.0;
   qreal m_baseMargins[4] = {0, 0, 0, 0};  ///< the chart layout's own contents margins
   bool m_laying = false;
