@@ -47,6 +47,8 @@ study::Study LoadRecordings(const fs::path& dir) {
 // STUDY/labels/<name>.csv.
 fs::path ResolveLabelsArgument(const fs::path& dir, const std::string& argument) {
   if (fs::is_regular_file(argument)) return argument;
+  // The study's own labels by name, as `labels versions` and the study dock call them.
+  if (argument == study::kLabelsFileName) return study::FileInsideStudy(dir, study::kLabelsFileName);
   if (const auto problem = study::LabelVersionNameProblem(argument))
     throw std::runtime_error(fmt::format("no labels file '{}' (and no version: {})", argument, *problem));
   const fs::path version = study::LabelVersionPath(dir, argument);
@@ -83,8 +85,8 @@ void RunCheck(const CheckArgs& args) {
     if (!fs::is_regular_file(path))
       throw std::runtime_error(fmt::format("no label version '{}' ({} does not exist)", args.version, path.string()));
     file = study::ReadLabelsUnchecked(path);
-  } else if (fs::is_regular_file(dir / study::kLabelsFileName)) {
-    file = study::ReadLabelsUnchecked(dir / study::kLabelsFileName);
+  } else if (const fs::path labels = study::FileInsideStudy(dir, study::kLabelsFileName); fs::is_regular_file(labels)) {
+    file = study::ReadLabelsUnchecked(labels);
   } else {
     // No labels file: the default labels; LINE is then the segment's number.
     file.file = "(default labels)";
@@ -179,8 +181,11 @@ void AddDiff(CLI::App* labels) {
       "Compare two label sets of a study: segments added, removed, retargeted and moved (boundary "
       "shifts in frames); one line each, then a summary");
   cmd->add_option("study", args->study, kStudyHelp)->required();
-  cmd->add_option("a", args->a, "The labels before: a CSV file, or a version name (STUDY/labels/NAME.csv)")->required();
-  cmd->add_option("b", args->b, "The labels after: a CSV file, or a version name")->required();
+  cmd->add_option(
+         "a", args->a,
+         "The labels before: a CSV file, labels.csv (the study's own), or a version name (STUDY/labels/NAME.csv)")
+      ->required();
+  cmd->add_option("b", args->b, "The labels after: a CSV file, labels.csv or a version name")->required();
   cmd->callback([args] { RunDiff(*args); });
 }
 

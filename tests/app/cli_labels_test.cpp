@@ -151,6 +151,28 @@ TEST_F(CliLabelsTest, CheckReadsAVersionByName) {
   std::filesystem::remove_all(dir_ / "study" / "labels");
 }
 
+// Issue 22: labels.csv and a version's CSV that are symlinks out of the study
+// are refused by name, unread (nothing of the file elsewhere is quoted).
+TEST_F(CliLabelsTest, LabelFilesThatLeadOutOfTheStudyAreRefusedUnread) {
+  const std::string outside = Write("outside.csv", {"root:x:0:0:secret line"});
+  const std::filesystem::path labels = dir_ / "study" / "labels.csv";
+  std::filesystem::create_directories(dir_ / "study" / "labels");
+  std::filesystem::create_symlink(outside, dir_ / "study" / "labels" / "evil.csv");
+  for (const std::string& args : {std::string(" --version evil"), std::string()}) {
+    if (args.empty()) {
+      std::filesystem::remove(labels);
+      std::filesystem::create_symlink(outside, labels);
+    }
+    const auto r = RunCommand(kCli + " labels check " + Study() + args);
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_THAT(r.output, HasSubstr("lies outside the study folder")) << args;
+    EXPECT_THAT(r.output, ::testing::Not(HasSubstr("secret"))) << args;
+  }
+  std::filesystem::remove_all(dir_ / "study" / "labels");
+  std::filesystem::remove(labels);
+  Write("study/labels.csv", labels_);  // the study as the other tests expect it
+}
+
 TEST_F(CliLabelsTest, ASyntaxErrorNamesFileLineAndColumn) {
   std::vector<std::string> lines = labels_;
   auto f = Fields(lines[3]);
@@ -208,6 +230,10 @@ TEST_F(CliLabelsTest, DiffOfALabelSetWithItselfIsEmptyAndTakesVersionNames) {
       RunCommand(kCli + " labels diff " + Study() + " v1 " + (std::filesystem::path(Study()) / "labels.csv").string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output, "0 added, 0 removed, 0 retargeted, 0 moved, 32 unchanged\n");
+  // The study's labels.csv by its name, from any working directory.
+  const auto named = RunCommand("cd / && " + kCli + " labels diff " + Study() + " labels.csv v1");
+  EXPECT_EQ(named.exit_code, 0) << named.output;
+  EXPECT_EQ(named.output, "0 added, 0 removed, 0 retargeted, 0 moved, 32 unchanged\n");
   std::filesystem::remove_all(dir_ / "study" / "labels");
 }
 

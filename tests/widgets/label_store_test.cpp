@@ -16,13 +16,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <QAbstractButton>
+#include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QMessageBox>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
 #include <QThread>
+#include <QTimer>
 #include <QUndoStack>
 #include <gtest/gtest.h>
 
@@ -31,6 +35,8 @@
 #include "tests/widgets/test_study.h"
 #include "widgets/labeling/label_document.h"
 #include "widgets/labeling/label_store.h"
+#include "widgets/mainwindow/main_window.h"
+#include "widgets/replay/replay_session.h"
 
 namespace intentscope::widgets {
 namespace {
@@ -257,6 +263,43 @@ TEST_F(LabelStoreTest, RecoversTheEditsOfAKilledSession) {
   EXPECT_EQ(dump(study::LoadLabels(m_dir / "labels.csv", *m_doc->study())), dump(expected.labels()));
   reopen();
   EXPECT_FALSE(m_store->recoverable().has_value());
+}
+
+// The same crash, seen from the window: the next launch on the study asks
+// "Restore autosaved labels?" (the real dialog, answered with Restore) and
+// shows the killed session's edits, unsaved, the sidecar kept until saved.
+TEST_F(LabelStoreTest, TheWindowOffersTheKilledSessionsEditsAndRestoresThem) {
+  open("label-store-crash-window");
+  QProcess child;
+  ASSERT_EQ(startChild(child, {"edit", qs(m_dir)}), "autosaved " + qs(sidecar()));
+  killChild(child);
+  LabelDocument expected;
+  expected.reset(m_doc->study(), m_saved);
+  ASSERT_EQ(testing::ApplyCrashEdits(expected), std::nullopt);
+
+  MainWindow::Options options;
+  options.restoreSession = false;
+  options.errorDialogs = true;  // the researcher is asked
+  options.trainDemoModel = false;
+  options.modelDirectory = qs(m_dir / "models");
+  MainWindow window(options);
+  window.resize(1400, 900);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  QString asked;
+  QTimer::singleShot(100, [&] {
+    auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+    ASSERT_NE(box, nullptr);
+    asked = box->objectName() + ": " + box->text();
+    for (QAbstractButton* button : box->buttons())
+      if (button->text() == "Restore") button->click();
+  });
+  ASSERT_TRUE(window.openStudyNow(qs(m_dir)));
+  EXPECT_TRUE(asked.startsWith("recoverLabelsDialog: Labels of this study were autosaved")) << asked.toStdString();
+  EXPECT_EQ(dump(window.session()->labelDocument()->labels()), dump(expected.labels()));
+  EXPECT_TRUE(window.isWindowModified()) << "restored, not yet saved";
+  EXPECT_TRUE(fs::exists(sidecar())) << "kept until the labels are saved or discarded";
+  EXPECT_EQ(readFile(m_dir / "labels.csv"), study::LabelsToCsv(m_saved)) << "nothing saved by restoring";
 }
 
 TEST_F(LabelStoreTest, ASaveKilledAtRandomMomentsLeavesTheOldOrTheNewFile) {

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <QApplication>
+#include <QDoubleSpinBox>
 #include <QMenu>
 #include <QMouseEvent>
 #include <QStatusBar>
@@ -94,7 +96,12 @@ class SegmentTrackTest : public ::testing::Test {
     QTest::mouseRelease(track_, Qt::LeftButton, modifiers, to);
   }
 
-  void Key(int key, Qt::KeyboardModifiers modifiers = {}) { QTest::keyClick(window_.get(), Qt::Key(key), modifiers); }
+  // A key goes where X11 sends it: to the widget with the keyboard focus
+  // (the window itself only when nothing has it).
+  void Key(int key, Qt::KeyboardModifiers modifiers = {}) {
+    QWidget* focus = QApplication::focusWidget();
+    QTest::keyClick(focus ? focus : window_.get(), Qt::Key(key), modifiers);
+  }
 
   std::filesystem::path dir_;
   std::unique_ptr<MainWindow> window_;
@@ -171,6 +178,57 @@ TEST_F(SegmentTrackTest, MouseAndKeyEditsThenUndoAllRestoreTheLabelsAndRedoAllTh
   EXPECT_EQ(LabelsBytes(), edited) << "redo all";
 }
 
+// A relabel by mouse and keys whose every boundary ends on a snap target or
+// a cursor time, so the result can be written down: the file after the
+// edits, after undoing all and after redoing all is the one expected here.
+TEST_F(SegmentTrackTest, EditsUndoAllAndRedoAllGiveTheExpectedLabelsFile) {
+  const std::string original = LabelsBytes();
+  // The other trials' rows stay as they are; P01-right-00's are written out.
+  std::string others;
+  std::istringstream lines(original);
+  std::string header, line;
+  std::getline(lines, header);
+  while (std::getline(lines, line))
+    if (line.rfind("P01-right-00,", 0) != 0) others += line + "\n";
+  ASSERT_EQ(original, header + "\n" + std::string("P01-right-00,right,pick,0,1,a3\n") +
+                          "P01-right-00,right,place,1,2,b4\n" + others)
+      << "the test study's default labels";
+
+  // The place's start dragged away (frames only), then back onto the trigger press.
+  Drag(At(1.0, Hand::kRight) + QPoint(2, 0), At(1.3, Hand::kRight), Qt::ShiftModifier);
+  Drag(At(Segment(Hand::kRight, study::Phase::kPlace).start, Hand::kRight) + QPoint(1, 0),
+       At(1.0, Hand::kRight) + QPoint(3, 0));
+  // A pick drawn on the left lane, its ends put on the cursor at 0.25 s and 0.75 s.
+  Drag(At(0.2, Hand::kLeft), At(0.6, Hand::kLeft), Qt::ShiftModifier);
+  window_->seek(0.25);
+  Key(Qt::Key_I, Qt::ShiftModifier);
+  window_->seek(0.75);
+  Key(Qt::Key_O, Qt::ShiftModifier);
+  // Retargeted to the next cylinder, moved 10 frames later, split and merged again.
+  Key(Qt::Key_T);
+  QMenu* menu = track_->targetMenu();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return menu->isVisible(); }, 2000));
+  QTest::keyClick(menu, Qt::Key_Down);
+  QTest::keyClick(menu, Qt::Key_Return);
+  ASSERT_TRUE(QTest::qWaitFor([&] { return !menu->isVisible(); }, 2000));
+  Key(Qt::Key_Right, Qt::AltModifier | Qt::ShiftModifier);
+  window_->seek(0.5);
+  Key(Qt::Key_S);
+  Key(Qt::Key_M);
+
+  // A trial's segments in time order; times in the labels file's decimals.
+  const std::string expected = header + "\n" + "P01-right-00,right,pick,0,1,a3\n" +
+                               "P01-right-00,left,pick,0.333333,0.833333,a4\n" + "P01-right-00,right,place,1,2,b4\n" +
+                               others;
+  EXPECT_EQ(LabelsBytes(), expected) << "after the edits";
+  QUndoStack* undo = window_->session()->labelDocument()->undoStack();
+  EXPECT_EQ(undo->count(), 9);  // 2 drags, create, 2 ends to the cursor, retarget, move, split, merge
+  for (int i = 0; i < undo->count(); ++i) Key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(LabelsBytes(), original) << "undo all";
+  for (int i = 0; i < undo->count(); ++i) Key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+  EXPECT_EQ(LabelsBytes(), expected) << "redo all";
+}
+
 TEST_F(SegmentTrackTest, AnEditThatBreaksARuleIsRefusedWithTheRuleInTheStatusBar) {
   const std::string original = LabelsBytes();
   // The pick's end dragged into the place: they would overlap.
@@ -192,6 +250,48 @@ TEST_F(SegmentTrackTest, AnEditThatBreaksARuleIsRefusedWithTheRuleInTheStatusBar
   EXPECT_EQ(LabelsBytes(), original);
   EXPECT_TRUE(window_->statusBar()->currentMessage().contains("not inside"));
   EXPECT_EQ(window_->session()->labelDocument()->undoStack()->count(), 0) << "nothing half-applied";
+}
+
+// Keyboard first: right after a study opens, and after the replay speed was
+// typed, the label keys edit labels — no widget keeps them (the speed box
+// once had the focus at start-up and took H, Delete and Ctrl+Z as text).
+TEST_F(SegmentTrackTest, LabelKeysWorkRightAfterOpeningAndAfterTypingTheSpeed) {
+  QUndoStack* undo = window_->session()->labelDocument()->undoStack();
+  Key(Qt::Key_Tab);
+  ASSERT_TRUE(track_->selectedIndex()) << "Tab after opening selects a segment";
+  Key(Qt::Key_H);
+  EXPECT_EQ(undo->count(), 1) << "H after opening moves the segment to the other hand";
+  auto* speed = window_->findChild<QDoubleSpinBox*>("speedBox");
+  ASSERT_NE(speed, nullptr);
+  QTest::mouseClick(speed, Qt::LeftButton, {}, speed->rect().center());
+  QTest::keyClick(speed, Qt::Key_A, Qt::ControlModifier);
+  QTest::keyClicks(speed, "2");
+  QTest::keyClick(speed, Qt::Key_Return);
+  EXPECT_DOUBLE_EQ(speed->value(), 2.0);
+  Key(Qt::Key_Z, Qt::ControlModifier);
+  EXPECT_EQ(undo->index(), 0) << "Ctrl+Z after typing the speed undoes the label edit";
+  EXPECT_DOUBLE_EQ(speed->value(), 2.0) << "and leaves the speed as typed";
+}
+
+// A whole segment moves from the keyboard too: a frame or ten at a time, or
+// to the cursor, its length kept; past the trial's edge the rules refuse it.
+TEST_F(SegmentTrackTest, AltArrowsAndAltIMoveTheWholeSegment) {
+  Key(Qt::Key_Tab);  // the right hand's pick, [0, 1] s
+  Key(Qt::Key_Left, Qt::AltModifier);
+  EXPECT_TRUE(window_->statusBar()->currentMessage().contains("refused"))
+      << window_->statusBar()->currentMessage().toStdString();
+  EXPECT_EQ(Segment(Hand::kRight, study::Phase::kPick).start, 0.0);
+  Key(Qt::Key_H);  // to the left hand, where nothing borders it
+  Key(Qt::Key_Right, Qt::AltModifier);
+  EXPECT_NEAR(Segment(Hand::kLeft, study::Phase::kPick).start, kFrame, 1e-9);
+  EXPECT_NEAR(Segment(Hand::kLeft, study::Phase::kPick).end, 1.0 + kFrame, 1e-9);
+  Key(Qt::Key_Right, Qt::AltModifier | Qt::ShiftModifier);
+  EXPECT_NEAR(Segment(Hand::kLeft, study::Phase::kPick).start, 11 * kFrame, 1e-9);
+  window_->seek(0.5);
+  Key(Qt::Key_I, Qt::AltModifier);
+  EXPECT_NEAR(Segment(Hand::kLeft, study::Phase::kPick).start, 0.5, kFrame / 2);
+  EXPECT_NEAR(Segment(Hand::kLeft, study::Phase::kPick).end, 1.5, kFrame / 2);
+  EXPECT_EQ(window_->session()->labelDocument()->undoStack()->count(), 4) << "each move is one command";
 }
 
 TEST_F(SegmentTrackTest, TabCyclesThroughTheSegmentsInTimeOrderAndMarkInOutCreatesOne) {

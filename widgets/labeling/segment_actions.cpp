@@ -1,5 +1,7 @@
 #include "widgets/labeling/segment_actions.h"
 
+#include <functional>
+
 #include <QAction>
 
 #include "widgets/labeling/segment_track.h"
@@ -8,12 +10,13 @@ namespace intentscope::widgets {
 
 QList<QAction*> createSegmentActions(SegmentTrack* track) {
   QList<QAction*> actions;
-  const auto add = [&](const QString& text, QList<QKeySequence> keys, const char* name, void (SegmentTrack::*slot)()) {
+  const auto add = [&](const QString& text, QList<QKeySequence> keys, const char* name,
+                       std::function<void(SegmentTrack*)> slot) {
     auto* action = new QAction(text, track);
     action->setObjectName(name);
     action->setShortcuts(keys);
     action->setShortcutContext(Qt::WindowShortcut);
-    QObject::connect(action, &QAction::triggered, track, slot);
+    QObject::connect(action, &QAction::triggered, track, [track, slot] { slot(track); });
     actions.append(action);
     return action;
   };
@@ -32,6 +35,16 @@ QList<QAction*> createSegmentActions(SegmentTrack* track) {
       &SegmentTrack::setStartToCursor);
   add(SegmentTrack::tr("Move End to Cursor"), {Qt::SHIFT | Qt::Key_O}, "endToCursorAction",
       &SegmentTrack::setEndToCursor);
+  add(SegmentTrack::tr("Move Segment to Cursor"), {Qt::ALT | Qt::Key_I}, "segmentToCursorAction",
+      &SegmentTrack::moveToCursor);
+  add(SegmentTrack::tr("Move Segment One Frame Earlier"), {Qt::ALT | Qt::Key_Left}, "nudgeEarlierAction",
+      [](SegmentTrack* t) { t->nudge(-1); });
+  add(SegmentTrack::tr("Move Segment One Frame Later"), {Qt::ALT | Qt::Key_Right}, "nudgeLaterAction",
+      [](SegmentTrack* t) { t->nudge(1); });
+  add(SegmentTrack::tr("Move Segment 10 Frames Earlier"), {Qt::ALT | Qt::SHIFT | Qt::Key_Left}, "nudgeEarlier10Action",
+      [](SegmentTrack* t) { t->nudge(-10); });
+  add(SegmentTrack::tr("Move Segment 10 Frames Later"), {Qt::ALT | Qt::SHIFT | Qt::Key_Right}, "nudgeLater10Action",
+      [](SegmentTrack* t) { t->nudge(10); });
   separator();
   add(SegmentTrack::tr("Change Target…"), {Qt::Key_T}, "changeTargetAction", &SegmentTrack::chooseTarget);
   add(SegmentTrack::tr("Switch Pick / Place"), {Qt::Key_P}, "togglePhaseAction", &SegmentTrack::togglePhase);

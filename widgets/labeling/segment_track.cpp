@@ -365,6 +365,34 @@ void SegmentTrack::setEndToCursor() {
   commit(study::SetBounds(m_segments, *m_selected, s.start, s.end), s, tr("Move boundary"));
 }
 
+void SegmentTrack::moveToCursor() {
+  if (!requireSelection()) return;
+  study::Segment s = m_segments[*m_selected];
+  const double shift = study::NearestFrameTime(*m_trial, m_cursor) - s.start;
+  s.start += shift;
+  s.end += shift;
+  commit(study::SetBounds(m_segments, *m_selected, s.start, s.end), s, tr("Move segment"));
+}
+
+void SegmentTrack::nudge(int frames) {
+  if (!requireSelection()) return;
+  const std::vector<double>& time = m_trial->time;
+  const long n = static_cast<long>(time.size());
+  if (n < 2) return;
+  const double step = (time.back() - time.front()) / static_cast<double>(n - 1);
+  const auto frameOf = [&](double t) {
+    return static_cast<long>(std::lower_bound(time.begin(), time.end(), study::NearestFrameTime(*m_trial, t)) -
+                             time.begin());
+  };
+  // Past the trial's edge the times run on along the grid, so that the rules
+  // refuse the move and say which rule, as they do for a drag.
+  const auto timeOf = [&](long i) { return i >= 0 && i < n ? time[i] : time.front() + step * static_cast<double>(i); };
+  study::Segment s = m_segments[*m_selected];
+  s.start = timeOf(frameOf(s.start) + frames);
+  s.end = timeOf(frameOf(s.end) + frames);
+  commit(study::SetBounds(m_segments, *m_selected, s.start, s.end), s, tr("Move segment"));
+}
+
 void SegmentTrack::cancel() {
   const bool had = m_drag.mode != DragMode::kNone || m_markIn;
   m_drag = {};

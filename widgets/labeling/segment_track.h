@@ -85,6 +85,10 @@ class SegmentTrack : public QWidget {
   void markOut();
   void setStartToCursor();
   void setEndToCursor();
+  /// Moves the whole selected segment, its length kept: so that it starts at
+  /// the cursor, or by `frames` frames (the keyboard's drag of its body).
+  void moveToCursor();
+  void nudge(int frames);
   void cancel();
 
  signals:

@@ -71,6 +71,11 @@ PlaybackBar::PlaybackBar(PlaybackClock* clock, QWidget* parent) : QWidget(parent
   m_speed->setSuffix(QStringLiteral("×"));
   m_speed->setValue(clock->speed());
   m_speed->setToolTip(tr("Replay speed"));
+  // A spin box takes letters, Delete and Ctrl+Z as text: it must not hold the
+  // keyboard at start-up (the label keys would not reach the labels), and it
+  // hands the keyboard back once the speed is typed.
+  m_speed->setFocusPolicy(Qt::ClickFocus);
+  connect(m_speed, &QAbstractSpinBox::editingFinished, m_speed, [this] { m_speed->clearFocus(); });
 
   auto* layout = new QHBoxLayout(this);
   layout->setContentsMargins(6, 2, 6, 2);
