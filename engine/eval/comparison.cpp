@@ -196,6 +196,8 @@ BarChart PerClassBars(const Comparison& c, bool f1) {
   b.subtitle = fmt::format("A: {}; B: {}", c.a.name, c.b.name);
   b.x_label = "class (target object)";
   b.y_label = f1 ? "F1 [%]" : "predictability [%]";
+  b.y_min = 0;
+  b.y_max = 100;
   b.series = {{"A: " + c.a.name, PaletteColor(2), {}}, {"B: " + c.b.name, PaletteColor(0), {}}};
   for (const ClassComparison& k : c.classes) {
     // A class without true samples on either side has nothing to show.

@@ -323,6 +323,7 @@ Report Evaluation::Run() {
         per_fold.push_back(r[asked].confusion);
         for (int rule = 0; rule < 2; ++rule) pooled[rule].Merge(r[rule]);
         stage.fold = (*folds)[f].name;
+        stage.done = f + 1;
         Progress(stage, 0.25);
       }
       for (int rule = 0; rule < 2; ++rule) report.rules[rule].ablation.push_back(Row(set, users, pooled[rule]));
@@ -407,7 +408,7 @@ std::string Describe(const EvaluationStage& stage) {
     case EvaluationStage::Kind::kTesting:
       return fmt::format("{}: testing", run);
     case EvaluationStage::Kind::kFold:
-      return fmt::format("{}: {}", run, stage.fold);
+      return fmt::format("{}: fold {} of {} ({})", run, stage.done, stage.total, stage.fold);
     case EvaluationStage::Kind::kWindow:
       return fmt::format("window {:.2f} s", stage.window_s);
     case EvaluationStage::Kind::kBaseline:
@@ -422,25 +423,50 @@ Report Evaluate(const EvaluationData& data, const EvaluationOptions& options) {
   return Evaluation(data, options).Run();
 }
 
-Report EvaluateStudy(const study::Study& study, study::Labels labels, const EvaluationOptions& options,
-                     const features::StudyFeaturesOptions& features, const std::filesystem::path& featureCacheDir) {
-  constexpr double kFeatureShare = 0.2;  // the features take about a fifth of a run
+namespace {
+
+// The features take about the first fifth of a run's progress, then Evaluate
+// the rest: `makeData(onFeatures)` gives the data (nullopt: cancelled).
+template <class MakeData>
+Report EvaluateAfterFeatures(const EvaluationOptions& options, const MakeData& makeData) {
+  constexpr double kFeatureShare = 0.2;
   const auto progress = [&](double fraction, const EvaluationStage& stage) {
     if (options.progress) options.progress(fraction, stage);
   };
   const features::ProgressCallback onFeatures = [&](std::size_t done, std::size_t total) {
     progress(kFeatureShare * static_cast<double>(done) / static_cast<double>(total), FeatureStage(done, total));
   };
-  auto data =
-      featureCacheDir.empty()
-          ? BuildEvaluationData(study, std::move(labels), features, onFeatures, options.cancel, FeatureHands::kLabeled)
-          : CachedEvaluationData(study, std::move(labels), features, featureCacheDir, onFeatures, options.cancel);
+  std::optional<EvaluationData> data = makeData(onFeatures);
   if (!data) throw Cancelled();
   EvaluationOptions rest = options;
   rest.progress = [&](double f, const EvaluationStage& stage) {
     progress(kFeatureShare + (1 - kFeatureShare) * f, stage);
   };
   return Evaluate(*data, rest);
+}
+
+}  // namespace
+
+Report EvaluateStudy(const study::Study& study, study::Labels labels, const EvaluationOptions& options,
+                     const features::StudyFeaturesOptions& features, const std::filesystem::path& featureCacheDir) {
+  return EvaluateAfterFeatures(options, [&](const features::ProgressCallback& onFeatures) {
+    return featureCacheDir.empty()
+               ? BuildEvaluationData(study, std::move(labels), features, onFeatures, options.cancel,
+                                     FeatureHands::kLabeled)
+               : CachedEvaluationData(study, std::move(labels), features, featureCacheDir, onFeatures, options.cancel);
+  });
+}
+
+Report EvaluateStudy(const study::Study& study, study::Labels labels, const EvaluationOptions& options,
+                     const features::StudyFeaturesOptions& features, const std::filesystem::path& featureCacheDir,
+                     std::shared_ptr<const features::StudyFeatureTables>& tables) {
+  return EvaluateAfterFeatures(
+      options, [&](const features::ProgressCallback& onFeatures) -> std::optional<EvaluationData> {
+        if (!tables)
+          tables = features::LoadOrComputeStudyFeatures(study, features, featureCacheDir, onFeatures, options.cancel);
+        if (!tables) return std::nullopt;
+        return EvaluationDataFromTables(study, std::move(labels), *tables, features.features.aoi.shapes);
+      });
 }
 
 }  // namespace intentscope::eval

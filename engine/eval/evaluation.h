@@ -14,6 +14,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,7 +36,7 @@ struct EvaluationStage {
     kFeatures,  ///< `done` of `total` trials' features computed
     kTraining,  ///< `features` × `users`: training `total` folds
     kTesting,   ///< `features` × `users`: the folds trained, testing starts
-    kFold,      ///< `features` × `users`: `fold` tested
+    kFold,      ///< `features` × `users`: fold `fold`, the `done`-th of `total` (1-based), tested
     kWindow,    ///< the sweep's `window_s` tested
     kBaseline,  ///< the fixation baseline compared
     kHandover,  ///< hand-over detection done
@@ -49,8 +50,8 @@ struct EvaluationStage {
   double window_s = 0.0;
 };
 /// "features 12/288", "all / users: training 5 folds", "all / users:
-/// testing", "all / users: P03", "window 0.45 s", "fixation baseline",
-/// "hand-over detection".
+/// testing", "all / users: fold 3 of 5 (users-3)", "window 0.45 s",
+/// "fixation baseline", "hand-over detection".
 std::string Describe(const EvaluationStage& stage);
 
 struct EvaluationOptions {
@@ -194,5 +195,14 @@ Report Evaluate(const EvaluationData& data, const EvaluationOptions& options);
 Report EvaluateStudy(const study::Study& study, study::Labels labels, const EvaluationOptions& options,
                      const features::StudyFeaturesOptions& features = {},
                      const std::filesystem::path& featureCacheDir = {});
+
+/// EvaluateStudy through feature tables the caller keeps (a desktop session
+/// keeps them for its next training or evaluation): `tables`, when set, are
+/// used as they are — LoadOrComputeStudyFeatures' of `study` under
+/// `features` —, else they are read from `featureCacheDir` or computed (and
+/// cached) and left in `tables`. The run is the same either way.
+Report EvaluateStudy(const study::Study& study, study::Labels labels, const EvaluationOptions& options,
+                     const features::StudyFeaturesOptions& features, const std::filesystem::path& featureCacheDir,
+                     std::shared_ptr<const features::StudyFeatureTables>& tables);
 
 }  // namespace intentscope::eval

@@ -3,14 +3,25 @@
 // changed samples are exactly the predictions whose score the raise left
 // below the threshold, the panel lists them by trial, a double-click replays
 // one, and the dialog offers the previous and the current model after a load.
+// The Compare tab's figures export as valid SVG with their axis titles.
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <utility>
+
+#include <unistd.h>
 
 #include <QLabel>
 #include <QSignalSpy>
+#include <QSvgRenderer>
 #include <QTableWidget>
 #include <QTest>
 #include <QTreeWidget>
+#include <QXmlStreamReader>
 #include <gtest/gtest.h>
 
 #include "engine/eval/comparison.h"
@@ -22,6 +33,7 @@
 #include "widgets/analysis/compare_dialog.h"
 #include "widgets/analysis/compare_panel.h"
 #include "widgets/analysis/compare_runner.h"
+#include "widgets/export/figure_export.h"
 #include "widgets/mainwindow/analysis_controller.h"
 #include "widgets/mainwindow/main_window.h"
 #include "widgets/mainwindow/model_controller.h"
@@ -121,6 +133,88 @@ TEST(CompareTest, ARaisedThresholdChangesExactlyThePredictionsItNoLongerClears) 
   for (const FigureSource& s : analysis->panel()->figureSources()) stems << s.stem;
   for (const char* stem : {"compare_f1", "compare_predictability", "compare_confusion_a", "compare_confusion_b"})
     EXPECT_TRUE(stems.contains(stem)) << stem;
+}
+
+/// The texts of an SVG's <text> elements, or nothing when it is not well-formed XML.
+std::optional<QStringList> SvgTexts(const QByteArray& svg, QString* error) {
+  QXmlStreamReader xml(svg);
+  QStringList texts;
+  while (!xml.atEnd())
+    if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("text"))
+      texts << xml.readElementText(QXmlStreamReader::IncludeChildElements);
+  if (xml.hasError()) {
+    *error = QStringLiteral("line %1: %2").arg(xml.lineNumber()).arg(xml.errorString());
+    return std::nullopt;
+  }
+  return texts;
+}
+
+TEST(CompareTest, TheComparisonsFiguresExportAsValidSvgWithTheirAxisTitles) {
+  MainWindow::Options options;
+  options.restoreSession = false;
+  options.errorDialogs = false;
+  options.trainDemoModel = false;
+  MainWindow window(options);
+  const testing::SimulatedStudy& sim = testing::TinySimulatedStudy();
+  ASSERT_TRUE(window.openStudyNow(QString::fromStdString(sim.directory.string())));
+  auto a = std::make_shared<const intent::IntentionModel>(intent::WithoutBackground(sim.model));
+  auto b = std::make_shared<intent::IntentionModel>(*a);
+  b->threshold += 5;
+  CompareSide sa, sb;
+  sa.model = a;
+  sa.name = "model A";
+  sb.model = b;
+  sb.name = "model B";
+  AnalysisController* analysis = window.analysis();
+  QSignalSpy finished(analysis->compareRunner(), &CompareRunner::finished);
+  analysis->compare(sa, sb);
+  ASSERT_TRUE(finished.wait(120000)) << window.lastError().toStdString();
+
+  // Each figure's axis titles (and the confusion matrices' colour bar), as the report's figure code writes them.
+  const std::map<QString, QStringList> titles = {
+      {"compare_f1", {"class (target object)", "F1 [%]"}},
+      {"compare_predictability", {"class (target object)", "predictability [%]"}},
+      {"compare_confusion_a", {"true class", "predicted class", "share of the true class [%]"}},
+      {"compare_confusion_b", {"true class", "predicted class", "share of the true class [%]"}},
+  };
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("intentscope-compare-export-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  int exported = 0;
+  for (const FigureSource& source : analysis->panel()->figureSources()) {
+    const auto expected = titles.find(source.stem);
+    if (expected == titles.end()) continue;
+    ++exported;
+    // At the default size and laid out again at another (one IEEE column, 60 mm high).
+    ExportOptions resized;
+    resized.widthMm = 88.9;
+    resized.heightMm = 60;
+    const ExportOptions atDefault{source.defaultMm.width(), source.defaultMm.height()};
+    for (const auto& [o, suffix] : {std::pair{atDefault, "-default.svg"}, std::pair{resized, "-resized.svg"}}) {
+      const QString file = QString::fromStdString((dir / (source.stem.toStdString() + suffix)).string());
+      const auto error = ExportFigure(source, file, o);
+      ASSERT_FALSE(error) << error->toStdString();
+      std::ifstream in(file.toStdString(), std::ios::binary);
+      const QByteArray svg = QByteArray::fromStdString(
+          std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()));
+      ASSERT_GT(svg.size(), 1000) << file.toStdString();
+      QString xmlError;
+      const auto texts = SvgTexts(svg, &xmlError);
+      ASSERT_TRUE(texts) << file.toStdString() << ": not well-formed, " << xmlError.toStdString();
+      QSvgRenderer renderer(svg);
+      ASSERT_TRUE(renderer.isValid()) << file.toStdString();
+      EXPECT_NEAR(renderer.viewBoxF().width(), o.widthMm / 25.4 * 72, 0.5) << "1 unit = 1 pt at the chosen width";
+      for (const QString& title : expected->second)
+        EXPECT_TRUE(texts->contains(title))
+            << file.toStdString() << " lacks \"" << title.toStdString() << "\" in " << texts->join(" | ").toStdString();
+      if (!source.stem.startsWith("compare_confusion")) {
+        for (const char* side : {"A: model A", "B: model B"})
+          EXPECT_TRUE(texts->contains(side)) << file.toStdString() << ": the legend names the sides";
+      }
+    }
+  }
+  EXPECT_EQ(exported, static_cast<int>(titles.size())) << "every comparison figure is offered";
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CompareTest, TheDialogOffersThePreviousAndTheCurrentModelAfterALoad) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLocale>
@@ -91,7 +92,13 @@ AnalysisPanel::AnalysisPanel(QWidget* parent) : QWidget(parent) {
   addFigure(earliness, QStringLiteral("earliness_place"));
   m_tabs->addTab(earliness, tr("Earliness"));
   QWidget* ablation = page(m_tabs);
-  addFigure(ablation, QStringLiteral("ablation_f1"));
+  // The two bar charts are wide and short (two columns): side by side they
+  // leave the table room below.
+  auto* ablationFigures = new QWidget(ablation);
+  (new QHBoxLayout(ablationFigures))->setContentsMargins(0, 0, 0, 0);
+  addFigure(ablationFigures, QStringLiteral("ablation_f1"));
+  addFigure(ablationFigures, QStringLiteral("ablation_predictability"));
+  ablation->layout()->addWidget(ablationFigures);
   m_ablation = new QTableWidget(ablation);
   m_ablation->setObjectName("ablationTable");
   m_ablation->setEditTriggers(QAbstractItemView::NoEditTriggers);

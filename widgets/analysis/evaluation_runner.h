@@ -11,6 +11,7 @@
 #include "engine/features/feature_cache.h"
 #include "engine/features/study_features.h"
 #include "widgets/common/background_job.h"
+#include "widgets/intent/feature_table_memory.h"
 
 namespace intentscope::widgets {
 
@@ -35,6 +36,11 @@ class EvaluationRunner : public QObject {
   explicit EvaluationRunner(QObject* parent = nullptr);
   ~EvaluationRunner() override;
 
+  /// The session's feature tables (ModelTrainer::tableMemory()): a run uses
+  /// and keeps them when the settings' features match, so the training
+  /// after an evaluation (or the evaluation after a training) reads nothing.
+  void setTableMemory(std::shared_ptr<FeatureTableMemory> memory) { m_memory = std::move(memory); }
+
   void run(std::shared_ptr<const study::Study> study, study::Labels labels, EvaluationSettings settings);
   void cancel();
   /// A stage of the run in the window's language (eval::Describe's words).
@@ -44,13 +50,15 @@ class EvaluationRunner : public QObject {
   bool hasRunningWorker() const;
 
  signals:
-  /// Permille done (0–1000) and the stage ("features 12/36", "all / users: users-2", …).
+  /// Permille done (0–1000) and the stage ("computing features: 12 of 36 trials",
+  /// "all / users: fold 2 of 5 tested (users-2)", …).
   void progress(int permille, const QString& stage);
   void finished(std::shared_ptr<const intentscope::eval::Report> report);
   void failed(const QString& message);
   void cancelled();
 
  private:
+  std::shared_ptr<FeatureTableMemory> m_memory;
   BackgroundJob m_job{this};  // last: cancels and joins its worker first
 };
 

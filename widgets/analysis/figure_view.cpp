@@ -2,12 +2,18 @@
 
 #include <QAction>
 #include <QMouseEvent>
+#include <QPaintEvent>
 #include <QPainter>
 #include <QSvgRenderer>
 
 #include "widgets/export/figure_export_dialog.h"
 
 namespace intentscope::widgets {
+namespace {
+
+constexpr int kOutlinePx = 2;  ///< the hovered mark's outline
+
+}  // namespace
 
 FigureView::FigureView(QWidget* parent) : QWidget(parent), m_renderer(new QSvgRenderer(this)) {
   setMouseTracking(true);
@@ -45,6 +51,7 @@ void FigureView::setChart(const eval::NamedChart& chart) {
   m_renderer->load(QByteArray::fromStdString(m_svg));
   m_hits.clear();
   m_hovered.clear();
+  m_rendered = QPixmap();
   updateGeometry();
   update();
 }
@@ -85,22 +92,48 @@ QSize FigureView::sizeHint() const {
   return figure.isEmpty() ? QSize(480, 360) : (figure * 1.6).toSize();  // pt → px at ~115 dpi
 }
 
-void FigureView::paintEvent(QPaintEvent*) {
+QRect FigureView::outlineRect(const QString& id) const {
+  if (id.isEmpty()) return {};
+  const QRectF r = elementRect(id);
+  if (r.isEmpty()) return {};
+  return r.adjusted(-kOutlinePx, -kOutlinePx, kOutlinePx, kOutlinePx).toAlignedRect();
+}
+
+void FigureView::paintEvent(QPaintEvent* event) {
   QPainter painter(this);
-  painter.fillRect(rect(), Qt::white);
+  painter.fillRect(event->rect(), Qt::white);
   if (!m_renderer->isValid()) return;
-  m_renderer->render(&painter, target());
+  const QRectF to = target();
+  const QRect covered = to.toAlignedRect();
+  const qreal ratio = devicePixelRatioF();
+  if (m_rendered.isNull() || m_rendered.size() != covered.size() * ratio || m_rendered.devicePixelRatio() != ratio) {
+    // Rendered where the figure falls within its whole pixels, so the
+    // pixmap is what rendering at `to` directly would draw.
+    m_rendered = QPixmap(covered.size() * ratio);
+    m_rendered.setDevicePixelRatio(ratio);
+    m_rendered.fill(Qt::white);
+    QPainter into(&m_rendered);
+    m_renderer->render(&into, to.translated(-covered.topLeft()));
+  }
+  painter.drawPixmap(covered.topLeft(), m_rendered);
   if (!m_hovered.isEmpty()) {
-    painter.setPen(QPen(QColor(0, 0, 0), 2));
+    painter.setPen(QPen(QColor(0, 0, 0), kOutlinePx));
     painter.drawRect(elementRect(m_hovered));
   }
+}
+
+void FigureView::resizeEvent(QResizeEvent* event) {
+  // A new size may move the figure within its pixels though its pixmap's size stays.
+  m_rendered = QPixmap();
+  QWidget::resizeEvent(event);
 }
 
 void FigureView::mouseMoveEvent(QMouseEvent* event) {
   const QString id = elementAt(event->position());
   if (id != m_hovered) {
+    update(outlineRect(m_hovered));
     m_hovered = id;
-    update();
+    update(outlineRect(m_hovered));
   }
   if (!id.isEmpty()) emit hovered(id, event->globalPosition().toPoint());
 }

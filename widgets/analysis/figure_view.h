@@ -4,6 +4,7 @@
 #include <string>
 
 #include <QHash>
+#include <QPixmap>
 #include <QRectF>
 #include <QStringList>
 #include <QWidget>
@@ -20,6 +21,11 @@ namespace intentscope::widgets {
 /// largest size that fits with its aspect ratio kept. The figure's marks
 /// carry ids; setHitIds() names those a pointer may hit, and elementAt()
 /// says which one is under a point (hover and clicks of the views above it).
+///
+/// The figure is rendered once per size and figure into a pixmap: QtSvg
+/// draws every element on each render (≈ 7–8 ms of CPU for the demo study's
+/// 12 × 13 confusion matrix), which a hover must not pay (docs/PERFORMANCE.md).
+/// A hover repaints the old and the new mark's outline only, over that pixmap.
 class FigureView : public QWidget {
   Q_OBJECT
 
@@ -55,10 +61,13 @@ class FigureView : public QWidget {
   void paintEvent(QPaintEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
   QSize sizeHint() const override;
 
  private:
   QRectF target() const;  ///< where the figure is drawn
+  /// What a repaint of mark `id`'s outline covers (empty for none).
+  QRect outlineRect(const QString& id) const;
 
   QSvgRenderer* m_renderer;
   eval::NamedChart m_chart;
@@ -66,6 +75,9 @@ class FigureView : public QWidget {
   QString m_name;
   QHash<QString, QRectF> m_hits;  ///< in the figure's viewBox coordinates
   QString m_hovered;
+  /// The figure as drawn at target(), covering target().toAlignedRect(); null
+  /// until painted at the current size and figure.
+  QPixmap m_rendered;
 };
 
 }  // namespace intentscope::widgets

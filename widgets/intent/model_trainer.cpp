@@ -13,14 +13,12 @@ ModelTrainer::~ModelTrainer() = default;
 
 void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Labels labels, const QString& file,
                          const QString& what, const study::LabelsProvenance& labelsProvenance) {
-  const bool withTpa = intent::UsesTpa(m_options.feature_set);
-  std::shared_ptr<const features::StudyFeatureTables> known =
-      m_tablesStudy.lock() == study && m_tablesWithTpa == withTpa ? m_tables : nullptr;
+  features::StudyFeaturesOptions featureOptions;
+  featureOptions.features.with_tpa = intent::UsesTpa(m_options.feature_set);
+  std::shared_ptr<const features::StudyFeatureTables> known = m_memory->find(study, featureOptions.features);
   m_job.start([this, study, labels = std::move(labels), file, what, labelsProvenance, options = m_options, known,
-               withTpa, cacheDir = m_cacheDir](const BackgroundJob::Context& job) mutable {
+               featureOptions, cacheDir = m_cacheDir](const BackgroundJob::Context& job) mutable {
     try {
-      features::StudyFeaturesOptions featureOptions;
-      featureOptions.features.with_tpa = withTpa;
       const auto onProgress = [&](std::size_t done, std::size_t total) {
         const int d = static_cast<int>(done), t = static_cast<int>(total);
         job.post([this, d, t] { emit progress(d, t + 1, tr("computing features: %1 of %2 trials").arg(d).arg(t)); });
@@ -31,10 +29,8 @@ void ModelTrainer::train(std::shared_ptr<const study::Study> study, study::Label
         tables = features::LoadOrComputeStudyFeatures(*study, featureOptions, cacheDir, onProgress, job.cancelFlag(),
                                                       &outcome);
       if (!tables || job.cancelled()) return;
-      job.post([this, tables, outcome, weak = std::weak_ptr<const study::Study>(study), withTpa] {
-        m_tables = tables;
-        m_tablesStudy = weak;
-        m_tablesWithTpa = withTpa;
+      job.post([this, tables, outcome, study, keptFor = featureOptions.features] {
+        m_memory->keep(study, keptFor, tables);
         m_lastOutcome = outcome;
       });
       std::optional<eval::EvaluationData> data =

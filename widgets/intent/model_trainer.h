@@ -12,6 +12,7 @@
 #include "engine/study/label_versions.h"
 #include "engine/study/study.h"
 #include "widgets/common/background_job.h"
+#include "widgets/intent/feature_table_memory.h"
 
 namespace intentscope::widgets {
 
@@ -41,6 +42,10 @@ class ModelTrainer : public QObject {
   void setFeatureCacheDir(const std::filesystem::path& dir) { m_cacheDir = dir; }
   /// How the last training got its features (in memory counts as kHit).
   features::CacheOutcome lastCacheOutcome() const { return m_lastOutcome; }
+  /// The tables this trainer keeps for its next training; share it with the
+  /// session's evaluation (EvaluationRunner::setTableMemory) so that either
+  /// reuses what the other read.
+  const std::shared_ptr<FeatureTableMemory>& tableMemory() const { return m_memory; }
 
   /// Starts training on `study` with `labels`, saving to `file` (its folder
   /// is created). `what` names the study in messages. `labelsProvenance`
@@ -60,11 +65,9 @@ class ModelTrainer : public QObject {
  private:
   intent::TrainingOptions m_options;
   std::filesystem::path m_cacheDir = features::DefaultFeatureCacheDir();
-  /// The last study's feature tables, kept so that a retrain after a relabel
+  /// The study's feature tables, kept so that a retrain after a relabel
   /// costs only the fits (the study is immutable while open).
-  std::shared_ptr<const features::StudyFeatureTables> m_tables;
-  std::weak_ptr<const study::Study> m_tablesStudy;  ///< expires with the study: never mistaken for the next
-  bool m_tablesWithTpa = true;
+  std::shared_ptr<FeatureTableMemory> m_memory = std::make_shared<FeatureTableMemory>();
   features::CacheOutcome m_lastOutcome = features::CacheOutcome::kDisabled;
   BackgroundJob m_job{this};
 };

@@ -18,6 +18,7 @@
 #include "widgets/analysis/evaluate_dialog.h"
 #include "widgets/analysis/evaluation_runner.h"
 #include "widgets/figures/report_files.h"
+#include "widgets/intent/model_trainer.h"
 #include "widgets/labeling/label_document.h"
 #include "widgets/mainwindow/model_controller.h"
 #include "widgets/replay/replay_session.h"
@@ -53,7 +54,8 @@ AnalysisController::AnalysisController(ReplaySession* session, ModelController* 
   m_panel->setObjectName("analysisPanel");
   m_dock->setObjectName("analysisDock");
   m_dock->setWidget(m_panel);
-  m_dock->hide();  // shown with the first results
+  m_dock->hide();                                                // shown with the first results
+  m_runner->setTableMemory(m_models->trainer()->tableMemory());  // one set of tables for training and evaluation
   connect(m_runner, &EvaluationRunner::progress, this, &AnalysisController::progress);
   connect(m_runner, &EvaluationRunner::finished, this, [this](std::shared_ptr<const eval::Report> report) {
     ended();
@@ -92,13 +94,19 @@ AnalysisController::AnalysisController(ReplaySession* session, ModelController* 
           [this](const QString& trial, double seconds, Hand hand) { compareJump(trial, seconds, Index(hand)); });
   connect(m_panel, &AnalysisPanel::jumpRequested, this,
           [this](const QString& trial, double seconds, Hand hand) { jump(trial, seconds, Index(hand)); });
-  // Results are of the labels they were computed on; a relabel makes them stale.
+  // Results are kept until the labels or the researcher's model change, then
+  // marked stale (issue 20). An evaluation trains its own fold models, but a
+  // new model (a load, a training after a relabel) means the researcher has
+  // moved on from the state the results describe. Replaying a sample with a
+  // fold's scores is not such a change (useEvaluationModel does not signal it).
   connect(m_session->labelDocument(), &LabelDocument::changed, this, [this] {
     m_panel->setStale(tr("the labels changed since"));
     m_panel->comparePanel()->setStale(tr("the labels changed since"));
   });
-  connect(m_models, &ModelController::currentModelChanged, this,
-          [this] { m_panel->comparePanel()->setStale(tr("the model changed since")); });
+  connect(m_models, &ModelController::currentModelChanged, this, [this] {
+    m_panel->setStale(tr("the model changed since"));
+    m_panel->comparePanel()->setStale(tr("the model changed since"));
+  });
   connect(m_session, &ReplaySession::studyChanged, this, [this] {
     cancel();
     m_panel->setReport(nullptr);
@@ -115,15 +123,18 @@ void AnalysisController::populateMenu(QMenu* menu) {
   m_cancelAction = menu->addAction(tr("&Cancel Evaluation"), this, &AnalysisController::cancel);
   m_cancelAction->setObjectName("cancelEvaluationAction");
   m_cancelAction->setEnabled(false);
+  menu->addSeparator();
+  menu->addAction(m_dock->toggleViewAction());
+}
+
+void AnalysisController::populateFileMenu(QMenu* menu) {
   m_exportAction = menu->addAction(tr("E&xport Report…"), this, [this] {
     const QString dir = QFileDialog::getExistingDirectory(m_window, tr("Export the report into"));
     if (dir.isEmpty()) return;
     if (const auto error = exportReport(dir)) emit errorOccurred(tr("Cannot export the report"), *error);
   });
   m_exportAction->setObjectName("exportReportAction");
-  m_exportAction->setEnabled(false);
-  menu->addSeparator();
-  menu->addAction(m_dock->toggleViewAction());
+  m_exportAction->setEnabled(m_panel->report() != nullptr);
 }
 
 void AnalysisController::chooseAndEvaluate() {

@@ -27,9 +27,9 @@ struct EvaluationSettings;
 /// The Analysis menu and dock (issue 20): Evaluate Study… runs the CLI's
 /// evaluation on the open study and its labels as edited off the GUI thread
 /// (progress: stage and share; Cancel), the results fill the Analysis dock,
-/// which is marked stale when the labels change; a sample double-clicked in
-/// it replays its trial and time with the scores of the fold model that
-/// tested it.
+/// which is marked stale when the labels or the model change; a sample
+/// double-clicked in it replays its trial and time with the scores of the
+/// fold model that tested it. File → Export Report… writes the shown results.
 class AnalysisController : public QObject {
   Q_OBJECT
 
@@ -42,7 +42,10 @@ class AnalysisController : public QObject {
 
   AnalysisController(ReplaySession* session, ModelController* models, QMainWindow* window, Options options);
 
+  /// Adds Evaluate Study…, Compare…, Cancel and the dock's toggle.
   void populateMenu(QMenu* menu);
+  /// Adds File → Export Report…, enabled while there are results to export.
+  void populateFileMenu(QMenu* menu);
   QDockWidget* dock() const { return m_dock; }
   AnalysisPanel* panel() const { return m_panel; }
   EvaluationRunner* runner() const { return m_runner; }

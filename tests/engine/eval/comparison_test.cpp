@@ -109,6 +109,15 @@ TEST(ComparisonTest, TwoModelsOnOneStudyDifferWhereTheirTrainingDiffers) {
     const testing::ParsedSvg svg = testing::ParseSvg(RenderSvg(chart.chart, chart.style));
     EXPECT_TRUE(svg.ById("x-title") != nullptr) << chart.name;
     EXPECT_TRUE(svg.ById("y-title") != nullptr) << chart.name;
+    // Every bar inside the axis (percentages on a 0–1 axis drew each bar at full height).
+    if (const auto* bars = std::get_if<BarChart>(&chart.chart)) {
+      for (const auto& series : bars->series)
+        for (const double v : series.values)
+          if (!std::isnan(v)) {
+            EXPECT_GE(v, bars->y_min) << chart.name;
+            EXPECT_LE(v, bars->y_max) << chart.name;
+          }
+    }
   }
 }
 
