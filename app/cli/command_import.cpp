@@ -8,14 +8,10 @@
 // (engine/importers/hot3d.h, mapped_csv.h). Ctrl-C cancels cleanly: nothing
 // is written.
 
-#include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <csignal>
-#include <cstdint>
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,6 +20,7 @@
 #include "app/cli/commands.h"
 #include "engine/importers/hot3d.h"
 #include "engine/importers/mapped_csv.h"
+#include "engine/importers/option_text.h"
 
 namespace intentscope::cli {
 namespace {
@@ -32,43 +29,6 @@ std::atomic<bool> interrupted{false};
 static_assert(std::atomic<bool>::is_always_lock_free);
 
 extern "C" void OnInterrupt(int) { interrupted = true; }
-
-// "a,b,c" (exactly `n` finite numbers).
-std::vector<double> Numbers(const std::string& text, std::size_t n, const std::string& option) {
-  std::vector<double> out;
-  std::size_t pos = 0;
-  while (pos <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', pos), text.size());
-    const std::string cell = text.substr(pos, comma - pos);
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(cell, &used);
-    } catch (const std::exception&) {
-      used = std::string::npos;
-    }
-    if (used != cell.size() || !std::isfinite(v))
-      throw std::invalid_argument(fmt::format("{}: '{}' is not a number (in '{}')", option, cell, text));
-    out.push_back(v);
-    pos = comma + 1;
-  }
-  if (out.size() != n)
-    throw std::invalid_argument(fmt::format("{}: expected {} comma-separated numbers, got '{}'", option, n, text));
-  return out;
-}
-
-Eigen::Vector3d Size(const std::string& text, const std::string& option) {
-  const std::vector<double> v = Numbers(text, 3, option);
-  return {v[0], v[1], v[2]};
-}
-
-// "NAME=rest".
-std::pair<std::string, std::string> Named(const std::string& text, const std::string& option) {
-  const std::size_t eq = text.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw std::invalid_argument(fmt::format("{}: expected NAME=…, got '{}'", option, text));
-  return {text.substr(0, eq), text.substr(eq + 1)};
-}
 
 void Print(const importers::ImportSummary& summary) {
   for (const std::string& line : importers::SummaryLines(summary)) std::cout << line << "\n";
@@ -156,34 +116,18 @@ void AddHot3d(CLI::App* import) {
     options.gaze = a->gaze == "personalized" ? importers::GazeModel::kPersonalized
                    : a->gaze == "general"    ? importers::GazeModel::kGeneral
                                              : importers::GazeModel::kAuto;
-    if (a->clock != "derived") {
-      std::size_t used = 0;
-      long long v = 0;
-      try {
-        v = std::stoll(a->clock, &used);
-      } catch (const std::exception&) {
-        used = std::string::npos;
-      }
-      if (used != a->clock.size())
-        throw std::invalid_argument(
-            fmt::format("--clock-offset-ns: expected an integer or 'derived', got '{}'", a->clock));
-      options.clock_offset_ns = static_cast<std::int64_t>(v);
-    }
+    options.clock_offset_ns = importers::ParseClockOffset(a->clock, "--clock-offset-ns");
     options.world = a->world == "hot3d" ? importers::WorldFrame::kHot3d : importers::WorldFrame::kAligned;
     for (const std::string& b : a->boxes) {
-      const auto [name, size] = Named(b, "--object-box");
-      options.object_boxes[name] = Size(size, "--object-box");
+      auto [name, size] = importers::ParseObjectBox(b, "--object-box");
+      options.object_boxes[name] = size;
     }
-    if (!a->default_box.empty()) options.default_object_box = Size(a->default_box, "--default-object-box");
+    if (!a->default_box.empty())
+      options.default_object_box = importers::ParseBoxSize(a->default_box, "--default-object-box");
     options.pickable = a->pickable;
-    for (const std::string& r : a->regions) {
-      const auto [name, rest] = Named(r, "--place-region");
-      const std::vector<double> v = Numbers(rest, 6, "--place-region");
-      options.place_regions.push_back({name,
-                                       {Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond::Identity()},
-                                       Eigen::Vector3d(v[3], v[4], v[5])});
-    }
-    options.hand_box = Size(a->hand_box, "--hand-box");
+    for (const std::string& r : a->regions)
+      options.place_regions.push_back(importers::ParsePlaceRegion(r, "--place-region"));
+    options.hand_box = importers::ParseBoxSize(a->hand_box, "--hand-box");
     importers::WriteOptions write;
     write.overwrite = a->overwrite;
     const InterruptScope scope;

@@ -5,6 +5,6 @@
 find_package(assimp REQUIRED GLOBAL)
 intentscope_engine_module(importers
   SOURCES import_result.cpp study_folder.cpp units_axes.cpp source_table.cpp aligned_streams.cpp mapped_csv.cpp
-          grasp_derivation.cpp mesh_bounds.cpp aria.cpp hot3d.cpp
+          grasp_derivation.cpp mesh_bounds.cpp aria.cpp hot3d.cpp option_text.cpp
   DEPENDS intentscope::study intentscope::scene intentscope::common
   PRIVATE_DEPENDS nlohmann_json::nlohmann_json fmt::fmt assimp::assimp)

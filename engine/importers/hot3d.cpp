@@ -82,7 +82,7 @@ Eigen::Quaterniond CheckedQuaternion(const Eigen::Quaterniond& q, double toleran
 std::vector<std::pair<std::string, RawPoses>> ReadPoseCsv(const fs::path& path, const std::string& stream_prefix,
                                                           double tolerance) {
   SourceTable t(path.string());
-  const std::string f = "HOT3D pose file";
+  const std::string f = "the HOT3D pose file format";
   const std::size_t uid = t.Require("object_uid", f), ts = t.Require("timestamp[ns]", f);
   std::array<std::size_t, 7> c{};
   const char* names[7] = {"t_wo_x[m]", "t_wo_y[m]", "t_wo_z[m]", "q_wo_w", "q_wo_x", "q_wo_y", "q_wo_z"};
@@ -211,7 +211,7 @@ std::array<RawHand, 2> ReadHands(const fs::path& path, double tolerance) {
 
 RawGaze ReadGaze(const fs::path& path) {
   SourceTable t(path.string());
-  const std::string f = "MPS eye gaze";
+  const std::string f = "the MPS eye gaze format";
   RawGaze g;
   g.summary.stream = "gaze";
   g.summary.file = t.file();
@@ -259,7 +259,7 @@ RawGaze ReadGaze(const fs::path& path) {
 
 aria::ClockOffset DeriveOffset(const fs::path& closed_loop, const RawPoses& headset, double tolerance) {
   SourceTable t(closed_loop.string());
-  const std::string f = "MPS closed-loop trajectory";
+  const std::string f = "the MPS closed-loop trajectory format";
   const std::size_t ts = t.Require("tracking_timestamp_us", f), x = t.Require("tx_world_device", f),
                     y = t.Require("ty_world_device", f), z = t.Require("tz_world_device", f);
   t.Parse();
@@ -302,7 +302,11 @@ struct SourceObject {
   bool pickable = false;
 };
 
-void CheckOptions(const Hot3dOptions& o) {
+std::string_view SubtypeName(AriaSubtype s) { return s == AriaSubtype::kDvtS ? "DVT-S" : "DVT-L"; }
+
+}  // namespace
+
+void CheckHot3dOptions(const Hot3dOptions& o) {
   auto bad = [](const char* field, const std::string& problem) { throw InputError("<options>", 0, 0, field, problem); };
   if (!(o.frame_rate >= 1.0 && o.frame_rate <= 10000.0))
     bad("frame_rate", fmt::format("expected 1–10000 Hz, got {}", o.frame_rate));
@@ -323,13 +327,9 @@ void CheckOptions(const Hot3dOptions& o) {
       bad("place_regions", fmt::format("region '{}': expected a name, a finite centre and three sizes > 0 m", r.id));
 }
 
-std::string_view SubtypeName(AriaSubtype s) { return s == AriaSubtype::kDvtS ? "DVT-S" : "DVT-L"; }
-
-}  // namespace
-
 ImportedStudy ReadHot3d(const fs::path& recording, const Hot3dOptions& options, const ImportProgress& progress,
                         const std::atomic<bool>* cancel) {
-  CheckOptions(options);
+  CheckHot3dOptions(options);
   constexpr std::size_t kSteps = 8;
   std::size_t step = 0;
   auto next = [&](const char* stage) {

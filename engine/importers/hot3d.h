@@ -86,6 +86,15 @@ struct Hot3dOptions {
   GraspRule grasp;                     ///< thresholds of the derived grasps and segments
 };
 
+/// Checks what does not depend on the recording: the frame rate (1–10000
+/// Hz), the tolerances, and every box and region size > 0 m (a region with
+/// a name and a finite centre). Throws intentscope::InputError (file
+/// "<options>", the field, e.g. "object_boxes: box of 'coffee_pot': expected
+/// three sizes > 0 m"). ReadHot3d runs it first; a front end runs it to
+/// refuse bad input before an import starts. Names the recording must have
+/// (object boxes, pickables, region names) are checked by ReadHot3d.
+void CheckHot3dOptions(const Hot3dOptions& options);
+
 /// Reads the recording folder `recording` into memory. Throws
 /// intentscope::InputError naming file, line, column and field for a missing
 /// or malformed file, a non-unit quaternion, a time going backwards, a gaze

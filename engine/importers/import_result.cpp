@@ -95,14 +95,17 @@ std::optional<ImportRecord> ReadImportRecord(const fs::path& study_dir) {
   r.labels_rule = string(labels, "labels", "rule");
   r.labels_sha256 = string(labels, "labels", "sha256");
   r.place_intentions = boolean(j, "", "place_intentions");
-  if (j.contains("notes")) {
-    const json& notes = j.at("notes");
-    if (!notes.is_array()) fail("notes", "expected an array of strings");
-    for (std::size_t i = 0; i < notes.size(); ++i) {
-      if (!notes[i].is_string()) fail(fmt::format("notes[{}]", i), "expected a string");
-      r.notes.push_back(notes[i].get<std::string>());
+  auto strings = [&](const char* key, std::vector<std::string>& into) {
+    if (!j.contains(key)) return;
+    const json& list = j.at(key);
+    if (!list.is_array()) fail(key, "expected an array of strings");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      if (!list[i].is_string()) fail(fmt::format("{}[{}]", key, i), "expected a string");
+      into.push_back(list[i].get<std::string>());
     }
-  }
+  };
+  strings("notes", r.notes);
+  strings("summary", r.summary);
   return r;
 }
 

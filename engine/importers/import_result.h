@@ -129,6 +129,7 @@ struct ImportRecord {
   std::string labels_sha256;  ///< of labels.csv as imported: it is still the derived set iff this matches
   bool place_intentions = true;
   std::vector<std::string> notes;
+  std::vector<std::string> summary;  ///< SummaryLines of the import: per stream, object and grasp, then the notes
 };
 
 /// The study's import record, or nullopt if it has none (not imported).

@@ -578,7 +578,9 @@ class TrialReader {
       c.summary.stream = s.name;
       c.summary.file = path;
       SourceTable& t = *table;
-      auto need = [&](const std::string& column, const std::string& field) { return t.Require(column, field); };
+      auto need = [&](const std::string& column, const std::string& field) {
+        return t.Require(column, "the mapping's " + field);
+      };
       auto need3 = [&](const std::vector<std::string>& cols, const char* key, std::array<std::size_t, 3>& out) {
         for (std::size_t k = 0; k < 3; ++k) out[k] = need(cols[k], fmt::format("{}.{}[{}]", s.path, key, k));
       };

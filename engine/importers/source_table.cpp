@@ -29,7 +29,7 @@ SourceTable::SourceTable(std::string file) : file_(std::move(file)) {
   body_ = header.body;
 }
 
-std::size_t SourceTable::Require(std::string_view name, std::string_view mapping_field) {
+std::size_t SourceTable::Require(std::string_view name, std::string_view asked_by) {
   for (std::size_t s = 0; s < slots_.size(); ++s)
     if (slots_[s].name == name) return s;
   std::size_t found = 0;
@@ -37,13 +37,13 @@ std::size_t SourceTable::Require(std::string_view name, std::string_view mapping
     if (header_[c] != name) continue;
     if (found != 0)
       throw InputError(file_, 1, c + 1, std::string(name),
-                       fmt::format("duplicate column '{}' (asked for by the mapping's {})", name, mapping_field));
+                       fmt::format("duplicate column '{}' (asked for by {})", name, asked_by));
     found = c + 1;
   }
   if (found == 0) {
-    throw InputError(file_, 1, 0, std::string(name),
-                     fmt::format("missing column '{}' (the mapping's {} names it; the header has {})", name,
-                                 mapping_field, fmt::join(header_, ", ")));
+    throw InputError(
+        file_, 1, 0, std::string(name),
+        fmt::format("missing column '{}' ({} names it; the header has {})", name, asked_by, fmt::join(header_, ", ")));
   }
   slots_.push_back({std::string(name), found});
   return slots_.size() - 1;

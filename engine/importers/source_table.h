@@ -24,9 +24,10 @@ class SourceTable {
 
   const std::string& file() const { return file_; }
   /// The slot of column `name` (asking twice gives the same slot). Throws
-  /// InputError(file, 1, 0, name, "missing column …") naming `mapping_field`,
-  /// the mapping entry that asked for it, when the header has no such column.
-  std::size_t Require(std::string_view name, std::string_view mapping_field);
+  /// InputError(file, 1, 0, name, "missing column … (<asked_by> names it; …)")
+  /// when the header has no such column: `asked_by` says who wants it ("the
+  /// mapping's streams.gaze.time", "the HOT3D pose file format").
+  std::size_t Require(std::string_view name, std::string_view asked_by);
   /// Parses every row's requested cells. Call once, after the Require calls.
   void Parse();
 

@@ -1,12 +1,16 @@
 // End-to-end: intentscope-cli import hot3d on the HOT3D excerpt in ../shared
 // (skipped where it is absent) and import mapped on a small CSV log with one
-// error, as a user runs them.
+// error, as a user runs them; a model trained on a simulated study scores the
+// imported recording (the 8-vector is scene-independent, issue 21).
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gmock/gmock.h>
@@ -60,6 +64,50 @@ TEST(CliImportTest, Hot3dExcerptImportsPrintsItsSummaryAndOpens) {
   EXPECT_EQ(RunCommand(fmt::format("{} import hot3d '{}' --out '{}' --overwrite", kCli, src, out.string())).exit_code,
             0);
   fs::remove_all(out);
+}
+
+// The demo's recipe on a one-participant simulated study (six trials per
+// block, so that training takes half a second), applied to the excerpt: its
+// objects are not the demo's, yet every frame of both hands gets a finite
+// score for the coffee pot (the only pickable) and for the other hand.
+TEST(CliImportTest, PredictWithAModelTrainedOnASimulatedStudyScoresTheImportedHot3dStudy) {
+  INTENTSCOPE_REQUIRE_SHARED(kSample);
+  const fs::path dir = Temp("predict");
+  fs::create_directories(dir);
+  const std::string sim = (dir / "sim").string(), model = (dir / "model.json").string();
+  const std::string study = (dir / "hot3d").string(), pred = (dir / "pred.csv").string();
+  auto r =
+      RunCommand(fmt::format("{} simulate --out '{}' --participants 1 --trials-per-block 6 --threads 2", kCli, sim));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = RunCommand(fmt::format("{} train '{}' --out '{}' --no-cache --threads 2", kCli, sim, model));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = RunCommand(fmt::format("{} import hot3d '{}' --out '{}' --object-box coffee_pot=0.16,0.16,0.22", kCli,
+                             (testing::SharedDir() / kSample).string(), study));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = RunCommand(fmt::format("{} predict '{}' --model '{}' --out '{}'", kCli, study, model, pred));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("wrote " + pred + " (1 trials)"));
+  std::ifstream in(pred);
+  std::string header;
+  ASSERT_TRUE(std::getline(in, header));
+  EXPECT_THAT(header, ::testing::StartsWith("trial,time,hand,score_coffee_pot,score_other_hand,prediction,phase"));
+  int rows = 0, left = 0, right = 0;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream cs(line);
+    for (std::string cell; std::getline(cs, cell, ',');) cells.push_back(cell);
+    ASSERT_GE(cells.size(), 5u) << line;
+    EXPECT_EQ(cells[0], "P0003_c701bd11");
+    left += cells[2] == "left";
+    right += cells[2] == "right";
+    for (int c : {3, 4}) EXPECT_TRUE(std::isfinite(std::stod(cells[c]))) << line;
+    ++rows;
+  }
+  // 133 frames (1.1 s at 120 Hz), one row per hand.
+  EXPECT_EQ(rows, 2 * 133);
+  EXPECT_EQ(left, 133);
+  EXPECT_EQ(right, 133);
+  fs::remove_all(dir);
 }
 
 TEST(CliImportTest, HelpListsEveryOptionWithItsDefault) {

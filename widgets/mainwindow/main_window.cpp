@@ -119,6 +119,7 @@ MainWindow::MainWindow(Options options, QWidget* parent) : QMainWindow(parent), 
   connect(m_sceneView, &SceneView::glFailed, this,
           [this](const QString& message) { reportError(tr("3D view unavailable"), message); });
   connect(m_browser, &StudyBrowser::trialSelected, this, [this](const QString& id) { m_session->selectTrial(id); });
+  connect(this, &MainWindow::studyOpened, m_browser, &StudyBrowser::setStudyDirectory);  // its import record
   ModelController::Options modelOptions;
   modelOptions.directory = m_options.modelDirectory;
   modelOptions.trainDemoModel = m_options.trainDemoModel;
@@ -233,6 +234,7 @@ void MainWindow::createMenus() {
     m_settings.gripperMesh.clear();
   });
   m_figures->populateFileMenu(file);
+  m_analysis->populateFileMenu(file);
   file->addAction(tr("Save &Screenshot…"), this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), {}, tr("PNG image (*.png)"));
     if (!path.isEmpty()) saveScreenshot(path);

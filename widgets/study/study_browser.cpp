@@ -8,10 +8,14 @@
 #include <QItemSelectionModel>
 #include <QLabel>
 #include <QLocale>
+#include <QPlainTextEdit>
 #include <QSignalBlocker>
+#include <QToolButton>
 #include <QTreeView>
 #include <QVBoxLayout>
 
+#include "engine/common/sha256.h"
+#include "engine/study/study_io.h"
 #include "widgets/study/study_tree_model.h"
 
 namespace intentscope::widgets {
@@ -47,9 +51,29 @@ StudyBrowser::StudyBrowser(StudyTreeModel* model, QWidget* parent) : QWidget(par
   auto* versionRow = new QHBoxLayout;
   versionRow->addWidget(versionLabel);
   versionRow->addWidget(m_versions, 1);
+  m_importInfo = new QLabel(this);
+  m_importInfo->setObjectName("importInfo");
+  m_importInfo->setWordWrap(true);
+  m_importToggle = new QToolButton(this);
+  m_importToggle->setObjectName("importSummaryToggle");
+  m_importToggle->setCheckable(true);
+  m_importToggle->setAutoRaise(true);
+  m_importToggle->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  m_importSummary = new QPlainTextEdit(this);
+  m_importSummary->setObjectName("importSummary");
+  m_importSummary->setReadOnly(true);
+  m_importSummary->setLineWrapMode(QPlainTextEdit::WidgetWidth);
+  // Ten lines at most: the tree stays the dock's main part; the rest scrolls.
+  m_importSummary->setMaximumHeight(m_importSummary->fontMetrics().lineSpacing() * 10 +
+                                    2 * m_importSummary->frameWidth() +
+                                    static_cast<int>(2 * m_importSummary->document()->documentMargin()));
+  connect(m_importToggle, &QToolButton::toggled, this, &StudyBrowser::refreshImport);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(m_summary);
+  layout->addWidget(m_importInfo);
+  layout->addWidget(m_importToggle);
+  layout->addWidget(m_importSummary);
   layout->addLayout(versionRow);
   layout->addWidget(m_tree, 1);
   setLabelVersions({QString()}, QString());
@@ -79,10 +103,78 @@ void StudyBrowser::setLabelVersions(const QStringList& versions, const QString& 
   m_versions->clear();
   for (const QString& v : versions) m_versions->addItem(v.isEmpty() ? QStringLiteral("labels.csv") : v, v);
   m_versions->setCurrentIndex(std::max(0, m_versions->findData(active)));
+  refreshImport();  // labels.csv may have been saved: whether it is still the derived set
+}
+
+void StudyBrowser::setStudyDirectory(const QString& dir) {
+  m_directory = dir;
+  m_record.reset();
+  m_recordError.clear();
+  try {
+    m_record = importers::ReadImportRecord(dir.toStdString());
+  } catch (const std::exception& e) {
+    m_recordError = QString::fromUtf8(e.what());
+  }
+  m_recordStudy = m_model->study();
+  {
+    const QSignalBlocker blocker(m_importToggle);
+    m_importToggle->setChecked(m_record.has_value());
+  }
+  refreshImport();
+}
+
+void StudyBrowser::refreshImport() {
+  const bool current = m_model->study() != nullptr && m_recordStudy == m_model->study();
+  const bool recorded = current && m_record.has_value();
+  m_importInfo->setVisible(recorded || (current && !m_recordError.isEmpty()));
+  // isVisible() would be false while the dock is tabbed away or closed: decide from the record.
+  const bool hasSummary = recorded && !m_record->summary.empty();
+  m_importToggle->setVisible(hasSummary);
+  m_importSummary->setVisible(hasSummary && m_importToggle->isChecked());
+  if (current && !m_recordError.isEmpty()) {
+    m_importInfo->setText(
+        tr("<i>This study's import record cannot be read:</i> %1").arg(m_recordError.toHtmlEscaped()));
+    m_importInfo->setToolTip(QString());
+    return;
+  }
+  if (!recorded) return;
+  const importers::ImportRecord& r = *m_record;
+  const QString format = r.format == "hot3d"    ? tr("a HOT3D / Project Aria recording")
+                         : r.format == "mapped" ? tr("CSV logs through a mapping file")
+                                                : QString::fromStdString(r.format).toHtmlEscaped();
+  QString text = tr("Imported from %1.").arg(format) + QLatin1Char(' ');
+  if (r.labels_derived) {
+    text +=
+        tr("<b>Its labels are derived</b> from the data by a rule, not recorded; the label version "
+           "“derived” keeps them.");
+    std::string now;
+    try {
+      now = Sha256OfFile(std::filesystem::path(m_directory.toStdString()) / study::kLabelsFileName);
+    } catch (const std::exception&) {
+      now.clear();  // labels.csv gone: not the derived set
+    }
+    if (now != r.labels_sha256) text += QLatin1Char(' ') + tr("labels.csv has been changed since the import.");
+  } else {
+    text += tr("Its labels are the recording's own.");
+  }
+  m_importInfo->setText(text);
+  QString tip = tr("Source: %1\nImported: %2 (engine %3)")
+                    .arg(QString::fromStdString(r.source), QString::fromStdString(r.created),
+                         QString::fromStdString(r.engine_version));
+  if (r.labels_derived) tip += QLatin1Char('\n') + tr("Rule: %1").arg(QString::fromStdString(r.labels_rule));
+  m_importInfo->setToolTip(tip);
+  const int lines = static_cast<int>(r.summary.size());
+  m_importToggle->setText(tr("Import summary (%n line(s))", nullptr, lines));
+  m_importToggle->setArrowType(m_importToggle->isChecked() ? Qt::DownArrow : Qt::RightArrow);
+  QStringList summary;
+  for (const std::string& line : r.summary) summary << QString::fromStdString(line);
+  if (m_importSummary->toPlainText() != summary.join(QLatin1Char('\n')))
+    m_importSummary->setPlainText(summary.join(QLatin1Char('\n')));
 }
 
 void StudyBrowser::refresh() {
   const study::Study* study = m_model->study();
+  refreshImport();
   if (study == nullptr) {
     m_summary->setText(tr("No study open (File → Open Study…)"));
     return;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -190,6 +192,38 @@ TEST(Hot3dTest, AWrongClockOffsetPutsTheGazeOutsideTheTrajectory) {
                   .direction.isApprox(TrialOf(Imported()).gaze[5].direction, 1e-15));
 }
 
+// A recording whose object pose file lacks a column says which file, which
+// column, and that HOT3D's format asks for it (there is no mapping here).
+TEST(Hot3dTest, AMissingColumnNamesTheFileTheColumnAndTheFormat) {
+  INTENTSCOPE_REQUIRE_SHARED(kSample);
+  const fs::path copy = fs::temp_directory_path() / ("intentscope-hot3d-column-" + std::to_string(::getpid()));
+  fs::remove_all(copy);
+  fs::copy(Recording(), copy, fs::copy_options::recursive);
+  const fs::path poses = copy / "dynamic_objects.csv";
+  std::string text;
+  {
+    std::ifstream in(poses, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::size_t at = text.find("q_wo_w");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 6, "qw");
+  std::ofstream(poses, std::ios::binary) << text;
+  Hot3dOptions options;
+  options.object_library = Recording().parent_path().parent_path() / "object_library";
+  try {
+    ReadHot3d(copy, options);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), poses.string());
+    EXPECT_EQ(e.line(), 1u);
+    EXPECT_EQ(e.field(), "q_wo_w");
+    EXPECT_THAT(e.what(), HasSubstr("missing column 'q_wo_w' (the HOT3D pose file format names it"));
+    EXPECT_THAT(e.what(), ::testing::Not(HasSubstr("mapping")));
+  }
+  fs::remove_all(copy);
+}
+
 TEST(Hot3dTest, UnknownObjectInTheOptionsIsAnError) {
   INTENTSCOPE_REQUIRE_SHARED(kSample);
   Hot3dOptions options;
@@ -222,6 +256,9 @@ TEST(Hot3dTest, WrittenStudyLoadsWithItsImportRecord) {
   EXPECT_FALSE(record->place_intentions);
   EXPECT_THAT(record->labels_rule, HasSubstr("wrist within 0.12 m"));
   EXPECT_EQ(record->labels_sha256.size(), 64u);
+  // The summary is kept for the front ends that show it later (the study dock).
+  EXPECT_EQ(record->summary, SummaryLines(summary));
+  EXPECT_THAT(record->summary, ::testing::Contains(HasSubstr("no mesh (223371871635142.glb) and no box option")));
   EXPECT_TRUE(fs::exists(out / "labels" / "derived.csv"));
   // Cancelled: nothing.
   std::atomic<bool> cancel{false};

@@ -366,6 +366,7 @@ TEST(MappedCsvErrorTest, NonUnitQuaternion) {
   EXPECT_EQ(e.file(), (log.dir / "tf.csv").string());
   EXPECT_EQ(e.line(), 3u);
   EXPECT_EQ(e.column(), 12u);  // hand_qx, the first quaternion cell
+  EXPECT_EQ(e.field(), "hand_qx");
   EXPECT_THAT(e.what(), HasSubstr("has norm 1.01, not 1 within 0.001"));
   // Within the tolerance it is normalized.
   Replace(log.dir / "tf.csv", "0,0,0,1.01,1", "0,0,0,1.0005,1");
@@ -390,6 +391,7 @@ TEST(MappedCsvErrorTest, GazeOutsideEveryPoseTimeRange) {
   const InputError e = ErrorOf(log.mapping);
   EXPECT_EQ(e.file(), (log.dir / "gaze.csv").string());
   EXPECT_EQ(e.line(), 2u);
+  EXPECT_EQ(e.field(), "stamp");
   EXPECT_THAT(e.what(), HasSubstr("is outside every pose stream's time range"));
   EXPECT_THAT(e.what(), HasSubstr("check the streams' time_unit and time_offset"));
 }
