@@ -138,24 +138,24 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+83"/>
+        <location line="+92"/>
         <location line="+57"/>
         <source>Cannot compare</source>
         <translation>Vergleich nicht möglich</translation>
     </message>
     <message>
-        <location line="-136"/>
+        <location line="-145"/>
         <source>Comparison cancelled</source>
         <translation>Vergleich abgebrochen</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+12"/>
         <location line="+1"/>
         <source>the labels changed since</source>
         <translation>die Labels haben sich seitdem geändert</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>&amp;Evaluate Study…</source>
         <translation>&amp;Studie auswerten…</translation>
     </message>
@@ -170,7 +170,7 @@
         <translation>Auswertung &amp;abbrechen</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+8"/>
         <source>E&amp;xport Report…</source>
         <translation>Bericht e&amp;xportieren…</translation>
     </message>
@@ -185,7 +185,7 @@
         <translation>Der Bericht kann nicht exportiert werden</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>Cannot evaluate</source>
         <translation>Auswertung nicht möglich</translation>
     </message>
@@ -296,7 +296,8 @@
         <translation>users-Fold %1 der Auswertung (getestet: %2)</translation>
     </message>
     <message>
-        <location line="-202"/>
+        <location line="-207"/>
+        <location line="+1"/>
         <source>the model changed since</source>
         <translation>das Modell hat sich seitdem geändert</translation>
     </message>
@@ -304,7 +305,7 @@
 <context>
     <name>intentscope::widgets::AnalysisPanel</name>
     <message>
-        <location filename="../widgets/analysis/analysis_panel.cpp" line="+25"/>
+        <location filename="../widgets/analysis/analysis_panel.cpp" line="+26"/>
         <source>left</source>
         <translation>links</translation>
     </message>
@@ -359,7 +360,7 @@
         <translation>Frühzeitigkeit</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+14"/>
         <source>Ablation</source>
         <translation>Ablation</translation>
     </message>
@@ -655,7 +656,7 @@
         <translation>%1: das Modell wird getestet</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+8"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -765,11 +766,11 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>%1: fold %2 tested</source>
-        <translation>%1: Fold %2 getestet</translation>
+        <source>%1: fold %2 of %3 tested (%4)</source>
+        <translation>%1: Fold %2 von %3 getestet (%4)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>window %1 s tested</source>
         <translation>Fenster %1 s getestet</translation>
     </message>
@@ -971,7 +972,7 @@
 <context>
     <name>intentscope::widgets::FigureView</name>
     <message>
-        <location filename="../widgets/analysis/figure_view.cpp" line="+16"/>
+        <location filename="../widgets/analysis/figure_view.cpp" line="+22"/>
         <source>Export Figure…</source>
         <translation>Abbildung exportieren…</translation>
     </message>
@@ -1022,7 +1023,7 @@
 <context>
     <name>intentscope::widgets::ImportDialog</name>
     <message>
-        <location filename="../widgets/study/import_dialog.cpp" line="+25"/>
+        <location filename="../widgets/study/import_dialog.cpp" line="+55"/>
         <source>Import Recording</source>
         <translation>Aufzeichnung importieren</translation>
     </message>
@@ -1037,7 +1038,12 @@
         <translation>CSV-Protokolle über eine Zuordnungsdatei (JSON)</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
+        <source>HOT3D options</source>
+        <translation>HOT3D-Optionen</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>DVT-S (default)</source>
         <translation>DVT-S (Standard)</translation>
     </message>
@@ -1047,12 +1053,117 @@
         <translation>DVT-L</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-8"/>
         <source>Replace an existing study there</source>
         <translation>Eine dort vorhandene Studie ersetzen</translation>
     </message>
     <message>
+        <location line="+11"/>
+        <source>Personalized when present, else general</source>
+        <translation>Personalisiert, falls vorhanden, sonst allgemein</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Personalized</source>
+        <translation>Personalisiert</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>General</source>
+        <translation>Allgemein</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Derive from the closed-loop trajectory</source>
+        <translation>Aus der Closed-Loop-Trajektorie ableiten</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>device time − time code, ns</source>
+        <translation>Gerätezeit − Timecode, ns</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Aligned: z up, the wearer facing +y</source>
+        <translation>Ausgerichtet: z nach oben, Träger blickt in +y</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>HOT3D&apos;s world unchanged</source>
+        <translation>HOT3D-Welt unverändert</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>NAME=SX,SY,SZ (m), one object per line, e.g. coffee_pot=0.16,0.16,0.22</source>
+        <translation>NAME=SX,SY,SZ (m), ein Objekt pro Zeile, z. B. coffee_pot=0.16,0.16,0.22</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Boxes of objects that have no mesh in the object library, in the object&apos;s frame, centred at its origin. Without one such an object is left out of the scene (the import summary says which).</source>
+        <translation>Quader für Objekte ohne Mesh in der Objektbibliothek, im Koordinatensystem des Objekts, um seinen Ursprung zentriert. Ohne einen solchen bleibt das Objekt außerhalb der Szene (die Importübersicht nennt es).</translation>
+    </message>
+    <message>
         <location line="+4"/>
+        <source>SX,SY,SZ (m) for every other object without a mesh; empty: none</source>
+        <translation>SX,SY,SZ (m) für jedes andere Objekt ohne Mesh; leer: keiner</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>names, separated by commas; empty: every object that moves</source>
+        <translation>Namen, durch Kommas getrennt; leer: jedes Objekt, das sich bewegt</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>NAME=CX,CY,CZ,SX,SY,SZ (m, HOT3D world), one region per line</source>
+        <translation>NAME=CX,CY,CZ,SX,SY,SZ (m, HOT3D-Welt), eine Region pro Zeile</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Axis-aligned boxes in HOT3D&apos;s world coordinates where objects are put down: the placeables. Without a region place intentions are not estimated.</source>
+        <translation>Achsenparallele Quader in HOT3D-Weltkoordinaten, in denen Objekte abgestellt werden: die Ablageorte. Ohne eine Region werden keine Ablege-Intentionen geschätzt.</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Aria device:</source>
+        <translation>Aria-Gerät:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Eye gaze:</source>
+        <translation>Blickrichtung:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clock offset:</source>
+        <translation>Uhrenversatz:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>World frame:</source>
+        <translation>Weltkoordinaten:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Object boxes:</source>
+        <translation>Objektquader:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Default object box:</source>
+        <translation>Standard-Objektquader:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pickable objects:</source>
+        <translation>Greifbare Objekte:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Place regions:</source>
+        <translation>Ablageregionen:</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Browse…</source>
         <translation>Durchsuchen…</translation>
     </message>
@@ -1072,17 +1183,42 @@
         <translation>Ziel-Studienordner:</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Aria device (HOT3D):</source>
-        <translation>Aria-Gerät (HOT3D):</translation>
+        <location line="+69"/>
+        <source>Clock offset</source>
+        <translation>Uhrenversatz</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+12"/>
+        <source>Object boxes, line %1</source>
+        <translation>Objektquader, Zeile %1</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Default object box</source>
+        <translation>Standard-Objektquader</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Place regions, line %1</source>
+        <translation>Ablageregionen, Zeile %1</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Choose the recording folder or the mapping file to import.</source>
+        <translation>Wählen Sie den Aufnahmeordner oder die Zuordnungsdatei für den Import.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose the study folder to write.</source>
+        <translation>Wählen Sie den Studienordner, der geschrieben werden soll.</translation>
+    </message>
+    <message>
+        <location line="-111"/>
         <source>Import</source>
         <translation>Importieren</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+31"/>
         <source>HOT3D recording folder</source>
         <translation>HOT3D-Aufzeichnungsordner</translation>
     </message>
@@ -1408,14 +1544,14 @@
         <translation>3D-Ansicht nicht verfügbar</translation>
     </message>
     <message>
-        <location line="+64"/>
-        <location line="+221"/>
+        <location line="+65"/>
+        <location line="+220"/>
         <location line="+34"/>
         <source>Cannot open study</source>
         <translation>Studie kann nicht geöffnet werden</translation>
     </message>
     <message>
-        <location line="-247"/>
+        <location line="-246"/>
         <source>Open a study with File → Open Study…</source>
         <translation>Öffnen Sie eine Studie mit Datei → Studie öffnen…</translation>
     </message>
@@ -1455,7 +1591,7 @@
         <translation>&amp;Eingebautes Greifer-Mesh verwenden</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Save &amp;Screenshot…</source>
         <translation>B&amp;ildschirmfoto speichern…</translation>
     </message>
@@ -1637,7 +1773,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Meshes (*.obj *.stl *.STL *.dae *.gltf *.glb);;Alle Dateien (*)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+13"/>
         <source>the import of %1</source>
         <translation>%1 (Import)</translation>
     </message>
@@ -2002,7 +2138,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Wiedergabegeschwindigkeit</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+12"/>
         <source>Speed</source>
         <translation>Tempo</translation>
     </message>
@@ -2061,12 +2197,22 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>OpenGL: Shader %1 lässt sich nicht bauen: %2</translation>
     </message>
     <message>
-        <location line="+338"/>
+        <location line="+339"/>
+        <source>left hand</source>
+        <translation>linke Hand</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>right hand</source>
+        <translation>rechte Hand</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>AOI %1 %2</source>
         <translation>AOI %1 %2</translation>
     </message>
     <message>
-        <location line="-31"/>
+        <location line="-35"/>
         <source>%1   t = %2 s   frame %3%4%5</source>
         <translation>%1   t = %2 s   Bild %3%4%5</translation>
     </message>
@@ -2084,7 +2230,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::SegmentModel</name>
     <message>
-        <location filename="../widgets/timeline/segment_model.cpp" line="+41"/>
+        <location filename="../widgets/timeline/segment_model.cpp" line="+42"/>
         <source>pick %1 (left hand)</source>
         <translation>Greifen %1 (linke Hand)</translation>
     </message>
@@ -2107,7 +2253,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::SegmentTrack</name>
     <message>
-        <location filename="../widgets/labeling/segment_actions.cpp" line="+25"/>
+        <location filename="../widgets/labeling/segment_actions.cpp" line="+28"/>
         <source>Next Segment</source>
         <translation>Nächstes Segment</translation>
     </message>
@@ -2135,6 +2281,31 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <location line="+2"/>
         <source>Move End to Cursor</source>
         <translation>Ende zum Zeitcursor verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment to Cursor</source>
+        <translation>Segment zum Cursor verschieben</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment One Frame Earlier</source>
+        <translation>Segment ein Bild früher</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment One Frame Later</source>
+        <translation>Segment ein Bild später</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment 10 Frames Earlier</source>
+        <translation>Segment 10 Bilder früher</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment 10 Frames Later</source>
+        <translation>Segment 10 Bilder später</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2273,19 +2444,21 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+150"/>
+        <location line="+178"/>
         <source>Create segment</source>
         <translation>Segment anlegen</translation>
     </message>
     <message>
-        <location line="-143"/>
+        <location line="-171"/>
         <location line="+7"/>
-        <location line="+141"/>
+        <location line="+169"/>
         <source>Move boundary</source>
         <translation>Grenze verschieben</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-160"/>
+        <location line="+19"/>
+        <location line="+141"/>
         <source>Move segment</source>
         <translation>Segment verschieben</translation>
     </message>
@@ -2308,7 +2481,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::StudyBrowser</name>
     <message>
-        <location filename="../widgets/study/study_browser.cpp" line="+41"/>
+        <location filename="../widgets/study/study_browser.cpp" line="+45"/>
         <source>The label set being edited: the study&apos;s labels.csv or a version saved with File → Save Labels As Version… (labels/&lt;name&gt;.csv). Training records it.</source>
         <translation>Der Label-Satz, der bearbeitet wird: die labels.csv der Studie oder eine mit Datei → Labels als Version speichern… gespeicherte Version (labels/&lt;name&gt;.csv). Das Training hält fest, welcher es ist.</translation>
     </message>
@@ -2318,7 +2491,62 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Lab&amp;els:</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+87"/>
+        <source>&lt;i&gt;This study&apos;s import record cannot be read:&lt;/i&gt; %1</source>
+        <translation>&lt;i&gt;Der Importvermerk dieser Studie ist nicht lesbar:&lt;/i&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>a HOT3D / Project Aria recording</source>
+        <translation>einer HOT3D-/Project-Aria-Aufnahme</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV logs through a mapping file</source>
+        <translation>CSV-Protokollen über eine Zuordnungsdatei</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Imported from %1.</source>
+        <translation>Importiert aus %1.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;b&gt;Its labels are derived&lt;/b&gt; from the data by a rule, not recorded; the label version “derived” keeps them.</source>
+        <translation>&lt;b&gt;Ihre Labels sind abgeleitet&lt;/b&gt;: nach einer Regel aus den Daten, nicht aufgezeichnet; die Label-Version „derived“ bewahrt sie.</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>labels.csv has been changed since the import.</source>
+        <translation>labels.csv wurde seit dem Import geändert.</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Its labels are the recording&apos;s own.</source>
+        <translation>Ihre Labels stammen aus der Aufnahme selbst.</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Source: %1
+Imported: %2 (engine %3)</source>
+        <translation>Quelle: %1
+Importiert: %2 (Engine %3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Rule: %1</source>
+        <translation>Regel: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Import summary (%n line(s))</source>
+        <translation>
+            <numerusform>Importübersicht (%n Zeile)</numerusform>
+            <numerusform>Importübersicht (%n Zeilen)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>No study open (File → Open Study…)</source>
         <translation>Keine Studie geöffnet (Datei → Studie öffnen…)</translation>
     </message>
@@ -2605,7 +2833,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Zeit [s]</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+152"/>
         <location line="+28"/>
         <source>threshold</source>
         <translation>Schwelle</translation>
@@ -2616,7 +2844,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Ein Kandidat wird vorhergesagt, wenn seine Bewertung %1 übersteigt.</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+203"/>
         <source>≥ %1</source>
         <translation>≥ %1</translation>
     </message>
@@ -2652,7 +2880,7 @@ Die Linie markiert die Schwelle, %2.</translation>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+64"/>
+        <location filename="../app/gui/main.cpp" line="+66"/>
         <source>Try &apos;intentscope --help&apos; for more information.</source>
         <translation>„intentscope --help“ gibt weitere Informationen.</translation>
     </message>
@@ -2668,7 +2896,7 @@ Die Linie markiert die Schwelle, %2.</translation>
 </translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+56"/>
         <source>Replay and analyse pick/place intention studies.</source>
         <translation>Greif- und Ablege-Intentionsstudien abspielen und analysieren.</translation>
     </message>
@@ -2733,7 +2961,7 @@ Die Linie markiert die Schwelle, %2.</translation>
         <translation>Der zu öffnende Studienordner, wie --open DIR.</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>one study folder at most, got %1</source>
         <translation>höchstens ein Studienordner, erhalten: %1</translation>
     </message>

@@ -15,6 +15,16 @@
     </message>
 </context>
 <context>
+    <name>intentscope::widgets::StudyBrowser</name>
+    <message numerus="yes">
+        <source>Import summary (%n line(s))</source>
+        <translation>
+            <numerusform>Import summary (%n line)</numerusform>
+            <numerusform>Import summary (%n lines)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>intentscope::widgets::StudyTreeModel</name>
     <message numerus="yes">
         <source>%1 — %n block(s)</source>

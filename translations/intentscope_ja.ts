@@ -138,24 +138,24 @@
     </message>
     <message>
         <location line="+4"/>
-        <location line="+83"/>
+        <location line="+92"/>
         <location line="+57"/>
         <source>Cannot compare</source>
         <translation>比較できません</translation>
     </message>
     <message>
-        <location line="-136"/>
+        <location line="-145"/>
         <source>Comparison cancelled</source>
         <translation>比較を中止しました</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+12"/>
         <location line="+1"/>
         <source>the labels changed since</source>
         <translation>その後ラベルが変更されています</translation>
     </message>
     <message>
-        <location line="+13"/>
+        <location line="+15"/>
         <source>&amp;Evaluate Study…</source>
         <translation>スタディを評価(&amp;E)…</translation>
     </message>
@@ -170,7 +170,7 @@
         <translation>評価を中止(&amp;C)</translation>
     </message>
     <message>
-        <location line="+3"/>
+        <location line="+8"/>
         <source>E&amp;xport Report…</source>
         <translation>レポートをエクスポート(&amp;X)…</translation>
     </message>
@@ -185,7 +185,7 @@
         <translation>レポートをエクスポートできません</translation>
     </message>
     <message>
-        <location line="+10"/>
+        <location line="+8"/>
         <source>Cannot evaluate</source>
         <translation>評価できません</translation>
     </message>
@@ -296,7 +296,8 @@
         <translation>評価の users フォールド %1 (テスト: %2)</translation>
     </message>
     <message>
-        <location line="-202"/>
+        <location line="-207"/>
+        <location line="+1"/>
         <source>the model changed since</source>
         <translation>その後モデルが変更されています</translation>
     </message>
@@ -304,7 +305,7 @@
 <context>
     <name>intentscope::widgets::AnalysisPanel</name>
     <message>
-        <location filename="../widgets/analysis/analysis_panel.cpp" line="+25"/>
+        <location filename="../widgets/analysis/analysis_panel.cpp" line="+26"/>
         <source>left</source>
         <translation>左</translation>
     </message>
@@ -359,7 +360,7 @@
         <translation>早期性</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+14"/>
         <source>Ablation</source>
         <translation>アブレーション</translation>
     </message>
@@ -655,7 +656,7 @@
         <translation>%1: モデルをテスト中</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+8"/>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -764,11 +765,11 @@
     </message>
     <message>
         <location line="+2"/>
-        <source>%1: fold %2 tested</source>
-        <translation>%1: フォールド %2 をテスト済み</translation>
+        <source>%1: fold %2 of %3 tested (%4)</source>
+        <translation>%1: フォールド %2 / %3 をテスト済み (%4)</translation>
     </message>
     <message>
-        <location line="+2"/>
+        <location line="+3"/>
         <source>window %1 s tested</source>
         <translation>窓 %1 秒をテスト済み</translation>
     </message>
@@ -970,7 +971,7 @@
 <context>
     <name>intentscope::widgets::FigureView</name>
     <message>
-        <location filename="../widgets/analysis/figure_view.cpp" line="+16"/>
+        <location filename="../widgets/analysis/figure_view.cpp" line="+22"/>
         <source>Export Figure…</source>
         <translation>図をエクスポート…</translation>
     </message>
@@ -1021,7 +1022,7 @@
 <context>
     <name>intentscope::widgets::ImportDialog</name>
     <message>
-        <location filename="../widgets/study/import_dialog.cpp" line="+25"/>
+        <location filename="../widgets/study/import_dialog.cpp" line="+55"/>
         <source>Import Recording</source>
         <translation>記録のインポート</translation>
     </message>
@@ -1036,7 +1037,12 @@
         <translation>対応付けファイル (JSON) による CSV ログ</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+8"/>
+        <source>HOT3D options</source>
+        <translation>HOT3D のオプション</translation>
+    </message>
+    <message>
+        <location line="+4"/>
         <source>DVT-S (default)</source>
         <translation>DVT-S (既定)</translation>
     </message>
@@ -1046,12 +1052,117 @@
         <translation>DVT-L</translation>
     </message>
     <message>
-        <location line="+1"/>
+        <location line="-8"/>
         <source>Replace an existing study there</source>
         <translation>既存のスタディを置き換える</translation>
     </message>
     <message>
+        <location line="+11"/>
+        <source>Personalized when present, else general</source>
+        <translation>個人向けがあればそれ、なければ汎用</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Personalized</source>
+        <translation>個人向け</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>General</source>
+        <translation>汎用</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Derive from the closed-loop trajectory</source>
+        <translation>クローズドループ軌跡から求める</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>device time − time code, ns</source>
+        <translation>デバイス時刻 − タイムコード、ns</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Aligned: z up, the wearer facing +y</source>
+        <translation>整列: z が上、装着者は +y を向く</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>HOT3D&apos;s world unchanged</source>
+        <translation>HOT3D のワールド座標のまま</translation>
+    </message>
+    <message>
+        <location line="+12"/>
+        <source>NAME=SX,SY,SZ (m), one object per line, e.g. coffee_pot=0.16,0.16,0.22</source>
+        <translation>NAME=SX,SY,SZ (m)、1 行に 1 オブジェクト。例: coffee_pot=0.16,0.16,0.22</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Boxes of objects that have no mesh in the object library, in the object&apos;s frame, centred at its origin. Without one such an object is left out of the scene (the import summary says which).</source>
+        <translation>オブジェクトライブラリにメッシュのないオブジェクトの直方体。オブジェクト座標系で原点を中心とする。指定がなければそのオブジェクトはシーンから除かれる(インポートの概要に示される)。</translation>
+    </message>
+    <message>
         <location line="+4"/>
+        <source>SX,SY,SZ (m) for every other object without a mesh; empty: none</source>
+        <translation>SX,SY,SZ (m)、メッシュのない他のすべてのオブジェクト用。空欄: なし</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>names, separated by commas; empty: every object that moves</source>
+        <translation>名前をカンマ区切りで。空欄: 動くすべてのオブジェクト</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>NAME=CX,CY,CZ,SX,SY,SZ (m, HOT3D world), one region per line</source>
+        <translation>NAME=CX,CY,CZ,SX,SY,SZ (m、HOT3D ワールド)、1 行に 1 領域</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Axis-aligned boxes in HOT3D&apos;s world coordinates where objects are put down: the placeables. Without a region place intentions are not estimated.</source>
+        <translation>物体が置かれる HOT3D ワールド座標の軸平行な直方体: 配置先。領域がなければ配置の意図は推定されない。</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>Aria device:</source>
+        <translation>Aria デバイス:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Eye gaze:</source>
+        <translation>視線:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Clock offset:</source>
+        <translation>時計のオフセット:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>World frame:</source>
+        <translation>ワールド座標系:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Object boxes:</source>
+        <translation>オブジェクトの直方体:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Default object box:</source>
+        <translation>既定の直方体:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Pickable objects:</source>
+        <translation>把持対象:</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>Place regions:</source>
+        <translation>配置領域:</translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>Browse…</source>
         <translation>参照…</translation>
     </message>
@@ -1071,17 +1182,42 @@
         <translation>書き出すスタディのフォルダー:</translation>
     </message>
     <message>
-        <location line="+1"/>
-        <source>Aria device (HOT3D):</source>
-        <translation>Aria デバイス (HOT3D):</translation>
+        <location line="+69"/>
+        <source>Clock offset</source>
+        <translation>時計のオフセット</translation>
     </message>
     <message>
-        <location line="+6"/>
+        <location line="+12"/>
+        <source>Object boxes, line %1</source>
+        <translation>オブジェクトの直方体、%1 行目</translation>
+    </message>
+    <message>
+        <location line="+5"/>
+        <source>Default object box</source>
+        <translation>既定の直方体</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>Place regions, line %1</source>
+        <translation>配置領域、%1 行目</translation>
+    </message>
+    <message>
+        <location line="+20"/>
+        <source>Choose the recording folder or the mapping file to import.</source>
+        <translation>インポートする記録フォルダまたはマッピングファイルを選んでください。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Choose the study folder to write.</source>
+        <translation>書き出すスタディフォルダを選んでください。</translation>
+    </message>
+    <message>
+        <location line="-111"/>
         <source>Import</source>
         <translation>インポート</translation>
     </message>
     <message>
-        <location line="+21"/>
+        <location line="+31"/>
         <source>HOT3D recording folder</source>
         <translation>HOT3D の記録フォルダー</translation>
     </message>
@@ -1407,14 +1543,14 @@
         <translation>3D ビューを使用できません</translation>
     </message>
     <message>
-        <location line="+64"/>
-        <location line="+221"/>
+        <location line="+65"/>
+        <location line="+220"/>
         <location line="+34"/>
         <source>Cannot open study</source>
         <translation>スタディを開けません</translation>
     </message>
     <message>
-        <location line="-247"/>
+        <location line="-246"/>
         <source>Open a study with File → Open Study…</source>
         <translation>ファイル → スタディを開く… でスタディを開いてください</translation>
     </message>
@@ -1454,7 +1590,7 @@
         <translation>組み込みのグリッパーメッシュを使う(&amp;B)</translation>
     </message>
     <message>
-        <location line="+5"/>
+        <location line="+6"/>
         <source>Save &amp;Screenshot…</source>
         <translation>スクリーンショットを保存(&amp;S)…</translation>
     </message>
@@ -1636,7 +1772,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>メッシュ (*.obj *.stl *.STL *.dae *.gltf *.glb);;すべてのファイル (*)</translation>
     </message>
     <message>
-        <location line="+15"/>
+        <location line="+13"/>
         <source>the import of %1</source>
         <translation>%1 のインポート</translation>
     </message>
@@ -2001,7 +2137,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>再生速度</translation>
     </message>
     <message>
-        <location line="+7"/>
+        <location line="+12"/>
         <source>Speed</source>
         <translation>速度</translation>
     </message>
@@ -2075,7 +2211,17 @@ Intention estimation from gaze and hand motion.</source>
         <translation>   (参加者の視点)</translation>
     </message>
     <message>
-        <location line="+26"/>
+        <location line="+27"/>
+        <source>left hand</source>
+        <translation>左手</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>right hand</source>
+        <translation>右手</translation>
+    </message>
+    <message>
+        <location line="+2"/>
         <source>AOI %1 %2</source>
         <translation>AOI %1 %2</translation>
     </message>
@@ -2083,7 +2229,7 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::SegmentModel</name>
     <message>
-        <location filename="../widgets/timeline/segment_model.cpp" line="+41"/>
+        <location filename="../widgets/timeline/segment_model.cpp" line="+42"/>
         <source>pick %1 (left hand)</source>
         <translation>把持 %1 (左手)</translation>
     </message>
@@ -2106,7 +2252,7 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::SegmentTrack</name>
     <message>
-        <location filename="../widgets/labeling/segment_actions.cpp" line="+25"/>
+        <location filename="../widgets/labeling/segment_actions.cpp" line="+28"/>
         <source>Next Segment</source>
         <translation>次のセグメント</translation>
     </message>
@@ -2134,6 +2280,31 @@ Intention estimation from gaze and hand motion.</source>
         <location line="+2"/>
         <source>Move End to Cursor</source>
         <translation>終了をカーソル位置へ移動</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment to Cursor</source>
+        <translation>セグメントをカーソル位置へ移動</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment One Frame Earlier</source>
+        <translation>セグメントを 1 フレーム前へ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment One Frame Later</source>
+        <translation>セグメントを 1 フレーム後へ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment 10 Frames Earlier</source>
+        <translation>セグメントを 10 フレーム前へ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Move Segment 10 Frames Later</source>
+        <translation>セグメントを 10 フレーム後へ</translation>
     </message>
     <message>
         <location line="+3"/>
@@ -2272,19 +2443,21 @@ Intention estimation from gaze and hand motion.</source>
     </message>
     <message>
         <location line="+11"/>
-        <location line="+150"/>
+        <location line="+178"/>
         <source>Create segment</source>
         <translation>セグメントの作成</translation>
     </message>
     <message>
-        <location line="-143"/>
+        <location line="-171"/>
         <location line="+7"/>
-        <location line="+141"/>
+        <location line="+169"/>
         <source>Move boundary</source>
         <translation>境界の移動</translation>
     </message>
     <message>
-        <location line="+0"/>
+        <location line="-160"/>
+        <location line="+19"/>
+        <location line="+141"/>
         <source>Move segment</source>
         <translation>セグメントの移動</translation>
     </message>
@@ -2307,7 +2480,7 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::StudyBrowser</name>
     <message>
-        <location filename="../widgets/study/study_browser.cpp" line="+41"/>
+        <location filename="../widgets/study/study_browser.cpp" line="+45"/>
         <source>The label set being edited: the study&apos;s labels.csv or a version saved with File → Save Labels As Version… (labels/&lt;name&gt;.csv). Training records it.</source>
         <translation>編集中のラベルセット: スタディの labels.csv、または ファイル → ラベルをバージョンとして保存… で保存したバージョン (labels/&lt;name&gt;.csv)。学習時に記録されます。</translation>
     </message>
@@ -2317,7 +2490,61 @@ Intention estimation from gaze and hand motion.</source>
         <translation>ラベル(&amp;L):</translation>
     </message>
     <message>
-        <location line="+42"/>
+        <location line="+87"/>
+        <source>&lt;i&gt;This study&apos;s import record cannot be read:&lt;/i&gt; %1</source>
+        <translation>&lt;i&gt;このスタディのインポート記録を読めません:&lt;/i&gt; %1</translation>
+    </message>
+    <message>
+        <location line="+6"/>
+        <source>a HOT3D / Project Aria recording</source>
+        <translation>HOT3D / Project Aria の記録</translation>
+    </message>
+    <message>
+        <location line="+1"/>
+        <source>CSV logs through a mapping file</source>
+        <translation>マッピングファイル経由の CSV ログ</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Imported from %1.</source>
+        <translation>%1 からインポート。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>&lt;b&gt;Its labels are derived&lt;/b&gt; from the data by a rule, not recorded; the label version “derived” keeps them.</source>
+        <translation>&lt;b&gt;ラベルは導出されたもの&lt;/b&gt;で、記録ではなくデータから規則で求めた。ラベル版「derived」に保存されている。</translation>
+    </message>
+    <message>
+        <location line="+8"/>
+        <source>labels.csv has been changed since the import.</source>
+        <translation>labels.csv はインポート後に変更された。</translation>
+    </message>
+    <message>
+        <location line="+2"/>
+        <source>Its labels are the recording&apos;s own.</source>
+        <translation>ラベルは記録そのもののもの。</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Source: %1
+Imported: %2 (engine %3)</source>
+        <translation>ソース: %1
+インポート: %2 (エンジン %3)</translation>
+    </message>
+    <message>
+        <location line="+3"/>
+        <source>Rule: %1</source>
+        <translation>規則: %1</translation>
+    </message>
+    <message numerus="yes">
+        <location line="+3"/>
+        <source>Import summary (%n line(s))</source>
+        <translation>
+            <numerusform>インポートの概要 (%n 行)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <location line="+12"/>
         <source>No study open (File → Open Study…)</source>
         <translation>スタディが開かれていません (ファイル → スタディを開く…)</translation>
     </message>
@@ -2602,7 +2829,7 @@ The line marks the threshold, %2.</source>
         <translation>時間 [s]</translation>
     </message>
     <message>
-        <location line="+143"/>
+        <location line="+152"/>
         <location line="+28"/>
         <source>threshold</source>
         <translation>しきい値</translation>
@@ -2613,7 +2840,7 @@ The line marks the threshold, %2.</source>
         <translation>スコアが %1 を超えた候補が予測されます。</translation>
     </message>
     <message>
-        <location line="+197"/>
+        <location line="+203"/>
         <source>≥ %1</source>
         <translation>≥ %1</translation>
     </message>
@@ -2649,7 +2876,7 @@ The line marks the threshold, %2.</source>
 <context>
     <name>main</name>
     <message>
-        <location filename="../app/gui/main.cpp" line="+64"/>
+        <location filename="../app/gui/main.cpp" line="+66"/>
         <source>Try &apos;intentscope --help&apos; for more information.</source>
         <translation>詳しくは &apos;intentscope --help&apos; を実行してください。</translation>
     </message>
@@ -2665,7 +2892,7 @@ The line marks the threshold, %2.</source>
 </translation>
     </message>
     <message>
-        <location line="+41"/>
+        <location line="+56"/>
         <source>Replay and analyse pick/place intention studies.</source>
         <translation>把持・配置の意図のスタディを再生し、分析します。</translation>
     </message>
@@ -2730,7 +2957,7 @@ The line marks the threshold, %2.</source>
         <translation>開くスタディのフォルダー (--open DIR と同じ)。</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+16"/>
         <source>one study folder at most, got %1</source>
         <translation>スタディのフォルダーは 1 つまでです (指定: %1)</translation>
     </message>
