@@ -112,12 +112,12 @@
 <context>
     <name>intentscope::widgets::AnalysisController</name>
     <message>
-        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+50"/>
+        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+51"/>
         <source>Analysis</source>
         <translation>Analyse</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Evaluation finished: results in the Analysis dock</source>
         <translation>Auswertung abgeschlossen: Ergebnisse im Bereich „Analyse“</translation>
     </message>
@@ -1800,12 +1800,17 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>%1[*] — Intentscope</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Opened %1 (%2 trials)</source>
         <translation>%1 geöffnet (%2 Durchgänge)</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+2"/>
+        <source>%1; scored with the intention model %2</source>
+        <translation>%1; bewertet mit dem Intentionsmodell %2</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Unknown trial</source>
         <translation>Unbekannter Durchgang</translation>
     </message>
@@ -1835,7 +1840,7 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
         <translation>Das Bild %1 kann nicht geschrieben werden</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>computing features of %1…</source>
         <translation>Merkmale von %1 werden berechnet…</translation>
     </message>
@@ -2108,12 +2113,12 @@ Intentionsschätzung aus Blick und Handbewegung.</translation>
 <context>
     <name>intentscope::widgets::ModelTrainer</name>
     <message>
-        <location filename="../widgets/intent/model_trainer.cpp" line="+26"/>
+        <location filename="../widgets/intent/model_trainer.cpp" line="+24"/>
         <source>computing features: %1 of %2 trials</source>
         <translation>Merkmale werden berechnet: %1 von %2 Durchgängen</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+15"/>
         <source>fitting the pick and place models…</source>
         <translation>Greif- und Ablegemodelle werden angepasst…</translation>
     </message>

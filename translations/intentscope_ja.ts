@@ -112,12 +112,12 @@
 <context>
     <name>intentscope::widgets::AnalysisController</name>
     <message>
-        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+50"/>
+        <location filename="../widgets/mainwindow/analysis_controller.cpp" line="+51"/>
         <source>Analysis</source>
         <translation>分析</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+15"/>
         <source>Evaluation finished: results in the Analysis dock</source>
         <translation>評価が完了しました: 結果は「分析」ドックにあります</translation>
     </message>
@@ -1799,12 +1799,17 @@ Intention estimation from gaze and hand motion.</source>
         <translation>%1[*] — Intentscope</translation>
     </message>
     <message>
-        <location line="+8"/>
+        <location line="+10"/>
         <source>Opened %1 (%2 trials)</source>
         <translation>%1 を開きました (試行 %2 件)</translation>
     </message>
     <message>
-        <location line="+14"/>
+        <location line="+2"/>
+        <source>%1; scored with the intention model %2</source>
+        <translation>%1。意図モデル %2 でスコアを計算します</translation>
+    </message>
+    <message>
+        <location line="+15"/>
         <source>Unknown trial</source>
         <translation>不明な試行</translation>
     </message>
@@ -1834,7 +1839,7 @@ Intention estimation from gaze and hand motion.</source>
         <translation>画像 %1 を書き込めません</translation>
     </message>
     <message>
-        <location line="+25"/>
+        <location line="+26"/>
         <source>computing features of %1…</source>
         <translation>%1 の特徴量を計算中…</translation>
     </message>
@@ -2107,12 +2112,12 @@ Intention estimation from gaze and hand motion.</source>
 <context>
     <name>intentscope::widgets::ModelTrainer</name>
     <message>
-        <location filename="../widgets/intent/model_trainer.cpp" line="+26"/>
+        <location filename="../widgets/intent/model_trainer.cpp" line="+24"/>
         <source>computing features: %1 of %2 trials</source>
         <translation>特徴量を計算中: 試行 %2 件中 %1 件</translation>
     </message>
     <message>
-        <location line="+17"/>
+        <location line="+15"/>
         <source>fitting the pick and place models…</source>
         <translation>把持モデルと配置モデルを推定中…</translation>
     </message>

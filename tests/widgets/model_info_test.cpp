@@ -5,8 +5,11 @@
 #include <unistd.h>
 
 #include <QAction>
+#include <QApplication>
+#include <QFileInfo>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTest>
 #include <gtest/gtest.h>
 
 #include "tests/widgets/gui_test_support.h"
@@ -51,6 +54,27 @@ class ModelInfoTest : public ::testing::Test {
 
   std::filesystem::path m_models;
 };
+
+// `intentscope --model M --open S` loads the model first: opening the study
+// must not take its name off the status bar.
+TEST_F(ModelInfoTest, AModelLoadedBeforeTheStudyStaysNamedWhenItOpens) {
+  const testing::ScopedLocale english(QLocale::c());
+  MainWindow::Options options;
+  options.restoreSession = false;
+  options.modelDirectory = QString::fromStdString(m_models.string());
+  MainWindow window(options);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  const QString file = QString::fromStdString(testing::TinySimulatedStudy().modelFile.string());
+  ASSERT_TRUE(window.loadModel(file)) << window.lastError().toStdString();
+  ASSERT_TRUE(window.openStudyNow(QString::fromStdString(testing::TinySimulatedStudy().directory.string())));
+  // Also once the first trial's features, which have a message of their own, are there.
+  ASSERT_TRUE(testing::WaitForAnalysis(*window.session()));
+  QApplication::processEvents();
+  const QString message = window.statusBar()->currentMessage();
+  EXPECT_TRUE(message.startsWith("Opened ")) << message.toStdString();
+  EXPECT_TRUE(message.contains(QFileInfo(file).absoluteFilePath())) << message.toStdString();
+}
 
 TEST_F(ModelInfoTest, WithoutAModelItSaysHowToGetOne) {
   const testing::ScopedLocale english(QLocale::c());

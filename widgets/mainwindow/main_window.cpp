@@ -456,7 +456,12 @@ void MainWindow::adoptStudy(const QString& dir, std::shared_ptr<study::LoadedStu
   const bool isDemo = std::exchange(m_openingDemo, false) || absolute == demoStudyDirectory() ||
                       QFileInfo::exists(QDir(absolute).filePath(QStringLiteral(".intentscope-demo")));
   m_models->studyOpened(isDemo);  // before the first trial, so it is scored at once
-  showStatus(tr("Opened %1 (%2 trials)").arg(absolute).arg(m_session->study()->TrialCount()));
+  // A model loaded before the study (--model, or kept from the last study)
+  // stays named: this message would otherwise replace the one that named it.
+  const QString opened = tr("Opened %1 (%2 trials)").arg(absolute).arg(m_session->study()->TrialCount());
+  showStatus(m_session->model() && !m_session->modelSource().isEmpty()
+                 ? tr("%1; scored with the intention model %2").arg(opened, m_session->modelSource())
+                 : opened);
   // Restore the last trial once, else start on the first one.
   QString trial = m_trialToRestore;
   m_trialToRestore.clear();
@@ -536,14 +541,22 @@ void MainWindow::showFeatures(bool handPlotsOnly) {
   m_handSelector->setShownHand(hand);
   m_timelines->setShownHand(hand);
   if (!handPlotsOnly && m_session->features() == nullptr && m_session->isAnalysisPending()) {
+    const QString replaced = m_statusShowsAnalysis ? m_statusBeforeAnalysis : statusBar()->currentMessage();
     showStatus(tr("computing features of %1…").arg(QString::fromStdString(m_session->trial()->info.id)));
     m_statusShowsAnalysis = true;
+    m_statusBeforeAnalysis = replaced;
   }
   // The "computing features" message goes when they are there, unless another
-  // message has replaced it meanwhile.
+  // message has replaced it meanwhile. The one it replaced comes back for a
+  // while: "Opened … ; scored with the intention model …" said something.
   if (!m_session->isAnalysisPending() && m_statusShowsAnalysis) {
-    statusBar()->clearMessage();
+    constexpr int kRestoredStatusMs = 15000;
+    if (m_statusBeforeAnalysis.isEmpty())
+      statusBar()->clearMessage();
+    else
+      statusBar()->showMessage(m_statusBeforeAnalysis, kRestoredStatusMs);
     m_statusShowsAnalysis = false;
+    m_statusBeforeAnalysis.clear();
   }
   showOverlays();
 }

@@ -174,6 +174,7 @@ class MainWindow : public QMainWindow {
   /// The status bar shows "computing features of …" (a state, not its
   /// translated text, decides when it goes).
   bool m_statusShowsAnalysis = false;
+  QString m_statusBeforeAnalysis;  ///< the message "computing features" replaced; it comes back after
 };
 
 }  // namespace intentscope::widgets
