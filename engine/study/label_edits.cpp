@@ -113,6 +113,34 @@ std::optional<std::vector<Segment>> SetBounds(std::vector<Segment> segments, std
   return segments;
 }
 
+std::optional<std::vector<Segment>> ShiftSegment(const Trial& trial, std::vector<Segment> segments, std::size_t index,
+                                                 long frames) {
+  const std::vector<double>& time = trial.time;
+  const long n = static_cast<long>(time.size());
+  if (!InRange(segments, index) || n < 2) return std::nullopt;
+  const double step = (time.back() - time.front()) / static_cast<double>(n - 1);
+  const auto frameOf = [&](double t) {
+    return static_cast<long>(std::lower_bound(time.begin(), time.end(), NearestFrameTime(trial, t)) - time.begin());
+  };
+  const auto timeOf = [&](long i) {
+    return i >= 0 && i < n ? time[static_cast<std::size_t>(i)] : time.front() + step * static_cast<double>(i);
+  };
+  Segment& s = segments[index];
+  s.start = timeOf(frameOf(s.start) + frames);
+  s.end = timeOf(frameOf(s.end) + frames);
+  return segments;
+}
+
+std::optional<std::vector<Segment>> MoveSegmentTo(const Trial& trial, std::vector<Segment> segments, std::size_t index,
+                                                  double t) {
+  if (!InRange(segments, index)) return std::nullopt;
+  Segment& s = segments[index];
+  const double shift = NearestFrameTime(trial, t) - s.start;
+  s.start += shift;
+  s.end += shift;
+  return segments;
+}
+
 std::optional<std::vector<Segment>> SetTarget(std::vector<Segment> segments, std::size_t index, std::string target) {
   if (!InRange(segments, index)) return std::nullopt;
   segments[index].target = std::move(target);

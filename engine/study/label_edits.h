@@ -55,6 +55,16 @@ std::optional<std::vector<Segment>> DeleteSegment(std::vector<Segment> segments,
 /// Segment `index` with new boundaries (a drag of either or both).
 std::optional<std::vector<Segment>> SetBounds(std::vector<Segment> segments, std::size_t index, double start,
                                               double end);
+/// Segment `index` moved by `frames` frames of `trial`, its boundaries
+/// taken to their nearest frames first (the keyboard's drag of its body).
+/// Past the trial's first or last frame the times run on along the mean
+/// frame interval, so that the label rules refuse the move and say which
+/// rule, as they do for a drag, instead of the edit clamping it.
+std::optional<std::vector<Segment>> ShiftSegment(const Trial& trial, std::vector<Segment> segments, std::size_t index,
+                                                 long frames);
+/// Segment `index` moved, its length kept, to start at the frame nearest `t`.
+std::optional<std::vector<Segment>> MoveSegmentTo(const Trial& trial, std::vector<Segment> segments, std::size_t index,
+                                                  double t);
 std::optional<std::vector<Segment>> SetTarget(std::vector<Segment> segments, std::size_t index, std::string target);
 /// Pick ↔ place; the target stays (the caller's check refuses a misfit).
 std::optional<std::vector<Segment>> TogglePhase(std::vector<Segment> segments, std::size_t index);

@@ -60,8 +60,9 @@ inline constexpr const char* kLabelsFileName = "labels.csv";
 /// symlink and ".." resolved (a file that does not exist passes: opening it
 /// says so). Throws InputError naming the file, before anything of it is
 /// read, when it lies outside, so that no error quotes a file elsewhere.
-/// Every file a study names is opened through this (streams, labels, label
-/// versions and their manifest).
+/// The labels, the label versions and their manifest are opened through
+/// this; the manifest's streams go through the same InsideFolder test in
+/// the loader, which reports a stream outside at its manifest field.
 std::filesystem::path FileInsideStudy(const std::filesystem::path& studyDir, const std::filesystem::path& relative);
 
 /// What LoadStudy returns: the recordings and their labels.

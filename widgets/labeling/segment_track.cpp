@@ -367,30 +367,15 @@ void SegmentTrack::setEndToCursor() {
 
 void SegmentTrack::moveToCursor() {
   if (!requireSelection()) return;
-  study::Segment s = m_segments[*m_selected];
-  const double shift = study::NearestFrameTime(*m_trial, m_cursor) - s.start;
-  s.start += shift;
-  s.end += shift;
-  commit(study::SetBounds(m_segments, *m_selected, s.start, s.end), s, tr("Move segment"));
+  const auto result = study::MoveSegmentTo(*m_trial, m_segments, *m_selected, m_cursor);
+  commit(result, result ? (*result)[*m_selected] : m_segments[*m_selected], tr("Move segment"));
 }
 
 void SegmentTrack::nudge(int frames) {
   if (!requireSelection()) return;
-  const std::vector<double>& time = m_trial->time;
-  const long n = static_cast<long>(time.size());
-  if (n < 2) return;
-  const double step = (time.back() - time.front()) / static_cast<double>(n - 1);
-  const auto frameOf = [&](double t) {
-    return static_cast<long>(std::lower_bound(time.begin(), time.end(), study::NearestFrameTime(*m_trial, t)) -
-                             time.begin());
-  };
-  // Past the trial's edge the times run on along the grid, so that the rules
-  // refuse the move and say which rule, as they do for a drag.
-  const auto timeOf = [&](long i) { return i >= 0 && i < n ? time[i] : time.front() + step * static_cast<double>(i); };
-  study::Segment s = m_segments[*m_selected];
-  s.start = timeOf(frameOf(s.start) + frames);
-  s.end = timeOf(frameOf(s.end) + frames);
-  commit(study::SetBounds(m_segments, *m_selected, s.start, s.end), s, tr("Move segment"));
+  const auto result = study::ShiftSegment(*m_trial, m_segments, *m_selected, frames);
+  if (!result) return;  // a trial of one frame: nothing to move along
+  commit(result, (*result)[*m_selected], tr("Move segment"));
 }
 
 void SegmentTrack::cancel() {

@@ -92,6 +92,35 @@ TEST(LabelEditsTest, TheSimpleEditsChangeOneFieldOfOneSegment) {
   EXPECT_FALSE(DeleteSegment(TwoSegments(), 2));
 }
 
+TEST(LabelEditsTest, ShiftMovesBothBoundariesByWholeFramesAndRunsOnPastTheTrial) {
+  const Trial trial = SmallTrial();
+  std::vector<Segment> segments = TwoSegments();
+  segments[1].start = 0.32;  // off the grid: taken to its nearest frame (0.3) first
+  const auto later = ShiftSegment(trial, segments, 1, 2);
+  ASSERT_TRUE(later);
+  EXPECT_DOUBLE_EQ((*later)[1].start, 0.5);
+  EXPECT_DOUBLE_EQ((*later)[1].end, 0.9);
+  EXPECT_DOUBLE_EQ((*later)[0].end, 0.3);  // the other segment stays
+  // Three frames later the end lies past the last frame (0.9 s), on the grid,
+  // for the rules to refuse; it is not clamped.
+  const auto past = ShiftSegment(trial, segments, 1, 3);
+  ASSERT_TRUE(past);
+  EXPECT_NEAR((*past)[1].end, 1.0, 1e-12);
+  EXPECT_NEAR((*ShiftSegment(trial, TwoSegments(), 0, -1))[0].start, -0.1, 1e-12);
+  EXPECT_FALSE(ShiftSegment(trial, TwoSegments(), 2, 1));
+  Trial oneFrame = trial;
+  oneFrame.time = {0.0};
+  EXPECT_FALSE(ShiftSegment(oneFrame, TwoSegments(), 0, 1));
+}
+
+TEST(LabelEditsTest, MoveToKeepsTheLengthAndStartsAtTheNearestFrame) {
+  const auto moved = MoveSegmentTo(SmallTrial(), TwoSegments(), 1, 0.44);
+  ASSERT_TRUE(moved);
+  EXPECT_DOUBLE_EQ((*moved)[1].start, 0.4);
+  EXPECT_NEAR((*moved)[1].end, 0.8, 1e-12);
+  EXPECT_FALSE(MoveSegmentTo(SmallTrial(), TwoSegments(), 2, 0.4));
+}
+
 TEST(LabelEditsTest, TargetCandidatesFollowThePhaseAndIncludeTheOtherGripperForPlace) {
   const scene::Scene scene = scene::LoadScene(intentscope::testing::ResourceDir() / "scenes" / "pick-place-12.json");
   const auto picks = TargetCandidates(scene, Hand::kRight, Phase::kPick);
